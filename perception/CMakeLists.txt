@@ -1,0 +1,13 @@
+# talon_perception: camera model, balloon detectors, box tracker, localisation, metrics.
+# Depends on Eigen and OpenCV only (DESIGN.md: the one-way flow).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn)
+
+add_library(talon_perception
+  camera/camera_intrinsics.cpp
+  camera/pinhole_camera.cpp
+)
+target_include_directories(talon_perception PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_perception PUBLIC Eigen3::Eigen ${OpenCV_LIBS})
+target_include_directories(talon_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_features(talon_perception PUBLIC cxx_std_20)
