@@ -1,0 +1,95 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bt/blackboard/value.hpp"
+#include "bt/blackboard/value_conversion.hpp"
+
+namespace talon::bt {
+
+class Blackboard;
+class Entry;
+
+/// Collects the entries written since the last Drain, each once, in first-write order.
+/// The trace writer uses it to record a tick's blackboard writes.
+class WriteLog {
+ public:
+  void Record(Entry& entry);
+  /// The entries written since the last call; clears the log.
+  const std::vector<Entry*>& Drain();
+
+ private:
+  std::vector<Entry*> written_;
+  std::vector<Entry*> drained_;
+};
+
+/// One key of one blackboard scope. Ports and scripts hold pointers to entries, resolved
+/// while loading, so the tick path never looks up a string.
+class Entry {
+ public:
+  Entry(std::string key, Blackboard& owner) : key_(std::move(key)), owner_(&owner) {}
+  Entry(const Entry&) = delete;
+  Entry& operator=(const Entry&) = delete;
+
+  const std::string& key() const { return key_; }
+  Blackboard& owner() const { return *owner_; }
+
+  /// The type the ports using this key agreed on; nullptr while any type is allowed.
+  const TypeInfo* declared_type() const { return declared_type_; }
+  /// Who declared the type first ("PortWriter.out at tree.xml:5:7"), for clash messages.
+  const std::string& declared_by() const { return declared_by_; }
+  void Declare(const TypeInfo& type, std::string declared_by) {
+    declared_type_ = &type;
+    declared_by_ = std::move(declared_by);
+  }
+
+  bool has_value() const { return !value_.empty(); }
+  const Value& value() const { return value_; }
+  /// Counts writes, so a reader can tell a fresh value from a stale one.
+  std::uint64_t version() const { return version_; }
+
+  template <typename T>
+  void Set(T&& value) {
+    value_.Assign(std::forward<T>(value));
+    MarkWritten();
+  }
+  void SetValue(Value value) {
+    value_ = std::move(value);
+    MarkWritten();
+  }
+  /// Direct access for in-place updates; call MarkWritten afterwards.
+  Value& mutable_value() { return value_; }
+  void MarkWritten();
+  void Clear() {
+    value_.Reset();
+    MarkWritten();
+  }
+
+  /// Reads the value as T (see ConvertValue); false with `error` set when it is empty or
+  /// does not convert.
+  template <typename T>
+  bool Get(T& out, std::string& error) const {
+    if (const T* same = value_.TryGet<T>()) {
+      out = *same;
+      return true;
+    }
+    return GetSlow(TypeOf<T>(), &out, error);
+  }
+
+ private:
+  friend class WriteLog;
+  bool GetSlow(const TypeInfo& type, void* out, std::string& error) const;
+
+  Value value_;
+  std::string key_;
+  Blackboard* owner_ = nullptr;
+  const TypeInfo* declared_type_ = nullptr;
+  std::string declared_by_;
+  std::uint64_t version_ = 0;
+  bool in_write_log_ = false;
+};
+
+}  // namespace talon::bt

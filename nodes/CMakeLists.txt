@@ -1,0 +1,2 @@
+add_library(talon_nodes INTERFACE)
+target_link_libraries(talon_nodes INTERFACE talon_bt talon_perception talon_control)
