@@ -1,1 +1,24 @@
-add_library(talon_control INTERFACE)
+# talon_control: frames, the pixel-direction guidance law, search patterns, path following,
+# revisit and the geofence. Depends on Eigen only (DESIGN.md: the one-way flow).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(talon_control
+  frames/angles.cpp
+  frames/attitude.cpp
+  frames/gimbal_angles.cpp
+  geometry/convex_polygon.cpp
+  guidance/pixel_direction_guidance.cpp
+  guidance/revisit_planner.cpp
+  guidance/yaw_controller.cpp
+  safety/geofence.cpp
+  search/coverage.cpp
+  search/lawnmower_pattern.cpp
+  search/path.cpp
+  search/path_follower.cpp
+  search/plan_svg.cpp
+  search/search_camera.cpp
+  search/search_plan.cpp
+)
+target_include_directories(talon_control PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_control PUBLIC Eigen3::Eigen)
+target_compile_features(talon_control PUBLIC cxx_std_20)

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "control/frames/rotation.hpp"
+
+namespace talon::control {
+
+/// What guidance needs to know about its own vehicle at one instant: the estimated pose and
+/// velocity of the body, all in world ENU.
+struct UavState {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
+  Rotation<World, Body> R_WB;
+};
+
+}  // namespace talon::control

@@ -1,0 +1,97 @@
+#include "control/search/plan_svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "control/common/require.hpp"
+
+namespace talon::control {
+namespace {
+
+// Maps world metres to SVG pixels: x east to the right, y north up (SVG's y runs down).
+struct Canvas {
+  Eigen::Vector2d min_W = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max_W = Eigen::Vector2d::Zero();
+  double scale = 8.0;
+  double pad_px = 20.0;
+
+  double X(double x_m) const { return pad_px + (x_m - min_W.x()) * scale; }
+  double Y(double y_m) const { return pad_px + (max_W.y() - y_m) * scale; }
+  double Width() const { return 2.0 * pad_px + (max_W.x() - min_W.x()) * scale; }
+  double Height() const { return 2.0 * pad_px + (max_W.y() - min_W.y()) * scale; }
+};
+
+void Points(std::ostream& out, const Canvas& canvas, const std::vector<Eigen::Vector2d>& ps) {
+  for (const auto& p : ps)
+    out << canvas.X(p.x()) << "," << canvas.Y(p.y()) << " ";
+}
+
+std::vector<Eigen::Vector2d> Horizontal(const Path& path) {
+  std::vector<Eigen::Vector2d> ps;
+  for (const auto& p : path.p_W)
+    ps.push_back(p.head<2>());
+  return ps;
+}
+
+}  // namespace
+
+std::string RenderPlanSvg(const ConvexPolygon& arena, const SearchPlan& plan, double pixels_per_m) {
+  TALON_CONTROL_REQUIRE(std::isfinite(pixels_per_m) && pixels_per_m > 0.0,
+                        "pixels_per_m must be positive, got " << pixels_per_m);
+  TALON_CONTROL_REQUIRE(!plan.path.p_W.empty(), "plan has no path to draw");
+  Canvas canvas;
+  canvas.scale = pixels_per_m;
+  // Fit the arena and the swept band, which may reach past it.
+  const double reach_m = 0.5 * plan.swath_width_m;
+  const Eigen::Vector2d ex = arena.ExtentAlong(Eigen::Vector2d::UnitX());
+  const Eigen::Vector2d ey = arena.ExtentAlong(Eigen::Vector2d::UnitY());
+  canvas.min_W = {ex[0], ey[0]};
+  canvas.max_W = {ex[1], ey[1]};
+  for (const auto& p : plan.path.p_W) {
+    canvas.min_W = canvas.min_W.cwiseMin(p.head<2>() - Eigen::Vector2d::Constant(reach_m));
+    canvas.max_W = canvas.max_W.cwiseMax(p.head<2>() + Eigen::Vector2d::Constant(reach_m));
+  }
+  const double caption_px = 60.0;
+
+  std::ostringstream svg;
+  svg.setf(std::ios::fixed);
+  svg.precision(2);
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.Width() << "\" height=\""
+      << canvas.Height() + caption_px << "\" viewBox=\"0 0 " << canvas.Width() << " "
+      << canvas.Height() + caption_px << "\">\n";
+  svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg << "<polyline fill=\"none\" stroke=\"#9ecae1\" stroke-opacity=\"0.5\" "
+         "stroke-linejoin=\"round\" stroke-linecap=\"round\" stroke-width=\""
+      << 2.0 * reach_m * canvas.scale << "\" points=\"";
+  Points(svg, canvas, Horizontal(plan.path));
+  svg << "\"/>\n";
+  svg << "<polygon fill=\"none\" stroke=\"black\" stroke-width=\"2\" points=\"";
+  Points(svg, canvas, arena.corners_W());
+  svg << "\"/>\n";
+  svg << "<polygon fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6,4\" points=\"";
+  Points(svg, canvas, plan.search_area.corners_W());
+  svg << "\"/>\n";
+  svg << "<polyline fill=\"none\" stroke=\"#08519c\" stroke-width=\"2\" points=\"";
+  Points(svg, canvas, Horizontal(plan.path));
+  svg << "\"/>\n";
+  const Eigen::Vector3d& start = plan.path.p_W.front();
+  const Eigen::Vector3d& end = plan.path.p_W.back();
+  svg << "<circle cx=\"" << canvas.X(start.x()) << "\" cy=\"" << canvas.Y(start.y())
+      << "\" r=\"5\" fill=\"green\"/>\n";
+  svg << "<circle cx=\"" << canvas.X(end.x()) << "\" cy=\"" << canvas.Y(end.y())
+      << "\" r=\"5\" fill=\"red\"/>\n";
+  const double text_y = canvas.Height() + 20.0;
+  svg << "<text x=\"" << canvas.pad_px << "\" y=\"" << text_y
+      << "\" font-family=\"sans-serif\" font-size=\"14\">path " << plan.path_length_m << " m, "
+      << plan.lane_count << " lanes " << plan.lane_spacing_m << " m apart, expected "
+      << plan.expected_time_s << " s</text>\n";
+  svg << "<text x=\"" << canvas.pad_px << "\" y=\"" << text_y + 20.0
+      << "\" font-family=\"sans-serif\" font-size=\"14\">covered: search area "
+      << 100.0 * plan.covered_fraction_search << " %, arena " << 100.0 * plan.covered_fraction_arena
+      << " % (swath " << plan.swath_width_m << " m)</text>\n";
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+}  // namespace talon::control

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+#include "control/geometry/convex_polygon.hpp"
+#include "control/search/search_plan.hpp"
+
+namespace talon::control {
+
+/// A standalone SVG of a search plan, north up, 1 m = pixels_per_m: the arena outline, the
+/// search area (dashed), the camera's swept band (the path stroked a swath wide, round
+/// joins, which is exactly the set within half a swath of it), the path, its start (green)
+/// and end (red), and a caption with the plan's figures.
+std::string RenderPlanSvg(const ConvexPolygon& arena, const SearchPlan& plan,
+                          double pixels_per_m = 8.0);
+
+}  // namespace talon::control

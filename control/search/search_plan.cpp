@@ -1,0 +1,43 @@
+#include "control/search/search_plan.hpp"
+
+#include "control/common/require.hpp"
+#include "control/safety/geofence.hpp"
+#include "control/search/coverage.hpp"
+#include "control/search/lawnmower_pattern.hpp"
+
+namespace talon::control {
+
+SearchPlan SearchPlan::Make(const Request& request) {
+  request.camera.Validate();
+  Geofence::Params fence_params;
+  fence_params.area = request.arena;
+  fence_params.z_min_m = request.z_min_m;
+  fence_params.z_max_m = request.z_max_m;
+  const Geofence fence(fence_params);
+  fence.RequireAltitudeInside(request.altitude_m);
+
+  SearchPlan plan;
+  plan.search_area = request.arena.Inset(request.margin_m);
+  plan.swath_width_m = request.camera.SwathWidth_m();
+  LawnmowerPattern::Params lawnmower;
+  lawnmower.lane_spacing_m = request.camera.LaneSpacing_m();
+  lawnmower.altitude_m = request.altitude_m;
+  lawnmower.lane_direction_rad = request.lane_direction_rad;
+  lawnmower.p_W_start = request.p_W_start;
+  const LawnmowerPattern pattern(plan.search_area, lawnmower);
+  plan.path = pattern.path();
+  plan.lane_spacing_m = pattern.lane_spacing_m();
+  plan.lane_count = pattern.lane_count();
+  plan.path_length_m = plan.path.Length_m();
+  // A single lane over a sliver is one segment; a lane of zero length cannot be followed.
+  plan.path.Validate();
+  plan.expected_time_s = PathFollower::ExpectedDuration_s(plan.path, request.follower);
+  const double reach_m = 0.5 * plan.swath_width_m;
+  plan.covered_fraction_search =
+      CoveredFraction(plan.search_area, plan.path, reach_m, request.coverage_cell_m);
+  plan.covered_fraction_arena =
+      CoveredFraction(request.arena, plan.path, reach_m, request.coverage_cell_m);
+  return plan;
+}
+
+}  // namespace talon::control
