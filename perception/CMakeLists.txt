@@ -6,6 +6,11 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn)
 add_library(talon_perception
   camera/camera_intrinsics.cpp
   camera/pinhole_camera.cpp
+  detection/colour_and_shape_detector.cpp
+  detection/colour_class_spec.cpp
+  detection/colour_segmenter.cpp
+  localisation/balloon_localiser.cpp
+  localisation/sphere_cone_fit.cpp
 )
 target_include_directories(talon_perception PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(talon_perception PUBLIC Eigen3::Eigen ${OpenCV_LIBS})

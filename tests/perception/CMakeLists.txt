@@ -1,4 +1,7 @@
 talon_add_test(NAME perception_tests
   SOURCES
+    balloon_localiser_test.cpp
+    colour_and_shape_detector_test.cpp
     pinhole_camera_test.cpp
+    sphere_scene.cpp
   LIBS talon_perception)

@@ -1,0 +1,149 @@
+#include "perception/localisation/balloon_localiser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "perception/localisation/sphere_cone_fit.hpp"
+
+namespace talon::perception {
+
+void BalloonLocaliserParams::Validate() const {
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("BalloonLocaliserParams: " + what);
+  };
+  if (!(diameter_m > 0 && std::isfinite(diameter_m))) {
+    fail("diameter_m must be positive, got " + std::to_string(diameter_m));
+  }
+  if (!(min_depth_m >= 0 && max_depth_m > min_depth_m)) {
+    fail("need 0 <= min_depth_m < max_depth_m");
+  }
+  if (!(depth_sigma_floor_m > 0) || !(depth_sigma_per_m2 >= 0)) {
+    fail("depth_sigma_floor_m must be positive and depth_sigma_per_m2 non-negative");
+  }
+  if (!(outline_sigma_px > 0)) fail("outline_sigma_px must be positive");
+  if (!(region_growth >= 0 && region_growth <= 2)) fail("region_growth must be in [0, 2]");
+  if (min_outline_points < 5) fail("min_outline_points must be at least 5");
+}
+
+BalloonLocaliser::BalloonLocaliser(const PinholeCamera& camera, BalloonLocaliserParams params)
+    : camera_(camera), params_((params.Validate(), params)) {}
+
+std::optional<BalloonEstimate> BalloonLocaliser::LocaliseOutline(
+    const std::vector<cv::Point2f>& outline_px, const std::optional<DepthReading>& depth) const {
+  if (static_cast<int>(outline_px.size()) < params_.min_outline_points) return std::nullopt;
+  std::vector<Eigen::Vector3d> rays_C;
+  rays_C.reserve(outline_px.size());
+  for (const auto& point : outline_px) {
+    rays_C.push_back(camera_.PixelToRay_C(Eigen::Vector2d(point.x, point.y)));
+  }
+  const auto cone = FitSphereCone(rays_C);
+  if (!cone || !(cone->half_angle_rad > 0)) return std::nullopt;
+
+  BalloonEstimate estimate;
+  const double radius_m = 0.5 * params_.diameter_m;
+  const double sin_a = std::sin(cone->half_angle_rad);
+  estimate.o_CT = cone->axis_C;
+  estimate.vision_range_m = radius_m / sin_a;
+  estimate.range_m = estimate.vision_range_m;
+  // sigma of a from the fit residual over the points, floored by pixel quantisation;
+  // dL/da = -R cos(a) / sin(a)^2, so sigma_L = L * sigma_a / tan(a).
+  const double pixel_rad = params_.outline_sigma_px / camera_.intrinsics().fx_px;
+  const double point_sigma_rad = std::max(cone->residual_rad, pixel_rad);
+  const double angle_sigma_rad = point_sigma_rad / std::sqrt(0.5 * cone->ray_count);
+  estimate.range_sigma_m = estimate.range_m * angle_sigma_rad / std::tan(cone->half_angle_rad);
+  estimate.bearing_sigma_rad = angle_sigma_rad;
+  estimate.outline_points = cone->ray_count;
+  estimate.p_CT = estimate.range_m * estimate.o_CT;
+
+  float min_x = outline_px[0].x, max_x = min_x, min_y = outline_px[0].y, max_y = min_y;
+  for (const auto& point : outline_px) {
+    min_x = std::min(min_x, point.x);
+    max_x = std::max(max_x, point.x);
+    min_y = std::min(min_y, point.y);
+    max_y = std::max(max_y, point.y);
+  }
+  estimate.box_px = cv::Rect2d(min_x, min_y, max_x - min_x, max_y - min_y);
+  if (depth) FuseDepth(*depth, estimate);
+  return estimate;
+}
+
+void BalloonLocaliser::FuseDepth(const DepthReading& depth, BalloonEstimate& estimate) const {
+  if (!std::isfinite(depth.depth_m) || depth.depth_m < params_.min_depth_m ||
+      depth.depth_m > params_.max_depth_m || !(estimate.o_CT.z() > 0)) {
+    return;
+  }
+  // The centre ray meets the sphere's near surface at L - R, at depth (L - R) * o_z.
+  const double radius_m = 0.5 * params_.diameter_m;
+  const double depth_range_m = depth.depth_m / estimate.o_CT.z() + radius_m;
+  const double depth_sigma_m =
+      std::isfinite(depth.sigma_m) && depth.sigma_m > 0
+          ? depth.sigma_m
+          : std::max(params_.depth_sigma_floor_m,
+                     params_.depth_sigma_per_m2 * depth.depth_m * depth.depth_m);
+  const double sigma_range_depth_m = depth_sigma_m / estimate.o_CT.z();
+  // Inverse-variance weighting of the two ranges along the same ray.
+  const double w_vision = 1.0 / (estimate.range_sigma_m * estimate.range_sigma_m);
+  const double w_depth = 1.0 / (sigma_range_depth_m * sigma_range_depth_m);
+  estimate.range_m = (w_vision * estimate.range_m + w_depth * depth_range_m) / (w_vision + w_depth);
+  estimate.range_sigma_m = 1.0 / std::sqrt(w_vision + w_depth);
+  estimate.p_CT = estimate.range_m * estimate.o_CT;
+  estimate.depth_fused = true;
+}
+
+std::optional<BalloonEstimate> BalloonLocaliser::LocaliseInBox(
+    const cv::Mat& image_bgr, const cv::Rect2d& box_px, int class_id,
+    const ColourSegmenter& segmenter, const std::optional<DepthReading>& depth) const {
+  const double grow_x = params_.region_growth * box_px.width + 2.0;
+  const double grow_y = params_.region_growth * box_px.height + 2.0;
+  const cv::Rect region(static_cast<int>(std::floor(box_px.x - grow_x)),
+                        static_cast<int>(std::floor(box_px.y - grow_y)),
+                        static_cast<int>(std::ceil(box_px.width + 2 * grow_x)) + 1,
+                        static_cast<int>(std::ceil(box_px.height + 2 * grow_y)) + 1);
+  const auto blob = segmenter.SegmentLargestBlob(image_bgr, region, class_id, 3);
+  if (!blob) return std::nullopt;
+  auto estimate = LocaliseOutline(blob->outline_px, depth);
+  if (!estimate) return std::nullopt;
+  estimate->box_px = blob->box_px;
+  estimate->class_id = class_id;
+  return estimate;
+}
+
+std::optional<DepthReading> BalloonLocaliser::SampleDepth(const cv::Mat& depth_image_m,
+                                                          const Eigen::Vector2d& pixel,
+                                                          int half_window_px) const {
+  if (depth_image_m.empty() || depth_image_m.type() != CV_32FC1) return std::nullopt;
+  const int u = static_cast<int>(std::lround(pixel.x()));
+  const int v = static_cast<int>(std::lround(pixel.y()));
+  std::vector<float> values;
+  for (int row = v - half_window_px; row <= v + half_window_px; ++row) {
+    if (row < 0 || row >= depth_image_m.rows) continue;
+    for (int col = u - half_window_px; col <= u + half_window_px; ++col) {
+      if (col < 0 || col >= depth_image_m.cols) continue;
+      const float value = depth_image_m.at<float>(row, col);
+      if (std::isfinite(value) && value >= params_.min_depth_m && value <= params_.max_depth_m) {
+        values.push_back(value);
+      }
+    }
+  }
+  if (values.empty()) return std::nullopt;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  DepthReading reading;
+  reading.depth_m = values[values.size() / 2];
+  return reading;
+}
+
+void BalloonLocaliser::ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate) {
+  estimate.p_WT = X_WC * estimate.p_CT;
+}
+
+void BalloonLocaliser::OrderByDepth(std::vector<BalloonEstimate>& estimates) {
+  std::sort(estimates.begin(), estimates.end(),
+            [](const BalloonEstimate& a, const BalloonEstimate& b) {
+              if (a.p_CT.z() != b.p_CT.z()) return a.p_CT.z() < b.p_CT.z();
+              return a.track_id < b.track_id;
+            });
+}
+
+}  // namespace talon::perception

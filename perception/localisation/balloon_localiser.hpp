@@ -1,0 +1,89 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <limits>
+#include <opencv2/core/mat.hpp>
+#include <optional>
+#include <vector>
+
+#include "perception/camera/pinhole_camera.hpp"
+#include "perception/detection/colour_segmenter.hpp"
+#include "perception/localisation/balloon_estimate.hpp"
+
+namespace talon::perception {
+
+/// A depth reading for one balloon, RealSense convention: the depth (z along the optical
+/// axis, not the range) of the surface seen at the balloon's centre pixel, from a depth
+/// camera registered to the colour camera.
+struct DepthReading {
+  double depth_m = std::numeric_limits<double>::quiet_NaN();
+  /// One standard deviation; NaN: use the localiser's model.
+  double sigma_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Parameters of BalloonLocaliser.
+struct BalloonLocaliserParams {
+  double diameter_m = 0.45;  ///< MBZIRC 2020 balloons are about 45 cm
+  /// Depth readings are trusted within this span only (RealSense D435: 0.2 to 12 m).
+  double min_depth_m = 0.2;
+  double max_depth_m = 12.0;
+  /// Depth noise model when a reading has no sigma: sigma = max(floor, k * depth^2).
+  double depth_sigma_floor_m = 0.01;
+  double depth_sigma_per_m2 = 0.002;
+  /// Angular uncertainty floor of an outline point, in pixels (quantisation).
+  double outline_sigma_px = 0.3;
+  /// How much a box is grown on each side before it is segmented (fraction of its size).
+  double region_growth = 0.3;
+  int min_outline_points = 8;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void Validate() const;
+};
+
+/// Balloon position from its image outline and known diameter, optionally fused with a
+/// depth reading. The outline's undistorted rays are fitted with the sphere's tangent cone
+/// (FitSphereCone), giving the ray to the centre o_CT and the half angle a; then
+/// L = (diameter / 2) / sin(a) and p_CT = L * o_CT, which stays unbiased off axis where a
+/// circle or box fit is not.
+class BalloonLocaliser {
+ public:
+  /// Throws std::invalid_argument on bad parameters.
+  BalloonLocaliser(const PinholeCamera& camera, BalloonLocaliserParams params);
+
+  /// From outline points (distorted pixels, as detected). nullopt with too few points or
+  /// a degenerate fit.
+  std::optional<BalloonEstimate> LocaliseOutline(
+      const std::vector<cv::Point2f>& outline_px,
+      const std::optional<DepthReading>& depth = {}) const;
+
+  /// Segments `box_px` (grown by region_growth) of the image for `class_id` and localises
+  /// the largest blob found there. For boxes without an outline (DNN detections, coasting
+  /// tracks).
+  std::optional<BalloonEstimate> LocaliseInBox(const cv::Mat& image_bgr, const cv::Rect2d& box_px,
+                                               int class_id, const ColourSegmenter& segmenter,
+                                               const std::optional<DepthReading>& depth = {}) const;
+
+  /// Median of the valid (finite, in range) depths of a CV_32FC1 depth image in a
+  /// (2 * half_window + 1)^2 window around the pixel; nullopt when there are none.
+  std::optional<DepthReading> SampleDepth(const cv::Mat& depth_image_m,
+                                          const Eigen::Vector2d& pixel,
+                                          int half_window_px = 2) const;
+
+  /// Fills p_WT = X_WC * p_CT.
+  static void ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate);
+
+  /// Sorts nearest first by depth (z in C), ties by track id, so "the nearest balloon" is
+  /// element 0.
+  static void OrderByDepth(std::vector<BalloonEstimate>& estimates);
+
+  const BalloonLocaliserParams& params() const { return params_; }
+  const PinholeCamera& camera() const { return camera_; }
+
+ private:
+  void FuseDepth(const DepthReading& depth, BalloonEstimate& estimate) const;
+
+  PinholeCamera camera_;
+  BalloonLocaliserParams params_;
+};
+
+}  // namespace talon::perception
