@@ -11,6 +11,9 @@ add_library(talon_perception
   detection/colour_segmenter.cpp
   localisation/balloon_localiser.cpp
   localisation/sphere_cone_fit.cpp
+  tracking/box_kalman_filter.cpp
+  tracking/box_tracker.cpp
+  tracking/hungarian_solver.cpp
 )
 target_include_directories(talon_perception PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(talon_perception PUBLIC Eigen3::Eigen ${OpenCV_LIBS})

@@ -1,7 +1,9 @@
 talon_add_test(NAME perception_tests
   SOURCES
     balloon_localiser_test.cpp
+    box_tracker_test.cpp
     colour_and_shape_detector_test.cpp
+    hungarian_solver_test.cpp
     pinhole_camera_test.cpp
     sphere_scene.cpp
   LIBS talon_perception)
