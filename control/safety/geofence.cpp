@@ -7,28 +7,6 @@
 #include "control/common/require.hpp"
 
 namespace talon::control {
-namespace {
-
-// One wall of the fence in 3D: inside is outward_W . p <= offset_m.
-struct Wall {
-  Eigen::Vector3d outward_W = Eigen::Vector3d::UnitX();
-  double offset_m = 0.0;
-  std::string name;
-};
-
-std::vector<Wall> Walls(const Geofence::Params& params) {
-  std::vector<Wall> walls;
-  const std::vector<HalfPlane> planes = params.area.EdgeHalfPlanes();
-  for (size_t i = 0; i < planes.size(); ++i) {
-    walls.push_back(Wall{Eigen::Vector3d(planes[i].normal_W.x(), planes[i].normal_W.y(), 0.0),
-                         planes[i].offset_m, "edge " + std::to_string(i)});
-  }
-  walls.push_back(Wall{Eigen::Vector3d::UnitZ(), params.z_max_m, "ceiling"});
-  walls.push_back(Wall{-Eigen::Vector3d::UnitZ(), -params.z_min_m, "floor"});
-  return walls;
-}
-
-}  // namespace
 
 Geofence::Geofence(const Params& params) : params_(params) {
   TALON_CONTROL_REQUIRE(std::isfinite(params_.z_min_m) && std::isfinite(params_.z_max_m) &&
@@ -41,6 +19,18 @@ Geofence::Geofence(const Params& params) : params_(params) {
                         "reaction_time_s must be positive, got " << params_.reaction_time_s);
   TALON_CONTROL_REQUIRE(std::isfinite(params_.return_speed_m_s) && params_.return_speed_m_s > 0.0,
                         "return_speed_m_s must be positive, got " << params_.return_speed_m_s);
+  for (const HalfPlane& plane : params_.area.EdgeHalfPlanes()) {
+    walls_.push_back(
+        Wall{Eigen::Vector3d(plane.normal_W.x(), plane.normal_W.y(), 0.0), plane.offset_m});
+  }
+  walls_.push_back(Wall{Eigen::Vector3d::UnitZ(), params_.z_max_m});
+  walls_.push_back(Wall{-Eigen::Vector3d::UnitZ(), -params_.z_min_m});
+}
+
+std::string Geofence::WallName(size_t index) const {
+  const size_t edges = walls_.size() - 2;
+  if (index < edges) return "edge " + std::to_string(index);
+  return index == edges ? "ceiling" : "floor";
 }
 
 double Geofence::MaxSpeedToward_m_s(double distance_m) const {
@@ -62,61 +52,122 @@ void Geofence::RequireAltitudeInside(double altitude_m) const {
                   << params_.z_max_m << "] m");
 }
 
-Geofence::Result Geofence::Filter(const Eigen::Vector3d& p_WB,
-                                  const VelocityCommand& command) const {
-  TALON_CONTROL_REQUIRE(p_WB.allFinite(), "geofence: vehicle position is not finite");
+bool Geofence::IsSafe(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB) const {
+  return IsSafeWithin(p_WB, v_WB, 0.0);
+}
+
+bool Geofence::IsSafeWithin(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB,
+                            double margin_m) const {
+  const double stop_factor_s =
+      params_.reaction_time_s + v_WB.norm() / (2.0 * params_.decel_max_m_s2);
+  for (const Wall& wall : walls_) {
+    const double distance_m = wall.offset_m - wall.outward_W.dot(p_WB) - margin_m;
+    if (distance_m < 0.0) return false;
+    const double toward = wall.outward_W.dot(v_WB);
+    if (toward > 0.0 && toward * stop_factor_s > distance_m) return false;
+  }
+  return true;
+}
+
+Eigen::Vector3d Geofence::CapTowardWalls(const Eigen::Vector3d& p_WB,
+                                         const Eigen::Vector3d& v_WB) const {
+  // Removing the excess along one wall's normal can add speed toward another (in an acute
+  // corner), so sweep a few times; what is left over the blend below takes care of.
+  Eigen::Vector3d v = v_WB;
+  for (int sweep = 0; sweep < 3; ++sweep) {
+    for (const Wall& wall : walls_) {
+      const double cap = MaxSpeedToward_m_s(wall.offset_m - wall.outward_W.dot(p_WB));
+      const double excess = wall.outward_W.dot(v) - cap;
+      if (excess > 0.0) v -= excess * wall.outward_W;
+    }
+  }
+  return v;
+}
+
+Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& command,
+                                  double dt_s) const {
+  const Eigen::Vector3d& p = state.p_WB;
+  const Eigen::Vector3d& v = state.v_WB;
+  TALON_CONTROL_REQUIRE(p.allFinite() && v.allFinite(),
+                        "geofence: vehicle position or velocity is not finite");
   TALON_CONTROL_REQUIRE(command.v_WB.allFinite() && std::isfinite(command.yaw_rate_rad_s),
                         "geofence: command is not finite");
-  const std::vector<Wall> walls = Walls(params_);
+  TALON_CONTROL_REQUIRE(std::isfinite(dt_s) && dt_s > 0.0,
+                        "geofence: dt_s must be positive, got " << dt_s);
   Result result;
   result.command = command;
+  const double budget = params_.decel_max_m_s2 * dt_s;
+  const auto reachable = [&](const Eigen::Vector3d& wanted) -> Eigen::Vector3d {
+    Eigen::Vector3d change = wanted - v;
+    if (change.norm() > budget) change *= budget / change.norm();
+    return v + change;
+  };
+  // The margin keeps the answer safe when the caller recomputes the step in a different
+  // order of floating-point operations; the bisection below ends right at the boundary.
+  constexpr double kMargin_m = 1e-6;
+  const auto safe_after_step = [&](const Eigen::Vector3d& v_next) {
+    return IsSafeWithin(p + v_next * dt_s, v_next, kMargin_m);
+  };
 
-  Eigen::Vector3d v_return = Eigen::Vector3d::Zero();
   std::ostringstream reason;
-  for (const Wall& wall : walls) {
-    if (wall.offset_m - wall.outward_W.dot(p_WB) < 0.0) {
-      v_return -= params_.return_speed_m_s * wall.outward_W;
-      reason << (result.outside ? ", " : "outside: ") << wall.name;
+  Eigen::Vector3d v_return = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < walls_.size(); ++i) {
+    if (walls_[i].offset_m - walls_[i].outward_W.dot(p) < 0.0) {
+      v_return -= params_.return_speed_m_s * walls_[i].outward_W;
+      reason << (result.outside ? ", " : "outside: ") << WallName(i);
       result.outside = true;
     }
   }
   if (result.outside) {
-    result.command.v_WB = v_return;
+    result.command.v_WB = reachable(v_return);
     result.acted = true;
     result.reason = reason.str();
     return result;
   }
 
-  // Cap the speed toward each wall. Removing the excess along one wall's normal can add
-  // speed toward another (in an acute corner), so sweep a few times, then scale the whole
-  // command toward zero, which satisfies every cap because zero does.
-  Eigen::Vector3d v = command.v_WB;
-  std::vector<double> cap(walls.size());
-  for (size_t i = 0; i < walls.size(); ++i) {
-    cap[i] = MaxSpeedToward_m_s(walls[i].offset_m - walls[i].outward_W.dot(p_WB));
-  }
-  const char* separator = "";
-  for (int sweep = 0; sweep < 3; ++sweep) {
-    for (size_t i = 0; i < walls.size(); ++i) {
-      const double excess = walls[i].outward_W.dot(v) - cap[i];
-      if (excess > 0.0) {
-        v -= excess * walls[i].outward_W;
-        if (sweep == 0) {
-          reason << separator << "braking for " << walls[i].name;
-          separator = ", ";
-        }
-      }
+  // What the vehicle would fly next period if we let the command through.
+  const Eigen::Vector3d v_next = reachable(command.v_WB);
+  if (safe_after_step(v_next)) return result;
+
+  result.acted = true;
+  const char* separator = "braking for ";
+  const Eigen::Vector3d p_next = p + v_next * dt_s;
+  const double stop_factor_s =
+      params_.reaction_time_s + v_next.norm() / (2.0 * params_.decel_max_m_s2);
+  for (size_t i = 0; i < walls_.size(); ++i) {
+    const double distance_m = walls_[i].offset_m - walls_[i].outward_W.dot(p_next);
+    if (walls_[i].outward_W.dot(v_next) * stop_factor_s > distance_m) {
+      reason << separator << WallName(i);
+      separator = ", ";
     }
   }
-  double scale = 1.0;
-  for (size_t i = 0; i < walls.size(); ++i) {
-    const double toward = walls[i].outward_W.dot(v);
-    if (toward > cap[i]) scale = std::min(scale, cap[i] / toward);
+  result.reason = reason.str();
+
+  const Eigen::Vector3d v_capped = reachable(CapTowardWalls(p, command.v_WB));
+  if (safe_after_step(v_capped)) {
+    result.command.v_WB = v_capped;
+    return result;
   }
-  v *= scale;
-  result.acted = (v - command.v_WB).norm() > 1e-12;
-  if (result.acted) result.reason = reason.str();
-  result.command.v_WB = v;
+  // Braking straight, |v| less a * dt along v, is safe from any safe state; blend from it
+  // toward the capped command as far as stays safe. Both are within the budget of v, so
+  // every blend is too.
+  const double speed = v.norm();
+  const Eigen::Vector3d v_brake =
+      speed > budget ? Eigen::Vector3d(v * (1.0 - budget / speed)) : Eigen::Vector3d::Zero();
+  if (!safe_after_step(v_brake)) {
+    // Only from a state that was not safe, or within the margin of it (a jump in the
+    // estimate, a gust): brake as hard as allowed.
+    result.command.v_WB = v_brake;
+    result.reason += "; cannot stop inside, braking";
+    return result;
+  }
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (safe_after_step(v_brake + mid * (v_capped - v_brake)) ? lo : hi) = mid;
+  }
+  result.command.v_WB = v_brake + lo * (v_capped - v_brake);
   return result;
 }
 

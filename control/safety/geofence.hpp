@@ -2,22 +2,32 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
+#include "control/common/uav_state.hpp"
 #include "control/common/velocity_command.hpp"
 #include "control/geometry/convex_polygon.hpp"
 
 namespace talon::control {
 
 /// Keeps a vehicle inside a convex polygon (a box is one) and an altitude band by filtering
-/// every velocity command. For each wall at distance d inside, the command's speed toward
-/// it is capped at the speed from which the vehicle can still stop in d, braking at
-/// decel_max after a reaction time tau (the control period plus autopilot latency):
-///   u_max(d) = -a * tau + sqrt((a * tau)^2 + 2 * a * d),  i.e.  d = u * tau + u^2 / (2 a).
-/// Speed along walls is kept. Guarantee: a vehicle whose velocity follows the filtered
-/// command with acceleration up to decel_max, commanded every period <= tau, and which
-/// starts with its velocity within these caps, never leaves the fence. Outside the fence
-/// (after a fault or a bad estimate) the command is replaced by one back inward at
-/// return_speed_m_s across each violated wall.
+/// every velocity command, knowing the vehicle's present velocity and the control period.
+///
+/// A velocity v at p is safe when braking straight along it, after a reaction time tau, stops
+/// inside: for every wall at distance d with outward normal n, (n . v) * (tau + |v| / (2 a))
+/// <= d, a = decel_max. (Straight-line braking keeps to the segment from p to the stop point,
+/// which a convex fence contains when it contains both ends.) The filter passes a command
+/// unchanged when the velocity the vehicle reaches in one period, from v toward the command
+/// at up to a, is safe where it takes the vehicle. Otherwise it first removes the excess
+/// speed toward each wall (keeping speed along walls), and if that is still unsafe, blends
+/// toward braking straight (|v| reduced by a * dt), which is always safe from a safe state.
+/// A changed command is reachable in one period, so the vehicle's own limit cannot undo it.
+///
+/// Guarantee (what geofence_test checks over many random states and commands): a vehicle
+/// whose velocity moves toward the filtered command by at most decel_max * dt per period
+/// dt (any direction), and moves by its new velocity times dt, never leaves the fence if it
+/// starts in a safe state. Outside the fence (after a fault or a jump in the estimate) the
+/// command is back inward at return_speed_m_s across each violated wall.
 class Geofence {
  public:
   struct Params {
@@ -25,7 +35,7 @@ class Geofence {
     double z_min_m = 0.5;
     double z_max_m = 20.0;
     double decel_max_m_s2 = 1.0;
-    double reaction_time_s = 0.1;
+    double reaction_time_s = 0.1;  ///< Autopilot latency before braking starts.
     double return_speed_m_s = 0.5;
   };
 
@@ -42,11 +52,16 @@ class Geofence {
 
   const Params& params() const { return params_; }
 
-  /// Filters one command at vehicle position p_WB. Throws std::invalid_argument on NaN.
-  Result Filter(const Eigen::Vector3d& p_WB, const VelocityCommand& command) const;
+  /// Filters the command for one control period of dt_s from the vehicle's state (position
+  /// and velocity). Throws std::invalid_argument on NaN or dt_s <= 0.
+  Result Filter(const UavState& state, const VelocityCommand& command, double dt_s) const;
 
-  /// u_max(d) above; zero for d <= 0.
+  /// Speed straight at a wall from which the vehicle stops within distance_m:
+  /// -a tau + sqrt((a tau)^2 + 2 a d); zero for d <= 0.
   double MaxSpeedToward_m_s(double distance_m) const;
+
+  /// Inside, and braking straight along v_WB stops inside.
+  bool IsSafe(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB) const;
 
   bool Contains(const Eigen::Vector3d& p_WB) const;
 
@@ -54,7 +69,19 @@ class Geofence {
   void RequireAltitudeInside(double altitude_m) const;
 
  private:
+  /// One wall in 3D: inside is outward_W . p <= offset_m. Edges first, then ceiling, floor.
+  struct Wall {
+    Eigen::Vector3d outward_W = Eigen::Vector3d::UnitX();
+    double offset_m = 0.0;
+  };
+  std::string WallName(size_t index) const;
+  bool IsSafeWithin(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB,
+                    double margin_m) const;
+  /// The command with its speed toward each wall cut to MaxSpeedToward_m_s.
+  Eigen::Vector3d CapTowardWalls(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB) const;
+
   Params params_;
+  std::vector<Wall> walls_;
 };
 
 }  // namespace talon::control

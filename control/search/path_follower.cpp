@@ -166,10 +166,15 @@ PathFollower::Output PathFollower::Step(const UavState& state, double dt_s) {
   }
   out.flown_fraction = FlownFraction();
   if (finished_) {
+    // A finished search comes to rest where it is, still within the acceleration limit.
     out.finished = true;
     out.p_W_target = state.p_WB;
-    v_WB_previous_.setZero();
-    // A finished search holds position; the autopilot's own limits bring it to rest.
+    const double speed = v_WB_previous_.norm();
+    const double change_max = params_.accel_max_m_s2 * dt_s;
+    v_WB_previous_ = speed > change_max
+                         ? Eigen::Vector3d(v_WB_previous_ * (1.0 - change_max / speed))
+                         : Eigen::Vector3d::Zero();
+    out.command.v_WB = v_WB_previous_;
     return out;
   }
 

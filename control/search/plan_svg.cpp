@@ -42,15 +42,15 @@ std::string RenderPlanSvg(const ConvexPolygon& arena, const SearchPlan& plan, do
   TALON_CONTROL_REQUIRE(!plan.path.p_W.empty(), "plan has no path to draw");
   Canvas canvas;
   canvas.scale = pixels_per_m;
-  // Fit the arena and the swept band, which may reach past it.
+  // Fit the arena and the path; the swept band may run off the edge, which is fine.
   const double reach_m = 0.5 * plan.swath_width_m;
   const Eigen::Vector2d ex = arena.ExtentAlong(Eigen::Vector2d::UnitX());
   const Eigen::Vector2d ey = arena.ExtentAlong(Eigen::Vector2d::UnitY());
   canvas.min_W = {ex[0], ey[0]};
   canvas.max_W = {ex[1], ey[1]};
   for (const auto& p : plan.path.p_W) {
-    canvas.min_W = canvas.min_W.cwiseMin(p.head<2>() - Eigen::Vector2d::Constant(reach_m));
-    canvas.max_W = canvas.max_W.cwiseMax(p.head<2>() + Eigen::Vector2d::Constant(reach_m));
+    canvas.min_W = canvas.min_W.cwiseMin(p.head<2>());
+    canvas.max_W = canvas.max_W.cwiseMax(p.head<2>());
   }
   const double caption_px = 60.0;
 

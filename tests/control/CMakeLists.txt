@@ -1,0 +1,12 @@
+talon_add_test(NAME control_tests
+  SOURCES
+    convex_polygon_test.cpp
+    frames_test.cpp
+    geofence_test.cpp
+    lawnmower_pattern_test.cpp
+    path_follower_test.cpp
+    pixel_direction_guidance_test.cpp
+    revisit_planner_test.cpp
+    search_plan_test.cpp
+    yaw_controller_test.cpp
+  LIBS talon_control)

@@ -1,0 +1,91 @@
+#include "control/search/search_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "control/search/coverage.hpp"
+#include "control/search/plan_svg.hpp"
+#include "control/search/search_camera.hpp"
+
+namespace talon::control {
+namespace {
+
+TEST(SearchCamera, LaneSpacingFromFieldOfViewAndRange) {
+  // given 640 px across 90 degrees (f = 320 px), 10 m range, 10 % overlap
+  SearchCamera camera;
+  // then the swath is 2 * 10 * sin(45 deg) and the lanes 90 % of that
+  EXPECT_NEAR(camera.FocalLength_px(), 320.0, 1e-9);
+  EXPECT_NEAR(camera.SwathWidth_m(), 10.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(camera.LaneSpacing_m(), 0.9 * 10.0 * std::sqrt(2.0), 1e-12);
+  // and a low resolution caps the range: 0.45 m * 160 px / 8 px = 9 m
+  camera.width_px = 320;
+  EXPECT_NEAR(camera.EffectiveRange_m(), 9.0, 1e-12);
+}
+
+TEST(SearchCamera, RejectsOutOfRangeFields) {
+  SearchCamera camera;
+  camera.hfov_rad = 0.0;
+  EXPECT_THROW(camera.Validate(), std::invalid_argument);
+  camera = SearchCamera{};
+  camera.overlap_fraction = 1.0;
+  EXPECT_THROW(camera.Validate(), std::invalid_argument);
+  camera = SearchCamera{};
+  camera.width_px = 0;
+  EXPECT_THROW(camera.Validate(), std::invalid_argument);
+}
+
+TEST(CoveredFraction, HalfOfABoxWithinReachOfAnEdgeLane) {
+  // A lane along y = 0 of a 10 x 10 box reaching 5 m covers exactly half of it.
+  const ConvexPolygon box = ConvexPolygon::Box({0, 0}, {10, 10});
+  const Path lane{{{0, 0, 4}, {10, 0, 4}}};
+  EXPECT_NEAR(CoveredFraction(box, lane, 5.0, 0.1), 0.5, 0.01);
+  EXPECT_THROW(CoveredFraction(box, lane, 0.0), std::invalid_argument);
+}
+
+TEST(SearchPlan, MbzircDefaultsGiveThreeLanesAndFullCoverage) {
+  // given the MBZIRC arena, a 5 m margin, 4 m altitude, 2 m/s, 640x480 at 90 degrees
+  const SearchPlan plan = SearchPlan::Make(SearchPlan::Request{});
+  // then the search area is 90 x 30 m, searched in 3 lanes 10 m apart, 290 m of path
+  EXPECT_NEAR(plan.search_area.Area_m2(), 2700.0, 1e-9);
+  EXPECT_EQ(plan.lane_count, 3);
+  EXPECT_NEAR(plan.lane_spacing_m, 10.0, 1e-9);
+  EXPECT_NEAR(plan.path_length_m, 290.0, 1e-9);
+  // 290 m at 2 m/s is 145 s, and each of the 5 segments costs v / a = 2 s to stop and start
+  EXPECT_NEAR(plan.expected_time_s, 155.0, 1e-9);
+  EXPECT_NEAR(plan.covered_fraction_search, 1.0, 1e-12);
+  EXPECT_GT(plan.covered_fraction_arena, 0.8);
+  EXPECT_LT(plan.covered_fraction_arena, 1.0);
+}
+
+TEST(SearchPlan, RejectsAltitudeOutsideTheFence) {
+  SearchPlan::Request request;
+  request.altitude_m = 30.0;
+  try {
+    SearchPlan::Make(request);
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the geofence band"), std::string::npos);
+  }
+  request = SearchPlan::Request{};
+  request.margin_m = 25.0;
+  EXPECT_THROW(SearchPlan::Make(request), std::invalid_argument);
+}
+
+TEST(PlanSvg, DrawsArenaSearchAreaAndPath) {
+  const SearchPlan::Request request;
+  const SearchPlan plan = SearchPlan::Make(request);
+  const std::string svg = RenderPlanSvg(request.arena, plan);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);  // search area
+  EXPECT_NE(svg.find("path 290.00 m"), std::string::npos) << svg;
+  // The first lane starts at (5, 10): 20 px pad + 5 m * 8 px, and y flipped.
+  EXPECT_NE(svg.find("60.00,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace talon::control
