@@ -9,8 +9,10 @@ add_library(talon_perception
   detection/colour_and_shape_detector.cpp
   detection/colour_class_spec.cpp
   detection/colour_segmenter.cpp
+  detection/detector.cpp
   localisation/balloon_localiser.cpp
   localisation/sphere_cone_fit.cpp
+  pipeline/balloon_pipeline.cpp
   tracking/box_kalman_filter.cpp
   tracking/box_tracker.cpp
   tracking/hungarian_solver.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgproc.hpp>
@@ -19,6 +21,22 @@ double IoU(const cv::Rect2d& a, const cv::Rect2d& b) {
 
 double BlueExcess(const cv::Scalar& bgr) {
   return bgr[0] - bgr[2];
+}
+
+// Minor over major axis of the ellipse with the contour polygon's second moments: the
+// square root of the ratio of the central moment matrix's eigenvalues (closed form for
+// 2x2, no fitting). 0 for a degenerate polygon.
+double AxisRatio(const std::vector<cv::Point>& contour) {
+  const cv::Moments m = cv::moments(contour);
+  if (!(std::abs(m.m00) > 0)) return 0.0;
+  const double a = m.mu20 / m.m00;
+  const double b = m.mu11 / m.m00;
+  const double c = m.mu02 / m.m00;
+  const double mean = 0.5 * (a + c);
+  const double spread = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  const double major = mean + spread;
+  const double minor = mean - spread;
+  return major > 0 && minor > 0 ? std::sqrt(minor / major) : 0.0;
 }
 
 void ReadDouble(const cv::FileNode& node, const char* key, double& value,
@@ -110,7 +128,7 @@ void ColourAndShapeDetectorParams::Validate() const {
     throw std::invalid_argument("ColourAndShapeDetectorParams: " + what);
   };
   if (colours.empty()) fail("no colours given (expected at least one of red, green, white)");
-  if (coarse_stride < 1 || coarse_stride > 8) fail("coarse_stride must be in 1..8");
+  if (coarse_stride < 0 || coarse_stride > 8) fail("coarse_stride must be in 0 (auto)..8");
   if (!(min_diameter_px >= 1)) fail("min_diameter_px must be >= 1");
   if (!(max_diameter_px > min_diameter_px)) fail("max_diameter_px must exceed min_diameter_px");
   if (!(min_circularity >= 0 && min_circularity <= 1)) fail("min_circularity must be in [0, 1]");
@@ -120,10 +138,66 @@ void ColourAndShapeDetectorParams::Validate() const {
   if (region_margin_px < 1) fail("region_margin_px must be >= 1");
 }
 
-void RequireBgrImage(const cv::Mat& image_bgr, const char* who) {
-  if (image_bgr.empty() || image_bgr.type() != CV_8UC3) {
-    throw std::invalid_argument(std::string(who) +
-                                ": expected a non-empty 8-bit 3-channel BGR image");
+void FindCoarseBlobs(cv::Mat& bits, int class_count, std::vector<CoarseBlob>& blobs,
+                     std::vector<cv::Point>& stack) {
+  // 8-connected flood fill from each set pixel, clearing pixels as they are visited. Most
+  // of a frame is sky or ground with no class bits, so the scan skips eight pixels at a
+  // time and only balloon-sized regions are ever filled: much cheaper than labelling
+  // every pixel as a general connected-components pass does.
+  blobs.clear();
+  const int rows = bits.rows;
+  const int cols = bits.cols;
+  for (int row = 0; row < rows; ++row) {
+    std::uint8_t* line = bits.ptr<std::uint8_t>(row);
+    int col = 0;
+    while (col < cols) {
+      if (col + 8 <= cols) {
+        std::uint64_t word;
+        std::memcpy(&word, line + col, sizeof(word));
+        if (word == 0) {
+          col += 8;
+          continue;
+        }
+      }
+      if (line[col] == 0) {
+        ++col;
+        continue;
+      }
+      CoarseBlob blob;
+      int min_x = col, max_x = col, min_y = row, max_y = row;
+      stack.clear();
+      stack.emplace_back(col, row);
+      auto visit = [&](int x, int y) {
+        std::uint8_t& value = bits.at<std::uint8_t>(y, x);
+        for (int c = 0; c < class_count; ++c)
+          blob.votes[c] += (value >> c) & 1;
+        value = 0;
+        ++blob.area;
+      };
+      visit(col, row);
+      while (!stack.empty()) {
+        const cv::Point p = stack.back();
+        stack.pop_back();
+        min_x = std::min(min_x, p.x);
+        max_x = std::max(max_x, p.x);
+        min_y = std::min(min_y, p.y);
+        max_y = std::max(max_y, p.y);
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = p.y + dy;
+          if (y < 0 || y >= rows) continue;
+          const std::uint8_t* neighbours = bits.ptr<std::uint8_t>(y);
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = p.x + dx;
+            if (x < 0 || x >= cols || neighbours[x] == 0) continue;
+            visit(x, y);
+            stack.emplace_back(x, y);
+          }
+        }
+      }
+      blob.box = cv::Rect(min_x, min_y, max_x - min_x + 1, max_y - min_y + 1);
+      blobs.push_back(blob);
+      ++col;
+    }
   }
 }
 
@@ -154,38 +228,27 @@ bool ColourAndShapeDetector::PassesContrastChecks(const SegmentedBlob& blob,
 std::vector<Detection> ColourAndShapeDetector::Detect(const cv::Mat& image_bgr,
                                                       const DetectorContext& context) {
   RequireBgrImage(image_bgr, "ColourAndShapeDetector::Detect");
-  const int stride = params_.coarse_stride;
+  const int stride = params_.coarse_stride > 0
+                         ? params_.coarse_stride
+                         : std::clamp(static_cast<int>(std::lround(image_bgr.cols / 320.0)), 1, 8);
   segmenter_.ClassifySubsampled(image_bgr, stride, coarse_bits_);
-  cv::compare(coarse_bits_, 0, coarse_any_, cv::CMP_GT);
-  const int count =
-      cv::connectedComponentsWithStats(coarse_any_, labels_, stats_, centroids_, 8, CV_32S);
+  FindCoarseBlobs(coarse_bits_, segmenter_.class_count(), coarse_blobs_, flood_stack_);
 
   std::vector<Detection> detections;
   const double min_area_px2 =
       0.25 * std::numbers::pi * params_.min_diameter_px * params_.min_diameter_px;
-  for (int label = 1; label < count; ++label) {
-    const int* stat = stats_.ptr<int>(label);
-    const cv::Rect coarse(stat[cv::CC_STAT_LEFT], stat[cv::CC_STAT_TOP], stat[cv::CC_STAT_WIDTH],
-                          stat[cv::CC_STAT_HEIGHT]);
+  for (const CoarseBlob& coarse_blob : coarse_blobs_) {
+    const cv::Rect& coarse = coarse_blob.box;
     // Size gates on the coarse blob, before any full-resolution work or fitting. A blob
     // smaller than min_diameter_px can still cover one coarse pixel, so the lower gate is
     // on its extent.
     const double extent_px = std::max(coarse.width, coarse.height) * stride;
     if (extent_px + stride < params_.min_diameter_px) continue;
     if (extent_px - stride > params_.max_diameter_px) continue;
-
-    std::array<int, ColourSegmenter::kMaxClasses> votes{};
-    for (int row = coarse.y; row < coarse.y + coarse.height; ++row) {
-      const int* label_row = labels_.ptr<int>(row);
-      const std::uint8_t* bits_row = coarse_bits_.ptr<std::uint8_t>(row);
-      for (int col = coarse.x; col < coarse.x + coarse.width; ++col) {
-        if (label_row[col] != label) continue;
-        for (int c = 0; c < segmenter_.class_count(); ++c)
-          votes[c] += (bits_row[col] >> c) & 1;
-      }
-    }
-    const int class_id = static_cast<int>(
-        std::max_element(votes.begin(), votes.begin() + segmenter_.class_count()) - votes.begin());
+    const int class_id =
+        static_cast<int>(std::max_element(coarse_blob.votes.begin(),
+                                          coarse_blob.votes.begin() + segmenter_.class_count()) -
+                         coarse_blob.votes.begin());
     const ColourClassSpec& spec = segmenter_.spec(class_id);
 
     const int margin = params_.region_margin_px + stride;
@@ -202,12 +265,7 @@ std::vector<Detection> ColourAndShapeDetector::Detect(const cv::Mat& image_bgr,
     if (blob->circularity < params_.min_circularity || blob->convexity < params_.min_convexity) {
       continue;
     }
-    if (blob->contour_px.size() >= 5) {
-      const cv::RotatedRect ellipse = cv::fitEllipse(blob->contour_px);
-      const double major = std::max(ellipse.size.width, ellipse.size.height);
-      const double minor = std::min(ellipse.size.width, ellipse.size.height);
-      if (!(major > 0) || minor / major < params_.min_axis_ratio) continue;
-    }
+    if (AxisRatio(blob->contour_px) < params_.min_axis_ratio) continue;
     if (needs_ring && !PassesContrastChecks(*blob, spec, context)) continue;
 
     Detection detection;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,9 @@ namespace talon::perception {
 struct ColourAndShapeDetectorParams {
   std::vector<ColourClassSpec> colours;
   /// The first pass classifies every coarse_stride-th pixel only; blobs it finds are then
-  /// segmented at full resolution. 2 keeps balloons down to about 3 px across.
-  int coarse_stride = 2;
+  /// segmented at full resolution. 0 picks round(width / 320): 2 at 640x480, 4 at
+  /// 1280x720, the same angular sampling for the same field of view.
+  int coarse_stride = 0;
   /// Gates applied to the coarse blob, before any fitting.
   double min_diameter_px = 3.0;
   double max_diameter_px = 600.0;
@@ -40,6 +42,18 @@ struct ColourAndShapeDetectorParams {
   void Validate() const;
 };
 
+/// A connected region of the subsampled class image (8-connected), in coarse pixels.
+struct CoarseBlob {
+  cv::Rect box;
+  int area = 0;
+  std::array<int, ColourSegmenter::kMaxClasses> votes{};  ///< pixels per class bit
+};
+
+/// Finds the 8-connected regions of non-zero pixels of a CV_8UC1 class-bit image, clearing
+/// the image as it goes.
+void FindCoarseBlobs(cv::Mat& bits, int class_count, std::vector<CoarseBlob>& blobs,
+                     std::vector<cv::Point>& stack);
+
 /// Finds balloons by colour and shape: a lookup-table colour classification on a
 /// subsampled image, connected components gated by size, then per candidate a
 /// full-resolution segmentation, roundness, convexity and ellipse-axis checks, and for
@@ -62,7 +76,9 @@ class ColourAndShapeDetector final : public Detector {
 
   ColourAndShapeDetectorParams params_;
   ColourSegmenter segmenter_;
-  cv::Mat coarse_bits_, coarse_any_, labels_, stats_, centroids_;
+  cv::Mat coarse_bits_;
+  std::vector<CoarseBlob> coarse_blobs_;
+  std::vector<cv::Point> flood_stack_;
 };
 
 }  // namespace talon::perception

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <limits>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
+#include "perception/camera/pinhole_camera.hpp"
 #include "perception/detection/detection.hpp"
 
 namespace talon::perception {
@@ -13,6 +15,12 @@ struct DetectorContext {
   /// Image row of the horizon (from the camera's attitude), NaN when unknown. Rows above it
   /// (smaller v) see sky, rows below see ground.
   double horizon_row_px = std::numeric_limits<double>::quiet_NaN();
+
+  /// The horizon's row at the image's centre column for a camera with attitude R_WC
+  /// (world ENU, z up): where the ray's world z is zero. NaN when the camera looks
+  /// straight up or down, or the horizon row is not finite.
+  static DetectorContext FromCameraAttitude(const PinholeCamera& camera,
+                                            const Eigen::Matrix3d& R_WC);
 };
 
 /// Image in, detections out. Implementations keep scratch buffers between calls, so

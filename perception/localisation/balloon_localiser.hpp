@@ -69,6 +69,12 @@ class BalloonLocaliser {
                                           const Eigen::Vector2d& pixel,
                                           int half_window_px = 2) const;
 
+  /// Fuses a depth reading into a vision-only estimate (as LocaliseOutline returns
+  /// without depth): the reading becomes a range along the estimate's centre ray,
+  /// L_depth = depth / o_z + R, weighted by inverse variance with the vision range. Readings
+  /// outside [min_depth_m, max_depth_m] or not finite are ignored.
+  void FuseDepth(const DepthReading& depth, BalloonEstimate& estimate) const;
+
   /// Fills p_WT = X_WC * p_CT.
   static void ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate);
 
@@ -80,8 +86,6 @@ class BalloonLocaliser {
   const PinholeCamera& camera() const { return camera_; }
 
  private:
-  void FuseDepth(const DepthReading& depth, BalloonEstimate& estimate) const;
-
   PinholeCamera camera_;
   BalloonLocaliserParams params_;
 };

@@ -194,7 +194,7 @@ TEST(ColourAndShapeDetector, BadConfigurationThrowsClearly) {
     EXPECT_NE(std::string(error.what()).find("red, green, white"), std::string::npos);
   }
   auto params = ColourAndShapeDetectorParams::ForColours({"red"});
-  params.coarse_stride = 0;
+  params.coarse_stride = -1;
   EXPECT_THROW(ColourAndShapeDetector{params}, std::invalid_argument);
   params = ColourAndShapeDetectorParams::ForColours({"red"});
   params.colours[0].hsv_ranges[0].h_max = 200;

@@ -1,0 +1,72 @@
+#include "perception/pipeline/balloon_pipeline.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace talon::perception {
+
+BalloonPipeline::BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params)
+    : BalloonPipeline(intrinsics, params,
+                      std::make_unique<ColourAndShapeDetector>(params.detector)) {}
+
+BalloonPipeline::BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params,
+                                 std::unique_ptr<Detector> detector)
+    : camera_(intrinsics),
+      params_(std::move(params)),
+      detector_(std::move(detector)),
+      segmenter_((params_.detector.Validate(), params_.detector.colours)),
+      tracker_(params_.tracker),
+      localiser_(camera_, params_.localiser) {
+  if (!detector_) throw std::invalid_argument("BalloonPipeline: detector must not be null");
+}
+
+const std::vector<BalloonEstimate>& BalloonPipeline::Process(const cv::Mat& image_bgr, double dt_s,
+                                                             const Eigen::Isometry3d& X_WC,
+                                                             const cv::Mat& depth_image_m) {
+  RequireBgrImage(image_bgr, "BalloonPipeline::Process");
+  const auto& k = camera_.intrinsics();
+  if (image_bgr.cols != k.width_px || image_bgr.rows != k.height_px) {
+    throw std::invalid_argument("BalloonPipeline::Process: image is " +
+                                std::to_string(image_bgr.cols) + "x" +
+                                std::to_string(image_bgr.rows) + ", camera expects " +
+                                std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
+  }
+  const DetectorContext context = DetectorContext::FromCameraAttitude(camera_, X_WC.linear());
+  detections_ = detector_->Detect(image_bgr, context);
+  tracker_.Step(detections_, dt_s);
+
+  estimates_.clear();
+  for (const BoxTrack& track : tracker_.tracks()) {
+    if (params_.confirmed_only && !track.confirmed) continue;
+    std::optional<BalloonEstimate> estimate;
+    const bool has_outline =
+        track.detection_index >= 0 && !detections_[track.detection_index].outline_px.empty();
+    if (has_outline) {
+      estimate = localiser_.LocaliseOutline(detections_[track.detection_index].outline_px);
+      if (estimate) estimate->box_px = detections_[track.detection_index].box_px;
+    } else if (track.detection_index >= 0 || params_.localise_coasting_tracks) {
+      const cv::Rect2d box =
+          track.detection_index >= 0 ? detections_[track.detection_index].box_px : track.box_px;
+      if (track.class_id >= 0 && track.class_id < segmenter_.class_count()) {
+        estimate = localiser_.LocaliseInBox(image_bgr, box, track.class_id, segmenter_);
+      }
+    }
+    if (!estimate) continue;
+    if (!depth_image_m.empty()) {
+      const auto centre_px = camera_.ProjectToPixel(estimate->o_CT);
+      if (centre_px) {
+        const auto depth = localiser_.SampleDepth(depth_image_m, *centre_px);
+        if (depth) localiser_.FuseDepth(*depth, *estimate);
+      }
+    }
+    estimate->track_id = track.id;
+    estimate->class_id = track.class_id;
+    estimate->confirmed = track.confirmed;
+    BalloonLocaliser::ToWorld(X_WC, *estimate);
+    estimates_.push_back(*estimate);
+  }
+  BalloonLocaliser::OrderByDepth(estimates_);
+  return estimates_;
+}
+
+}  // namespace talon::perception

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "perception/camera/pinhole_camera.hpp"
+#include "perception/detection/colour_and_shape_detector.hpp"
+#include "perception/detection/detector.hpp"
+#include "perception/localisation/balloon_estimate.hpp"
+#include "perception/localisation/balloon_localiser.hpp"
+#include "perception/tracking/box_tracker.hpp"
+
+namespace talon::perception {
+
+/// Parameters of BalloonPipeline.
+struct BalloonPipelineParams {
+  /// The colour detector's parameters; their colour classes also segment boxes that come
+  /// without an outline (an injected DNN detector's class ids must index these colours).
+  ColourAndShapeDetectorParams detector =
+      ColourAndShapeDetectorParams::ForColours({"red", "green", "white"});
+  BoxTrackerParams tracker;
+  BalloonLocaliserParams localiser;
+  /// Localise tracks not matched this frame by segmenting their predicted box.
+  bool localise_coasting_tracks = true;
+  /// Report confirmed tracks only.
+  bool confirmed_only = false;
+};
+
+/// One frame of perception, as the mission loop runs it: detect, track, localise, then
+/// order by depth. Holds the tracker's state between frames; one instance per camera.
+class BalloonPipeline {
+ public:
+  /// With the colour-and-shape detector. Throws std::invalid_argument on bad parameters.
+  BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params);
+
+  /// With another detector (for example DnnDetector).
+  BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params,
+                  std::unique_ptr<Detector> detector);
+
+  /// Processes one frame taken dt_s after the previous one, from camera pose X_WC, with an
+  /// optional registered depth image (CV_32FC1, metres; empty for none). The horizon
+  /// prior is taken from X_WC. Returns the balloons in view, nearest first.
+  const std::vector<BalloonEstimate>& Process(const cv::Mat& image_bgr, double dt_s,
+                                              const Eigen::Isometry3d& X_WC,
+                                              const cv::Mat& depth_image_m = cv::Mat());
+
+  const std::vector<Detection>& detections() const { return detections_; }
+  const std::vector<BalloonEstimate>& estimates() const { return estimates_; }
+  const BoxTracker& tracker() const { return tracker_; }
+  const PinholeCamera& camera() const { return camera_; }
+
+ private:
+  PinholeCamera camera_;
+  BalloonPipelineParams params_;
+  std::unique_ptr<Detector> detector_;
+  ColourSegmenter segmenter_;
+  BoxTracker tracker_;
+  BalloonLocaliser localiser_;
+  std::vector<Detection> detections_;
+  std::vector<BalloonEstimate> estimates_;
+};
+
+}  // namespace talon::perception

@@ -1,0 +1,120 @@
+#include "perception/pipeline/balloon_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "sphere_scene.hpp"
+
+namespace talon::perception {
+namespace {
+
+using testing::Background;
+using testing::kGreenBgr;
+using testing::kRedBgr;
+using testing::kWhiteBgr;
+using testing::RenderScene;
+using testing::SceneBalloon;
+using testing::SceneOptions;
+
+constexpr double kPi = std::numbers::pi;
+
+// Camera at p_WC looking along world +x, pitched down by pitch_rad.
+Eigen::Isometry3d LookingAlongX(const Eigen::Vector3d& p_WC, double pitch_rad) {
+  Eigen::Matrix3d R_WC_level;
+  R_WC_level.col(0) = Eigen::Vector3d(0, -1, 0);  // C x right = W -y
+  R_WC_level.col(1) = Eigen::Vector3d(0, 0, -1);  // C y down = W -z
+  R_WC_level.col(2) = Eigen::Vector3d(1, 0, 0);   // C z forward = W x
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  // Pitch down: rotate about C's x axis so that forward tilts toward -z in W.
+  X_WC.linear() = R_WC_level * Eigen::AngleAxisd(-pitch_rad, Eigen::Vector3d::UnitX());
+  X_WC.translation() = p_WC;
+  return X_WC;
+}
+
+TEST(DetectorContext, HorizonRowFollowsCameraPitch) {
+  const PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2));
+  const auto level = DetectorContext::FromCameraAttitude(
+      camera, LookingAlongX(Eigen::Vector3d::Zero(), 0).linear());
+  EXPECT_NEAR(level.horizon_row_px, 239.5, 1e-9);
+  // Pitched down by 10 degrees, the horizon rises by f tan(10 deg).
+  const auto down = DetectorContext::FromCameraAttitude(
+      camera, LookingAlongX(Eigen::Vector3d::Zero(), 10 * kPi / 180).linear());
+  EXPECT_NEAR(down.horizon_row_px, 239.5 - 320 * std::tan(10 * kPi / 180), 1e-9);
+  const auto nadir = DetectorContext::FromCameraAttitude(
+      camera, LookingAlongX(Eigen::Vector3d::Zero(), kPi / 2).linear());
+  EXPECT_TRUE(std::isnan(nadir.horizon_row_px));
+}
+
+TEST(BalloonPipeline, LocalisesTracksAndOrdersBalloonsInTheWorld) {
+  // given three balloons of three colours ahead of a camera 3 m up, pitched down 5 degrees
+  const CameraIntrinsics intrinsics = CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2);
+  const PinholeCamera camera(intrinsics);
+  const Eigen::Isometry3d X_WC = LookingAlongX({0, 0, 3}, 5 * kPi / 180);
+  const std::vector<Eigen::Vector3d> p_WT = {{12, 2, 3.5}, {6, -1, 2.5}, {9, 0.5, 4.0}};
+  const std::vector<cv::Vec3d> colours = {kRedBgr, kGreenBgr, kWhiteBgr};
+  std::vector<SceneBalloon> scene;
+  for (std::size_t i = 0; i < p_WT.size(); ++i) {
+    scene.push_back({X_WC.inverse() * p_WT[i], 0.225, colours[i]});
+  }
+  SceneOptions options;
+  options.background = Background::kHorizon;
+  options.horizon_row_px =
+      DetectorContext::FromCameraAttitude(camera, X_WC.linear()).horizon_row_px;
+  BalloonPipeline pipeline(intrinsics, BalloonPipelineParams{});
+  std::vector<std::int64_t> first_ids;
+  for (int frame = 0; frame < 4; ++frame) {
+    options.seed = frame + 1;
+    // when four frames are processed
+    const auto& estimates = pipeline.Process(RenderScene(camera, scene, options), 0.1, X_WC);
+    ASSERT_EQ(estimates.size(), 3u) << "frame " << frame;
+    // then the balloons are nearest first, where they are in the world, with stable ids
+    EXPECT_EQ(estimates[0].class_id, 1);
+    EXPECT_EQ(estimates[1].class_id, 2);
+    EXPECT_EQ(estimates[2].class_id, 0);
+    for (const auto& estimate : estimates) {
+      const Eigen::Vector3d& truth = p_WT[estimate.class_id];
+      EXPECT_LE((estimate.p_WT - truth).norm(), 0.03 * (truth - X_WC.translation()).norm());
+      EXPECT_EQ(estimate.confirmed, frame >= 2);
+    }
+    std::vector<std::int64_t> ids;
+    for (const auto& estimate : estimates)
+      ids.push_back(estimate.track_id);
+    if (frame == 0) first_ids = ids;
+    EXPECT_EQ(ids, first_ids);
+  }
+}
+
+TEST(BalloonPipeline, FusesARegisteredDepthImage) {
+  const CameraIntrinsics intrinsics = CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2);
+  const PinholeCamera camera(intrinsics);
+  const Eigen::Isometry3d X_WC = LookingAlongX({0, 0, 3}, 0);
+  const Eigen::Vector3d p_CT(0.8, -0.2, 7.0);
+  SceneOptions options;
+  const cv::Mat image = RenderScene(camera, {{p_CT, 0.225, kRedBgr}}, options);
+  // A depth image that sees the balloon's near surface on its centre ray.
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(std::nanf("")));
+  const cv::Rect2d box = testing::TrueSphereBox(camera, p_CT, 0.225);
+  const double surface_depth_m = (p_CT.norm() - 0.225) * p_CT.normalized().z();
+  depth(cv::Rect(box)).setTo(static_cast<float>(surface_depth_m));
+  BalloonPipeline pipeline(intrinsics, BalloonPipelineParams{});
+  const auto& estimates = pipeline.Process(image, 0.1, X_WC, depth);
+  ASSERT_EQ(estimates.size(), 1u);
+  EXPECT_TRUE(estimates[0].depth_fused);
+  EXPECT_LE(std::abs(estimates[0].range_m - p_CT.norm()), 0.05);
+}
+
+TEST(BalloonPipeline, RejectsImagesOfTheWrongSize) {
+  BalloonPipeline pipeline(CameraIntrinsics::FromHorizontalFov(640, 480, 1.5),
+                           BalloonPipelineParams{});
+  EXPECT_THROW(pipeline.Process(cv::Mat(10, 10, CV_8UC3), 0.1, Eigen::Isometry3d::Identity()),
+               std::invalid_argument);
+  EXPECT_THROW(BalloonPipeline(CameraIntrinsics::FromHorizontalFov(640, 480, 1.5),
+                               BalloonPipelineParams{}, nullptr),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace talon::perception
