@@ -189,6 +189,30 @@ Eigen::Vector2d ConvexPolygon::ExtentAlong(const Eigen::Vector2d& direction_W) c
   return {lo, hi};
 }
 
+std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> ConvexPolygon::ClipSegment(
+    const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W) const {
+  // Cyrus-Beck: narrow [t_in, t_out] of a + t (b - a) against each edge's half-plane.
+  double t_in = 0.0;
+  double t_out = 1.0;
+  const Eigen::Vector2d ab = b_W - a_W;
+  for (const HalfPlane& plane : EdgeHalfPlanes()) {
+    const double inside_at_a = plane.DistanceInside(a_W);
+    const double rate = -plane.normal_W.dot(ab);  // d(distance inside)/dt
+    if (std::abs(rate) < 1e-15) {
+      if (inside_at_a < 0.0) return std::nullopt;
+      continue;
+    }
+    const double t = -inside_at_a / rate;
+    if (rate > 0.0) {
+      t_in = std::max(t_in, t);
+    } else {
+      t_out = std::min(t_out, t);
+    }
+  }
+  if (t_out - t_in <= 1e-12) return std::nullopt;
+  return std::make_pair(Eigen::Vector2d(a_W + t_in * ab), Eigen::Vector2d(a_W + t_out * ab));
+}
+
 Eigen::Vector2d ConvexPolygon::LongestEdgeDirection_W() const {
   Eigen::Vector2d longest = Eigen::Vector2d::Zero();
   for (size_t i = 0; i < corners_W_.size(); ++i) {

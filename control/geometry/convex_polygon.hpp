@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "control/geometry/half_plane.hpp"
@@ -49,6 +50,11 @@ class ConvexPolygon {
 
   /// Smallest and largest value of direction_W . p over the polygon.
   Eigen::Vector2d ExtentAlong(const Eigen::Vector2d& direction_W) const;
+
+  /// The part of segment a_W -> b_W inside the polygon, in the same direction, or nullopt
+  /// when it misses (or only touches) it.
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> ClipSegment(
+      const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W) const;
 
   /// Unit direction of the longest edge (lawn-mower lanes run along it by default).
   Eigen::Vector2d LongestEdgeDirection_W() const;

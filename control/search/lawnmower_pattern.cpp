@@ -70,9 +70,16 @@ LawnmowerPattern::LawnmowerPattern(const ConvexPolygon& area, const Params& para
     if (strip) strip = strip->Clip(HalfPlane{-across_W, -strip_lo_m});
     TALON_CONTROL_REQUIRE(strip.has_value(), "lane " << k << " strip is empty");
     const Eigen::Vector2d along = strip->ExtentAlong(lane_direction_W_);
-    lanes.push_back(Lane{centre_m * across_W + along[0] * lane_direction_W_,
-                         centre_m * across_W + along[1] * lane_direction_W_});
+    Lane lane{centre_m * across_W + along[0] * lane_direction_W_,
+              centre_m * across_W + along[1] * lane_direction_W_};
+    if (params.fly_area) {
+      const auto clipped = params.fly_area->ClipSegment(lane.start_W, lane.end_W);
+      if (!clipped) continue;
+      lane = Lane{clipped->first, clipped->second};
+    }
+    lanes.push_back(lane);
   }
+  TALON_CONTROL_REQUIRE(!lanes.empty(), "no lane of the search area lies inside the fly area");
   // Boustrophedon: every other lane flown backwards.
   if (params.p_W_start) {
     lanes = ChooseStart(std::move(lanes), *params.p_W_start);

@@ -14,7 +14,9 @@ namespace talon::control {
 /// most the one asked for and every point of the polygon lies within half of it of a lane.
 /// Each lane spans the polygon's extent over its whole strip (not just its centre line), so
 /// that guarantee holds for slanted edges too; there a lane end may stand outside the
-/// polygon by up to (spacing / 2) / tan(edge angle), which the geofence bounds.
+/// polygon by up to (spacing / 2) / tan(angle between edge and lane). Params::fly_area pulls
+/// lane ends back inside a polygon (the arena less a clearance from the nets); where it has
+/// to, the guarantee gives way, and CoveredFraction says by how much.
 class LawnmowerPattern {
  public:
   struct Params {
@@ -25,6 +27,8 @@ class LawnmowerPattern {
     std::optional<double> lane_direction_rad;
     /// Where the vehicle is; the path starts at the lane end nearest to it.
     std::optional<Eigen::Vector2d> p_W_start;
+    /// Lanes are clipped to this polygon; a lane left with nothing is dropped.
+    std::optional<ConvexPolygon> fly_area;
   };
 
   /// Throws std::invalid_argument when lane_spacing_m is not positive or altitude_m or the

@@ -1,5 +1,8 @@
 #include "control/search/search_plan.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "control/common/require.hpp"
 #include "control/safety/geofence.hpp"
 #include "control/search/coverage.hpp"
@@ -24,6 +27,9 @@ SearchPlan SearchPlan::Make(const Request& request) {
   lawnmower.altitude_m = request.altitude_m;
   lawnmower.lane_direction_rad = request.lane_direction_rad;
   lawnmower.p_W_start = request.p_W_start;
+  TALON_CONTROL_REQUIRE(std::isfinite(request.clearance_m) && request.clearance_m >= 0.0,
+                        "clearance_m must be >= 0, got " << request.clearance_m);
+  lawnmower.fly_area = request.arena.Inset(std::min(request.clearance_m, request.margin_m));
   const LawnmowerPattern pattern(plan.search_area, lawnmower);
   plan.path = pattern.path();
   plan.lane_spacing_m = pattern.lane_spacing_m();

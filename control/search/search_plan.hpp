@@ -18,6 +18,9 @@ struct SearchPlan {
   struct Request {
     ConvexPolygon arena = ConvexPolygon::Box({0.0, 0.0}, {100.0, 40.0});
     double margin_m = 5.0;  ///< From the nets: MBZIRC's 100 x 40 m leaves 90 x 30 m.
+    /// Lane ends may reach past the search area toward the nets (slanted edges), but never
+    /// closer than this to them.
+    double clearance_m = 2.0;
     double altitude_m = 4.0;
     double z_min_m = 0.5;  ///< Geofence band the altitude must lie in.
     double z_max_m = 20.0;

@@ -98,6 +98,18 @@ TEST(ConvexPolygon, InsetOfATriangleShrinksTheInscribedCircle) {
   EXPECT_NEAR(triangle.Inset(0.5).Area_m2(), 6.0 * 0.25, 1e-9);
 }
 
+TEST(ConvexPolygon, ClipSegmentKeepsThePartInside) {
+  const ConvexPolygon square = ConvexPolygon::Box({0, 0}, {10, 10});
+  const auto through = square.ClipSegment({-5, 5}, {15, 5});
+  ASSERT_TRUE(through.has_value());
+  EXPECT_NEAR((through->first - Eigen::Vector2d(0, 5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((through->second - Eigen::Vector2d(10, 5)).norm(), 0.0, 1e-12);
+  const auto inside = square.ClipSegment({2, 2}, {3, 4});
+  ASSERT_TRUE(inside.has_value());
+  EXPECT_NEAR((inside->second - Eigen::Vector2d(3, 4)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(square.ClipSegment({-5, -1}, {15, -1}).has_value());
+}
+
 TEST(ConvexPolygon, LongestEdgeDirection) {
   const ConvexPolygon box = ConvexPolygon::Box({0, 0}, {10, 30});
   EXPECT_NEAR(std::abs(box.LongestEdgeDirection_W().y()), 1.0, 1e-12);

@@ -66,6 +66,27 @@ TEST(LawnmowerPattern, CoversSlantedPolygonsInAnyDirection) {
   }
 }
 
+TEST(LawnmowerPattern, FlyAreaPullsLaneEndsBackInside) {
+  // given lanes at 30 degrees over a hexagon, whose strip ends stand well outside it
+  const ConvexPolygon hexagon({{0, 0}, {30, -5}, {55, 10}, {50, 30}, {20, 38}, {-5, 15}});
+  LawnmowerPattern::Params params;
+  params.lane_spacing_m = 10.0;
+  params.lane_direction_rad = std::numbers::pi / 6;
+  const LawnmowerPattern unclipped(hexagon, params);
+  double worst_m = 0.0;
+  for (const auto& p : unclipped.path().p_W) {
+    worst_m = std::min(worst_m, hexagon.SignedDistance_m(p.head<2>()));
+  }
+  EXPECT_LT(worst_m, -1.0);
+  // when the fly area is the hexagon itself
+  params.fly_area = hexagon;
+  const LawnmowerPattern clipped(hexagon, params);
+  // then every waypoint is inside it
+  for (const auto& p : clipped.path().p_W)
+    EXPECT_TRUE(hexagon.Contains(p.head<2>(), 1e-9));
+  EXPECT_EQ(clipped.lane_count(), unclipped.lane_count());
+}
+
 TEST(LawnmowerPattern, StartsAtTheLaneEndNearestTheVehicle) {
   const ConvexPolygon area = ConvexPolygon::Box({0, 0}, {90, 30});
   LawnmowerPattern::Params params;
