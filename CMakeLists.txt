@@ -15,6 +15,10 @@ option(TALON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TALON_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# g++ 12 warns falsely on std::string concatenation at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(TALON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

@@ -76,19 +76,25 @@ void Value::MoveFrom(Value& other) noexcept {
   other.type_ = nullptr;
 }
 
-Value Value::Parse(const TypeInfo& type, std::string_view text, std::string& error) {
+Value Value::DefaultOf(const TypeInfo& type) {
   Value value;
-  if (type.parse == nullptr || type.default_construct == nullptr) {
-    error = "type '" + std::string(type.name) + "' cannot be given as text";
-    return value;
-  }
+  if (type.default_construct == nullptr) return value;
   const bool inline_storage = FitsInline(type, kInlineSize, kInlineAlign);
   void* object = inline_storage ? static_cast<void*>(value.buffer_) : AllocateFor(type);
   type.default_construct(object);
   if (!inline_storage) *reinterpret_cast<void**>(value.buffer_) = object;
   value.heap_ = !inline_storage;
   value.type_ = &type;
-  if (!type.parse(text, object, error)) value.Reset();
+  return value;
+}
+
+Value Value::Parse(const TypeInfo& type, std::string_view text, std::string& error) {
+  if (type.parse == nullptr || type.default_construct == nullptr) {
+    error = "type '" + std::string(type.name) + "' cannot be given as text";
+    return Value();
+  }
+  Value value = DefaultOf(type);
+  if (!type.parse(text, value.data(), error)) value.Reset();
   return value;
 }
 

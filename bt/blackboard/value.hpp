@@ -47,6 +47,9 @@ class Value {
 
   void Reset();
 
+  /// A default-constructed value of `type`; empty when the type has no default constructor.
+  static Value DefaultOf(const TypeInfo& type);
+
   /// A default-constructed value of `type`, parsed from `text`; empty with `error` set when
   /// the text does not convert.
   static Value Parse(const TypeInfo& type, std::string_view text, std::string& error);

@@ -49,6 +49,11 @@ LoadError::LoadError(std::vector<Diagnostic> diagnostics)
 LoadError::LoadError(SourceLocation location, std::string message)
     : LoadError(std::vector<Diagnostic>{Diagnostic{std::move(location), std::move(message)}}) {}
 
+std::string TickError::ToString() const {
+  return "node '" + path + "' (" + registration_id + ", uid " + std::to_string(uid) +
+         "): " + message;
+}
+
 std::string NearestName(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   int best_distance = 0;

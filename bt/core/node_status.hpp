@@ -3,6 +3,9 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <utility>
+
+#include "bt/blackboard/text_conversion.hpp"
 
 namespace talon::bt {
 
@@ -24,5 +27,15 @@ inline bool IsCompleted(NodeStatus status) {
 inline bool IsActive(NodeStatus status) {
   return status != NodeStatus::kIdle && status != NodeStatus::kSkipped;
 }
+
+/// Lets ports take a status as text (Precondition's `else="FAILURE"`).
+template <>
+struct EnumNames<NodeStatus> {
+  static constexpr std::pair<std::string_view, NodeStatus> kValues[] = {
+      {"SUCCESS", NodeStatus::kSuccess},
+      {"FAILURE", NodeStatus::kFailure},
+      {"RUNNING", NodeStatus::kRunning},
+      {"SKIPPED", NodeStatus::kSkipped}};
+};
 
 }  // namespace talon::bt

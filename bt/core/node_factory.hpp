@@ -1,0 +1,73 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "bt/core/condition_node.hpp"
+#include "bt/core/control_node.hpp"
+#include "bt/core/decorator_node.hpp"
+#include "bt/core/node_manifest.hpp"
+#include "bt/script/script_enums.hpp"
+
+namespace talon::bt {
+
+/// The catalogue of node types a tree may use. Register a type with its static
+/// `Ports()` (optional) and `kDescription` (optional):
+///   factory.Register<ApproachWhileInFrame>("ApproachWhileInFrame");
+class NodeFactory {
+ public:
+  /// A factory with every built-in engine node registered.
+  NodeFactory();
+
+  template <typename T>
+  void Register(std::string registration_id);
+
+  /// Registers a manifest built by hand (types from a TreeNodesModel, stubs).
+  void RegisterManifest(NodeManifest manifest);
+  bool Unregister(std::string_view registration_id);
+
+  const NodeManifest* Find(std::string_view registration_id) const;
+  /// Every registered type, sorted by ID.
+  std::vector<const NodeManifest*> Manifests() const;
+  std::vector<std::string> RegistrationIds() const;
+
+  /// Scripting enums, e.g. colours: `factory.RegisterScriptEnum("RED", 0)`.
+  void RegisterScriptEnum(std::string name, std::int64_t value);
+  const ScriptEnums& script_enums() const { return script_enums_; }
+
+ private:
+  std::map<std::string, NodeManifest, std::less<>> manifests_;
+  ScriptEnums script_enums_;
+};
+
+template <typename T>
+void NodeFactory::Register(std::string registration_id) {
+  NodeManifest manifest;
+  manifest.registration_id = std::move(registration_id);
+  if constexpr (requires { T::kIsSubTree; }) {
+    manifest.kind = NodeKind::kSubTree;
+  } else if constexpr (std::is_base_of_v<ConditionNode, T>) {
+    manifest.kind = NodeKind::kCondition;
+  } else if constexpr (std::is_base_of_v<ControlNode, T>) {
+    manifest.kind = NodeKind::kControl;
+  } else if constexpr (std::is_base_of_v<DecoratorNode, T>) {
+    manifest.kind = NodeKind::kDecorator;
+  } else {
+    manifest.kind = NodeKind::kAction;
+  }
+  SetDefaultChildCounts(manifest);
+  if constexpr (requires { T::kMinChildren; }) manifest.min_children = T::kMinChildren;
+  if constexpr (requires { T::kMaxChildren; }) manifest.max_children = T::kMaxChildren;
+  if constexpr (requires { T::Ports(); }) manifest.ports = T::Ports();
+  if constexpr (requires { T::kDescription; }) manifest.description = T::kDescription;
+  manifest.builder = [](std::string name, const NodeConfig& config) -> std::unique_ptr<TreeNode> {
+    return std::make_unique<T>(std::move(name), config);
+  };
+  RegisterManifest(std::move(manifest));
+}
+
+}  // namespace talon::bt

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bt/core/node_factory.hpp"
+#include "bt/core/tree.hpp"
+#include "bt/xml/load_options.hpp"
+#include "bt/xml/tree_document.hpp"
+
+namespace talon::bt {
+
+/// Turns one tree of a TreeDocument into nodes: numbers them depth-first from 1, builds
+/// their configs, resolves every port to a literal or a blackboard entry, compiles scripts,
+/// instantiates SubTrees with their scopes, and collects every problem it finds.
+class TreeBuilder {
+ public:
+  TreeBuilder(const NodeFactory& factory, const TreeDocument& document,
+              const LoadOptions& options);
+
+  /// Throws LoadError listing every problem.
+  Tree Build(const TreeDefinition& main);
+  /// The problems Build would report; empty when the tree is valid.
+  std::vector<Diagnostic> Check(const TreeDefinition& main);
+
+ private:
+  struct Scope {
+    std::shared_ptr<Blackboard> blackboard;
+    std::string prefix;
+  };
+
+  void BuildTree(const TreeDefinition& main);
+  TreeNode* BuildElement(const XmlDocument& document, const XmlElement& element,
+                         const Scope& scope);
+  TreeNode* BuildSubTree(const XmlDocument& document, const XmlElement& element,
+                         const Scope& scope);
+  const XmlElement* SingleRootOf(const TreeDefinition& definition);
+  const NodeManifest* FindType(const XmlDocument& document, const XmlElement& element,
+                               std::string& id, std::optional<NodeKind>& explicit_kind);
+  NodeConfig& NewConfig(const XmlDocument& document, const XmlElement& element,
+                        const NodeManifest& manifest, const Scope& scope, std::string& name);
+  void BindPorts(const XmlDocument& document, const XmlElement& element,
+                 const NodeManifest& manifest, NodeConfig& config, const std::string& name);
+  void BindPort(const XmlDocument& document, const XmlAttribute* attribute, PortBinding& binding,
+                NodeConfig& config, const std::string& name);
+  void CompileConditions(const XmlDocument& document, const XmlElement& element,
+                         NodeConfig& config);
+  void RemapSubTreePorts(const XmlDocument& document, const XmlElement& element,
+                         const std::string& tree_id, const Scope& parent, Blackboard& child);
+  bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
+                       const NodeManifest& manifest, const std::string& id);
+  std::unique_ptr<TreeNode> Instantiate(const XmlDocument& document, const XmlElement& element,
+                                        const NodeManifest& manifest, const NodeConfig& config,
+                                        std::string name);
+  void BuildChildren(const XmlDocument& document, const XmlElement& element, const Scope& scope,
+                     TreeNode* parent);
+  void Report(SourceLocation location, std::string message);
+
+  const NodeFactory& factory_;
+  const TreeDocument& document_;
+  const LoadOptions& options_;
+  Tree tree_;
+  std::vector<std::string> subtree_stack_;
+  std::vector<Diagnostic> diagnostics_;
+  int next_uid_ = 1;
+};
+
+}  // namespace talon::bt

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bt/core/node_factory.hpp"
+#include "bt/xml/xml_document.hpp"
+
+namespace talon::bt {
+
+/// One `<BehaviorTree ID="...">` of a file or of a file it includes.
+struct TreeDefinition {
+  std::string id;
+  const XmlDocument* document = nullptr;
+  const XmlElement* element = nullptr;
+};
+
+/// A tree file with its includes, parsed and checked for shape (root tag, format version,
+/// tree IDs, TreeNodesModel entries) but not yet built into nodes.
+class TreeDocument {
+ public:
+  /// Throws LoadError for unreadable files, malformed XML and a wrong document shape.
+  static TreeDocument FromFile(const std::string& path, const NodeFactory& factory);
+  static TreeDocument FromText(std::string text, std::string file_name,
+                               const NodeFactory& factory);
+
+  TreeDocument(TreeDocument&&) noexcept = default;
+
+  const TreeDefinition* FindTree(std::string_view id) const;
+  /// Tree IDs in the order they appear (main file first, then includes).
+  const std::vector<std::string>& tree_ids() const { return tree_ids_; }
+  /// Node types declared in TreeNodesModel elements, SubTree models included.
+  const std::map<std::string, NodeManifest, std::less<>>& models() const { return models_; }
+  /// The tree to execute: `preferred` if given, else main_tree_to_execute, else the only tree.
+  /// Throws LoadError when that is ambiguous or names no tree.
+  const TreeDefinition& MainTree(const std::string& preferred) const;
+
+  const XmlDocument& main_document() const { return documents_.front(); }
+
+ private:
+  TreeDocument() = default;
+  void AddFile(std::string text, std::string file_name, const NodeFactory& factory,
+               std::vector<std::string>& include_stack);
+  void ReadModel(const XmlDocument& document, const XmlElement& model, const NodeFactory& factory);
+
+  std::deque<XmlDocument> documents_;
+  std::map<std::string, TreeDefinition, std::less<>> trees_;
+  std::vector<std::string> tree_ids_;
+  std::map<std::string, NodeManifest, std::less<>> models_;
+  std::string main_tree_to_execute_;
+  SourceLocation main_tree_location_;
+};
+
+/// The contents of a file; throws LoadError naming the path when it cannot be read.
+std::string ReadTextFile(const std::string& path);
+
+/// The TypeInfo for a type name as a TreeNodesModel writes it ("int", "double",
+/// "std::string", "bool", ...); nullptr for names this program does not know.
+const TypeInfo* TypeFromModelName(std::string_view name);
+
+}  // namespace talon::bt

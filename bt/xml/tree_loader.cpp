@@ -1,0 +1,57 @@
+#include "bt/xml/tree_loader.hpp"
+
+#include <algorithm>
+
+#include "bt/xml/tree_builder.hpp"
+#include "bt/xml/tree_document.hpp"
+
+namespace talon::bt {
+
+Tree TreeLoader::LoadFile(const std::string& path, const LoadOptions& options) const {
+  const TreeDocument document = TreeDocument::FromFile(path, factory_);
+  return TreeBuilder(factory_, document, options).Build(document.MainTree(options.main_tree_id));
+}
+
+Tree TreeLoader::LoadText(std::string xml, const LoadOptions& options,
+                          std::string file_name) const {
+  const TreeDocument document =
+      TreeDocument::FromText(std::move(xml), std::move(file_name), factory_);
+  return TreeBuilder(factory_, document, options).Build(document.MainTree(options.main_tree_id));
+}
+
+std::vector<Diagnostic> TreeLoader::CheckFile(const std::string& path,
+                                              const LoadOptions& options) const {
+  std::vector<Diagnostic> problems;
+  try {
+    const TreeDocument document = TreeDocument::FromFile(path, factory_);
+    try {
+      document.MainTree(options.main_tree_id);
+    } catch (const LoadError& error) {
+      problems = error.diagnostics();
+    }
+    for (const std::string& id : document.tree_ids()) {
+      LoadOptions tree_options = options;
+      tree_options.main_tree_id = id;
+      for (Diagnostic& diagnostic :
+           TreeBuilder(factory_, document, tree_options).Check(*document.FindTree(id))) {
+        // A subtree used by several trees would otherwise report its problems once per user.
+        const bool seen = std::any_of(problems.begin(), problems.end(), [&](const Diagnostic& d) {
+          return d.ToString() == diagnostic.ToString();
+        });
+        if (!seen) problems.push_back(std::move(diagnostic));
+      }
+    }
+  } catch (const LoadError& error) {
+    problems.insert(problems.end(), error.diagnostics().begin(), error.diagnostics().end());
+  }
+  return problems;
+}
+
+void LoadPalette(const std::string& path, NodeFactory& factory) {
+  const TreeDocument document = TreeDocument::FromFile(path, factory);
+  for (const auto& [id, manifest] : document.models()) {
+    if (manifest.kind != NodeKind::kSubTree) factory.RegisterManifest(manifest);
+  }
+}
+
+}  // namespace talon::bt
