@@ -1,7 +1,7 @@
 # talon_perception: camera model, balloon detectors, box tracker, localisation, metrics.
 # Depends on Eigen and OpenCV only (DESIGN.md: the one-way flow).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 
 add_library(talon_perception
   camera/camera_intrinsics.cpp
@@ -10,6 +10,9 @@ add_library(talon_perception
   detection/colour_class_spec.cpp
   detection/colour_segmenter.cpp
   detection/detector.cpp
+  detection/dnn_detector.cpp
+  detection/non_max_suppression.cpp
+  detection/yolo_decoder.cpp
   localisation/balloon_localiser.cpp
   localisation/sphere_cone_fit.cpp
   pipeline/balloon_pipeline.cpp

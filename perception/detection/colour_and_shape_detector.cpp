@@ -10,14 +10,10 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "perception/detection/non_max_suppression.hpp"
+
 namespace talon::perception {
 namespace {
-
-double IoU(const cv::Rect2d& a, const cv::Rect2d& b) {
-  const double inter = (a & b).area();
-  const double uni = a.area() + b.area() - inter;
-  return uni > 0 ? inter / uni : 0.0;
-}
 
 double BlueExcess(const cv::Scalar& bgr) {
   return bgr[0] - bgr[2];
@@ -283,7 +279,7 @@ std::vector<Detection> ColourAndShapeDetector::Detect(const cv::Mat& image_bgr,
   std::vector<Detection> unique;
   for (auto& detection : detections) {
     const bool duplicate = std::any_of(unique.begin(), unique.end(), [&](const Detection& kept) {
-      return kept.class_id == detection.class_id && IoU(kept.box_px, detection.box_px) > 0.5;
+      return kept.class_id == detection.class_id && BoxIoU(kept.box_px, detection.box_px) > 0.5;
     });
     if (!duplicate) unique.push_back(std::move(detection));
   }
