@@ -15,6 +15,8 @@ add_library(talon_perception
   detection/yolo_decoder.cpp
   localisation/balloon_localiser.cpp
   localisation/sphere_cone_fit.cpp
+  metrics/detection_metrics.cpp
+  metrics/mot_metrics.cpp
   pipeline/balloon_pipeline.cpp
   tracking/box_kalman_filter.cpp
   tracking/box_tracker.cpp

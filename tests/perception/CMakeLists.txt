@@ -6,6 +6,7 @@ talon_add_test(NAME perception_tests
     colour_and_shape_detector_test.cpp
     dnn_detector_test.cpp
     hungarian_solver_test.cpp
+    metrics_test.cpp
     pinhole_camera_test.cpp
     sphere_scene.cpp
   LIBS talon_perception)
