@@ -18,6 +18,7 @@ add_library(talon_perception
   metrics/detection_metrics.cpp
   metrics/mot_metrics.cpp
   pipeline/balloon_pipeline.cpp
+  pipeline/detect_and_localise.cpp
   tracking/box_kalman_filter.cpp
   tracking/box_tracker.cpp
   tracking/hungarian_solver.cpp

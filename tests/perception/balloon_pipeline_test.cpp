@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "perception/pipeline/detect_and_localise.hpp"
 #include "sphere_scene.hpp"
 
 namespace talon::perception {
@@ -114,6 +115,46 @@ TEST(BalloonPipeline, RejectsImagesOfTheWrongSize) {
   EXPECT_THROW(BalloonPipeline(CameraIntrinsics::FromHorizontalFov(640, 480, 1.5),
                                BalloonPipelineParams{}, nullptr),
                std::invalid_argument);
+}
+
+// A detector that reports fixed boxes without outlines, as a DNN does.
+class FixedBoxDetector final : public Detector {
+ public:
+  explicit FixedBoxDetector(std::vector<Detection> detections)
+      : detections_(std::move(detections)) {}
+  using Detector::Detect;
+  std::vector<Detection> Detect(const cv::Mat&, const DetectorContext&) override {
+    return detections_;
+  }
+
+ private:
+  std::vector<Detection> detections_;
+};
+
+TEST(DetectAndLocalise, LocalisesBoxOnlyDetectionsAndOrdersNearestFirst) {
+  const PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2));
+  const std::vector<Eigen::Vector3d> p_CT = {{1.0, 0.2, 11.0}, {-1.5, 0.3, 5.0}};
+  SceneOptions options;
+  const cv::Mat image =
+      RenderScene(camera, {{p_CT[0], 0.225, kRedBgr}, {p_CT[1], 0.225, kGreenBgr}}, options);
+  std::vector<Detection> boxes(3);
+  boxes[0].box_px = testing::TrueSphereBox(camera, p_CT[0], 0.225);
+  boxes[0].class_id = 0;
+  boxes[1].box_px = testing::TrueSphereBox(camera, p_CT[1], 0.225);
+  boxes[1].class_id = 1;
+  boxes[2].box_px = cv::Rect2d(10, 10, 20, 20);  // nothing red there
+  boxes[2].class_id = 0;
+  FixedBoxDetector detector(boxes);
+  const ColourSegmenter segmenter(
+      {ColourClassSpec::Preset("red"), ColourClassSpec::Preset("green")});
+  const BalloonLocaliser localiser(camera, {});
+  const auto results = DetectAndLocalise(image, detector, localiser, segmenter);
+  ASSERT_EQ(results.size(), 3u);
+  ASSERT_TRUE(results[0].estimate && results[1].estimate);
+  EXPECT_EQ(results[0].detection.class_id, 1);
+  EXPECT_LE((results[0].estimate->p_CT - p_CT[1]).norm(), 0.03 * p_CT[1].norm());
+  EXPECT_LE((results[1].estimate->p_CT - p_CT[0]).norm(), 0.03 * p_CT[0].norm());
+  EXPECT_FALSE(results[2].estimate.has_value());
 }
 
 }  // namespace
