@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -35,6 +34,7 @@ struct DetectOptions {
 };
 
 struct CameraSpec {
+  bool given = false;  // false: each image's own size at 90 degrees
   int width_px = 0;
   int height_px = 0;
   double hfov_deg = 90.0;
@@ -43,6 +43,7 @@ struct CameraSpec {
 CameraSpec ParseCamera(const std::string& text) {
   std::istringstream in(text);
   CameraSpec spec;
+  spec.given = true;
   char x = 0;
   char at = 0;
   if (!(in >> spec.width_px >> x >> spec.height_px >> at >> spec.hfov_deg) ||
@@ -114,8 +115,8 @@ void PrintText(const std::string& path, const cv::Mat& image,
 
 void RunDetect(const DetectOptions& options) {
   try {
-    const std::optional<CameraSpec> camera_spec =
-        options.camera.empty() ? std::nullopt : std::optional(ParseCamera(options.camera));
+    const CameraSpec camera_spec =
+        options.camera.empty() ? CameraSpec{} : ParseCamera(options.camera);
     const ColourAndShapeDetectorParams params = ParseColour(options.colour);
     perception::BalloonLocaliserParams localiser_params;
     localiser_params.diameter_m = options.diameter_m;
@@ -129,8 +130,8 @@ void RunDetect(const DetectOptions& options) {
         throw std::invalid_argument("cannot read image '" + path +
                                     "' (missing, or not a format OpenCV decodes)");
       }
-      if (camera_spec &&
-          (image.cols != camera_spec->width_px || image.rows != camera_spec->height_px)) {
+      if (camera_spec.given &&
+          (image.cols != camera_spec.width_px || image.rows != camera_spec.height_px)) {
         throw std::invalid_argument("image '" + path + "' is " + std::to_string(image.cols) + "x" +
                                     std::to_string(image.rows) + " but --camera says " +
                                     options.camera);
@@ -140,7 +141,7 @@ void RunDetect(const DetectOptions& options) {
     perception::ColourAndShapeDetector detector(params);
     nlohmann::json report = {{"images", nlohmann::json::array()}};
     for (std::size_t i = 0; i < images.size(); ++i) {
-      const double hfov_deg = camera_spec ? camera_spec->hfov_deg : 90.0;
+      const double hfov_deg = camera_spec.hfov_deg;
       const perception::PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(
           images[i].cols, images[i].rows, hfov_deg * std::numbers::pi / 180.0));
       const perception::BalloonLocaliser localiser(camera, localiser_params);
