@@ -134,8 +134,9 @@ void ColourAndShapeDetectorParams::Validate() const {
   if (region_margin_px < 1) fail("region_margin_px must be >= 1");
 }
 
-void FindCoarseBlobs(cv::Mat& bits, int class_count, std::vector<CoarseBlob>& blobs,
-                     std::vector<cv::Point>& stack) {
+void ColourAndShapeDetector::FindCoarseBlobs(cv::Mat& bits, int class_count,
+                                             std::vector<CoarseBlob>& blobs,
+                                             std::vector<cv::Point>& stack) {
   // 8-connected flood fill from each set pixel, clearing pixels as they are visited. Most
   // of a frame is sky or ground with no class bits, so the scan skips eight pixels at a
   // time and only balloon-sized regions are ever filled: much cheaper than labelling

@@ -42,18 +42,6 @@ struct ColourAndShapeDetectorParams {
   void Validate() const;
 };
 
-/// A connected region of the subsampled class image (8-connected), in coarse pixels.
-struct CoarseBlob {
-  cv::Rect box;
-  int area = 0;
-  std::array<int, ColourSegmenter::kMaxClasses> votes{};  ///< pixels per class bit
-};
-
-/// Finds the 8-connected regions of non-zero pixels of a CV_8UC1 class-bit image, clearing
-/// the image as it goes.
-void FindCoarseBlobs(cv::Mat& bits, int class_count, std::vector<CoarseBlob>& blobs,
-                     std::vector<cv::Point>& stack);
-
 /// Finds balloons by colour and shape: a lookup-table colour classification on a
 /// subsampled image, connected components gated by size, then per candidate a
 /// full-resolution segmentation, roundness, convexity and ellipse-axis checks, and for
@@ -71,6 +59,18 @@ class ColourAndShapeDetector final : public Detector {
   const ColourSegmenter& segmenter() const { return segmenter_; }
 
  private:
+  // A connected region of the subsampled class image (8-connected), in coarse pixels.
+  struct CoarseBlob {
+    cv::Rect box;
+    int area = 0;
+    std::array<int, ColourSegmenter::kMaxClasses> votes{};  // pixels per class bit
+  };
+
+  // Finds the 8-connected regions of non-zero pixels of a CV_8UC1 class-bit image,
+  // clearing the image as it goes.
+  static void FindCoarseBlobs(cv::Mat& bits, int class_count, std::vector<CoarseBlob>& blobs,
+                              std::vector<cv::Point>& stack);
+
   bool PassesContrastChecks(const SegmentedBlob& blob, const ColourClassSpec& spec,
                             const DetectorContext& context) const;
 
