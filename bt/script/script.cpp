@@ -53,7 +53,7 @@ bool Script::ExecuteAsCondition() const {
   }
   if (last.type == Scalar::Type::kString) {
     script_detail::ThrowRuntime(*program_,
-                                "the result is the string '" + last.text +
+                                "the result is the string '" + last.text() +
                                     "', which is not a condition (want a number or a bool)");
   }
   return last.Number() != 0.0;

@@ -27,7 +27,8 @@ class Script {
   Script();
 
   /// Parses `code` and resolves every blackboard name it uses through `scope.Resolve(name)`
-  /// now, at load time. Names in `enums` become constants. Throws ScriptSyntaxError.
+  /// now, at load time (the script keeps pointers to the entries, so `scope` and its
+  /// parents must outlive it). Names in `enums` become constants. Throws ScriptSyntaxError.
   static Script Compile(std::string_view code, Blackboard& scope, const ScriptEnums& enums);
 
   /// Runs the statements in order and returns the value of the last one (empty for an

@@ -3,20 +3,39 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "bt/core/errors.hpp"
 #include "bt/script/script_operators.hpp"
 
 namespace talon::bt::script_detail {
 namespace {
 
 std::string Quoted(const std::string& name) {
-  return "'" + name + "'";
+  std::string quoted(1, '\'');
+  quoted.append(name);
+  quoted.push_back('\'');
+  return quoted;
+}
+
+// "; did you mean 'count'?" when a written key of the same scope is a likely typo. Only
+// on the error path, so the string work costs nothing while the script runs well.
+std::string SuggestWrittenKey(const Entry& missing) {
+  Blackboard& scope = missing.owner();
+  std::vector<std::string> written;
+  for (std::string& key : scope.LocalKeys()) {
+    const Entry* entry = scope.Find(key);
+    if (entry != nullptr && entry->has_value()) written.push_back(std::move(key));
+  }
+  const std::string nearest = NearestName(missing.key(), written);
+  return nearest.empty() ? std::string() : "; did you mean " + Quoted(nearest) + "?";
 }
 
 Scalar Read(const Program& program, const Node& node) {
   const Value& value = node.entry->value();
   if (value.empty()) {
-    ThrowRuntime(program, "blackboard entry " + Quoted(node.text) + " was never written");
+    ThrowRuntime(program, "blackboard entry " + Quoted(node.text) + " was never written" +
+                              SuggestWrittenKey(*node.entry));
   }
   double number = 0.0;
   switch (value.kind()) {
@@ -25,6 +44,10 @@ Scalar Read(const Program& program, const Node& node) {
     case ValueKind::kInteger:
       if (const auto* wide = value.TryGet<std::int64_t>()) return Scalar::Integer(*wide);
       value.ToDouble(number);
+      // A uint64 beyond int64 stays a number rather than wrapping.
+      if (number < -9223372036854775808.0 || number >= 9223372036854775808.0) {
+        return Scalar::Real(number);
+      }
       return Scalar::Integer(static_cast<std::int64_t>(number));
     case ValueKind::kReal:
       value.ToDouble(number);
@@ -51,7 +74,7 @@ std::string FitError(double number, const TypeInfo& type) {
 [[noreturn]] void ThrowStore(const Program& program, const Node& node, const Scalar& value,
                              const TypeInfo& type, const std::string& why) {
   const std::string shown =
-      value.IsNumber() ? NumberText(value.Number()) : "the string '" + value.text + "'";
+      value.IsNumber() ? NumberText(value.Number()) : "the string '" + value.text() + "'";
   ThrowRuntime(program, "cannot store " + shown + " in blackboard entry " + Quoted(node.text) +
                             " of type " + std::string(type.name) + ": " + why);
 }
@@ -76,12 +99,12 @@ void StoreConverted(const Program& program, const Node& node, Scalar&& value) {
     return;
   }
   if (type.kind == ValueKind::kString) {
-    entry.Set(std::move(value.text));
+    entry.Set(value.TakeText());
     return;
   }
   // A string into another type goes through the type's text form, as BT.CPP's converter.
   std::string error;
-  Value parsed = Value::Parse(type, value.text, error);
+  Value parsed = Value::Parse(type, value.text(), error);
   if (parsed.empty()) ThrowStore(program, node, value, type, error);
   entry.SetValue(std::move(parsed));
 }
@@ -92,7 +115,7 @@ void StoreDeclared(const Program& program, const Node& node, Scalar&& value) {
   const TypeInfo& type = *entry.declared_type();
   std::string error;
   if (!value.IsNumber()) {
-    Value parsed = Value::Parse(type, value.text, error);
+    Value parsed = Value::Parse(type, value.text(), error);
     if (parsed.empty()) ThrowStore(program, node, value, type, error);
     entry.SetValue(std::move(parsed));
     return;
@@ -134,7 +157,7 @@ void StoreNatural(Entry& entry, Scalar&& value) {
       entry.Set(value.boolean);
       return;
     case Scalar::Type::kString:
-      entry.Set(std::move(value.text));
+      entry.Set(value.TakeText());
       return;
   }
 }
@@ -247,7 +270,7 @@ Value ToValue(Scalar&& value) {
     case Scalar::Type::kString:
       break;
   }
-  return Value(std::move(value.text));
+  return Value(value.TakeText());
 }
 
 }  // namespace talon::bt::script_detail

@@ -102,18 +102,18 @@ std::string ConcatText(const Scalar& value) {
     case Scalar::Type::kString:
       break;
   }
-  return value.text;
+  return value.text();
 }
 
 bool IsTrue(const Scalar& value) {
-  if (value.type == Scalar::Type::kString) return !value.text.empty();
+  if (value.type == Scalar::Type::kString) return !value.text().empty();
   return value.Number() != 0.0;
 }
 
 Scalar ApplyUnary(const Program& program, Op op, const Scalar& operand) {
   if (!operand.IsNumber()) {
     ThrowRuntime(program, std::string("'") + OpText(op) + "' needs a number, got the string '" +
-                              operand.text + "'");
+                              operand.text() + "'");
   }
   switch (op) {
     case Op::kNegate:
@@ -160,7 +160,7 @@ Scalar ApplyBinary(const Program& program, Op op, const Scalar& lhs, const Scala
     }
   }
   if (op == Op::kAdd && !lhs.IsNumber() && !rhs.IsNumber()) {
-    return Scalar::String(lhs.text + rhs.text);
+    return Scalar::String(lhs.text() + rhs.text());
   }
   const bool mixed = lhs.IsNumber() != rhs.IsNumber();
   std::string message =
@@ -171,9 +171,9 @@ Scalar ApplyBinary(const Program& program, Op op, const Scalar& lhs, const Scala
 
 bool Compare(const Program& program, CompareOp op, const Scalar& lhs, const Scalar& rhs) {
   if (lhs.IsNumber() && rhs.IsNumber()) return CompareValues(op, lhs.Number(), rhs.Number());
-  if (!lhs.IsNumber() && !rhs.IsNumber()) return CompareValues(op, lhs.text, rhs.text);
-  const double l = lhs.IsNumber() ? lhs.Number() : StringAsNumber(program, lhs.text);
-  const double r = rhs.IsNumber() ? rhs.Number() : StringAsNumber(program, rhs.text);
+  if (!lhs.IsNumber() && !rhs.IsNumber()) return CompareValues(op, lhs.text(), rhs.text());
+  const double l = lhs.IsNumber() ? lhs.Number() : StringAsNumber(program, lhs.text());
+  const double r = rhs.IsNumber() ? rhs.Number() : StringAsNumber(program, rhs.text());
   return CompareValues(op, l, r);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,10 +11,27 @@
 // Internal to bt/script: the compiled form of a script, shared by every copy of a Script.
 namespace talon::bt::script_detail {
 
-/// A value while a script runs. Numbers stay apart from strings so that numeric scripts
-/// never touch the heap (an empty std::string does not allocate).
+/// Empty text, for Scalar::text() of numbers.
+inline const std::string kNoText;
+
+/// A value while a script runs. Text lives behind a pointer that numbers leave null, so
+/// numeric values are cheap to create, move and drop, and never touch the heap.
 struct Scalar {
   enum class Type : std::uint8_t { kInteger, kReal, kBool, kString };
+
+  Scalar() = default;
+  Scalar(Scalar&&) noexcept = default;
+  Scalar& operator=(Scalar&&) noexcept = default;
+  Scalar(const Scalar& other)
+      : type(other.type),
+        boolean(other.boolean),
+        integer(other.integer),
+        real(other.real),
+        string(other.string ? std::make_unique<std::string>(*other.string) : nullptr) {}
+  Scalar& operator=(const Scalar& other) {
+    if (this != &other) *this = Scalar(other);
+    return *this;
+  }
 
   static Scalar Integer(std::int64_t value) {
     Scalar scalar;
@@ -35,7 +53,7 @@ struct Scalar {
   static Scalar String(std::string value) {
     Scalar scalar;
     scalar.type = Type::kString;
-    scalar.text = std::move(value);
+    scalar.string = std::make_unique<std::string>(std::move(value));
     return scalar;
   }
 
@@ -54,12 +72,16 @@ struct Scalar {
     }
     return 0.0;
   }
+  /// The text of a string value; empty for numbers.
+  const std::string& text() const { return string ? *string : kNoText; }
+  /// Moves the text out (a string value is used up by storing it).
+  std::string TakeText() { return string ? std::move(*string) : std::string(); }
 
   Type type = Type::kInteger;
   bool boolean = false;
   std::int64_t integer = 0;
   double real = 0.0;
-  std::string text;
+  std::unique_ptr<std::string> string;
 };
 
 enum class Op : std::uint8_t {

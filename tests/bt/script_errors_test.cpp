@@ -117,6 +117,14 @@ TEST_F(ScriptErrors, ReadingAnEntryNeverWritten) {
   EXPECT_NE(message.find("script `y + 1`"), std::string::npos) << message;
 }
 
+TEST_F(ScriptErrors, AMisspelledNameSuggestsAWrittenOne) {
+  board_->Set("count", std::int64_t{1});
+  const std::string message = RunError("cuont + 1");
+  EXPECT_NE(message.find("'cuont' was never written; did you mean 'count'?"), std::string::npos)
+      << message;
+  EXPECT_EQ(RunError("zzz + 1").find("did you mean"), std::string::npos);
+}
+
 TEST_F(ScriptErrors, PlainAssignToAnEntryNeverWritten) {
   const std::string message = RunError("z = (k := 1)");
   EXPECT_NE(message.find("'z' does not exist yet; use ':=' to create it"), std::string::npos)

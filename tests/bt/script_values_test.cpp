@@ -77,6 +77,16 @@ TEST_F(ScriptValues, AnIntegerEntryStaysAnIntegerAfterIntegralUpdates) {
   EXPECT_EQ(*Stored("count").TryGet<std::int64_t>(), 2);
 }
 
+TEST_F(ScriptValues, IntegersStayExactBeyondTheDoubleMantissa) {
+  // 2^53 + 1 does not survive a trip through double; integer to integer copies must not take it.
+  Run("big := 0; big = 9007199254740993; copy := 1; copy = big");
+  ASSERT_NE(Stored("copy").TryGet<std::int64_t>(), nullptr);
+  EXPECT_EQ(*Stored("copy").TryGet<std::int64_t>(), 9007199254740993);
+  board_->Set("huge", std::uint64_t{18446744073709551615u});
+  ASSERT_NE(Run("huge").TryGet<double>(), nullptr);  // beyond int64: read as a number, not wrapped
+  EXPECT_EQ(*Run("huge").TryGet<double>(), 18446744073709551616.0);
+}
+
 TEST_F(ScriptValues, ADoubleEntryTakesIntegersAsDoubles) {
   Run("r := 1.5; r := 4");
   ASSERT_NE(Stored("r").TryGet<double>(), nullptr);
