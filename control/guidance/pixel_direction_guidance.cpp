@@ -48,6 +48,18 @@ FrameVector<Camera> PixelDirectionGuidance::PixelRay_C(const Eigen::Vector2d& pi
       Eigen::Vector3d(centred_px.x(), centred_px.y(), params_.focal_length_px).normalized());
 }
 
+Eigen::Vector2d PixelDirectionGuidance::RotationalFlow_px_s(
+    const Eigen::Vector2d& pixel_px, const FrameVector<Camera>& w_WC_C) const {
+  const double f = params_.focal_length_px;
+  const Eigen::Vector2d xy = (pixel_px - params_.principal_point_px) / f;
+  const double x = xy.x();
+  const double y = xy.y();
+  const Eigen::Vector3d& w = w_WC_C.v;
+  // A still point seen from a camera turning at w: dP_C/dt = -w x P_C, projected.
+  return f * Eigen::Vector2d(x * y * w.x() - (1.0 + x * x) * w.y() + y * w.z(),
+                             (1.0 + y * y) * w.x() - x * y * w.y() - x * w.z());
+}
+
 PixelDirectionGuidance::Output PixelDirectionGuidance::Compute(
     const UavState& state, const Rotation<Body, Camera>& R_BC,
     const Observation& observation) const {
@@ -59,6 +71,7 @@ PixelDirectionGuidance::Output PixelDirectionGuidance::Compute(
       "observation range must be finite and >= 0");
   TALON_CONTROL_REQUIRE(state.R_WB.matrix().allFinite() && R_BC.matrix().allFinite(),
                         "rotations must be finite");
+  TALON_CONTROL_REQUIRE(state.w_WB_B.allFinite(), "angular velocity w_WB_B must be finite");
 
   Output out;
   out.speed_m_s = ScheduledSpeed_m_s(observation.range_m);
@@ -69,8 +82,11 @@ PixelDirectionGuidance::Output PixelDirectionGuidance::Compute(
   if (observation.range_m) {
     out.lead_time_s = std::min(out.lead_time_s, *observation.range_m / out.speed_m_s);
   }
+  const FrameVector<Camera> w_WC_C = R_BC.Inverse() * FrameVector<Body>(state.w_WB_B);
+  out.target_pixel_velocity_px_s =
+      observation.pixel_velocity_px_s - RotationalFlow_px_s(observation.pixel_px, w_WC_C);
   const Eigen::Vector2d led_px =
-      observation.pixel_px + observation.pixel_velocity_px_s * out.lead_time_s;
+      observation.pixel_px + out.target_pixel_velocity_px_s * out.lead_time_s;
   out.o_C = PixelRay_C(led_px);
 
   FrameVector<Body> direction_B = R_BC * out.o_C;

@@ -22,9 +22,12 @@ namespace talon::control {
 /// - spike offset: with a range, the law aims the spike tip, not the camera, at the balloon
 ///   (the ray becomes p_ST = p_BC + R_BC * (range * o_C) - p_BS, in body);
 /// - lead: the pixel is advanced by its image-plane velocity over the time to go (capped), so
-///   a swaying balloon is met where it will be. The pixel velocity should be the target's
-///   apparent motion; the tracker's estimate includes the vehicle's own rotation, which at
-///   the small yaw rates of the terminal phase is a small error.
+///   a swaying balloon is met where it will be. The tracker's pixel velocity includes the flow
+///   the vehicle's own rotation causes; that part is removed first, using the state's w_WB_B
+///   (with x = px/f, y = py/f and w_C the camera's angular velocity in C, a still point moves
+///   at f * (x y w_x - (1 + x^2) w_y + y w_z,  (1 + y^2) w_x - x y w_y - x w_z)), so that
+///   turning toward a still balloon does not make the law lead it. The gimbal is taken as
+///   still relative to the body.
 class PixelDirectionGuidance {
  public:
   struct Params {
@@ -53,6 +56,7 @@ class PixelDirectionGuidance {
     double speed_m_s = 0.0;        ///< V after the terminal schedule.
     double yaw_desired_rad = 0.0;  ///< Heading of the commanded direction.
     double lead_time_s = 0.0;      ///< Horizon the pixel was advanced by.
+    Eigen::Vector2d target_pixel_velocity_px_s = Eigen::Vector2d::Zero();  ///< Less own turn.
     bool spike_compensated = false;
   };
 
@@ -73,6 +77,10 @@ class PixelDirectionGuidance {
 
   /// The unit ray o_C = (px, py, f) / |(px, py, f)| through a pixel.
   FrameVector<Camera> PixelRay_C(const Eigen::Vector2d& pixel_px) const;
+
+  /// Image-plane velocity of a still point at pixel_px when the camera turns at w_WC_C.
+  Eigen::Vector2d RotationalFlow_px_s(const Eigen::Vector2d& pixel_px,
+                                      const FrameVector<Camera>& w_WC_C) const;
 
  private:
   Params params_;

@@ -130,6 +130,28 @@ TEST(PixelDirectionGuidance, LeadAdvancesThePixelByItsVelocityOverTimeToGo) {
   EXPECT_NEAR(guidance.Compute(LevelAt(0.0), GimbalAngles{}.R_BC(), seen).lead_time_s, 0.5, 1e-12);
 }
 
+TEST(PixelDirectionGuidance, OwnTurnIsNotMistakenForBalloonMotion) {
+  // given a still balloon at x = px / f = 0.25 while the vehicle yaws left at 0.5 rad/s: the
+  // camera turns about its -y axis, and the scene slides right at f (1 + x^2) 0.5 = 170 px/s
+  auto params = TestParams();
+  params.lead_time_max_s = 1.0;
+  const PixelDirectionGuidance guidance(params);
+  UavState state = LevelAt(0.0);
+  state.w_WB_B = {0, 0, 0.5};
+  PixelDirectionGuidance::Observation seen;
+  seen.pixel_px = {400, 240};
+  seen.pixel_velocity_px_s = {170, 0};
+  // when
+  const auto out = guidance.Compute(state, GimbalAngles{}.R_BC(), seen);
+  // then the balloon's own motion is zero and the law aims at the pixel, not ahead of it
+  EXPECT_NEAR(out.target_pixel_velocity_px_s.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(out.yaw_desired_rad, -std::atan(0.25), 1e-12);
+  // and without the turn, the same pixel velocity is led by a full second
+  state.w_WB_B.setZero();
+  EXPECT_NEAR(guidance.Compute(state, GimbalAngles{}.R_BC(), seen).yaw_desired_rad,
+              -std::atan((80.0 + 170.0) / 320.0), 1e-12);
+}
+
 TEST(PixelDirectionGuidance, RejectsNaNAndBadParams) {
   const PixelDirectionGuidance guidance(TestParams());
   PixelDirectionGuidance::Observation seen;
