@@ -1,5 +1,6 @@
 #include "bt/script/script_parser.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ constexpr int kMaxDepth = 200;
 
 struct BinaryLevel {
   std::string_view text;
-  Op op;
+  Op op = Op::kAdd;
 };
 
 class Parser {
@@ -115,7 +116,7 @@ class Parser {
     node.column = question.column;
     node.lhs = condition;
     ExpectOperand(question);
-    node.rhs = Ternary();
+    node.rhs = Assignment();  // BT.CPP allows a full expression, even an assignment, here
     if (!IsOperator(":")) {
       Fail(Peek(), "expected ':' to go with the '?' at column " + std::to_string(question.column) +
                        ", found " + Describe(Peek()));
@@ -134,35 +135,29 @@ class Parser {
     }
   }
 
-  // Left-associative binary levels, loosest first; the comparison level sits between
-  // '&' and '..' and is handled by Comparison().
-  static constexpr BinaryLevel kLevels[][2] = {
-      {{"||", Op::kOr}, {"", Op::kOr}},        {{"&&", Op::kAnd}, {"", Op::kAnd}},
-      {{"|", Op::kBitOr}, {"", Op::kBitOr}},   {{"^", Op::kBitXor}, {"", Op::kBitXor}},
-      {{"&", Op::kBitAnd}, {"", Op::kBitAnd}},
-  };
-  static constexpr int kComparisonLevel = 5;
-  static constexpr BinaryLevel kTighterLevels[][2] = {
-      {{"..", Op::kConcat}, {"", Op::kConcat}},
-      {{"+", Op::kAdd}, {"-", Op::kSubtract}},
-      {{"*", Op::kMultiply}, {"/", Op::kDivide}},
-  };
-  static constexpr int kUnaryLevel = kComparisonLevel + 1 + 3;
-
-  const BinaryLevel* LevelOps(int level) const {
-    if (level < kComparisonLevel) return kLevels[level];
-    return kTighterLevels[level - kComparisonLevel - 1];
-  }
+  // Left-associative binary levels, loosest first, with BT.CPP 4.10's binding powers:
+  // `..` shares a level with `+ -`, `| ^` share one, and all bitwise operators bind
+  // tighter than comparisons. Comparisons chain, so Comparison() handles their level.
+  static constexpr int kComparisonLevel = 2;
+  static constexpr int kUnaryLevel = 7;
+  static constexpr std::array<std::array<BinaryLevel, 3>, kUnaryLevel> kLevels = {{
+      {{{"||", Op::kOr}}},
+      {{{"&&", Op::kAnd}}},
+      {},  // comparisons
+      {{{"|", Op::kBitOr}, {"^", Op::kBitXor}}},
+      {{{"&", Op::kBitAnd}}},
+      {{{"+", Op::kAdd}, {"-", Op::kSubtract}, {"..", Op::kConcat}}},
+      {{{"*", Op::kMultiply}, {"/", Op::kDivide}}},
+  }};
 
   std::int32_t Binary(int level) {
     if (level == kComparisonLevel) return Comparison();
     if (level == kUnaryLevel) return Unary();
     std::int32_t lhs = Binary(level + 1);
-    const BinaryLevel* ops = LevelOps(level);
     while (true) {
       const BinaryLevel* match = nullptr;
-      for (int i = 0; i < 2; ++i) {
-        if (!ops[i].text.empty() && IsOperator(ops[i].text)) match = &ops[i];
+      for (const BinaryLevel& candidate : kLevels[level]) {
+        if (!candidate.text.empty() && IsOperator(candidate.text)) match = &candidate;
       }
       if (match == nullptr) return lhs;
       const Token& token = Advance();

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bt/core/errors.hpp"
 #include "bt/script/script.hpp"
 
 namespace talon::bt {
@@ -85,8 +86,10 @@ TEST_F(ScriptGrammar, StringsJoin) {
   EXPECT_EQ(Text("'d=' .. 3.5"), "d=3.500000");
   EXPECT_EQ(Text("1 .. 'x'"), "1x");
   EXPECT_EQ(Text("'a' .. 'b' .. 'c'"), "abc");
-  // '..' binds looser than '+': the sum is a double, written with 6 decimals.
-  EXPECT_EQ(Text("'n=' .. 1 + 2"), "n=3.000000");
+  // '..' shares a level with '+' and '-' (BT.CPP 4.10), left to right.
+  EXPECT_EQ(Text("'n=' .. (1 + 2)"), "n=3.000000");
+  EXPECT_EQ(Text("1 + 2 .. 'x'"), "3.000000x");
+  EXPECT_THROW(Run("'n=' .. 1 + 2"), RuntimeError);  // ('n=' .. 1) + 2 adds text and a number
   EXPECT_EQ(Text("'flag ' .. true"), "flag true");
   EXPECT_EQ(Text("1 .. 2"), "12");
 }
@@ -163,9 +166,13 @@ TEST_F(ScriptGrammar, BitwiseOperatorsOnIntegers) {
   EXPECT_EQ(Real("~5"), -6.0);
   EXPECT_EQ(Real("0xF0 | 0x0F"), 255.0);
   EXPECT_EQ(Real("4.0 & 5"), 4.0);  // integral doubles are integers
-  // C precedence: '&' over '^' over '|'; comparisons bind tighter than all three.
-  EXPECT_EQ(Real("1 | 2 ^ 3 & 1"), 3.0);  // 1 | (2 ^ (3 & 1))
-  EXPECT_EQ(Real("1 | 1 == 2"), 1.0);     // 1 | (1 == 2)
+  // BT.CPP 4.10: '&' binds tighter than '|' and '^', which share a level (left to right),
+  // and all of them bind tighter than comparisons.
+  EXPECT_EQ(Real("1 | 2 ^ 3 & 1"), 2.0);  // (1 | 2) ^ (3 & 1)
+  EXPECT_EQ(Real("6 ^ 3 | 8"), 13.0);     // (6 ^ 3) | 8
+  EXPECT_EQ(Real("1 | 1 == 2"), 0.0);     // (1 | 1) == 2
+  EXPECT_EQ(Real("6 & 3 == 2"), 1.0);     // (6 & 3) == 2
+  EXPECT_EQ(Real("1 + 2 & 3"), 3.0);      // (1 + 2) & 3
 }
 
 TEST_F(ScriptGrammar, Ternary) {
@@ -184,6 +191,9 @@ TEST_F(ScriptGrammar, Ternary) {
 TEST_F(ScriptGrammar, TernaryEvaluatesOnlyTheChosenBranch) {
   Run("x := 0; 1 ? (x := 1) : (x := 2)");
   EXPECT_EQ(board_->Get<std::int64_t>("x"), 1);
+  // As in BT.CPP, the middle branch is a full expression, an assignment included.
+  Run("0 ? x := 5 : 7; 1 ? x := 6 : 7");
+  EXPECT_EQ(board_->Get<std::int64_t>("x"), 6);
 }
 
 TEST_F(ScriptGrammar, AssignmentIsLowestAndRightAssociative) {
