@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -96,6 +99,40 @@ TEST(ConvexPolygon, InsetOfATriangleShrinksTheInscribedCircle) {
   // A 3-4-5 triangle has inradius 1; insetting by 0.5 leaves a similar triangle at scale 1/2.
   const ConvexPolygon triangle({{0, 0}, {4, 0}, {0, 3}});
   EXPECT_NEAR(triangle.Inset(0.5).Area_m2(), 6.0 * 0.25, 1e-9);
+}
+
+TEST(ConvexPolygon, ClippingByBothSidesOfALineConservesArea) {
+  // given random convex polygons (points on an ellipse) and random lines through them
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<double> angles(3 + trial % 9);
+    for (double& a : angles)
+      a = 2.0 * std::numbers::pi * unit(rng);
+    std::sort(angles.begin(), angles.end());
+    std::vector<Eigen::Vector2d> corners;
+    for (double a : angles)
+      corners.emplace_back(50.0 * std::cos(a), 20.0 * std::sin(a));
+    std::optional<ConvexPolygon> polygon;
+    try {
+      polygon.emplace(corners);
+    } catch (const std::invalid_argument&) {
+      continue;  // two angles close enough to make a sliver; not this test's concern
+    }
+    const Eigen::Vector2d through(40.0 * unit(rng) - 20.0, 16.0 * unit(rng) - 8.0);
+    const double heading = 2.0 * std::numbers::pi * unit(rng);
+    const Eigen::Vector2d normal(std::cos(heading), std::sin(heading));
+    // when clipped by the line's two half-planes
+    const auto one = polygon->Clip(HalfPlane::Through(through, normal));
+    const auto other = polygon->Clip(HalfPlane::Through(through, -normal));
+    // then the two parts add up to the whole, and each lies on its side
+    const double area = (one ? one->Area_m2() : 0.0) + (other ? other->Area_m2() : 0.0);
+    ASSERT_NEAR(area, polygon->Area_m2(), 1e-9 * polygon->Area_m2()) << "trial " << trial;
+    if (one) {
+      for (const auto& c : one->corners_W())
+        ASSERT_LE(normal.dot(c - through), 1e-9);
+    }
+  }
 }
 
 TEST(ConvexPolygon, ClipSegmentKeepsThePartInside) {
