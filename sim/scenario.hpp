@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/arena_spec.hpp"
+#include "sim/balloon_spec.hpp"
+#include "sim/distractor_spec.hpp"
+#include "sim/fault_spec.hpp"
+#include "sim/uav_spec.hpp"
+#include "sim/wind_params.hpp"
+
+namespace talon::sim {
+
+/// Everything a World is built from, fully resolved: balloons placed "at random" are
+/// already placed (from the seed) when a Scenario exists, so a Scenario and its seed name
+/// one run exactly. Build one in code, or load one with LoadScenario (sim/scenario_loader).
+struct Scenario {
+  std::string name = "unnamed";
+  /// Where it was loaded from, for messages; empty when built in code.
+  std::string source_path;
+  /// Seeds every noise source of the run (wind, GNSS, IMU, cameras, depth).
+  std::uint64_t seed = 1;
+  /// The fixed physics step (1 to 4 ms).
+  double step_s = 0.002;
+  double time_limit_s = 900.0;
+  ArenaSpec arena;
+  WindParams wind;
+  std::vector<BalloonSpec> balloons;
+  std::vector<UavSpec> uavs = {UavSpec{}};
+  std::vector<DistractorSpec> distractors;
+  FaultSpec faults;
+};
+
+}  // namespace talon::sim

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "sim/autopilot.hpp"
+#include "sim/camera_frame.hpp"
+#include "sim/camera_renderer.hpp"
+#include "sim/depth_reading.hpp"
+#include "sim/multirotor.hpp"
+#include "sim/state_estimator.hpp"
+#include "sim/uav_spec.hpp"
+#include "sim/velocity_command.hpp"
+
+namespace talon::sim {
+
+/// Everything the World keeps for one UAV: its physics, autopilot, estimator, command and
+/// sensors with their schedules and queues. Internal to World (see world.hpp for the API).
+struct SimulatedUav {
+  SimulatedUav(dWorldID world, const UavSpec& spec, int index, const ArenaSpec& arena,
+               std::uint64_t scenario_seed);
+
+  UavSpec spec;
+  int index = 0;
+  std::unique_ptr<Multirotor> multirotor;
+  Autopilot autopilot;
+  StateEstimator estimator;
+  VelocityCommand command;
+  std::vector<std::unique_ptr<CameraRenderer>> renderers;
+  /// Index of the next frame due per camera: frame k is due at k / rate_hz.
+  std::vector<std::int64_t> next_frame_;
+  std::int64_t next_depth_ = 0;
+  /// Which camera the depth sensor looks through (-1: none).
+  int depth_camera_ = -1;
+  std::mt19937_64 depth_noise;
+  std::deque<CameraFrame> frames;
+  std::vector<DepthReading> depth_readings;
+  bool failed = false;
+};
+
+}  // namespace talon::sim

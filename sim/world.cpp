@@ -1,0 +1,232 @@
+#include "sim/world.hpp"
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include "sim/check.hpp"
+#include "sim/seeding.hpp"
+#include "sim/simulated_uav.hpp"
+
+namespace talon::sim {
+namespace {
+
+constexpr double kGravity_mps2 = 9.81;
+constexpr int kMaxGroundContacts = 4;
+
+void InitialiseOde() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  // Per-thread collision data, so worlds can be stepped from several threads.
+  dAllocateODEDataForThread(dAllocateMaskAll);
+}
+
+std::string UavNoiseName(int index, const char* source) {
+  return "uav" + std::to_string(index) + "/" + source;
+}
+
+}  // namespace
+
+SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_index,
+                           const ArenaSpec& arena, std::uint64_t scenario_seed)
+    : spec(uav_spec),
+      index(uav_index),
+      multirotor(std::make_unique<Multirotor>(
+          world, uav_spec.multirotor, uav_spec.p_WB, uav_spec.yaw_rad,
+          uav_spec.p_WB.z() > 0.5 * uav_spec.multirotor.collision_box_m.z() + 0.05)),
+      autopilot(uav_spec.multirotor, uav_spec.autopilot),
+      estimator(uav_spec.estimator, MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "gnss")),
+                MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "imu"))),
+      next_frame_(uav_spec.cameras.size(), 0),
+      depth_noise(MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "depth"))) {
+  autopilot.Reset(multirotor->state());
+  for (std::size_t c = 0; c < uav_spec.cameras.size(); ++c) {
+    const std::string name = "camera/" + uav_spec.cameras[c].name;
+    renderers.push_back(std::make_unique<CameraRenderer>(
+        uav_spec.cameras[c], arena, scenario_seed,
+        MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, name.c_str()))));
+    if (uav_spec.depth.enabled && uav_spec.cameras[c].name == uav_spec.depth.camera) {
+      depth_camera_ = static_cast<int>(c);
+    }
+  }
+}
+
+World::World(const Scenario& scenario)
+    : scenario_(scenario), wind_(scenario.wind, MakeNoiseSource(scenario.seed, "wind")) {
+  TALON_SIM_CHECK(scenario.step_s > 0.0 && scenario.step_s <= 0.01);
+  InitialiseOde();
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0, 0, -kGravity_mps2);
+  dWorldSetContactSurfaceLayer(world_, 0.001);
+  contacts_ = dJointGroupCreate(0);
+  arena_ = std::make_unique<Arena>(scenario.arena);
+  for (const BalloonSpec& spec : scenario.balloons) {
+    balloons_.push_back(std::make_unique<Balloon>(world_, spec, scenario.step_s));
+  }
+  for (std::size_t i = 0; i < scenario.uavs.size(); ++i) {
+    uavs_.push_back(std::make_unique<SimulatedUav>(world_, scenario.uavs[i], static_cast<int>(i),
+                                                   scenario.arena, scenario.seed));
+  }
+  StageEstimate();
+}
+
+World::~World() {
+  // Geoms first (their owners), then joints and bodies with the world.
+  uavs_.clear();
+  balloons_.clear();
+  arena_.reset();
+  dJointGroupDestroy(contacts_);
+  dWorldDestroy(world_);
+}
+
+SimulatedUav& World::uav(int uav_index) {
+  TALON_SIM_CHECK(uav_index >= 0 && uav_index < uav_count());
+  return *uavs_[uav_index];
+}
+
+const SimulatedUav& World::uav(int uav_index) const {
+  TALON_SIM_CHECK(uav_index >= 0 && uav_index < uav_count());
+  return *uavs_[uav_index];
+}
+
+void World::Step() {
+  StageFaults();
+  StageControl();
+  wind_.Step(scenario_.step_s);
+  StageForces();
+  StageGroundContacts();
+  StageIntegrate();
+  StageEvents();
+  StageEstimate();
+  StageSensors();
+}
+
+void World::StepFor(double duration_s) {
+  const auto steps = static_cast<std::int64_t>(std::llround(duration_s / scenario_.step_s));
+  for (std::int64_t i = 0; i < steps; ++i)
+    Step();
+}
+
+void World::SetCommand(int uav_index, const VelocityCommand& command) {
+  TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_radps));
+  uav(uav_index).command = command;
+}
+
+const EstimatedState& World::estimated_state(int uav_index) const {
+  return uav(uav_index).estimator.estimate();
+}
+
+const MultirotorState& World::true_state(int uav_index) const {
+  return uav(uav_index).multirotor->state();
+}
+
+const Multirotor& World::multirotor(int uav_index) const {
+  return *uav(uav_index).multirotor;
+}
+
+std::vector<CameraFrame> World::TakeCameraFrames(int uav_index) {
+  std::deque<CameraFrame>& queue = uav(uav_index).frames;
+  std::vector<CameraFrame> frames(std::make_move_iterator(queue.begin()),
+                                  std::make_move_iterator(queue.end()));
+  queue.clear();
+  return frames;
+}
+
+std::vector<DepthReading> World::TakeDepthReadings(int uav_index) {
+  std::vector<DepthReading> readings;
+  readings.swap(uav(uav_index).depth_readings);
+  return readings;
+}
+
+void World::StageFaults() {
+  const double t = time_s();
+  const double half_step = 0.5 * scenario_.step_s;
+  for (const FaultSpec::UavFailure& failure : scenario_.faults.uav_failures) {
+    SimulatedUav& target = uav(failure.uav_index);
+    if (!target.failed && t >= failure.time_s - half_step) {
+      target.failed = true;
+      target.multirotor->CutMotors();
+      events_.push_back(
+          {t, SimEvent::Kind::kUavFailure, SimEvent::Cause::kNone, target.index, -1, -1});
+    }
+  }
+  for (const FaultSpec::GnssDegradation& fault : scenario_.faults.gnss_degradations) {
+    if (std::abs(t - fault.start_s) < half_step) {
+      uav(fault.uav_index).estimator.SetGnssNoiseScale(fault.noise_scale);
+    }
+  }
+}
+
+void World::StageControl() {
+  for (auto& slot : uavs_) {
+    if (slot->multirotor->state().motors_off) continue;
+    slot->multirotor->SetRotorSpeedCommands(
+        slot->autopilot.Update(slot->multirotor->state(), slot->command, scenario_.step_s));
+  }
+}
+
+void World::StageForces() {
+  const Eigen::Vector3d v_wind_W = wind_.v_W();
+  const double rho = scenario_.wind.air_density_kgpm3;
+  for (auto& slot : uavs_)
+    slot->multirotor->ApplyForces(v_wind_W, rho, scenario_.step_s);
+  for (auto& balloon : balloons_)
+    balloon->ApplyForces(v_wind_W, rho);
+}
+
+void World::StageGroundContacts() {
+  for (auto& slot : uavs_) {
+    Multirotor& vehicle = *slot->multirotor;
+    // The box cannot touch the plane if its centre is higher than its half-diagonal.
+    if (vehicle.state().p_WB.z() > 0.5 * vehicle.params().collision_box_m.norm() + 0.05) {
+      continue;
+    }
+    dContact contact[kMaxGroundContacts];
+    const int count = dCollide(vehicle.collision_box(), arena_->ground(), kMaxGroundContacts,
+                               &contact[0].geom, sizeof(dContact));
+    if (count == 0) continue;
+    const double v_down_mps = -vehicle.state().v_WB.z();
+    if (!vehicle.state().crashed && v_down_mps > vehicle.params().max_landing_speed_mps) {
+      Crash(*slot, SimEvent::Cause::kGround, -1, -1);
+    }
+    for (int i = 0; i < count; ++i) {
+      contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+      contact[i].surface.mu = 0.8;
+      contact[i].surface.soft_erp = 0.2;
+      contact[i].surface.soft_cfm = 1e-4;
+      dJointID joint = dJointCreateContact(world_, contacts_, &contact[i]);
+      dJointAttach(joint, vehicle.body(), nullptr);
+    }
+  }
+}
+
+void World::StageIntegrate() {
+  dWorldStep(world_, scenario_.step_s);
+  dJointGroupEmpty(contacts_);
+  ++step_count_;
+  for (auto& slot : uavs_)
+    slot->multirotor->ReadState();
+}
+
+void World::StageEstimate() {
+  for (auto& slot : uavs_)
+    slot->estimator.Update(slot->multirotor->state(), time_s());
+}
+
+GroundTruth World::ground_truth() const {
+  GroundTruth truth;
+  truth.time_s = time_s();
+  truth.v_wind_W = wind_.v_W();
+  for (const auto& slot : uavs_) {
+    const MultirotorState& state = slot->multirotor->state();
+    truth.uavs.push_back(
+        {slot->spec.name, state.p_WB, state.v_WB, state.q_WB, state.crashed, state.motors_off});
+  }
+  for (const auto& balloon : balloons_) {
+    truth.balloons.push_back({balloon->spec().id, balloon->p_WT(), balloon->spec().diameter_m,
+                              balloon->spec().colour, balloon->popped()});
+  }
+  return truth;
+}
+
+}  // namespace talon::sim

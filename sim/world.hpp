@@ -1,0 +1,109 @@
+#pragma once
+
+#include <ode/ode.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/arena.hpp"
+#include "sim/balloon.hpp"
+#include "sim/camera_frame.hpp"
+#include "sim/depth_reading.hpp"
+#include "sim/estimated_state.hpp"
+#include "sim/ground_truth.hpp"
+#include "sim/multirotor.hpp"
+#include "sim/scenario.hpp"
+#include "sim/scene_view.hpp"
+#include "sim/sim_event.hpp"
+#include "sim/velocity_command.hpp"
+#include "sim/wind_field.hpp"
+
+namespace talon::sim {
+
+struct SimulatedUav;
+
+/// The simulated world of one run, built from a Scenario: the arena, wind, balloons and
+/// UAVs in one ODE world, advanced by Step() at the scenario's fixed step with dWorldStep
+/// (never dWorldQuickStep: its randomised ordering breaks reproducibility). Each step runs
+/// named stages in a fixed order:
+///   faults -> control -> wind -> forces -> ground contacts -> integrate -> read state ->
+///   events -> estimate -> sensors.
+/// The same Scenario (and seed) gives the same run, bit for bit. Not thread-safe; several
+/// worlds may run on several threads, each with its own ODE state.
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advances the world by one fixed step.
+  void Step();
+  /// Advances by the whole number of steps nearest to duration_s.
+  void StepFor(double duration_s);
+
+  double time_s() const { return static_cast<double>(step_count_) * scenario_.step_s; }
+  std::int64_t step_count() const { return step_count_; }
+  double step_s() const { return scenario_.step_s; }
+  bool TimeLimitReached() const { return time_s() >= scenario_.time_limit_s - 1e-9; }
+  const Scenario& scenario() const { return scenario_; }
+  int uav_count() const { return static_cast<int>(uavs_.size()); }
+  int balloon_count() const { return static_cast<int>(balloons_.size()); }
+
+  /// What a mission may use.
+  /// The command a UAV's autopilot follows from the next step on (held until replaced).
+  void SetCommand(int uav_index, const VelocityCommand& command);
+  /// The UAV's pose estimate (GNSS and IMU errors included), as of its last update.
+  const EstimatedState& estimated_state(int uav_index) const;
+  /// Camera frames rendered since the last call, oldest first (at most kMaxQueuedFrames per
+  /// UAV are kept; older ones are dropped).
+  std::vector<CameraFrame> TakeCameraFrames(int uav_index);
+  /// Depth readings since the last call, oldest first.
+  std::vector<DepthReading> TakeDepthReadings(int uav_index);
+  /// Every event so far (pops, crashes, net contacts, failures), in time order.
+  const std::vector<SimEvent>& events() const { return events_; }
+
+  /// What only traces, tests and scoring may use.
+  GroundTruth ground_truth() const;
+  const MultirotorState& true_state(int uav_index) const;
+  const Multirotor& multirotor(int uav_index) const;
+  const Balloon& balloon(int balloon_index) const { return *balloons_.at(balloon_index); }
+  const WindField& wind() const { return wind_; }
+  /// Renders a UAV's camera now, whatever its schedule (for `talon snapshot`).
+  CameraFrame RenderCamera(int uav_index, int camera_index);
+  /// Physics-only runs (benchmarks, long batch runs) may switch the cameras and depth off.
+  void SetSensorsEnabled(bool enabled) { sensors_enabled_ = enabled; }
+
+  static constexpr int kMaxQueuedFrames = 8;
+
+ private:
+  void StageFaults();
+  void StageControl();
+  void StageForces();
+  void StageGroundContacts();
+  void StageIntegrate();
+  void StageEvents();
+  void StageEstimate();
+  void StageSensors();
+  void DetectUavContacts(SimulatedUav& uav);
+  void Crash(SimulatedUav& uav, SimEvent::Cause cause, int balloon_id, int other_uav_index);
+  SceneView MakeSceneView() const;
+  CameraFrame Render(SimulatedUav& uav, int camera_index, const SceneView& scene);
+  void MeasureDepth(SimulatedUav& uav);
+  SimulatedUav& uav(int uav_index);
+  const SimulatedUav& uav(int uav_index) const;
+
+  Scenario scenario_;
+  dWorldID world_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  std::unique_ptr<Arena> arena_;
+  WindField wind_;
+  std::vector<std::unique_ptr<Balloon>> balloons_;
+  std::vector<std::unique_ptr<SimulatedUav>> uavs_;
+  std::vector<SimEvent> events_;
+  std::int64_t step_count_ = 0;
+  bool sensors_enabled_ = true;
+};
+
+}  // namespace talon::sim

@@ -1,0 +1,135 @@
+// The "sensors" stage of World::Step: cameras and depth sensors at their own rates.
+#include <cmath>
+#include <optional>
+
+#include "sim/check.hpp"
+#include "sim/simulated_uav.hpp"
+#include "sim/world.hpp"
+
+namespace talon::sim {
+namespace {
+
+Eigen::Isometry3d Pose(const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB) {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = q_WB.toRotationMatrix();
+  X_WB.translation() = p_WB;
+  return X_WB;
+}
+
+// Whether sample k of a sensor at rate_hz is due by time t_s (k / rate_hz <= t_s).
+bool Due(std::int64_t k, double rate_hz, double t_s, double step_s) {
+  return rate_hz > 0.0 && static_cast<double>(k) / rate_hz <= t_s + 0.5 * step_s;
+}
+
+bool InDropout(const FaultSpec& faults, int uav_index, const std::string& camera, double t_s) {
+  for (const FaultSpec::CameraDropout& dropout : faults.camera_dropouts) {
+    if (dropout.uav_index == uav_index && dropout.camera == camera && t_s >= dropout.start_s &&
+        t_s < dropout.start_s + dropout.duration_s) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Distance along the unit ray o from the origin to the sphere (c, r), if it is hit.
+std::optional<double> RaySphere(const Eigen::Vector3d& o, const Eigen::Vector3d& c, double r) {
+  const double along = o.dot(c);
+  const double miss2 = c.squaredNorm() - along * along;
+  if (along <= 0.0 || miss2 > r * r) return std::nullopt;
+  return along - std::sqrt(r * r - miss2);
+}
+
+}  // namespace
+
+SceneView World::MakeSceneView() const {
+  SceneView scene;
+  scene.arena = scenario_.arena;
+  scene.distractors = scenario_.distractors;
+  for (const auto& balloon : balloons_) {
+    scene.balloons.push_back({balloon->p_WT(), balloon->spec().radius_m(), balloon->spec().colour,
+                              balloon->popped(), balloon->p_W_base(), balloon->p_W_pole_top(),
+                              balloon->spec().pole_radius_m});
+  }
+  for (const auto& slot : uavs_) {
+    scene.uavs.push_back({slot->multirotor->X_WB(), slot->multirotor->params().collision_box_m});
+  }
+  return scene;
+}
+
+CameraFrame World::Render(SimulatedUav& slot, int camera_index, const SceneView& scene) {
+  const CameraSpec& spec = slot.spec.cameras[camera_index];
+  const MultirotorState& truth = slot.multirotor->state();
+  const EstimatedState& estimate = slot.estimator.estimate();
+  CameraFrame frame;
+  frame.time_s = time_s();
+  frame.uav_index = slot.index;
+  frame.camera_index = camera_index;
+  frame.camera_name = spec.name;
+  frame.X_WC_true = spec.X_WC(slot.multirotor->X_WB());
+  frame.X_WC = spec.X_WC(Pose(estimate.q_WB, estimate.p_WB));
+  // The camera turns with the body unless the gimbal holds it; its rate in C drives blur.
+  const Eigen::Vector3d w_W = truth.q_WB * truth.w_WB_B;
+  const Eigen::Vector3d w_C = frame.X_WC_true.linear().transpose() *
+                              (spec.stabilised ? Eigen::Vector3d(0, 0, w_W.z()) : w_W);
+  slot.renderers[camera_index]->Render(frame.X_WC_true, scene, slot.index, w_C, frame.image);
+  return frame;
+}
+
+CameraFrame World::RenderCamera(int uav_index, int camera_index) {
+  SimulatedUav& slot = uav(uav_index);
+  TALON_SIM_CHECK(camera_index >= 0 && camera_index < static_cast<int>(slot.spec.cameras.size()));
+  return Render(slot, camera_index, MakeSceneView());
+}
+
+void World::StageSensors() {
+  if (!sensors_enabled_) return;
+  const double t = time_s();
+  std::optional<SceneView> scene;
+  for (auto& slot : uavs_) {
+    for (std::size_t c = 0; c < slot->spec.cameras.size(); ++c) {
+      const CameraSpec& spec = slot->spec.cameras[c];
+      if (!Due(slot->next_frame_[c], spec.rate_hz, t, scenario_.step_s)) continue;
+      ++slot->next_frame_[c];
+      if (InDropout(scenario_.faults, slot->index, spec.name, t)) continue;
+      if (!scene) scene = MakeSceneView();
+      slot->frames.push_back(Render(*slot, static_cast<int>(c), *scene));
+      if (static_cast<int>(slot->frames.size()) > kMaxQueuedFrames) slot->frames.pop_front();
+    }
+    if (slot->depth_camera_ >= 0 &&
+        Due(slot->next_depth_, slot->spec.depth.rate_hz, t, scenario_.step_s)) {
+      ++slot->next_depth_;
+      MeasureDepth(*slot);
+    }
+  }
+}
+
+void World::MeasureDepth(SimulatedUav& slot) {
+  const DepthSensorSpec& spec = slot.spec.depth;
+  const CameraRenderer& renderer = *slot.renderers[slot.depth_camera_];
+  const Eigen::Isometry3d X_CW = renderer.spec().X_WC(slot.multirotor->X_WB()).inverse();
+  std::normal_distribution<double> unit_normal(0.0, 1.0);
+  for (const auto& balloon : balloons_) {
+    if (balloon->popped()) continue;
+    const Eigen::Vector3d p_CT = X_CW * balloon->p_WT();
+    const double radius_m = balloon->spec().radius_m();
+    const double range_m = p_CT.norm() - radius_m;
+    if (range_m < spec.min_range_m || range_m > spec.max_range_m) continue;
+    const std::optional<Eigen::Vector2d> pixel = renderer.camera().ProjectToPixel(p_CT);
+    if (!pixel || !renderer.camera().IsInImage(*pixel)) continue;
+    // Another balloon in front of this one's centre hides it.
+    bool hidden = false;
+    for (const auto& other : balloons_) {
+      if (other.get() == balloon.get() || other->popped()) continue;
+      const std::optional<double> hit =
+          RaySphere(p_CT.normalized(), X_CW * other->p_WT(), other->spec().radius_m());
+      if (hit && *hit < range_m) hidden = true;
+    }
+    if (hidden) continue;
+    const double sigma_m = spec.noise_std_m + spec.noise_per_m2 * range_m * range_m;
+    slot.depth_readings.push_back({time_s(), slot.index, *pixel,
+                                   range_m + sigma_m * unit_normal(slot.depth_noise),
+                                   balloon->spec().id});
+  }
+}
+
+}  // namespace talon::sim

@@ -1,0 +1,170 @@
+#include "sim/camera_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/seeding.hpp"
+#include "sim/world.hpp"
+#include "test_scenarios.hpp"
+
+namespace talon::sim {
+namespace {
+
+// A camera at p_WC looking along world +x, level, rolled by roll_rad about its axis.
+Eigen::Isometry3d LookEast(const Eigen::Vector3d& p_WC, double roll_rad = 0.0) {
+  Eigen::Matrix3d R_WC0;
+  R_WC0.col(0) = -Eigen::Vector3d::UnitY();  // x right
+  R_WC0.col(1) = -Eigen::Vector3d::UnitZ();  // y down
+  R_WC0.col(2) = Eigen::Vector3d::UnitX();   // z forward
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() = R_WC0 * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitZ());
+  X_WC.translation() = p_WC;
+  return X_WC;
+}
+
+bool IsSky(const cv::Vec3b& bgr) {
+  return bgr[0] > bgr[2] + 20;
+}
+
+// The first row, from the top, of column u that is not sky.
+int HorizonRow(const cv::Mat& image, int u) {
+  for (int v = 0; v < image.rows; ++v) {
+    if (!IsSky(image.at<cv::Vec3b>(v, u))) return v;
+  }
+  return image.rows;
+}
+
+TEST(CameraRenderer, HorizonIsLevelThroughThePrincipalPointForALevelCamera) {
+  ArenaSpec arena;
+  CameraRenderer renderer(CameraSpec::Forward(), arena, 1, MakeNoiseSource(1, "camera"));
+  cv::Mat image;
+  SceneView scene;
+  scene.arena = arena;
+  // Looking out of the arena eastwards from its far end between two net posts, so only sky
+  // and ground are in view.
+  renderer.Render(LookEast({99, 25, 5}), scene, -1, Eigen::Vector3d::Zero(), image);
+  ASSERT_EQ(image.cols, 640);
+  ASSERT_EQ(image.rows, 480);
+  // the horizon is 5 m / 5 km = 1 mrad below the axis: within a pixel of cy = 239.5
+  EXPECT_NEAR(HorizonRow(image, 100), 240, 1);
+  EXPECT_NEAR(HorizonRow(image, 540), 240, 1);
+  EXPECT_TRUE(IsSky(image.at<cv::Vec3b>(10, 320)));
+  EXPECT_FALSE(IsSky(image.at<cv::Vec3b>(470, 320)));
+}
+
+TEST(CameraRenderer, HorizonFollowsTheCameraRoll) {
+  ArenaSpec arena;
+  CameraRenderer renderer(CameraSpec::Forward(), arena, 1, MakeNoiseSource(1, "camera"));
+  cv::Mat image;
+  SceneView scene;
+  scene.arena = arena;
+  const double roll_rad = 0.3;
+  renderer.Render(LookEast({99, 25, 5}, roll_rad), scene, -1, Eigen::Vector3d::Zero(), image);
+  // across 400 columns the horizon climbs or falls by 400 tan(roll) pixels
+  const int left = HorizonRow(image, 120);
+  const int right = HorizonRow(image, 520);
+  EXPECT_NEAR(std::abs(right - left), 400 * std::tan(roll_rad), 3.0);
+}
+
+TEST(CameraRenderer, BalloonIsDrawnWhereTheCameraModelProjectsIt) {
+  ArenaSpec arena;
+  CameraRenderer renderer(CameraSpec::Forward(), arena, 1, MakeNoiseSource(1, "camera"));
+  SceneView scene;
+  scene.arena = arena;
+  SceneView::Balloon balloon;
+  balloon.p_WT = Eigen::Vector3d(58, 21, 3.5);
+  balloon.radius_m = 0.225;
+  balloon.colour = Colour{200, 30, 30};
+  balloon.p_W_base = Eigen::Vector3d(58, 21, 0);
+  balloon.p_W_pole_top = Eigen::Vector3d(58, 21, 3.275);
+  scene.balloons.push_back(balloon);
+  const Eigen::Isometry3d X_WC = LookEast({50, 20, 3});
+  cv::Mat image;
+  renderer.Render(X_WC, scene, -1, Eigen::Vector3d::Zero(), image);
+  const Eigen::Vector2d centre = *renderer.camera().ProjectToPixel(X_WC.inverse() * balloon.p_WT);
+  const double distance_m = (balloon.p_WT - X_WC.translation()).norm();
+  const double radius_px =
+      renderer.camera().intrinsics().fx_px * std::tan(std::asin(balloon.radius_m / distance_m));
+  auto is_red = [](const cv::Vec3b& bgr) { return bgr[2] > 80 && bgr[2] > 2 * bgr[1]; };
+  const int u0 = static_cast<int>(std::lround(centre.x()));
+  const int v0 = static_cast<int>(std::lround(centre.y()));
+  EXPECT_TRUE(is_red(image.at<cv::Vec3b>(v0, u0)));
+  // the red run through the centre row spans the silhouette's diameter
+  int red = 0;
+  for (int u = 0; u < image.cols; ++u)
+    red += is_red(image.at<cv::Vec3b>(v0, u)) ? 1 : 0;
+  EXPECT_NEAR(red, 2 * radius_px, 2.0);
+  EXPECT_FALSE(is_red(image.at<cv::Vec3b>(v0, u0 + static_cast<int>(radius_px) + 3)));
+}
+
+TEST(CameraRenderer, NoiseAndBlurChangeTheImage) {
+  ArenaSpec arena;
+  CameraSpec spec = CameraSpec::Forward();
+  SceneView scene;
+  scene.arena = arena;
+  cv::Mat clean, noisy, blurred;
+  CameraRenderer plain(spec, arena, 1, MakeNoiseSource(1, "camera"));
+  plain.Render(LookEast({50, 20, 3}), scene, -1, Eigen::Vector3d::Zero(), clean);
+  spec.noise_std = 5.0;
+  CameraRenderer with_noise(spec, arena, 1, MakeNoiseSource(1, "camera"));
+  with_noise.Render(LookEast({50, 20, 3}), scene, -1, Eigen::Vector3d::Zero(), noisy);
+  cv::Mat difference;
+  cv::absdiff(clean, noisy, difference);
+  const double mean_abs = cv::mean(difference)[0];
+  // |N(0, 5)| averages 5 sqrt(2 / pi) = 4, less where saturation clips
+  EXPECT_NEAR(mean_abs, 4.0, 1.0);
+  spec.noise_std = 0.0;
+  spec.motion_blur = true;
+  CameraRenderer with_blur(spec, arena, 1, MakeNoiseSource(1, "camera"));
+  with_blur.Render(LookEast({50, 20, 3}), scene, -1, Eigen::Vector3d(1.5, 0, 0), blurred);
+  EXPECT_GT(cv::norm(clean, blurred, cv::NORM_L1), 1000.0);
+}
+
+TEST(WorldSensors, CamerasRunAtTheirRatesWithTimestampsAndPoses) {
+  Scenario scenario = testing::HoveringUav({20, 20, 5});
+  scenario.uavs[0].cameras = {CameraSpec::Forward(), CameraSpec::Manipulator()};
+  scenario.faults.camera_dropouts.push_back({0, "forward", 0.5, 0.2});
+  World world(scenario);
+  world.StepFor(1.0);
+  const std::vector<CameraFrame> frames = world.TakeCameraFrames(0);
+  int forward = 0, manipulator = 0;
+  for (const CameraFrame& f : frames) {
+    (f.camera_name == "forward" ? forward : manipulator)++;
+    EXPECT_FALSE(f.time_s >= 0.5 && f.time_s < 0.7 && f.camera_name == "forward");
+    // the mission's pose is the estimate: near the truth, not equal to it
+    EXPECT_LT((f.X_WC.translation() - f.X_WC_true.translation()).norm(), 5.0);
+  }
+  // frames 0 .. 1 s at 30 Hz is 31 frames, 6 lost to the drop-out, 8 kept in the queue
+  EXPECT_EQ(static_cast<int>(frames.size()), World::kMaxQueuedFrames);
+  world.StepFor(0.1);
+  // (1.0, 1.1] s holds forward frames 31, 32, 33 (k / 30 s) and manipulator frame 16 (k / 15 s)
+  EXPECT_EQ(world.TakeCameraFrames(0).size(), 3u + 1u);
+  EXPECT_GT(forward + manipulator, 0);
+}
+
+TEST(WorldSensors, DepthSensorSeesBalloonsInViewAndRange) {
+  Scenario scenario = testing::HoveringUav({20, 20, 3});
+  scenario.uavs[0].cameras = {CameraSpec::Forward()};
+  scenario.uavs[0].depth.enabled = true;
+  for (const double x : {26.0, 40.0, 10.0}) {  // 6 m ahead, 20 m ahead, behind
+    BalloonSpec b;
+    b.id = static_cast<int>(scenario.balloons.size());
+    b.p_W_base = {x, 20};
+    b.height_m = 3.0;
+    scenario.balloons.push_back(b);
+  }
+  World world(scenario);
+  world.StepFor(0.5);
+  const std::vector<DepthReading> readings = world.TakeDepthReadings(0);
+  ASSERT_FALSE(readings.empty());
+  for (const DepthReading& r : readings) {
+    EXPECT_EQ(r.truth_balloon_id, 0);
+    const double truth_m = (world.balloon(0).p_WT() - world.true_state(0).p_WB).norm() - 0.225;
+    EXPECT_NEAR(r.range_m, truth_m, 0.5);
+    EXPECT_NEAR(r.pixel.x(), 319.5, 20.0);
+  }
+}
+
+}  // namespace
+}  // namespace talon::sim
