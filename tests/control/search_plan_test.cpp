@@ -7,7 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/frames/attitude.hpp"
+#include "control/safety/geofence.hpp"
 #include "control/search/coverage.hpp"
+#include "control/search/path_follower.hpp"
 #include "control/search/plan_svg.hpp"
 #include "control/search/search_camera.hpp"
 
@@ -59,6 +62,39 @@ TEST(SearchPlan, MbzircDefaultsGiveThreeLanesAndFullCoverage) {
   EXPECT_NEAR(plan.covered_fraction_search, 1.0, 1e-12);
   EXPECT_GT(plan.covered_fraction_arena, 0.8);
   EXPECT_LT(plan.covered_fraction_arena, 1.0);
+}
+
+TEST(SearchPlan, FlownThroughTheGeofenceItFinishesInsideTheNets) {
+  // given a search 0.5 m from the nets, so the follower brakes right at the fence
+  SearchPlan::Request request;
+  request.margin_m = 0.5;
+  request.clearance_m = 0.5;
+  const SearchPlan plan = SearchPlan::Make(request);
+  PathFollower follower(plan.path, request.follower);
+  Geofence::Params fence_params;
+  fence_params.area = request.arena;
+  fence_params.decel_max_m_s2 = request.follower.accel_max_m_s2;
+  const Geofence fence(fence_params);
+  UavState state;
+  state.p_WB = plan.path.p_W.front();
+  double yaw_rad = 0.0;
+  int acted = 0;
+  // when a vehicle flies the filtered commands exactly (the mission loop's order)
+  const double dt_s = 0.05;
+  for (int tick = 0; tick < 10000 && !follower.Finished(); ++tick) {
+    const auto wanted = follower.Step(state, dt_s).command;
+    const auto safe = fence.Filter(state, wanted, dt_s);
+    acted += safe.acted ? 1 : 0;
+    state.v_WB = safe.command.v_WB;
+    state.p_WB += state.v_WB * dt_s;
+    yaw_rad += safe.command.yaw_rate_rad_s * dt_s;
+    state.R_WB = Attitude{0, 0, yaw_rad}.R_WB();
+    ASSERT_TRUE(fence.Contains(state.p_WB)) << "tick " << tick;
+  }
+  // then it covers the whole path without leaving the arena
+  EXPECT_TRUE(follower.Finished());
+  EXPECT_NEAR(follower.FlownFraction(), 1.0, 1e-12);
+  RecordProperty("geofence_acted_ticks", acted);
 }
 
 TEST(SearchPlan, RejectsAltitudeOutsideTheFence) {
