@@ -11,6 +11,7 @@ class ControlNode : public TreeNode {
  public:
   using TreeNode::TreeNode;
 
+  void ReserveChildren(int count) { children_.reserve(static_cast<std::size_t>(count)); }
   void AddChild(TreeNode& child) { children_.push_back(&child); }
   const std::vector<TreeNode*>& children() const { return children_; }
   int child_count() const { return static_cast<int>(children_.size()); }

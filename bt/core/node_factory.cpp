@@ -4,7 +4,14 @@
 
 namespace talon::bt {
 
-NodeFactory::NodeFactory() { RegisterBuiltinNodes(*this); }
+NodeFactory::NodeFactory(BuiltinsTag) { RegisterBuiltinNodes(*this); }
+
+const NodeFactory::ManifestMap& NodeFactory::Builtins() {
+  static const NodeFactory builtins{BuiltinsTag{}};
+  return builtins.manifests_;
+}
+
+NodeFactory::NodeFactory() : builtins_(&Builtins()) {}
 
 void NodeFactory::RegisterManifest(NodeManifest manifest) {
   std::string id = manifest.registration_id;
@@ -19,21 +26,32 @@ bool NodeFactory::Unregister(std::string_view registration_id) {
 }
 
 const NodeManifest* NodeFactory::Find(std::string_view registration_id) const {
-  const auto found = manifests_.find(registration_id);
-  return found == manifests_.end() ? nullptr : &found->second;
+  if (const auto found = manifests_.find(registration_id); found != manifests_.end()) {
+    return &found->second;
+  }
+  if (builtins_ != nullptr) {
+    if (const auto found = builtins_->find(registration_id); found != builtins_->end()) {
+      return &found->second;
+    }
+  }
+  return nullptr;
 }
 
 std::vector<const NodeManifest*> NodeFactory::Manifests() const {
+  std::map<std::string_view, const NodeManifest*> sorted;
+  if (builtins_ != nullptr) {
+    for (const auto& [id, manifest] : *builtins_) sorted[id] = &manifest;
+  }
+  for (const auto& [id, manifest] : manifests_) sorted[id] = &manifest;
   std::vector<const NodeManifest*> all;
-  all.reserve(manifests_.size());
-  for (const auto& [id, manifest] : manifests_) all.push_back(&manifest);
+  all.reserve(sorted.size());
+  for (const auto& [id, manifest] : sorted) all.push_back(manifest);
   return all;
 }
 
 std::vector<std::string> NodeFactory::RegistrationIds() const {
   std::vector<std::string> ids;
-  ids.reserve(manifests_.size());
-  for (const auto& [id, manifest] : manifests_) ids.push_back(id);
+  for (const NodeManifest* manifest : Manifests()) ids.push_back(manifest->registration_id);
   return ids;
 }
 

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <unordered_map>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -20,14 +21,17 @@ namespace talon::bt {
 ///   factory.Register<ApproachWhileInFrame>("ApproachWhileInFrame");
 class NodeFactory {
  public:
-  /// A factory with every built-in engine node registered.
+  /// A factory with every built-in engine node registered. The built-ins are built once per
+  /// process and shared, so making a factory is cheap.
   NodeFactory();
 
   template <typename T>
   void Register(std::string registration_id);
 
-  /// Registers a manifest built by hand (types from a TreeNodesModel, stubs).
+  /// Registers a manifest built by hand (types from a TreeNodesModel, stubs). Replaces a
+  /// type of the same ID, built-ins included.
   void RegisterManifest(NodeManifest manifest);
+  /// Removes a type registered on this factory (built-ins stay).
   bool Unregister(std::string_view registration_id);
 
   const NodeManifest* Find(std::string_view registration_id) const;
@@ -40,7 +44,22 @@ class NodeFactory {
   const ScriptEnums& script_enums() const { return script_enums_; }
 
  private:
-  std::map<std::string, NodeManifest, std::less<>> manifests_;
+  struct StringHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view text) const {
+      return std::hash<std::string_view>{}(text);
+    }
+  };
+  using ManifestMap =
+      std::unordered_map<std::string, NodeManifest, StringHash, std::equal_to<>>;
+
+  /// Made once: a factory used only to hold the built-in types.
+  struct BuiltinsTag {};
+  explicit NodeFactory(BuiltinsTag);
+  static const ManifestMap& Builtins();
+
+  const ManifestMap* builtins_ = nullptr;
+  ManifestMap manifests_;
   ScriptEnums script_enums_;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bt/core/node_manifest.hpp"
 #include "bt/core/tree_node.hpp"
 
 namespace talon::bt {
@@ -53,6 +54,8 @@ class Tree {
   const std::optional<TickError>& last_error() const { return last_error_; }
   std::int64_t tick_count() const { return context_->tick(); }
   double now_s() const { return context_->now_s(); }
+  /// Nodes the last tick visited, each once, in order; filled while an observer wants it.
+  const std::vector<int>& ticked_uids() const { return context_->ticked_uids(); }
 
   const std::string& main_tree_id() const { return main_tree_id_; }
   /// The XML of the file the tree was loaded from (for the trace's header).
@@ -65,6 +68,9 @@ class Tree {
   void RecordError(TickError error);
 
   std::unique_ptr<TreeContext> context_;
+  /// Types known only from the file's TreeNodesModel; the file's document does not outlive
+  /// the load, so the tree keeps its own copies. Factory types must outlive the tree.
+  std::deque<NodeManifest> model_manifests_;
   std::deque<NodeConfig> configs_;
   std::vector<std::unique_ptr<TreeNode>> nodes_;
   std::vector<std::shared_ptr<Blackboard>> scopes_;

@@ -124,7 +124,12 @@ const NodeManifest* TreeBuilder::FindType(const XmlDocument& document, const Xml
   }
   if (const NodeManifest* manifest = factory_.Find(id)) return manifest;
   if (auto model = document_.models().find(id); model != document_.models().end()) {
-    if (model->second.kind != NodeKind::kSubTree) return &model->second;
+    if (model->second.kind != NodeKind::kSubTree) {
+      for (const NodeManifest& owned : tree_.model_manifests_) {
+        if (owned.registration_id == id) return &owned;
+      }
+      return &tree_.model_manifests_.emplace_back(model->second);
+    }
   }
   if (document_.FindTree(id) != nullptr) {
     Report(document.LocationOf(element),
@@ -312,7 +317,7 @@ std::unique_ptr<TreeNode> TreeBuilder::Instantiate(const XmlDocument& document,
     if (!options_.stub_unimplemented) {
       Report(document.LocationOf(element),
              "node type '" + manifest.registration_id +
-                 "' has no implementation in this program (declared in a TreeNodesModel at " +
+                 "' has no implementation in this program (declared in a TreeNodesModel in " +
                  manifest.declared_at.ToString() + "); run it with talon dry-run, or register it");
       return nullptr;
     }
@@ -388,14 +393,21 @@ TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElemen
 
 void TreeBuilder::BuildChildren(const XmlDocument& document, const XmlElement& element,
                                 const Scope& scope, TreeNode* parent) {
+  // Node kinds follow the base classes (NodeFactory::Register), so the casts are exact.
+  ControlNode* control = nullptr;
+  DecoratorNode* decorator = nullptr;
+  if (parent != nullptr && parent->kind() == NodeKind::kControl) {
+    control = static_cast<ControlNode*>(parent);
+    control->ReserveChildren(element.child_count);
+  } else if (parent != nullptr &&
+             (parent->kind() == NodeKind::kDecorator || parent->kind() == NodeKind::kSubTree)) {
+    decorator = static_cast<DecoratorNode*>(parent);
+  }
   document.ForEachChild(element, [&](const XmlElement& child_element) {
     TreeNode* child = BuildElement(document, child_element, scope);
-    if (parent == nullptr || child == nullptr) return;
-    if (auto* control = dynamic_cast<ControlNode*>(parent)) {
-      control->AddChild(*child);
-    } else if (auto* decorator = dynamic_cast<DecoratorNode*>(parent)) {
-      decorator->SetChild(*child);
-    }
+    if (child == nullptr) return;
+    if (control != nullptr) control->AddChild(*child);
+    if (decorator != nullptr) decorator->SetChild(*child);
   });
 }
 

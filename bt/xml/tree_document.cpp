@@ -89,7 +89,7 @@ void TreeDocument::AddFile(std::string text, std::string file_name, const NodeFa
   if (const XmlAttribute* main = document.FindAttribute(root, "main_tree_to_execute")) {
     if (is_main_file) {
       main_tree_to_execute_ = std::string(main->value);
-      main_tree_location_ = document.LocationOf(*main);
+      main_tree_offset_ = main->name_offset;
     }
   }
   std::vector<Diagnostic> problems;
@@ -187,7 +187,8 @@ void TreeDocument::ReadModel(const XmlDocument& document, const XmlElement& mode
     NodeManifest manifest;
     manifest.registration_id = id;
     manifest.kind = *kind;
-    manifest.declared_at = document.LocationOf(entry);
+    // The file only: a line number would cost a scan of the file on every load.
+    manifest.declared_at = SourceLocation{document.file(), 0, 0};
     manifest.description = std::string(entry.text);
     SetDefaultChildCounts(manifest);
     document.ForEachChild(entry, [&](const XmlElement& port_element) {
@@ -199,6 +200,9 @@ void TreeDocument::ReadModel(const XmlDocument& document, const XmlElement& mode
       } else if (port_element.name == "inout_port") {
         port.direction = PortDirection::kInOut;
       } else if (port_element.name == "MetadataFields") {
+        return;
+      } else if (port_element.name == "description") {
+        manifest.description = std::string(port_element.text);
         return;
       } else {
         problems.push_back({document.LocationOf(port_element),
@@ -246,7 +250,7 @@ const TreeDefinition& TreeDocument::MainTree(const std::string& preferred) const
   }
   if (!main_tree_to_execute_.empty()) {
     if (const TreeDefinition* tree = FindTree(main_tree_to_execute_)) return *tree;
-    throw LoadError(main_tree_location_, "main_tree_to_execute names '" + main_tree_to_execute_ +
+    throw LoadError(main.LocationOf(main_tree_offset_), "main_tree_to_execute names '" + main_tree_to_execute_ +
                                              "', but there is no BehaviorTree with that ID" +
                                              DidYouMean(main_tree_to_execute_, tree_ids_));
   }

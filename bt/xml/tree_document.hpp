@@ -50,7 +50,8 @@ class TreeDocument {
   std::vector<std::string> tree_ids_;
   std::map<std::string, NodeManifest, std::less<>> models_;
   std::string main_tree_to_execute_;
-  SourceLocation main_tree_location_;
+  /// Offset of the main_tree_to_execute attribute in the main file; located only on error.
+  std::uint32_t main_tree_offset_ = 0;
 };
 
 /// The contents of a file; throws LoadError naming the path when it cannot be read.

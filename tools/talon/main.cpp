@@ -1,1 +1,33 @@
-int main() { return 0; }
+// The `talon` command: one verb per task (check, dry-run, nodes, plan, detect, snapshot, ...).
+// Wiring only; the work is done by the libraries.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "bt/core/errors.hpp"
+#include "check_verb.hpp"
+#include "dry_run_verb.hpp"
+#include "nodes_verb.hpp"
+#include "verb_failed.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"talon: behaviour-tree missions for UAV interception"};
+  app.set_version_flag("--version", std::string("talon ") + TALON_VERSION);
+  app.require_subcommand(1);
+  talon::tools::AddCheckVerb(app);
+  talon::tools::AddDryRunVerb(app);
+  talon::tools::AddNodesVerb(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const talon::tools::VerbFailed& failed) {
+    return failed.code;
+  } catch (const talon::bt::LoadError& error) {
+    for (const auto& diagnostic : error.diagnostics()) std::cerr << diagnostic.ToString() << '\n';
+    return 1;
+  } catch (const std::exception& error) {
+    std::cerr << "talon: error: " << error.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

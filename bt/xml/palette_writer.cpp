@@ -1,0 +1,65 @@
+#include "bt/xml/palette_writer.hpp"
+
+namespace talon::bt {
+
+std::string EscapeXml(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string WritePalette(const NodeFactory& factory, bool include_builtins) {
+  const NodeFactory builtins;
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\">\n";
+  xml += "  <TreeNodesModel>\n";
+  for (const NodeManifest* manifest : factory.Manifests()) {
+    if (manifest->kind == NodeKind::kSubTree) continue;
+    const NodeManifest* builtin = builtins.Find(manifest->registration_id);
+    if (!include_builtins && builtin == manifest) continue;
+    const std::string kind(ToString(manifest->kind));
+    xml += "    <" + kind + " ID=\"" + EscapeXml(manifest->registration_id) + "\"";
+    if (manifest->ports.empty() && manifest->description.empty()) {
+      xml += "/>\n";
+      continue;
+    }
+    xml += ">\n";
+    for (const PortInfo& port : manifest->ports) {
+      xml += "      <" + std::string(ToModelElement(port.direction)) + " name=\"" +
+             EscapeXml(port.name) + "\"";
+      if (!port.type_name.empty()) xml += " type=\"" + EscapeXml(port.type_name) + "\"";
+      if (port.default_text) xml += " default=\"" + EscapeXml(*port.default_text) + "\"";
+      xml += ">" + EscapeXml(port.description) + "</" +
+             std::string(ToModelElement(port.direction)) + ">\n";
+    }
+    if (!manifest->description.empty()) {
+      // BehaviorTree.CPP's writeTreeNodesModelXML puts the description in its own element.
+      xml += "      <description>" + EscapeXml(manifest->description) + "</description>\n";
+    }
+    xml += "    </" + kind + ">\n";
+  }
+  xml += "  </TreeNodesModel>\n</root>\n";
+  return xml;
+}
+
+}  // namespace talon::bt
