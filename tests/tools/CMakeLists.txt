@@ -1,0 +1,6 @@
+talon_add_test(NAME tools_tests SOURCES talon_cli_test.cpp LIBS talon_bt)
+target_compile_definitions(tools_tests PRIVATE
+  TALON_EXECUTABLE="$<TARGET_FILE:talon>"
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
+add_dependencies(tools_tests talon)

@@ -1,0 +1,136 @@
+// Runs the `talon` executable as a user would and checks its output and exit codes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult Talon(const std::string& arguments) {
+  const std::string command = std::string(TALON_EXECUTABLE) + " " + arguments + " 2>&1";
+  CommandResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t read = 0;
+  while ((read = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+    run.output.append(buffer.data(), read);
+  }
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string Data(const std::string& name) { return std::string(TALON_TOOLS_TEST_DATA) + "/" + name; }
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("talon_cli_test_" + name)).string();
+}
+
+TEST(TalonCheck, AcceptsEveryShippedTree) {
+  const CommandResult run = Talon("check " + std::string(TALON_TREES_DIR) + "/*.xml");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("valid"), std::string::npos);
+}
+
+TEST(TalonCheck, ReportsEachProblemAsFileLineColumnAndExitsOne) {
+  const CommandResult run = Talon("check " + Data("typo_tree.xml"));
+  EXPECT_EQ(run.exit_code, 1);
+  // The unknown type at line 4, column 7, with the nearest valid name.
+  EXPECT_NE(run.output.find("typo_tree.xml:4:7: error: unknown node type 'AlwaysSucess'; did you "
+                            "mean 'AlwaysSuccess'?"),
+            std::string::npos)
+      << run.output;
+  // The script error points inside the script, at the end where an operand is missing.
+  EXPECT_NE(run.output.find("typo_tree.xml:5:"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("script syntax error"), std::string::npos) << run.output;
+}
+
+TEST(TalonCheck, UsesAPaletteForNodeTypesOfOtherPlugins) {
+  EXPECT_EQ(Talon("check " + Data("plugin_tree.xml")).exit_code, 1);
+  const CommandResult run = Talon("check " + Data("plugin_tree.xml") + " --palette " +
+                        Data("gripper_palette.xml"));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST(TalonCheck, SaysWhenAFileCannotBeRead) {
+  const CommandResult run = Talon("check " + Data("no_such_tree.xml"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("no_such_tree.xml: error: cannot open the file"), std::string::npos)
+      << run.output;
+}
+
+TEST(TalonDryRun, PrintsTheTreeWithStatusMarksAfterEachTick) {
+  const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
+                        "/mbzirc_single.xml --ticks 3 --stub BalloonInView=FAILURE");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("tick 3"), std::string::npos);
+  EXPECT_NE(run.output.find("[*] Sequence 'mission'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("[✓] Script 'init'"), std::string::npos) << run.output;
+}
+
+TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
+  const std::string trace = TempPath("trace.jsonl");
+  const std::string ticks = TempPath("ticks.jsonl");
+  const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
+                        "/mbzirc_single.xml --ticks 5 --quiet --trace " + trace + " --tick-log " +
+                        ticks + " --bb popped");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream trace_file(trace);
+  std::string line;
+  ASSERT_TRUE(std::getline(trace_file, line));
+  const nlohmann::json header = nlohmann::json::parse(line);
+  EXPECT_EQ(header["format"], "talon-trace");
+  EXPECT_EQ(header["version"], 1);
+  EXPECT_EQ(header["nodes"][0]["uid"], 1);
+  int tick_lines = 0;
+  while (std::getline(trace_file, line)) tick_lines += nlohmann::json::parse(line)["type"] == "tick";
+  EXPECT_EQ(tick_lines, 5);
+  std::ifstream ticks_file(ticks);
+  ASSERT_TRUE(std::getline(ticks_file, line));
+  const nlohmann::json first = nlohmann::json::parse(line);
+  EXPECT_EQ(first["tick"], 1);
+  EXPECT_EQ(first["bb"]["popped"], 0);
+}
+
+TEST(TalonDryRun, RejectsABadStubAndAnUnwritableOutput) {
+  EXPECT_EQ(Talon("dry-run " + std::string(TALON_TREES_DIR) + "/mbzirc_single.xml --stub Bad")
+                .exit_code,
+            2);
+  const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
+                        "/mbzirc_single.xml --trace /nonexistent/dir/trace.jsonl");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("cannot write the trace"), std::string::npos) << run.output;
+}
+
+TEST(TalonNodes, ListsPortsAndWritesAPaletteThatLoadsBack) {
+  const CommandResult list = Talon("nodes RetryUntilSuccessful");
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.output.find("in num_attempts: int"), std::string::npos) << list.output;
+  const std::string palette = TempPath("palette.xml");
+  ASSERT_EQ(Talon("nodes --include-builtins --palette " + palette).exit_code, 0);
+  std::ifstream file(palette);
+  std::stringstream text;
+  text << file.rdbuf();
+  EXPECT_NE(text.str().find("<Decorator ID=\"RetryUntilSuccessful\">"), std::string::npos);
+  EXPECT_EQ(Talon("check " + Data("plugin_tree.xml") + " --palette " + palette).exit_code, 1);
+}
+
+TEST(TalonNodes, SuggestsTheNearestTypeForATypo) {
+  const CommandResult run = Talon("nodes Sequense");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("did you mean 'Sequence'?"), std::string::npos) << run.output;
+}
+
+}  // namespace
