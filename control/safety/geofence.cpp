@@ -1,7 +1,6 @@
 #include "control/safety/geofence.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "control/common/require.hpp"
@@ -84,6 +83,51 @@ Eigen::Vector3d Geofence::CapTowardWalls(const Eigen::Vector3d& p_WB,
   return v;
 }
 
+namespace {
+
+// The margin keeps an answer safe when the caller recomputes the step in a different order of
+// floating-point operations; the bisection in Filter ends right at the boundary.
+constexpr double kMargin_m = 1e-6;
+
+// v moved toward wanted by at most budget: what the vehicle flies next period.
+Eigen::Vector3d Reachable(const Eigen::Vector3d& v, const Eigen::Vector3d& wanted, double budget) {
+  Eigen::Vector3d change = wanted - v;
+  if (change.norm() > budget) change *= budget / change.norm();
+  return v + change;
+}
+
+}  // namespace
+
+bool Geofence::SafeAfterStep(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_next,
+                             double dt_s) const {
+  return IsSafeWithin(p_WB + v_next * dt_s, v_next, kMargin_m);
+}
+
+std::string Geofence::OutsideWalls(const Eigen::Vector3d& p_WB, Eigen::Vector3d& v_return) const {
+  std::string names;
+  v_return.setZero();
+  for (size_t i = 0; i < walls_.size(); ++i) {
+    if (walls_[i].offset_m - walls_[i].outward_W.dot(p_WB) >= 0.0) continue;
+    v_return -= params_.return_speed_m_s * walls_[i].outward_W;
+    names += (names.empty() ? "outside: " : ", ") + WallName(i);
+  }
+  return names;
+}
+
+std::string Geofence::LimitingWalls(const Eigen::Vector3d& p_next,
+                                    const Eigen::Vector3d& v_next) const {
+  std::string names;
+  const double stop_factor_s =
+      params_.reaction_time_s + v_next.norm() / (2.0 * params_.decel_max_m_s2);
+  for (size_t i = 0; i < walls_.size(); ++i) {
+    const double distance_m = walls_[i].offset_m - walls_[i].outward_W.dot(p_next);
+    if (walls_[i].outward_W.dot(v_next) * stop_factor_s > distance_m) {
+      names += (names.empty() ? "braking for " : ", ") + WallName(i);
+    }
+  }
+  return names;
+}
+
 Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& command,
                                   double dt_s) const {
   const Eigen::Vector3d& p = state.p_WB;
@@ -97,54 +141,24 @@ Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& 
   Result result;
   result.command = command;
   const double budget = params_.decel_max_m_s2 * dt_s;
-  const auto reachable = [&](const Eigen::Vector3d& wanted) -> Eigen::Vector3d {
-    Eigen::Vector3d change = wanted - v;
-    if (change.norm() > budget) change *= budget / change.norm();
-    return v + change;
-  };
-  // The margin keeps the answer safe when the caller recomputes the step in a different
-  // order of floating-point operations; the bisection below ends right at the boundary.
-  constexpr double kMargin_m = 1e-6;
-  const auto safe_after_step = [&](const Eigen::Vector3d& v_next) {
-    return IsSafeWithin(p + v_next * dt_s, v_next, kMargin_m);
-  };
 
-  std::ostringstream reason;
   Eigen::Vector3d v_return = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < walls_.size(); ++i) {
-    if (walls_[i].offset_m - walls_[i].outward_W.dot(p) < 0.0) {
-      v_return -= params_.return_speed_m_s * walls_[i].outward_W;
-      reason << (result.outside ? ", " : "outside: ") << WallName(i);
-      result.outside = true;
-    }
-  }
-  if (result.outside) {
-    result.command.v_WB = reachable(v_return);
+  result.reason = OutsideWalls(p, v_return);
+  if (!result.reason.empty()) {
+    result.outside = true;
     result.acted = true;
-    result.reason = reason.str();
+    result.command.v_WB = Reachable(v, v_return, budget);
     return result;
   }
 
   // What the vehicle would fly next period if we let the command through.
-  const Eigen::Vector3d v_next = reachable(command.v_WB);
-  if (safe_after_step(v_next)) return result;
-
+  const Eigen::Vector3d v_next = Reachable(v, command.v_WB, budget);
+  if (SafeAfterStep(p, v_next, dt_s)) return result;
   result.acted = true;
-  const char* separator = "braking for ";
-  const Eigen::Vector3d p_next = p + v_next * dt_s;
-  const double stop_factor_s =
-      params_.reaction_time_s + v_next.norm() / (2.0 * params_.decel_max_m_s2);
-  for (size_t i = 0; i < walls_.size(); ++i) {
-    const double distance_m = walls_[i].offset_m - walls_[i].outward_W.dot(p_next);
-    if (walls_[i].outward_W.dot(v_next) * stop_factor_s > distance_m) {
-      reason << separator << WallName(i);
-      separator = ", ";
-    }
-  }
-  result.reason = reason.str();
+  result.reason = LimitingWalls(p + v_next * dt_s, v_next);
 
-  const Eigen::Vector3d v_capped = reachable(CapTowardWalls(p, command.v_WB));
-  if (safe_after_step(v_capped)) {
+  const Eigen::Vector3d v_capped = Reachable(v, CapTowardWalls(p, command.v_WB), budget);
+  if (SafeAfterStep(p, v_capped, dt_s)) {
     result.command.v_WB = v_capped;
     return result;
   }
@@ -154,7 +168,7 @@ Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& 
   const double speed = v.norm();
   const Eigen::Vector3d v_brake =
       speed > budget ? Eigen::Vector3d(v * (1.0 - budget / speed)) : Eigen::Vector3d::Zero();
-  if (!safe_after_step(v_brake)) {
+  if (!SafeAfterStep(p, v_brake, dt_s)) {
     // Only from a state that was not safe, or within the margin of it (a jump in the
     // estimate, a gust): brake as hard as allowed.
     result.command.v_WB = v_brake;
@@ -165,7 +179,7 @@ Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& 
   double hi = 1.0;
   for (int i = 0; i < 30; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (safe_after_step(v_brake + mid * (v_capped - v_brake)) ? lo : hi) = mid;
+    (SafeAfterStep(p, v_brake + mid * (v_capped - v_brake), dt_s) ? lo : hi) = mid;
   }
   result.command.v_WB = v_brake + lo * (v_capped - v_brake);
   return result;

@@ -77,6 +77,12 @@ class Geofence {
   std::string WallName(size_t index) const;
   bool IsSafeWithin(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB,
                     double margin_m) const;
+  bool SafeAfterStep(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_next, double dt_s) const;
+  /// Names of the walls p_WB is outside of ("outside: edge 1, floor"), empty when inside;
+  /// sets v_return to return_speed_m_s inward across each.
+  std::string OutsideWalls(const Eigen::Vector3d& p_WB, Eigen::Vector3d& v_return) const;
+  /// Names of the walls the stop from (p_next, v_next) would cross ("braking for edge 2").
+  std::string LimitingWalls(const Eigen::Vector3d& p_next, const Eigen::Vector3d& v_next) const;
   /// The command with its speed toward each wall cut to MaxSpeedToward_m_s.
   Eigen::Vector3d CapTowardWalls(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB) const;
 
