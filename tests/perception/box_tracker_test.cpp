@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "perception/detection/colour_and_shape_detector.hpp"
+#include "perception/metrics/mot_metrics.hpp"
 #include "sphere_scene.hpp"
 
 namespace talon::perception {
@@ -164,6 +165,41 @@ TEST(BoxTracker, CrossingTestCatchesATrackerWithoutVelocity) {
   params.kalman.centre_accel_std_px_s2 = 1e-3;
   params.kalman.centre_measurement_std_px = 1e-3;
   EXPECT_GT(IdSwitchesOfCrossingBalloons(params, 0.25), 0);
+}
+
+TEST(BoxTracker, ScoresPerfectMotMetricsOnSwayingBalloonsFromRenderedFrames) {
+  // given three balloons swaying out of phase, 6 to 12 m away, rendered at 10 Hz
+  const PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2));
+  ColourAndShapeDetector detector(ColourAndShapeDetectorParams::ForColours({"red"}));
+  BoxTracker tracker(BoxTrackerParams{});
+  std::vector<MotFrame> frames;
+  for (int frame = 0; frame < 30; ++frame) {
+    const double t = 0.1 * frame;
+    std::vector<SceneBalloon> scene;
+    MotFrame mot;
+    for (int i = 0; i < 3; ++i) {
+      const double sway_m = 0.5 * std::sin(2 * kPi * 0.4 * t + 2.0 * i);
+      const Eigen::Vector3d p_CT(-2.0 + 2.0 * i + sway_m, 0.3 * (i - 1), 6.0 + 3.0 * i);
+      scene.push_back({p_CT, 0.225, kRedBgr});
+      mot.truth.push_back({i, testing::TrueSphereBox(camera, p_CT, 0.225), 0});
+    }
+    SceneOptions options;
+    options.seed = frame + 1;
+    // when tracked, reporting confirmed tracks only
+    for (const BoxTrack& track :
+         tracker.Step(detector.Detect(RenderScene(camera, scene, options)), 0.1)) {
+      if (track.confirmed) mot.hypotheses.push_back({track.id, track.box_px, 0});
+    }
+    frames.push_back(std::move(mot));
+  }
+  const MotMetrics metrics = EvaluateMot(frames);
+  // then only the first two frames (before confirmation) are missed, and ids never switch
+  EXPECT_EQ(metrics.id_switches, 0);
+  EXPECT_EQ(metrics.false_positives, 0);
+  EXPECT_EQ(metrics.misses, 2 * 3);
+  EXPECT_GE(metrics.mota, 0.93);
+  EXPECT_GE(metrics.idf1, 0.96);
+  EXPECT_GE(metrics.motp, 0.8);
 }
 
 TEST(BoxTracker, ConfirmsAfterMinHitsConsecutiveMatchesAndDeletesAfterMaxAge) {

@@ -84,6 +84,20 @@ INSTANTIATE_TEST_SUITE_P(
                       ColourCase{"white_ground", kWhiteBgr, 2, Background::kGround}),
     [](const ::testing::TestParamInfo<ColourCase>& info) { return std::string(info.param.name); });
 
+TEST(ColourAndShapeDetector, FindsSmallFarBalloons) {
+  // 30 m away a 0.45 m balloon spans under 5 px at 640x480 and 90 degrees.
+  const PinholeCamera camera = Camera640();
+  auto detector = AllColours();
+  for (const cv::Vec3d& colour : {kRedBgr, kGreenBgr, kWhiteBgr}) {
+    const Eigen::Vector3d p_CT = PointOffAxis(30.0, 10 * kDeg, 2.0);
+    SceneOptions options;
+    options.background = colour == kWhiteBgr ? Background::kGround : Background::kSky;
+    const auto detections = detector.Detect(RenderScene(camera, {{p_CT, 0.225, colour}}, options));
+    ASSERT_EQ(detections.size(), 1u) << colour;
+    EXPECT_LE(MaxEdgeError(detections[0].box_px, TrueSphereBox(camera, p_CT, 0.225)), 2.0);
+  }
+}
+
 TEST(ColourAndShapeDetector, FindsNothingInPlainSkyOrGround) {
   const PinholeCamera camera = Camera640();
   auto detector = AllColours();
