@@ -43,6 +43,14 @@ NodeStatus Tree::TickOnce(double now_s) {
   return status;
 }
 
+NodeConfig& Tree::NewConfig() {
+  if (configs_in_last_chunk_ == kConfigChunk) {
+    config_chunks_.push_back(std::make_unique<NodeConfig[]>(kConfigChunk));
+    configs_in_last_chunk_ = 0;
+  }
+  return config_chunks_.back()[configs_in_last_chunk_++];
+}
+
 void Tree::RecordError(TickError error) {
   for (TreeObserver* observer : context_->observers()) observer->OnError(error, now_s());
   last_error_ = std::move(error);

@@ -59,7 +59,7 @@ class Tree {
 
   const std::string& main_tree_id() const { return main_tree_id_; }
   /// The XML of the file the tree was loaded from (for the trace's header).
-  const std::string& source_xml() const { return source_xml_; }
+  const std::string& source_xml() const { return *source_xml_; }
   const std::string& source_file() const { return source_file_; }
 
  private:
@@ -71,13 +71,17 @@ class Tree {
   /// Types known only from the file's TreeNodesModel; the file's document does not outlive
   /// the load, so the tree keeps its own copies. Factory types must outlive the tree.
   std::deque<NodeManifest> model_manifests_;
-  std::deque<NodeConfig> configs_;
+  /// Node configs in chunks of kConfigChunk: stable addresses, few allocations.
+  static constexpr int kConfigChunk = 64;
+  NodeConfig& NewConfig();
+  std::vector<std::unique_ptr<NodeConfig[]>> config_chunks_;
+  int configs_in_last_chunk_ = kConfigChunk;
   std::vector<std::unique_ptr<TreeNode>> nodes_;
   std::vector<std::shared_ptr<Blackboard>> scopes_;
   std::vector<SubtreeInstance> subtrees_;
   std::optional<TickError> last_error_;
   std::string main_tree_id_;
-  std::string source_xml_;
+  std::shared_ptr<const std::string> source_xml_ = std::make_shared<const std::string>();
   std::string source_file_;
   bool ticked_once_ = false;
 };

@@ -79,7 +79,7 @@ void TreeBuilder::Report(SourceLocation location, std::string message) {
 
 void TreeBuilder::BuildTree(const TreeDefinition& main) {
   tree_.main_tree_id_ = main.id;
-  tree_.source_xml_ = main.document->text();
+  tree_.source_xml_ = main.document->shared_text();
   tree_.source_file_ = main.document->file();
   auto root_blackboard = Blackboard::Create();
   tree_.scopes_.push_back(root_blackboard);
@@ -106,7 +106,7 @@ const XmlElement* TreeBuilder::SingleRootOf(const TreeDefinition& definition) {
 }
 
 const NodeManifest* TreeBuilder::FindType(const XmlDocument& document, const XmlElement& element,
-                                          std::string& id,
+                                          std::string_view& id,
                                           std::optional<NodeKind>& explicit_kind) {
   const bool is_explicit = std::find(std::begin(kExplicitElements), std::end(kExplicitElements),
                                      element.name) != std::end(kExplicitElements);
@@ -118,11 +118,18 @@ const NodeManifest* TreeBuilder::FindType(const XmlDocument& document, const Xml
              "<" + std::string(element.name) + "> needs an ID attribute naming the node type");
       return nullptr;
     }
-    id = std::string(id_attribute->value);
+    id = id_attribute->value;
   } else {
-    id = std::string(element.name);
+    id = element.name;
   }
-  if (const NodeManifest* manifest = factory_.Find(id)) return manifest;
+  // A tree uses few distinct types many times: remember them instead of hashing each use.
+  for (const auto& [known_id, known] : type_cache_) {
+    if (known_id == id) return known;
+  }
+  if (const NodeManifest* manifest = factory_.Find(id)) {
+    type_cache_.emplace_back(id, manifest);
+    return manifest;
+  }
   if (auto model = document_.models().find(id); model != document_.models().end()) {
     if (model->second.kind != NodeKind::kSubTree) {
       for (const NodeManifest& owned : tree_.model_manifests_) {
@@ -133,20 +140,21 @@ const NodeManifest* TreeBuilder::FindType(const XmlDocument& document, const Xml
   }
   if (document_.FindTree(id) != nullptr) {
     Report(document.LocationOf(element),
-           "'" + id + "' is a BehaviorTree, not a node type; use <SubTree ID=\"" + id + "\"/>");
+           "'" + std::string(id) + "' is a BehaviorTree, not a node type; use <SubTree ID=\"" +
+               std::string(id) + "\"/>");
     return nullptr;
   }
   std::vector<std::string> candidates = factory_.RegistrationIds();
   for (const auto& [model_id, model] : document_.models()) candidates.push_back(model_id);
-  Report(document.LocationOf(element),
-         "unknown node type '" + id + "'" + DidYouMean(id, candidates));
+  Report(document.LocationOf(element), "unknown node type '" + std::string(id) + "'" +
+                                           DidYouMean(std::string(id), candidates));
   return nullptr;
 }
 
 NodeConfig& TreeBuilder::NewConfig(const XmlDocument& document, const XmlElement& element,
                                    const NodeManifest& manifest, const Scope& scope,
                                    std::string& name) {
-  NodeConfig& config = tree_.configs_.emplace_back();
+  NodeConfig& config = tree_.NewConfig();
   config.uid = next_uid_++;
   config.manifest = &manifest;
   config.kind = manifest.kind;
@@ -156,7 +164,8 @@ NodeConfig& TreeBuilder::NewConfig(const XmlDocument& document, const XmlElement
   const XmlAttribute* name_attribute = document.FindAttribute(element, "name");
   if (name_attribute != nullptr) {
     name = std::string(name_attribute->value);
-    config.path = scope.prefix + name;
+    config.path.reserve(scope.prefix.size() + name.size());
+    config.path.append(scope.prefix).append(name);
   } else {
     // BehaviorTree.CPP's convention for unnamed nodes: the type, and the uid for uniqueness.
     name = manifest.registration_id;
@@ -284,7 +293,7 @@ void TreeBuilder::CompileConditions(const XmlDocument& document, const XmlElemen
 }
 
 bool TreeBuilder::CheckChildCount(const XmlDocument& document, const XmlElement& element,
-                                  const NodeManifest& manifest, const std::string& id) {
+                                  const NodeManifest& manifest, std::string_view id) {
   const int count = element.child_count;
   const int low = manifest.min_children;
   const int high = manifest.max_children;
@@ -299,14 +308,15 @@ bool TreeBuilder::CheckChildCount(const XmlDocument& document, const XmlElement&
   } else {
     expected = "takes " + std::to_string(low) + " to " + ChildCountText(high);
   }
-  Report(document.LocationOf(element), id + " " + expected + ", has " + std::to_string(count));
+  Report(document.LocationOf(element),
+         std::string(id) + " " + expected + ", has " + std::to_string(count));
   return false;
 }
 
 std::unique_ptr<TreeNode> TreeBuilder::Instantiate(const XmlDocument& document,
                                                    const XmlElement& element,
                                                    const NodeManifest& manifest,
-                                                   const NodeConfig& config, std::string name) {
+                                                   const NodeConfig& config, std::string&& name) {
   const auto stub = options_.stubs.find(manifest.registration_id);
   const bool is_leaf = manifest.kind == NodeKind::kAction || manifest.kind == NodeKind::kCondition;
   try {
@@ -355,7 +365,7 @@ std::unique_ptr<TreeNode> TreeBuilder::Instantiate(const XmlDocument& document,
 TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElement& element,
                                     const Scope& scope) {
   if (element.name == "SubTree") return BuildSubTree(document, element, scope);
-  std::string id;
+  std::string_view id;
   std::optional<NodeKind> explicit_kind;
   const NodeManifest* manifest = FindType(document, element, id, explicit_kind);
   if (manifest == nullptr) {
@@ -363,11 +373,12 @@ TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElemen
     return nullptr;
   }
   if (explicit_kind && *explicit_kind != manifest->kind) {
-    Report(document.LocationOf(element), "'" + id + "' is a " +
+    const std::string type(id);
+    Report(document.LocationOf(element), "'" + type + "' is a " +
                                              std::string(ToString(manifest->kind)) + ", not a " +
                                              std::string(ToString(*explicit_kind)) + "; write <" +
                                              std::string(ToString(manifest->kind)) + " ID=\"" +
-                                             id + "\"> or <" + id + ">");
+                                             type + "\"> or <" + type + ">");
   }
   std::string name;
   NodeConfig& config = NewConfig(document, element, *manifest, scope, name);
@@ -377,7 +388,8 @@ TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElemen
   const std::size_t errors_before = diagnostics_.size();
   // Instantiated even after earlier problems, so that `talon check` also reports what the
   // node's constructor finds (a syntax error in a Script's code).
-  std::unique_ptr<TreeNode> node = Instantiate(document, element, *manifest, config, name);
+  std::unique_ptr<TreeNode> node =
+      Instantiate(document, element, *manifest, config, std::move(name));
   TreeNode* raw = node.get();
   if (node) tree_.nodes_.push_back(std::move(node));
   BuildChildren(document, element, scope, children_ok ? raw : nullptr);
@@ -385,7 +397,8 @@ TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElemen
     try {
       raw->Validate();
     } catch (const std::exception& error) {
-      Report(document.LocationOf(element), id + " '" + name + "': " + error.what());
+      Report(document.LocationOf(element),
+             std::string(id) + " '" + raw->name() + "': " + error.what());
     }
   }
   return raw;

@@ -37,7 +37,7 @@ class TreeBuilder {
                          const Scope& scope);
   const XmlElement* SingleRootOf(const TreeDefinition& definition);
   const NodeManifest* FindType(const XmlDocument& document, const XmlElement& element,
-                               std::string& id, std::optional<NodeKind>& explicit_kind);
+                               std::string_view& id, std::optional<NodeKind>& explicit_kind);
   NodeConfig& NewConfig(const XmlDocument& document, const XmlElement& element,
                         const NodeManifest& manifest, const Scope& scope, std::string& name);
   void BindPorts(const XmlDocument& document, const XmlElement& element,
@@ -49,10 +49,10 @@ class TreeBuilder {
   void RemapSubTreePorts(const XmlDocument& document, const XmlElement& element,
                          const std::string& tree_id, const Scope& parent, Blackboard& child);
   bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
-                       const NodeManifest& manifest, const std::string& id);
+                       const NodeManifest& manifest, std::string_view id);
   std::unique_ptr<TreeNode> Instantiate(const XmlDocument& document, const XmlElement& element,
                                         const NodeManifest& manifest, const NodeConfig& config,
-                                        std::string name);
+                                        std::string&& name);
   void BuildChildren(const XmlDocument& document, const XmlElement& element, const Scope& scope,
                      TreeNode* parent);
   void Report(SourceLocation location, std::string message);
@@ -63,6 +63,7 @@ class TreeBuilder {
   Tree tree_;
   std::vector<std::string> subtree_stack_;
   std::vector<Diagnostic> diagnostics_;
+  std::vector<std::pair<std::string_view, const NodeManifest*>> type_cache_;
   int next_uid_ = 1;
 };
 

@@ -58,7 +58,7 @@ void AppendUtf8(std::string& out, std::uint32_t code) {
 class XmlParser {
  public:
   explicit XmlParser(XmlDocument& document)
-      : document_(document), text_(document.text_), size_(text_.size()) {}
+      : document_(document), text_(*document.text_), size_(text_.size()) {}
 
   void Run() {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") position_ = 3;
@@ -212,7 +212,6 @@ class XmlParser {
     struct Open {
       int index;
       int last_child;
-      std::size_t text_start;
       std::string text;
     };
     std::vector<Open> stack;
@@ -242,7 +241,7 @@ class XmlParser {
         return;
       }
       ++position_;  // '>'
-      stack.push_back(Open{index, -1, position_, {}});
+      stack.push_back(Open{index, -1, {}});
     };
 
     open_element();
@@ -299,10 +298,10 @@ class XmlParser {
 
 XmlDocument XmlDocument::Parse(std::string text, std::string file_name) {
   XmlDocument document;
-  document.text_ = std::move(text);
+  document.text_ = std::make_shared<const std::string>(std::move(text));
   document.file_ = std::move(file_name);
-  document.elements_.reserve(document.text_.size() / 40 + 4);
-  document.attributes_.reserve(document.text_.size() / 40 + 4);
+  document.elements_.reserve(document.text_->size() / 40 + 4);
+  document.attributes_.reserve(document.text_->size() / 40 + 4);
   XmlParser(document).Run();
   return document;
 }
@@ -316,10 +315,11 @@ const XmlAttribute* XmlDocument::FindAttribute(const XmlElement& element,
 }
 
 SourceLocation XmlDocument::LocationOf(std::uint32_t offset) const {
+  const std::string& text = *text_;
   if (line_starts_.empty()) {
     line_starts_.push_back(0);
-    for (std::size_t i = 0; i < text_.size(); ++i) {
-      if (text_[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
     }
   }
   const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
@@ -331,10 +331,11 @@ SourceLocation XmlDocument::LocationOf(std::uint32_t offset) const {
 SourceLocation XmlDocument::LocationInValue(const XmlAttribute& attribute,
                                             int column_in_value) const {
   // Walk the raw text so that an entity (&amp;) counts as the one character it stands for.
+  const std::string& text = *text_;
   std::size_t raw = attribute.value_offset;
-  for (int decoded = 1; decoded < column_in_value && raw < text_.size(); ++decoded) {
-    if (text_[raw] == '&') {
-      const std::size_t semicolon = text_.find(';', raw);
+  for (int decoded = 1; decoded < column_in_value && raw < text.size(); ++decoded) {
+    if (text[raw] == '&') {
+      const std::size_t semicolon = text.find(';', raw);
       raw = semicolon == std::string::npos ? raw + 1 : semicolon + 1;
     } else {
       ++raw;

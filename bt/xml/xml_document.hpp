@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -72,13 +73,15 @@ class XmlDocument {
   SourceLocation LocationInValue(const XmlAttribute& attribute, int column_in_value) const;
 
   const std::string& file() const { return file_; }
-  const std::string& text() const { return text_; }
+  const std::string& text() const { return *text_; }
+  /// The text, shared with whoever keeps it longer than the document (the tree's trace header).
+  const std::shared_ptr<const std::string>& shared_text() const { return text_; }
 
  private:
   XmlDocument() = default;
   friend class XmlParser;
 
-  std::string text_;
+  std::shared_ptr<const std::string> text_;
   std::string file_;
   std::vector<XmlElement> elements_;
   std::vector<XmlAttribute> attributes_;

@@ -8,6 +8,7 @@
 
 #include "bench_leaves.hpp"
 #include "bt/xml/tree_loader.hpp"
+#include "bt/xml/xml_document.hpp"
 
 namespace talon::bench {
 namespace {
@@ -122,6 +123,26 @@ void ParseCreate(benchmark::State& state, const std::string& name) {
 // BT.CPP 4.10: 528 us.
 void tree200_parse_create(benchmark::State& state) { ParseCreate(state, "tree200.xml"); }
 BENCHMARK(tree200_parse_create);
+
+// Breakdown of tree200_parse_create: the XML parse alone (tinyxml2 takes 45 us here).
+void tree200_xml_parse(benchmark::State& state) {
+  const std::string text = ReadTree("tree200.xml");
+  for (auto _ : state) {
+    bt::XmlDocument document = bt::XmlDocument::Parse(text, "tree200.xml");
+    benchmark::DoNotOptimize(&document.root());
+  }
+}
+BENCHMARK(tree200_xml_parse);
+
+// Breakdown of tree200_parse_create: a fresh factory with the leaves registered.
+void factory_create(benchmark::State& state) {
+  for (auto _ : state) {
+    bt::NodeFactory factory;
+    RegisterBenchLeaves(factory);
+    benchmark::DoNotOptimize(factory.Find("SuccessAction"));
+  }
+}
+BENCHMARK(factory_create);
 
 // BT.CPP 4.10: 52 us.
 void tree200_tick(benchmark::State& state) {
