@@ -21,6 +21,7 @@ add_library(talon_sim
   scenario_uav_reader.cpp
   seeding.cpp
   sim_event.cpp
+  snapshot.cpp
   state_estimator.cpp
   wind_field.cpp
   world.cpp

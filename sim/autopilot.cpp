@@ -46,6 +46,7 @@ Autopilot::Autopilot(const MultirotorParams& vehicle, const AutopilotParams& par
     allocation(3, i) = -vehicle.RotorSpin(i) * moment_per_thrust_m;
   }
   allocation_pinv_ = allocation.completeOrthogonalDecomposition().pseudoInverse();
+  rotor_thrust_N_.setZero(vehicle.rotor_count);
 }
 
 void Autopilot::Reset(const MultirotorState& state) {
@@ -148,10 +149,10 @@ Eigen::Vector3d Autopilot::DesiredBodyRates_B(const MultirotorState& state,
 
 void Autopilot::Mix(double thrust_N, const Eigen::Vector3d& tau_B) {
   const Eigen::Vector4d wrench(thrust_N, tau_B.x(), tau_B.y(), tau_B.z());
-  const Eigen::VectorXd rotor_thrust_N = allocation_pinv_ * wrench;
+  rotor_thrust_N_.noalias() = allocation_pinv_ * wrench;
   const double max_thrust_N = vehicle_.MaxTotalThrust_N() / vehicle_.rotor_count;
   for (int i = 0; i < vehicle_.rotor_count; ++i) {
-    const double t_N = std::clamp(rotor_thrust_N(i), 0.0, max_thrust_N);
+    const double t_N = std::clamp(rotor_thrust_N_(i), 0.0, max_thrust_N);
     rotor_command_radps_[i] = std::sqrt(t_N / vehicle_.thrust_coefficient_N_per_radps2);
   }
 }

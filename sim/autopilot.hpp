@@ -58,6 +58,7 @@ class Autopilot {
   AutopilotParams params_;
   /// Maps [thrust, tau_x, tau_y, tau_z] to per-rotor thrusts.
   Eigen::MatrixXd allocation_pinv_;
+  Eigen::VectorXd rotor_thrust_N_;
   Eigen::Vector3d v_ref_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_ref_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d integral_W_ = Eigen::Vector3d::Zero();

@@ -128,11 +128,23 @@ void CameraRenderer::DrawSegment_W(const Eigen::Isometry3d& X_CW, const Eigen::V
   if (a.z() < kNear_m && b.z() < kNear_m) return;
   if (a.z() < kNear_m) a = b + (a - b) * ((b.z() - kNear_m) / (b.z() - a.z()));
   if (b.z() < kNear_m) b = a + (b - a) * ((a.z() - kNear_m) / (a.z() - b.z()));
-  const double nearest_m = std::min(a.z(), b.z());
-  const int thickness = std::clamp(
-      static_cast<int>(std::lround(camera_.intrinsics().fx_px * width_m / nearest_m)), 1, 200);
-  cv::line(image, ToFixed(*camera_.ProjectToPixel(a)), ToFixed(*camera_.ProjectToPixel(b)), colour,
-           thickness, cv::LINE_8, kShift);
+  if (a.z() > b.z()) std::swap(a, b);
+  // A segment receding from the camera (a rope along the net) narrows with depth: draw it in
+  // pieces over which the depth grows by at most half, each as wide as its near end.
+  constexpr double kDepthGrowth = 1.5;
+  constexpr int kMaxThickness_px = 60;
+  const double fx = camera_.intrinsics().fx_px;
+  while (true) {
+    const bool last = b.z() <= kDepthGrowth * a.z();
+    const Eigen::Vector3d end =
+        last ? b : a + (b - a) * ((kDepthGrowth * a.z() - a.z()) / (b.z() - a.z()));
+    const int thickness =
+        std::clamp(static_cast<int>(std::lround(fx * width_m / a.z())), 1, kMaxThickness_px);
+    cv::line(image, ToFixed(*camera_.ProjectToPixel(a)), ToFixed(*camera_.ProjectToPixel(end)),
+             colour, thickness, cv::LINE_8, kShift);
+    if (last) return;
+    a = end;
+  }
 }
 
 void CameraRenderer::Render(const Eigen::Isometry3d& X_WC, const SceneView& scene,

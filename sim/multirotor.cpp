@@ -44,6 +44,9 @@ Multirotor::Multirotor(dWorldID world, const MultirotorParams& params, const Eig
 
   const double hover_speed_radps = std::sqrt(
       params.mass_kg * 9.81 / (params.rotor_count * params.thrust_coefficient_N_per_radps2));
+  for (int i = 0; i < params.rotor_count; ++i) {
+    rotor_positions_B_.push_back(params.RotorPosition_B(i));
+  }
   state_.rotor_speed_radps.assign(params.rotor_count, hovering ? hover_speed_radps : 0.0);
   state_.rotor_speed_command_radps = state_.rotor_speed_radps;
   ReadState();
@@ -86,7 +89,7 @@ void Multirotor::ApplyForces(const Eigen::Vector3d& v_wind_W, double air_density
     double& omega = state_.rotor_speed_radps[i];
     omega += (state_.rotor_speed_command_radps[i] - omega) * blend;
     const double thrust_N = kF * omega * omega;
-    const Eigen::Vector3d p_BR = params_.RotorPosition_B(i);
+    const Eigen::Vector3d& p_BR = rotor_positions_B_[i];
     f_B.z() += thrust_N;
     tau_B += p_BR.cross(Eigen::Vector3d(0, 0, thrust_N));
     tau_B.z() -= params_.RotorSpin(i) * kM * omega * omega;

@@ -50,6 +50,8 @@ class Multirotor {
 
  private:
   MultirotorParams params_;
+  /// params_.RotorPosition_B(i), computed once.
+  std::vector<Eigen::Vector3d> rotor_positions_B_;
   MultirotorState state_;
   dBodyID body_ = nullptr;
   dGeomID box_ = nullptr;

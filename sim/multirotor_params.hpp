@@ -27,8 +27,9 @@ struct MultirotorParams {
   double drag_coefficient = 1.0;
   /// Linear rotor drag (blade flapping), F = -c * v_horizontal, per unit of airspeed.
   double rotor_drag_Ns_per_m = 0.3;
-  /// Collision box around the airframe and propeller disc, centred on the body origin.
-  Eigen::Vector3d collision_box_m = Eigen::Vector3d(1.5, 1.5, 0.3);
+  /// Collision box around the airframe, propeller disc and landing gear, centred on the body
+  /// origin: landed, the body origin is half its height above the ground.
+  Eigen::Vector3d collision_box_m = Eigen::Vector3d(1.5, 1.5, 0.6);
   /// The spike: a capsule along body x from `spike_base_B` forward by `spike_length_m`.
   Eigen::Vector3d spike_base_B = Eigen::Vector3d(0.75, 0.0, 0.0);
   double spike_length_m = 1.0;

@@ -38,6 +38,8 @@ struct SimulatedUav {
   std::deque<CameraFrame> frames;
   std::vector<DepthReading> depth_readings;
   bool failed = false;
+  /// Whether the vehicle's box touched the ground in the last step.
+  bool on_ground = false;
 };
 
 }  // namespace talon::sim

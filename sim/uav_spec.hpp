@@ -16,7 +16,7 @@ namespace talon::sim {
 /// sensors. A start above the ground (more than 5 cm of clearance) starts hovering.
 struct UavSpec {
   std::string name = "uav1";
-  Eigen::Vector3d p_WB = Eigen::Vector3d(5.0, 20.0, 0.15);
+  Eigen::Vector3d p_WB = Eigen::Vector3d(7.0, 20.0, 0.3);
   double yaw_rad = 0.0;
   MultirotorParams multirotor;
   AutopilotParams autopilot;

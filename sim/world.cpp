@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kGravity_mps2 = 9.81;
 constexpr int kMaxGroundContacts = 4;
+constexpr double kTakeOffClimb_mps = 0.2;
 
 void InitialiseOde() {
   static std::once_flag once;
@@ -160,6 +161,14 @@ void World::StageFaults() {
 void World::StageControl() {
   for (auto& slot : uavs_) {
     if (slot->multirotor->state().motors_off) continue;
+    // A landed vehicle idles until asked to climb, as DJI's does: it neither skates in the
+    // wind on a near-hover thrust nor winds up its integrators against the ground.
+    if (slot->on_ground && slot->command.v.z() < kTakeOffClimb_mps) {
+      slot->multirotor->SetRotorSpeedCommands(
+          std::vector<double>(slot->multirotor->params().rotor_count, 0.0));
+      slot->autopilot.Reset(slot->multirotor->state());
+      continue;
+    }
     slot->multirotor->SetRotorSpeedCommands(
         slot->autopilot.Update(slot->multirotor->state(), slot->command, scenario_.step_s));
   }
@@ -177,6 +186,7 @@ void World::StageForces() {
 void World::StageGroundContacts() {
   for (auto& slot : uavs_) {
     Multirotor& vehicle = *slot->multirotor;
+    slot->on_ground = false;
     // The box cannot touch the plane if its centre is higher than its half-diagonal.
     if (vehicle.state().p_WB.z() > 0.5 * vehicle.params().collision_box_m.norm() + 0.05) {
       continue;
@@ -185,6 +195,7 @@ void World::StageGroundContacts() {
     const int count = dCollide(vehicle.collision_box(), arena_->ground(), kMaxGroundContacts,
                                &contact[0].geom, sizeof(dContact));
     if (count == 0) continue;
+    slot->on_ground = true;
     const double v_down_mps = -vehicle.state().v_WB.z();
     if (!vehicle.state().crashed && v_down_mps > vehicle.params().max_landing_speed_mps) {
       Crash(*slot, SimEvent::Cause::kGround, -1, -1);

@@ -52,7 +52,8 @@ class World {
   int balloon_count() const { return static_cast<int>(balloons_.size()); }
 
   /// What a mission may use.
-  /// The command a UAV's autopilot follows from the next step on (held until replaced).
+  /// The command a UAV's autopilot follows from the next step on (held until replaced). On
+  /// the ground the motors idle until the command climbs faster than 0.2 m/s.
   void SetCommand(int uav_index, const VelocityCommand& command);
   /// The UAV's pose estimate (GNSS and IMU errors included), as of its last update.
   const EstimatedState& estimated_state(int uav_index) const;

@@ -11,7 +11,7 @@
         gust_length_m="30"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
             margin_m="8" min_separation_m="8"/>
-  <uav name="uav1" x_m="7" y_m="20" z_m="0.15" yaw_deg="0">
+  <uav name="uav1" x_m="7" y_m="20" z_m="0.3" yaw_deg="0">
     <camera name="forward" width_px="640" height_px="480" hfov_deg="90" rate_hz="30"
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
     <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"

@@ -129,9 +129,14 @@ TEST(WorldEvents, TwoUavsColliding) {
 }
 
 TEST(WorldEvents, GentleTakeOffFromTheGroundIsNoCrash) {
-  Scenario scenario = testing::HoveringUav({6, 20, 0.15});
+  Scenario scenario = testing::HoveringUav({6, 20, 0.3});
+  scenario.wind.mean_speed_mps = 5.0;
+  scenario.wind.gust_std_mps = 1.0;
   World world(scenario);
+  // given a UAV landed in the wind, it stays put with its motors idle
   world.StepFor(1.0);
+  EXPECT_NEAR(world.true_state(0).p_WB.x(), 6.0, 0.01);
+  EXPECT_LT(world.multirotor(0).TotalThrust_N(), 1e-6);
   VelocityCommand up;
   up.v = Eigen::Vector3d(0, 0, 1.5);
   world.SetCommand(0, up);

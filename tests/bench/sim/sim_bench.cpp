@@ -1,0 +1,97 @@
+// Real-time factors of the simulator on one core. Run from a Release build:
+//   build/sim/tests/bench/sim/sim_bench --benchmark_min_time=2
+// The counter "realtime_x" is simulated seconds per second of this thread's CPU time: the
+// one-core figure, unaffected by other processes sharing the machine.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "sim/scenario_loader.hpp"
+#include "sim/world.hpp"
+
+namespace talon::sim {
+namespace {
+
+const std::string kDefault = std::string(TALON_SOURCE_DIR) + "/sim/scenarios/mbzirc2020.xml";
+constexpr double kChunk_s = 10.0;
+
+// The default scenario (five balloons, 3 m/s gusty wind) with `uavs` UAVs airborne at 5 m,
+// 15 m apart along the arena.
+Scenario Airborne(int uavs, bool forward_camera_only) {
+  Scenario scenario = LoadScenario(kDefault, 1);
+  UavSpec uav = scenario.uavs.front();
+  uav.p_WB.z() = 5.0;
+  if (forward_camera_only) {
+    uav.cameras.resize(1);
+    uav.depth.enabled = false;
+  }
+  scenario.uavs.clear();
+  for (int k = 0; k < uavs; ++k) {
+    uav.name = "uav" + std::to_string(k + 1);
+    uav.p_WB.x() = 15.0 + 15.0 * k;
+    uav.p_WB.y() = 20.0;
+    scenario.uavs.push_back(uav);
+  }
+  return scenario;
+}
+
+// Flies every UAV in a 5 m circle (2 m/s forward, 0.4 rad/s yaw), draining frames and depth
+// readings like a Platform would. A crash would change what is measured, so it is an error.
+void Fly(benchmark::State& state, const Scenario& scenario, bool sensors) {
+  World world(scenario);
+  world.SetSensorsEnabled(sensors);
+  VelocityCommand command;
+  command.v = Eigen::Vector3d(2.0, 0.0, 0.0);
+  command.frame = CommandFrame::kBody;
+  command.yaw_rate_radps = 0.4;
+  for (int k = 0; k < world.uav_count(); ++k)
+    world.SetCommand(k, command);
+  double simulated_s = 0.0;
+  std::int64_t frames = 0;
+  for (auto _ : state) {
+    const double start_s = world.time_s();
+    while (world.time_s() - start_s < kChunk_s) {
+      world.Step();
+      for (int k = 0; k < world.uav_count(); ++k) {
+        frames += static_cast<std::int64_t>(world.TakeCameraFrames(k).size());
+        benchmark::DoNotOptimize(world.TakeDepthReadings(k));
+      }
+    }
+    simulated_s += world.time_s() - start_s;
+  }
+  if (!world.events().empty()) state.SkipWithError("a UAV crashed or popped a balloon");
+  state.counters["realtime_x"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+  state.counters["frames_per_sim_s"] = static_cast<double>(frames) / simulated_s;
+}
+
+void BM_Physics_OneUavFiveBalloons(benchmark::State& state) {
+  Fly(state, Airborne(1, true), false);
+}
+BENCHMARK(BM_Physics_OneUavFiveBalloons)->Unit(benchmark::kMillisecond);
+
+void BM_PhysicsAndForwardCamera30Hz(benchmark::State& state) {
+  Fly(state, Airborne(1, true), true);
+}
+BENCHMARK(BM_PhysicsAndForwardCamera30Hz)->Unit(benchmark::kMillisecond);
+
+// Both cameras (640x480 at 30 Hz and 320x240 at 15 Hz) and the depth sensor.
+void BM_PhysicsAndAllSensors(benchmark::State& state) {
+  Fly(state, Airborne(1, false), true);
+}
+BENCHMARK(BM_PhysicsAndAllSensors)->Unit(benchmark::kMillisecond);
+
+void BM_Physics_FiveUavsFiveBalloons(benchmark::State& state) {
+  Fly(state, Airborne(5, true), false);
+}
+BENCHMARK(BM_Physics_FiveUavsFiveBalloons)->Unit(benchmark::kMillisecond);
+
+void BM_RenderForwardFrame(benchmark::State& state) {
+  World world(Airborne(1, true));
+  world.StepFor(1.0);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(world.RenderCamera(0, 0));
+}
+BENCHMARK(BM_RenderForwardFrame)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace talon::sim
