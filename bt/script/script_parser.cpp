@@ -1,5 +1,6 @@
 #include "bt/script/script_parser.hpp"
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@ namespace {
 
 // Deeper nesting than this is surely a mistake, and would exhaust the stack in recursion.
 constexpr int kMaxDepth = 200;
+constexpr int kMaxTreeDepth = 1000;
 
 struct BinaryLevel {
   std::string_view text;
@@ -60,7 +62,22 @@ class Parser {
     throw ScriptSyntaxError(token.column, message);
   }
 
+  // Evaluation recurses once per level of the tree, and `1+1+1+...` parses in a loop into a
+  // deep left spine, so the tree's depth is bounded here rather than by the stack at run time.
   std::int32_t Add(Node node) {
+    int depth = 0;
+    for (const std::int32_t child : {node.lhs, node.rhs, node.third}) {
+      if (child >= 0) depth = std::max(depth, node_depth_[child]);
+    }
+    for (std::int32_t i = 0; i < node.link_count; ++i) {
+      depth = std::max(depth, node_depth_[program_.links[node.link_begin + i].operand]);
+    }
+    if (depth + 1 > kMaxTreeDepth) {
+      throw ScriptSyntaxError(node.column, "expression too long: more than " +
+                                               std::to_string(kMaxTreeDepth) +
+                                               " operators deep; split it into statements");
+    }
+    node_depth_.push_back(depth + 1);
     program_.nodes.push_back(std::move(node));
     return static_cast<std::int32_t>(program_.nodes.size() - 1);
   }
@@ -298,6 +315,7 @@ class Parser {
   }
 
   std::vector<Token> tokens_;
+  std::vector<int> node_depth_;  // parallel to program_.nodes
   std::size_t pos_ = 0;
   int depth_ = 0;
   Blackboard& scope_;

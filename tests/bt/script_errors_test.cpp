@@ -105,6 +105,17 @@ TEST_F(ScriptErrors, DeepNestingIsASyntaxErrorNotACrash) {
   EXPECT_NE(CompileError(chain + "1").detail().find("nested too deeply"), std::string::npos);
 }
 
+TEST_F(ScriptErrors, AVeryLongExpressionIsASyntaxErrorNotADeepRecursion) {
+  std::string sum = "1";
+  for (int i = 0; i < 5000; ++i)
+    sum += " + 1";
+  EXPECT_NE(CompileError(sum).detail().find("expression too long"), std::string::npos);
+  std::string fine = "1";
+  for (int i = 0; i < 500; ++i)
+    fine += " + 1";
+  EXPECT_EQ(*Script::Compile(fine, *board_, enums_).Execute().TryGet<double>(), 501.0);
+}
+
 TEST_F(ScriptErrors, ASyntaxErrorCreatesNoEntries) {
   CompileError("created := other +");
   EXPECT_EQ(board_->Find("created"), nullptr);
