@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
@@ -155,6 +157,48 @@ TEST(DetectAndLocalise, LocalisesBoxOnlyDetectionsAndOrdersNearestFirst) {
   EXPECT_LE((results[0].estimate->p_CT - p_CT[1]).norm(), 0.03 * p_CT[1].norm());
   EXPECT_LE((results[1].estimate->p_CT - p_CT[0]).norm(), 0.03 * p_CT[0].norm());
   EXPECT_FALSE(results[2].estimate.has_value());
+}
+
+// Wraps a detector and drops its output on chosen frames, as a detector that misses does.
+class DroppingDetector final : public Detector {
+ public:
+  DroppingDetector(std::unique_ptr<Detector> inner, std::vector<int> drop_frames)
+      : inner_(std::move(inner)), drop_frames_(std::move(drop_frames)) {}
+  using Detector::Detect;
+  std::vector<Detection> Detect(const cv::Mat& image, const DetectorContext& context) override {
+    auto detections = inner_->Detect(image, context);
+    const bool drop =
+        std::find(drop_frames_.begin(), drop_frames_.end(), frame_++) != drop_frames_.end();
+    return drop ? std::vector<Detection>{} : detections;
+  }
+
+ private:
+  std::unique_ptr<Detector> inner_;
+  std::vector<int> drop_frames_;
+  int frame_ = 0;
+};
+
+TEST(BalloonPipeline, LocalisesACoastingTrackBySegmentingItsPredictedBox) {
+  const CameraIntrinsics intrinsics = CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2);
+  const PinholeCamera camera(intrinsics);
+  const Eigen::Isometry3d X_WC = LookingAlongX(Eigen::Vector3d::Zero(), 0);
+  BalloonPipelineParams params;
+  auto inner = std::make_unique<ColourAndShapeDetector>(params.detector);
+  BalloonPipeline pipeline(intrinsics, params,
+                           std::make_unique<DroppingDetector>(std::move(inner), std::vector{3}));
+  for (int frame = 0; frame < 5; ++frame) {
+    const Eigen::Vector3d p_CT(-1.0 + 0.05 * frame, 0.1, 8.0);
+    SceneOptions options;
+    options.seed = frame + 1;
+    const auto& estimates =
+        pipeline.Process(RenderScene(camera, {{p_CT, 0.225, kRedBgr}}, options), 0.1, X_WC);
+    ASSERT_EQ(estimates.size(), 1u) << "frame " << frame;
+    EXPECT_EQ(estimates[0].track_id, 1);
+    EXPECT_LE((estimates[0].p_CT - p_CT).norm(), 0.03 * p_CT.norm()) << "frame " << frame;
+    if (frame == 3) {
+      EXPECT_EQ(pipeline.tracker().tracks()[0].detection_index, -1);  // it really coasted
+    }
+  }
 }
 
 }  // namespace

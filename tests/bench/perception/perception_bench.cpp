@@ -4,8 +4,10 @@
 // 1280x720; tracker step with 20 tracks and 20 detections <= 20 us.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "perception/detection/colour_and_shape_detector.hpp"
 #include "perception/localisation/balloon_localiser.hpp"
@@ -129,6 +131,78 @@ void BM_LocaliseOutline(benchmark::State& state) {
   state.counters["outline_points"] = static_cast<double>(detections[0].outline_px.size());
 }
 BENCHMARK(BM_LocaliseOutline)->Unit(benchmark::kMicrosecond);
+
+// Not timings: the accuracy figures of issue 3, as counters (one iteration each), on the
+// same renders as the tests. Relative range error in percent.
+double RangeErrorPercent(const PinholeCamera& camera, const Eigen::Vector3d& p_CT,
+                         const cv::Vec3d& colour, Background background, std::uint64_t seed,
+                         double* naive_error_percent = nullptr) {
+  SceneOptions options;
+  options.background = background;
+  options.seed = seed;
+  ColourAndShapeDetector detector(
+      ColourAndShapeDetectorParams::ForColours({"red", "green", "white"}));
+  const auto detections =
+      detector.Detect(testing::RenderScene(camera, {{p_CT, 0.225, colour}}, options));
+  const BalloonLocaliser localiser(camera, {});
+  const auto estimate =
+      detections.size() == 1 ? localiser.LocaliseOutline(detections[0].outline_px) : std::nullopt;
+  if (!estimate) return std::nan("");
+  if (naive_error_percent) {
+    const double size_px = std::max(detections[0].box_px.width, detections[0].box_px.height);
+    *naive_error_percent =
+        100.0 * ((0.45 * camera.intrinsics().fx_px / size_px) / p_CT.norm() - 1.0);
+  }
+  return 100.0 * (estimate->range_m / p_CT.norm() - 1.0);
+}
+
+void BM_AccuracyRangeAt10m(benchmark::State& state) {
+  const PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2));
+  double max_abs = 0, sum = 0;
+  int n = 0;
+  for (auto _ : state) {
+    for (double off_deg : {0.0, 15.0, 30.0}) {
+      for (Background background : {Background::kSky, Background::kGround}) {
+        for (const cv::Vec3d& colour : {testing::kRedBgr, testing::kGreenBgr, testing::kWhiteBgr}) {
+          for (int trial = 0; trial < 4; ++trial) {
+            const Eigen::Vector3d p_CT = testing::PointOffAxis(
+                10.0 + 0.011 * trial, off_deg * kPi / 180, 0.4 + 0.013 * trial);
+            const double error = RangeErrorPercent(camera, p_CT, colour, background, trial + 1);
+            max_abs = std::max(max_abs, std::abs(error));
+            sum += error;
+            ++n;
+          }
+        }
+      }
+    }
+  }
+  state.counters["max_abs_error_pct"] = max_abs;
+  state.counters["mean_error_pct"] = sum / n;
+  state.counters["cases"] = n;
+}
+BENCHMARK(BM_AccuracyRangeAt10m)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_AccuracyBiasAt45deg(benchmark::State& state) {
+  const PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2));
+  for (auto _ : state) {
+    for (double range_m : {5.0, 10.0, 15.0}) {
+      double sum = 0, naive_sum = 0;
+      const int trials = 8;
+      for (int trial = 0; trial < trials; ++trial) {
+        const Eigen::Vector3d p_CT = testing::PointOffAxis(range_m + 0.017 * trial, 45 * kPi / 180,
+                                                           std::atan2(3.0, 4.0) + 0.004 * trial);
+        double naive = 0;
+        sum += RangeErrorPercent(camera, p_CT, testing::kRedBgr, Background::kSky, 100 + trial,
+                                 &naive);
+        naive_sum += naive;
+      }
+      const std::string at = std::to_string(static_cast<int>(range_m)) + "m";
+      state.counters["bias_pct_" + at] = sum / trials;
+      state.counters["naive_bias_pct_" + at] = naive_sum / trials;
+    }
+  }
+}
+BENCHMARK(BM_AccuracyBiasAt45deg)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace talon::perception
