@@ -15,6 +15,9 @@
 namespace talon::perception {
 namespace {
 
+// Daylight sky is bright in blue; dark bluish surroundings (shadow, water) are not sky.
+constexpr double kMinSkyBlue = 120;
+
 double BlueExcess(const cv::Scalar& bgr) {
   return bgr[0] - bgr[2];
 }
@@ -214,8 +217,8 @@ bool ColourAndShapeDetector::PassesContrastChecks(const SegmentedBlob& blob,
     against_sky = centre_row < context.horizon_row_px;
   } else {
     // No horizon: judge by the surroundings; a bright bluish ring is sky.
-    against_sky =
-        BlueExcess(blob.mean_ring_bgr) > spec.max_blue_excess && blob.mean_ring_bgr[0] > 120;
+    against_sky = BlueExcess(blob.mean_ring_bgr) > spec.max_blue_excess &&
+                  blob.mean_ring_bgr[0] > kMinSkyBlue;
   }
   if (!against_sky) return true;
   return BlueExcess(blob.mean_ring_bgr) - BlueExcess(blob.mean_inside_bgr) >=
