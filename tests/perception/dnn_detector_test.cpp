@@ -95,6 +95,106 @@ TEST(DnnDetector, LoadsADarknetCfgWithRandomWeightsAndRunsInference) {
   EXPECT_EQ(again.Detect(image).size(), detections.size());
 }
 
+// Just enough protobuf to write an ONNX model by hand.
+std::string Varint(std::uint64_t value) {
+  std::string out;
+  do {
+    const auto byte = static_cast<char>((value & 0x7f) | (value > 0x7f ? 0x80 : 0));
+    out.push_back(byte);
+    value >>= 7;
+  } while (value != 0);
+  return out;
+}
+std::string IntField(int field, std::int64_t value) {
+  return Varint(static_cast<std::uint64_t>(field) << 3) + Varint(static_cast<std::uint64_t>(value));
+}
+std::string BytesField(int field, const std::string& payload) {
+  return Varint((static_cast<std::uint64_t>(field) << 3) | 2) + Varint(payload.size()) + payload;
+}
+template <typename T>
+std::string Tensor(const std::string& name, const std::vector<std::int64_t>& dims,
+                   const std::vector<T>& values, int data_type) {
+  std::string tensor;
+  for (std::int64_t d : dims)
+    tensor += IntField(1, d);
+  tensor += IntField(2, data_type);  // 1 FLOAT, 7 INT64
+  tensor += BytesField(8, name);
+  tensor += BytesField(
+      9, std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)));
+  return tensor;
+}
+std::string ValueInfo(const std::string& name, const std::vector<std::int64_t>& dims) {
+  std::string shape;
+  for (std::int64_t d : dims)
+    shape += BytesField(1, IntField(1, d));
+  const std::string tensor_type = IntField(1, 1) + BytesField(2, shape);
+  return BytesField(1, name) + BytesField(2, BytesField(1, tensor_type));
+}
+std::string Node(const std::vector<std::string>& inputs, const std::string& output,
+                 const std::string& op_type, const std::string& attributes = "") {
+  std::string node;
+  for (const auto& input : inputs)
+    node += BytesField(1, input);
+  node += BytesField(2, output) + BytesField(3, output) + BytesField(4, op_type) + attributes;
+  return node;
+}
+
+// images [1, 3, 8, 8] -> 1x1 Conv to 6 channels -> Reshape [1, 6, 64] -> Transpose
+// [1, 64, 6] -> Sigmoid: rows of [cx, cy, w, h, objectness, class], as an exported head.
+std::string WriteTinyOnnx(const std::string& stem, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> value(0.0f, 0.5f);
+  std::vector<float> weights(6 * 3), biases(6);
+  for (float& w : weights)
+    w = value(rng);
+  for (float& b : biases)
+    b = value(rng);
+  const std::string perm =
+      BytesField(1, "perm") + IntField(20, 7) + IntField(8, 0) + IntField(8, 2) + IntField(8, 1);
+  std::string graph;
+  const std::string kernel =
+      BytesField(1, "kernel_shape") + IntField(20, 7) + IntField(8, 1) + IntField(8, 1);
+  graph += BytesField(1, Node({"images", "W", "B"}, "conv", "Conv", BytesField(5, kernel)));
+  graph += BytesField(1, Node({"conv", "shape"}, "flat", "Reshape"));
+  graph += BytesField(1, Node({"flat"}, "rows", "Transpose", BytesField(5, perm)));
+  graph += BytesField(1, Node({"rows"}, "output", "Sigmoid"));
+  graph += BytesField(2, "tiny_head");
+  graph += BytesField(5, Tensor("W", {6, 3, 1, 1}, weights, 1));
+  graph += BytesField(5, Tensor("B", {6}, biases, 1));
+  graph += BytesField(5, Tensor("shape", {3}, std::vector<std::int64_t>{1, 6, 64}, 7));
+  graph += BytesField(11, ValueInfo("images", {1, 3, 8, 8}));
+  graph += BytesField(12, ValueInfo("output", {1, 64, 6}));
+  const std::string model = IntField(1, 7) + BytesField(2, "talon-test") + BytesField(7, graph) +
+                            BytesField(8, BytesField(1, "") + IntField(2, 11));
+  const std::string path = ::testing::TempDir() + stem + ".onnx";
+  std::ofstream(path, std::ios::binary) << model;
+  return path;
+}
+
+TEST(DnnDetector, LoadsAnOnnxModelAndDecodesItsThreeDimensionalOutput) {
+  DnnDetectorParams params;
+  params.model_path = WriteTinyOnnx("talon_tiny_head", 5);
+  params.decode.layout = YoloOutputLayout::kInputPixelsObjectness;
+  params.decode.input_width_px = 8;
+  params.decode.input_height_px = 8;
+  params.decode.score_threshold = 0.0;
+  DnnDetector detector(params);
+  cv::Mat image(16, 16, CV_8UC3);
+  cv::randu(image, 0, 255);
+  const auto detections = detector.Detect(image);
+  ASSERT_EQ(detector.last_outputs().size(), 1u);
+  const cv::Mat& output = detector.last_outputs()[0];
+  ASSERT_EQ(output.dims, 3);
+  EXPECT_EQ(output.size[1], 64);
+  EXPECT_EQ(output.size[2], 6);
+  // Every row decodes (threshold 0); NMS then merges overlapping ones.
+  EXPECT_FALSE(detections.empty());
+  for (const auto& detection : detections) {
+    EXPECT_GT(detection.score, 0.0);
+    EXPECT_LE(detection.score, 1.0);
+  }
+}
+
 TEST(DnnDetector, ReportsMissingOrBadFilesClearly) {
   DnnDetectorParams params;
   EXPECT_THROW(DnnDetector{params}, std::invalid_argument);
