@@ -52,7 +52,7 @@ bool Script::ExecuteAsCondition() const {
     throw RuntimeError("an empty script has no value to use as a condition");
   }
   if (last.type == Scalar::Type::kString) {
-    script_detail::ThrowRuntime(*program_,
+    script_detail::ThrowRuntime(*program_, 0,
                                 "the result is the string '" + last.text() +
                                     "', which is not a condition (want a number or a bool)");
   }

@@ -34,8 +34,9 @@ std::string SuggestWrittenKey(const Entry& missing) {
 Scalar Read(const Program& program, const Node& node) {
   const Value& value = node.entry->value();
   if (value.empty()) {
-    ThrowRuntime(program, "blackboard entry " + Quoted(node.text) + " was never written" +
-                              SuggestWrittenKey(*node.entry));
+    ThrowRuntime(program, node.column,
+                 "blackboard entry " + Quoted(node.text) + " was never written" +
+                     SuggestWrittenKey(*node.entry));
   }
   double number = 0.0;
   switch (value.kind()) {
@@ -57,9 +58,10 @@ Scalar Read(const Program& program, const Node& node) {
     case ValueKind::kOther:
       break;
   }
-  ThrowRuntime(program, "blackboard entry " + Quoted(node.text) + " holds a " +
-                            std::string(value.type()->name) +
-                            ", which a script cannot read (only numbers, bools and strings)");
+  ThrowRuntime(program, node.column,
+               "blackboard entry " + Quoted(node.text) + " holds a " +
+                   std::string(value.type()->name) +
+                   ", which a script cannot read (only numbers, bools and strings)");
 }
 
 // Why `number` does not fit `type`, in BT.CPP's words where it has them.
@@ -75,8 +77,9 @@ std::string FitError(double number, const TypeInfo& type) {
                              const TypeInfo& type, const std::string& why) {
   const std::string shown =
       value.IsNumber() ? NumberText(value.Number()) : "the string '" + value.text() + "'";
-  ThrowRuntime(program, "cannot store " + shown + " in blackboard entry " + Quoted(node.text) +
-                            " of type " + std::string(type.name) + ": " + why);
+  ThrowRuntime(program, node.column,
+               "cannot store " + shown + " in blackboard entry " + Quoted(node.text) + " of type " +
+                   std::string(type.name) + ": " + why);
 }
 
 // The entry holds a value: the result takes that value's type, as BT.CPP's copyInto does.
@@ -184,16 +187,19 @@ Scalar Assign(const Program& program, const Node& node) {
   const bool exists = entry.has_value() || entry.declared_type() != nullptr;
   if (node.assign_op == AssignOp::kExisting && !exists) {
     // Checked before the right side runs, as BT.CPP does.
-    ThrowRuntime(program, "blackboard entry " + Quoted(node.text) +
-                              " does not exist yet; use ':=' to create it");
+    ThrowRuntime(
+        program, node.column,
+        "blackboard entry " + Quoted(node.text) + " does not exist yet; use ':=' to create it");
   }
   Scalar value = Evaluate(program, node.rhs);
   if (node.assign_op != AssignOp::kCreate && node.assign_op != AssignOp::kExisting) {
     if (!entry.has_value()) {
-      ThrowRuntime(program, "blackboard entry " + Quoted(node.text) + " was never written, so '" +
-                                AssignOpText(node.assign_op) + "' has nothing to update");
+      ThrowRuntime(program, node.column,
+                   "blackboard entry " + Quoted(node.text) + " was never written, so '" +
+                       AssignOpText(node.assign_op) + "' has nothing to update");
     }
-    value = ApplyBinary(program, CompoundOp(node.assign_op), Read(program, node), value);
+    value =
+        ApplyBinary(program, node.column, CompoundOp(node.assign_op), Read(program, node), value);
   }
   if (entry.has_value()) {
     StoreConverted(program, node, std::move(value));
@@ -215,7 +221,7 @@ Scalar CompareChain(const Program& program, const Node& node) {
     const CompareLink& link = program.links[node.link_begin + i];
     Scalar rhs = Evaluate(program, link.operand);
     // BT.CPP stops at the first false link: `a < b < c` is `a < b && b < c`.
-    if (!Compare(program, link.op, lhs, rhs)) return Scalar::Real(0.0);
+    if (!Compare(program, link.column, link.op, lhs, rhs)) return Scalar::Real(0.0);
     lhs = std::move(rhs);
   }
   return Scalar::Real(1.0);
@@ -235,7 +241,7 @@ Scalar Evaluate(const Program& program, std::int32_t index) {
     case Op::kNegate:
     case Op::kNot:
     case Op::kComplement:
-      return ApplyUnary(program, node.op, Evaluate(program, node.lhs));
+      return ApplyUnary(program, node.column, node.op, Evaluate(program, node.lhs));
     case Op::kCompare:
       return CompareChain(program, node);
     case Op::kTernary:
@@ -256,7 +262,7 @@ Scalar Evaluate(const Program& program, std::int32_t index) {
   // Both sides always run: BT.CPP's `&&` and `||` do not short-circuit.
   const Scalar lhs = Evaluate(program, node.lhs);
   const Scalar rhs = Evaluate(program, node.rhs);
-  return ApplyBinary(program, node.op, lhs, rhs);
+  return ApplyBinary(program, node.column, node.op, lhs, rhs);
 }
 
 Value ToValue(Scalar&& value) {

@@ -27,20 +27,21 @@ const char* TypeWord(const Scalar& value) {
 
 // BT.CPP casts to int64 and refuses fractions; so do we, and we also refuse values
 // outside int64 rather than wrap them.
-std::int64_t ToBitwiseInteger(const Program& program, Op op, const Scalar& value) {
+std::int64_t ToBitwiseInteger(const Program& program, int column, Op op, const Scalar& value) {
   if (value.type == Scalar::Type::kInteger) return value.integer;
   const double number = value.Number();
   constexpr double kLimit = 9223372036854775808.0;  // 2^63
   if (!std::isfinite(number) || std::trunc(number) != number || number < -kLimit ||
       number >= kLimit) {
-    ThrowRuntime(program, std::string("'") + OpText(op) + "' needs integer operands, got " +
-                              NumberText(number));
+    ThrowRuntime(
+        program, column,
+        std::string("'") + OpText(op) + "' needs integer operands, got " + NumberText(number));
   }
   return static_cast<std::int64_t>(number);
 }
 
 // BT.CPP's StringToDouble: "true"/"false", then enum names, then a number.
-double StringAsNumber(const Program& program, const std::string& text) {
+double StringAsNumber(const Program& program, int column, const std::string& text) {
   if (text == "true") return 1.0;
   if (text == "false") return 0.0;
   if (const auto found = program.enums.find(text); found != program.enums.end()) {
@@ -49,7 +50,7 @@ double StringAsNumber(const Program& program, const std::string& text) {
   double number = 0.0;
   std::string error;
   if (!detail::ParseDouble(text, number, error)) {
-    ThrowRuntime(program, "cannot compare the string '" + text + "' with a number");
+    ThrowRuntime(program, column, "cannot compare the string '" + text + "' with a number");
   }
   return number;
 }
@@ -80,8 +81,10 @@ bool CompareValues(CompareOp op, const T& lhs, const T& rhs) {
 
 }  // namespace
 
-void ThrowRuntime(const Program& program, const std::string& message) {
-  throw RuntimeError("script `" + program.code + "`: " + message);
+void ThrowRuntime(const Program& program, int column, const std::string& message) {
+  std::string where = "script `" + program.code + "`";
+  if (column > 0) where += " at column " + std::to_string(column);
+  throw RuntimeError(where + ": " + message);
 }
 
 std::string NumberText(double value) {
@@ -110,10 +113,11 @@ bool IsTrue(const Scalar& value) {
   return value.Number() != 0.0;
 }
 
-Scalar ApplyUnary(const Program& program, Op op, const Scalar& operand) {
+Scalar ApplyUnary(const Program& program, int column, Op op, const Scalar& operand) {
   if (!operand.IsNumber()) {
-    ThrowRuntime(program, std::string("'") + OpText(op) + "' needs a number, got the string '" +
-                              operand.text() + "'");
+    ThrowRuntime(program, column,
+                 std::string("'") + OpText(op) + "' needs a number, got the string '" +
+                     operand.text() + "'");
   }
   switch (op) {
     case Op::kNegate:
@@ -121,14 +125,15 @@ Scalar ApplyUnary(const Program& program, Op op, const Scalar& operand) {
     case Op::kNot:
       return Scalar::Real(operand.Number() == 0.0 ? 1.0 : 0.0);
     case Op::kComplement:
-      return Scalar::Real(static_cast<double>(~ToBitwiseInteger(program, op, operand)));
+      return Scalar::Real(static_cast<double>(~ToBitwiseInteger(program, column, op, operand)));
     default:
       break;
   }
-  ThrowRuntime(program, "internal error: not a unary operator");
+  ThrowRuntime(program, column, "internal error: not a unary operator");
 }
 
-Scalar ApplyBinary(const Program& program, Op op, const Scalar& lhs, const Scalar& rhs) {
+Scalar ApplyBinary(const Program& program, int column, Op op, const Scalar& lhs,
+                   const Scalar& rhs) {
   if (op == Op::kConcat) return Scalar::String(ConcatText(lhs) + ConcatText(rhs));
   if (lhs.IsNumber() && rhs.IsNumber()) {
     const double l = lhs.Number();
@@ -143,20 +148,20 @@ Scalar ApplyBinary(const Program& program, Op op, const Scalar& lhs, const Scala
       case Op::kDivide:
         return Scalar::Real(l / r);
       case Op::kBitAnd:
-        return Scalar::Real(static_cast<double>(ToBitwiseInteger(program, op, lhs) &
-                                                ToBitwiseInteger(program, op, rhs)));
+        return Scalar::Real(static_cast<double>(ToBitwiseInteger(program, column, op, lhs) &
+                                                ToBitwiseInteger(program, column, op, rhs)));
       case Op::kBitOr:
-        return Scalar::Real(static_cast<double>(ToBitwiseInteger(program, op, lhs) |
-                                                ToBitwiseInteger(program, op, rhs)));
+        return Scalar::Real(static_cast<double>(ToBitwiseInteger(program, column, op, lhs) |
+                                                ToBitwiseInteger(program, column, op, rhs)));
       case Op::kBitXor:
-        return Scalar::Real(static_cast<double>(ToBitwiseInteger(program, op, lhs) ^
-                                                ToBitwiseInteger(program, op, rhs)));
+        return Scalar::Real(static_cast<double>(ToBitwiseInteger(program, column, op, lhs) ^
+                                                ToBitwiseInteger(program, column, op, rhs)));
       case Op::kAnd:
         return Scalar::Real(l != 0.0 && r != 0.0 ? 1.0 : 0.0);
       case Op::kOr:
         return Scalar::Real(l != 0.0 || r != 0.0 ? 1.0 : 0.0);
       default:
-        ThrowRuntime(program, "internal error: not a binary operator");
+        ThrowRuntime(program, column, "internal error: not a binary operator");
     }
   }
   if (op == Op::kAdd && !lhs.IsNumber() && !rhs.IsNumber()) {
@@ -166,14 +171,15 @@ Scalar ApplyBinary(const Program& program, Op op, const Scalar& lhs, const Scala
   std::string message =
       std::string("'") + OpText(op) + "' cannot take " + TypeWord(lhs) + " and " + TypeWord(rhs);
   if (op == Op::kAdd && mixed) message += "; use '..' to join text";
-  ThrowRuntime(program, message);
+  ThrowRuntime(program, column, message);
 }
 
-bool Compare(const Program& program, CompareOp op, const Scalar& lhs, const Scalar& rhs) {
+bool Compare(const Program& program, int column, CompareOp op, const Scalar& lhs,
+             const Scalar& rhs) {
   if (lhs.IsNumber() && rhs.IsNumber()) return CompareValues(op, lhs.Number(), rhs.Number());
   if (!lhs.IsNumber() && !rhs.IsNumber()) return CompareValues(op, lhs.text(), rhs.text());
-  const double l = lhs.IsNumber() ? lhs.Number() : StringAsNumber(program, lhs.text());
-  const double r = rhs.IsNumber() ? rhs.Number() : StringAsNumber(program, rhs.text());
+  const double l = lhs.IsNumber() ? lhs.Number() : StringAsNumber(program, column, lhs.text());
+  const double r = rhs.IsNumber() ? rhs.Number() : StringAsNumber(program, column, rhs.text());
   return CompareValues(op, l, r);
 }
 

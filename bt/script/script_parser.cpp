@@ -223,7 +223,7 @@ class Parser {
       if (match == nullptr) break;
       const Token& token = Advance();
       if (links.empty()) column = token.column;
-      links.push_back({*match, Operand(kComparisonLevel + 1, token)});
+      links.push_back({*match, Operand(kComparisonLevel + 1, token), token.column});
     }
     if (links.empty()) return first;
     Node node;

@@ -120,6 +120,8 @@ enum class CompareOp : std::uint8_t {
 struct CompareLink {
   CompareOp op = CompareOp::kEqual;
   std::int32_t operand = -1;
+  /// 1-based column of the operator, for messages.
+  std::int32_t column = 0;
 };
 
 /// One node of the expression tree; children are indices into Program::nodes.

@@ -170,6 +170,16 @@ TEST_F(ScriptErrors, TypeErrors) {
   EXPECT_NE(RunError("s -= 1").find("'-' cannot take a string and an integer"), std::string::npos);
 }
 
+TEST_F(ScriptErrors, RunTimeErrorsGiveTheColumnOfTheOperatorOrName) {
+  EXPECT_NE(RunError("a := 1; b := 'x'; a + b * 2")
+                .find("script `a := 1; b := 'x'; a + b * 2` at column 25: '*' cannot take"),
+            std::string::npos);
+  EXPECT_NE(RunError("a := 1; 0 < a < 'x'").find("at column 15: cannot compare the string 'x'"),
+            std::string::npos);
+  EXPECT_NE(RunError("1 + missing").find("at column 5: blackboard entry 'missing'"),
+            std::string::npos);
+}
+
 TEST_F(ScriptErrors, StoringTheWrongTypeNamesTheEntry) {
   board_->Set("label", std::string("a"));
   const std::string message = RunError("label := 2");
