@@ -278,16 +278,7 @@ std::vector<Detection> ColourAndShapeDetector::Detect(const cv::Mat& image_bgr,
 
   // A highlight can split one balloon into two coarse blobs that segment to the same
   // full-resolution blob: keep one.
-  std::sort(detections.begin(), detections.end(),
-            [](const Detection& a, const Detection& b) { return a.score > b.score; });
-  std::vector<Detection> unique;
-  for (auto& detection : detections) {
-    const bool duplicate = std::any_of(unique.begin(), unique.end(), [&](const Detection& kept) {
-      return kept.class_id == detection.class_id && BoxIoU(kept.box_px, detection.box_px) > 0.5;
-    });
-    if (!duplicate) unique.push_back(std::move(detection));
-  }
-  return unique;
+  return NonMaxSuppression(std::move(detections), 0.5);
 }
 
 }  // namespace talon::perception
