@@ -18,8 +18,15 @@ constexpr double kTakeOffClimb_mps = 0.2;
 void InitialiseOde() {
   static std::once_flag once;
   std::call_once(once, [] { dInitODE2(0); });
-  // Per-thread collision data, so worlds can be stepped from several threads.
+}
+
+// ODE keeps collision scratch data per thread: a thread must allocate it before its first
+// dCollide, so worlds can be built on one thread and stepped on others.
+void PrepareOdeForThisThread() {
+  thread_local bool prepared = false;
+  if (prepared) return;
   dAllocateODEDataForThread(dAllocateMaskAll);
+  prepared = true;
 }
 
 std::string UavNoiseName(int index, const char* source) {
@@ -56,6 +63,7 @@ World::World(const Scenario& scenario)
     : scenario_(scenario), wind_(scenario.wind, MakeNoiseSource(scenario.seed, "wind")) {
   TALON_SIM_CHECK(scenario.step_s > 0.0 && scenario.step_s <= 0.01);
   InitialiseOde();
+  PrepareOdeForThisThread();
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, -kGravity_mps2);
   dWorldSetContactSurfaceLayer(world_, 0.001);
@@ -91,6 +99,7 @@ const SimulatedUav& World::uav(int uav_index) const {
 }
 
 void World::Step() {
+  PrepareOdeForThisThread();
   StageFaults();
   StageControl();
   wind_.Step(scenario_.step_s);
