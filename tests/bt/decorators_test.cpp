@@ -391,5 +391,39 @@ TEST_F(DecoratorTest, PreconditionPortsAreAScriptAndAStatus) {
       << error.what();
 }
 
+TEST_F(DecoratorTest, RetryWithZeroAttemptsFailsWithoutTickingTheChild) {
+  LoadMain(
+      R"(<RetryUntilSuccessful name="r" num_attempts="0"><AlwaysSuccess name="s"/></RetryUntilSuccessful>)");
+  // tick | root    | changes
+  // 1    | FAILURE | r I->R, r R->F, r F->I
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  EXPECT_EQ(Changes(), (List{"r I->R", "r R->F", "r F->I"}));
+}
+
+TEST_F(DecoratorTest, RepeatWithZeroCyclesSucceedsWithoutTickingTheChild) {
+  LoadMain(R"(<Repeat name="r" num_cycles="0"><AlwaysFailure name="f"/></Repeat>)");
+  // tick | root    | changes
+  // 1    | SUCCESS | r I->R, r R->S, r S->I
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Changes(), (List{"r I->R", "r R->S", "r S->I"}));
+}
+
+TEST_F(DecoratorTest, RepeatMinusOneRepeatsForever) {
+  LoadMain(R"(<Repeat name="r" num_cycles="-1"><AlwaysSuccess name="s"/></Repeat>)");
+  for (int tick = 1; tick <= 20; ++tick)
+    EXPECT_EQ(Tick(), NodeStatus::kRunning) << tick;
+}
+
+TEST_F(DecoratorTest, SkippedChildMakesTheDecoratorSkipped) {
+  // Given each decorator over a skipped child, then the decorator returns SKIPPED.
+  for (const std::string open :
+       {"<Inverter>", "<ForceSuccess>", "<ForceFailure>", "<KeepRunningUntilFailure>",
+        "<RetryUntilSuccessful num_attempts=\"3\">", "<Repeat num_cycles=\"3\">"}) {
+    const std::string type = open.substr(1, open.find_first_of(" >") - 1);
+    LoadMain(open + R"(<AlwaysFailure name="f" _skipIf="true"/></)" + type + ">");
+    EXPECT_EQ(Tick(), NodeStatus::kSkipped) << type;
+  }
+}
+
 }  // namespace
 }  // namespace talon::bt

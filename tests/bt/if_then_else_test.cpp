@@ -148,5 +148,39 @@ TEST_F(WhileDoElseTest, TakesTwoOrThreeChildrenAndNoPorts) {
   EXPECT_EQ(factory_.Find("WhileDoElse")->max_children, 3);
 }
 
+TEST_F(IfThenElseTest, RunningConditionIsTickedAgainUntilItDecides) {
+  LoadMain(R"(<IfThenElse name="ite">
+      <TestAction name="c" script="RUNNING,SUCCESS"/>
+      <AlwaysSuccess name="then"/>
+      <AlwaysFailure name="else"/>
+    </IfThenElse>)");
+  // tick | root    | changes
+  // 1    | RUNNING | ite I->R, c I->R
+  // 2    | SUCCESS | c R->S, then I->S, c S->I, then S->I, ite R->S, ite S->I
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"ite I->R", "c I->R"}));
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Changes(),
+            (List{"c R->S", "then I->S", "c S->I", "then S->I", "ite R->S", "ite S->I"}));
+}
+
+TEST_F(WhileDoElseTest, EachChangeOfTheConditionHaltsTheOtherBranch) {
+  LoadMain(R"(<WhileDoElse name="w">
+      <TestCondition name="c" script="SUCCESS,FAILURE,SUCCESS"/>
+      <TestAction name="do" script="RUNNING"/>
+      <TestAction name="else" script="RUNNING"/>
+    </WhileDoElse>)");
+  // tick | root    | changes
+  // 1    | RUNNING | w I->R, c I->S, do I->R
+  // 2    | RUNNING | c S->F, do R->I, else I->R
+  // 3    | RUNNING | c F->S, else R->I, do I->R
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"w I->R", "c I->S", "do I->R"}));
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"c S->F", "do R->I", "else I->R"}));
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"c F->S", "else R->I", "do I->R"}));
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -195,5 +195,16 @@ TEST_F(LeafTest, TestLeafScriptsAreCheckedWhileLoading) {
   EXPECT_NE(running.diagnostics()[0].message.find("RUNNING"), std::string::npos) << running.what();
 }
 
+TEST_F(LeafTest, ReadingAnUnsetEntryIsAFaultOfTheReader) {
+  LoadMain(R"(<Sequence name="seq">
+      <Script name="set" code="x := 1"/>
+      <UnsetBlackboard name="unset" key="x"/>
+      <ScriptCondition name="check" code="x == 1"/>
+    </Sequence>)");
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "check");
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -223,5 +223,44 @@ TEST_F(ParallelAllTest, MaxFailuresIsAnIntPortDefaultingToOne) {
   EXPECT_NE(error.diagnostics()[0].message.find("par"), std::string::npos) << error.what();
 }
 
+TEST_F(ParallelTest, ThresholdsOutOfRangeAreLoadErrorsOrRunTimeFaults) {
+  // A literal count beyond the children, negative or positive, is a load error,
+  for (const std::string counts : {R"(success_count="-5")", R"(failure_count="3")"}) {
+    const LoadError error =
+        test::LoadErrorOf(factory_, test::MainTree("<Parallel name=\"par\" " + counts +
+                                                   "><AlwaysSuccess/><AlwaysSuccess/></Parallel>"));
+    EXPECT_FALSE(error.diagnostics().empty()) << counts;
+  }
+  // and a count read from the blackboard is checked when ticked: a clean FAILURE.
+  LoadMain(R"(<Parallel name="par" success_count="{n}">
+      <TestAction name="a" script="RUNNING"/>
+      <AlwaysSuccess name="b"/>
+    </Parallel>)");
+  Board().Set("n", 5);
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "par");
+  Board().Set("n", 1);
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);  // b's success is enough
+}
+
+TEST_F(ParallelTest, SkippedChildrenMeetANegativeThreshold) {
+  // BT.CPP checks the threshold inside the loop: with success_count=-1, one skipped child of
+  // one is "all succeeded or skipped", so SUCCESS (not SKIPPED).
+  LoadMain(R"(<Parallel name="par"><AlwaysFailure name="f" _skipIf="true"/></Parallel>)");
+  // tick | root    | changes
+  // 1    | SUCCESS | par I->R, par R->S, par S->I
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Changes(), (List{"par I->R", "par R->S", "par S->I"}));
+}
+
+TEST_F(ParallelAllTest, AllChildrenSkippedIsSkipped) {
+  LoadMain(R"(<ParallelAll name="par"><AlwaysFailure name="f" _skipIf="true"/></ParallelAll>)");
+  // tick | root    | changes
+  // 1    | SKIPPED | par I->R
+  EXPECT_EQ(Tick(), NodeStatus::kSkipped);
+  EXPECT_EQ(Changes(), (List{"par I->R"}));
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -188,5 +188,22 @@ TEST_F(PrePostConditionsTest, OnHaltedDoesNotRunForANodeThatWasNotRunning) {
   EXPECT_EQ(Board().Get<std::int64_t>("halted"), 0);
 }
 
+TEST_F(PrePostConditionsTest, PostConditionsRunAfterAPreConditionDecided) {
+  // BT.CPP 4.10 runs checkPostConditions for every completed result, decided or ticked.
+  LoadMain(R"(<AlwaysFailure name="f" _successIf="true" _onSuccess="ok := 1" _post="p := 1"/>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Board().Get<std::int64_t>("ok"), 1);
+  EXPECT_EQ(Board().Get<std::int64_t>("p"), 1);
+}
+
+TEST_F(PrePostConditionsTest, SkippedRootReturnsSkippedAndChangesNothing) {
+  LoadMain(R"(<AlwaysSuccess name="s" _skipIf="true" _post="p := 1"/>)");
+  // tick | root    | changes
+  // 1    | SKIPPED | (none; no post-condition for SKIPPED)
+  EXPECT_EQ(Tick(), NodeStatus::kSkipped);
+  EXPECT_EQ(Changes(), List{});
+  EXPECT_FALSE(Board().Get<std::int64_t>("p").has_value());
+}
+
 }  // namespace
 }  // namespace talon::bt

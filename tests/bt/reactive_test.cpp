@@ -145,5 +145,33 @@ TEST_F(ReactiveFallbackTest, DeclaresNoPorts) {
   EXPECT_TRUE(factory_.Find("ReactiveFallback")->ports.empty());
 }
 
+TEST_F(ReactiveSequenceTest, EarlierChildThatStartsRunningHaltsTheLaterRunningOne) {
+  LoadMain(R"(<ReactiveSequence name="rs">
+      <TestAction name="a1" script="SUCCESS,RUNNING"/>
+      <TestAction name="a2" script="RUNNING"/>
+    </ReactiveSequence>)");
+  // tick | root    | changes
+  // 1    | RUNNING | rs I->R, a1 I->S, a2 I->R, a1 S->I
+  // 2    | RUNNING | a1 I->R, a2 R->I
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"rs I->R", "a1 I->S", "a2 I->R", "a1 S->I"}));
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"a1 I->R", "a2 R->I"}));
+}
+
+TEST_F(ReactiveFallbackTest, EarlierChildThatStartsRunningHaltsTheLaterRunningOne) {
+  LoadMain(R"(<ReactiveFallback name="rf">
+      <TestAction name="a1" script="FAILURE,RUNNING"/>
+      <TestAction name="a2" script="RUNNING"/>
+    </ReactiveFallback>)");
+  // tick | root    | changes
+  // 1    | RUNNING | rf I->R, a1 I->F, a2 I->R, a1 F->I
+  // 2    | RUNNING | a1 I->R, a2 R->I
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"rf I->R", "a1 I->F", "a2 I->R", "a1 F->I"}));
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"a1 I->R", "a2 R->I"}));
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -185,5 +185,16 @@ TEST_F(RuntimeErrorsTest, FaultInAnOnHaltedScriptDuringTheCleanStopStillLeavesTh
   EXPECT_EQ(Tick(3.0), NodeStatus::kRunning);
 }
 
+TEST_F(RuntimeErrorsTest, ScriptWritingTheWrongTypeIntoATypedEntryNamesTheScript) {
+  // Given {n} declared int by Repeat's num_cycles, and a script that stores a string there,
+  LoadMain(R"(<Sequence name="seq">
+      <Script name="sc" code="n := 'abc'"/>
+      <Repeat name="r" num_cycles="{n}"><AlwaysSuccess/></Repeat>
+    </Sequence>)");
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "sc") << tree_->last_error()->ToString();
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -228,5 +228,11 @@ TEST_F(SequenceWithMemoryTest, DeclaresNoPorts) {
   EXPECT_EQ(factory_.Find("SequenceWithMemory")->max_children, -1);
 }
 
+TEST_F(SequenceWithMemoryTest, AllChildrenSkippedIsSkipped) {
+  LoadMain(
+      R"(<SequenceWithMemory name="seq"><AlwaysFailure name="f" _skipIf="true"/></SequenceWithMemory>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSkipped);
+}
+
 }  // namespace
 }  // namespace talon::bt

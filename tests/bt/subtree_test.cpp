@@ -273,5 +273,109 @@ TEST_F(SubTreeTest, SubTreeNodeDeclaresNoPortsOfItsOwn) {
   EXPECT_TRUE(manifest->ports.empty());
 }
 
+TEST_F(SubTreeTest, NodeNamedLikeItsTypeGetsTheUidSuffixLikeBehaviorTreeCpp) {
+  // Given nodes whose name equals their type ID, and one unnamed,
+  LoadMain(R"(<Sequence name="Sequence">
+      <AlwaysSuccess name="AlwaysSuccess"/>
+      <AlwaysSuccess/>
+    </Sequence>)");
+  // then every one carries "::uid", as BT.CPP's createNodeFromXML appends it whenever the
+  // instance name equals the type ID (conformance README, "Path"):
+  // uid | path
+  // 1   | Sequence::1
+  // 2   | AlwaysSuccess::2
+  // 3   | AlwaysSuccess::3
+  EXPECT_EQ(tree_->nodes()[0]->path(), "Sequence::1");
+  EXPECT_EQ(tree_->nodes()[1]->path(), "AlwaysSuccess::2");
+  EXPECT_EQ(tree_->nodes()[2]->path(), "AlwaysSuccess::3");
+}
+
+TEST_F(SubTreeTest, LiteralPortsStayInTheSubTreeEvenWithAutoremap) {
+  // Given an _autoremap SubTree with a literal port, the attributes in either order,
+  for (const std::string attributes :
+       {R"(_autoremap="true" k="3")", R"(k="3" _autoremap="true")"}) {
+    SCOPED_TRACE(attributes);
+    Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="B" name="b" )" +
+         attributes + R"(/></BehaviorTree>
+  <BehaviorTree ID="B"><Script name="w" code="z := k + 1"/></BehaviorTree>
+</root>)");
+    EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+    // then the literal is set in the subtree's blackboard, never in the parent (BT.CPP disables
+    // auto-remapping while it sets literals), and new keys are shared as usual.
+    EXPECT_FALSE(Board().Get<std::int64_t>("k").has_value());
+    EXPECT_EQ(tree_->FindBlackboard("b")->Get<std::int64_t>("k"), 3);
+    EXPECT_EQ(Board().Get<double>("z"), 4.0);
+  }
+}
+
+TEST_F(SubTreeTest, ExplicitRemapWinsOverAutoremap) {
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="B" name="b" _autoremap="true" y="{other}"/></BehaviorTree>
+  <BehaviorTree ID="B"><Script name="w" code="y := 5"/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Board().Get<std::int64_t>("other"), 5);
+  EXPECT_FALSE(Board().Get<std::int64_t>("y").has_value());
+}
+
+TEST_F(SubTreeTest, RemappingsChainThroughNestedSubTrees) {
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="A" name="a" x="{top}"/></BehaviorTree>
+  <BehaviorTree ID="A"><SubTree ID="B" name="b" y="{x}"/></BehaviorTree>
+  <BehaviorTree ID="B"><Script name="w" code="y := 5"/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Board().Get<std::int64_t>("top"), 5);
+}
+
+TEST_F(SubTreeTest, AutoremapReachesOnlyTheDirectParent) {
+  // Given an _autoremap SubTree inside an isolated one,
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="A" name="a"/></BehaviorTree>
+  <BehaviorTree ID="A"><SubTree ID="B" name="b" _autoremap="true"/></BehaviorTree>
+  <BehaviorTree ID="B"><Script name="w" code="y := 5"/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  // then y lands in a's blackboard and stops there.
+  EXPECT_FALSE(Board().Get<std::int64_t>("y").has_value());
+  EXPECT_EQ(tree_->FindBlackboard("a")->Get<std::int64_t>("y"), 5);
+}
+
+TEST_F(SubTreeTest, AtKeyWorksInPortsToo) {
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="S" name="s"/></BehaviorTree>
+  <BehaviorTree ID="S">
+    <Sequence name="seq">
+      <Repeat name="rep" num_cycles="{@n}"><AlwaysSuccess name="x"/></Repeat>
+      <SetBlackboard name="set" value="7" output_key="@g"/>
+    </Sequence>
+  </BehaviorTree>
+</root>)");
+  Board().Set("n", 1);
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Board().Get<std::string>("g"), "7");
+}
+
+TEST_F(SubTreeTest, TypeClashIsFoundThroughARemap) {
+  // Sleep's msec (unsigned) in the parent, Repeat's num_cycles (int) inside, both on {t}.
+  const LoadError error =
+      test::LoadErrorOf(factory_, R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><Sequence><Sleep msec="{t}"/><SubTree ID="S" d="{t}"/></Sequence></BehaviorTree>
+  <BehaviorTree ID="S"><Repeat num_cycles="{d}"><AlwaysSuccess/></Repeat></BehaviorTree>
+</root>)");
+  ASSERT_FALSE(error.diagnostics().empty());
+  EXPECT_NE(error.diagnostics()[0].message.find("type clash"), std::string::npos) << error.what();
+  EXPECT_EQ(error.diagnostics()[0].location.line, 3);
+}
+
+TEST_F(SubTreeTest, SkippedSubTreeRootMakesTheSubTreeSkipped) {
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="B" name="b"/></BehaviorTree>
+  <BehaviorTree ID="B"><AlwaysFailure name="f" _skipIf="true"/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSkipped);
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -111,5 +111,26 @@ TEST_F(SwitchTest, PortsAreVariableAndOneStringCasePerCase) {
       << error.what();
 }
 
+TEST_F(SwitchTest, VariableNeverWrittenTakesTheDefault) {
+  // BT.CPP: "no variable? jump to default" (getInput fails, match_index stays NUM_CASES).
+  LoadMain(R"(<Switch2 name="sw" variable="{mode}" case_1="a" case_2="b">
+      <AlwaysFailure name="ca"/>
+      <AlwaysFailure name="cb"/>
+      <AlwaysSuccess name="d"/>
+    </Switch2>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_FALSE(tree_->last_error().has_value());
+}
+
+TEST_F(SwitchTest, CaseNeverWrittenIsNotAMatch) {
+  LoadMain(R"(<Switch2 name="sw" variable="b" case_1="{c1}" case_2="b">
+      <AlwaysFailure name="ca"/>
+      <AlwaysSuccess name="cb"/>
+      <AlwaysFailure name="d"/>
+    </Switch2>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_FALSE(tree_->last_error().has_value());
+}
+
 }  // namespace
 }  // namespace talon::bt

@@ -219,5 +219,27 @@ TEST_F(TimingTest, MissionTimeMustBeFiniteAndNeverGoBackwards) {
   EXPECT_DOUBLE_EQ(tree_->now_s(), 2.25);
 }
 
+TEST_F(TimingTest, TimeoutReadsItsLimitFromTheBlackboard) {
+  LoadMain(
+      R"(<Timeout name="to" msec="{limit_ms}"><TestAction name="a" script="RUNNING"/></Timeout>)");
+  Board().Set("limit_ms", 500u);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(0.25), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(0.5), NodeStatus::kFailure);
+}
+
+TEST_F(TimingTest, TimeoutOfZeroMeansNoLimit) {
+  LoadMain(R"(<Timeout name="to" msec="0"><TestAction name="a" script="RUNNING"/></Timeout>)");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.0e6), NodeStatus::kRunning);
+}
+
+TEST_F(TimingTest, DelayOfZeroTicksTheChildAtOnce) {
+  // A choice of the mission clock (bt/README.md): BT.CPP's timer thread would make the first
+  // tick RUNNING; with the time carried by the tick, no time has to pass.
+  LoadMain(R"(<Delay name="d" delay_msec="0"><AlwaysSuccess name="s"/></Delay>)");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+}
+
 }  // namespace
 }  // namespace talon::bt
