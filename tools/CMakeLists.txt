@@ -1,4 +1,5 @@
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # The `talon` command: main.cpp wires the verbs; each verb is a thin file over a library.
 add_executable(talon
@@ -6,5 +7,8 @@ add_executable(talon
   talon/check_verb.cpp
   talon/dry_run_verb.cpp
   talon/nodes_verb.cpp
-  talon/node_catalogue.cpp)
-target_link_libraries(talon PRIVATE talon_bt CLI11::CLI11)
+  talon/node_catalogue.cpp
+  talon/plan_verb.cpp
+  talon/detect_verb.cpp)
+target_link_libraries(talon PRIVATE talon_bt talon_control talon_perception CLI11::CLI11
+                                    nlohmann_json::nlohmann_json)

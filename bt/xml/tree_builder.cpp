@@ -162,15 +162,12 @@ NodeConfig& TreeBuilder::NewConfig(const XmlDocument& document, const XmlElement
   config.context = tree_.context_.get();
   config.script_enums = &factory_.script_enums();
   const XmlAttribute* name_attribute = document.FindAttribute(element, "name");
-  if (name_attribute != nullptr) {
-    name = std::string(name_attribute->value);
-    config.path.reserve(scope.prefix.size() + name.size());
-    config.path.append(scope.prefix).append(name);
-  } else {
-    // BehaviorTree.CPP's convention for unnamed nodes: the type, and the uid for uniqueness.
-    name = manifest.registration_id;
-    config.path = scope.prefix + name + "::" + std::to_string(config.uid);
-  }
+  name = name_attribute != nullptr ? std::string(name_attribute->value) : manifest.registration_id;
+  config.path.reserve(scope.prefix.size() + name.size());
+  config.path.append(scope.prefix).append(name);
+  // BehaviorTree.CPP's convention: a node named after its type (or not named at all) gets its
+  // uid in the path, so paths stay unique.
+  if (name == manifest.registration_id) config.path += "::" + std::to_string(config.uid);
   return config;
 }
 
@@ -482,18 +479,19 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
   const NodeManifest* model =
       model_entry != document_.models().end() ? &model_entry->second : nullptr;
   std::vector<std::string> given;
+  // Auto-remapping is switched on last: literals belong to the subtree's own scope, as in
+  // BehaviorTree.CPP, whatever the order of the attributes.
+  bool auto_remap = false;
   for (const XmlAttribute& attribute : document.attributes(element)) {
     const std::string_view key = attribute.name;
     if (key == "ID" || key == "name" || IsConditionAttribute(key) || IsEditorAttribute(key)) {
       continue;
     }
     if (key == "_autoremap") {
-      bool enabled = false;
       std::string error;
-      if (!detail::ParseBool(attribute.value, enabled, error)) {
+      if (!detail::ParseBool(attribute.value, auto_remap, error)) {
         Report(document.LocationOf(attribute), "_autoremap: " + error);
       }
-      child.EnableAutoRemap(enabled);
       continue;
     }
     if (key.front() == '_') {
@@ -534,15 +532,23 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
       child.Resolve(key).SetValue(InferLiteral(attribute.value));
     }
   }
-  if (model == nullptr) return;
-  for (const PortInfo& port : model->ports) {
+  if (model != nullptr) AddModelDefaults(*model, given, child);
+  child.EnableAutoRemap(auto_remap);
+}
+
+void TreeBuilder::AddModelDefaults(const NodeManifest& model, const std::vector<std::string>& given,
+                                   Blackboard& child) {
+  for (const PortInfo& port : model.ports) {
     if (!port.default_text || std::find(given.begin(), given.end(), port.name) != given.end()) {
       continue;
     }
     if (IsBlackboardReference(*port.default_text)) {
       child.AddRemap(port.name, std::string(ReferencedKey(*port.default_text, port.name)));
     } else {
-      child.Resolve(port.name).SetValue(InferLiteral(*port.default_text));
+      std::string error;
+      Value value = port.type ? Value::Parse(*port.type, *port.default_text, error) : Value();
+      child.Resolve(port.name).SetValue(value.empty() ? InferLiteral(*port.default_text)
+                                                      : std::move(value));
     }
   }
 }

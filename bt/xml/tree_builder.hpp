@@ -48,6 +48,8 @@ class TreeBuilder {
                          NodeConfig& config);
   void RemapSubTreePorts(const XmlDocument& document, const XmlElement& element,
                          const std::string& tree_id, const Scope& parent, Blackboard& child);
+  void AddModelDefaults(const NodeManifest& model, const std::vector<std::string>& given,
+                        Blackboard& child);
   bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
                        const NodeManifest& manifest, std::string_view id);
   std::unique_ptr<TreeNode> Instantiate(const XmlDocument& document, const XmlElement& element,

@@ -5,8 +5,10 @@
 
 #include "bt/core/errors.hpp"
 #include "check_verb.hpp"
+#include "detect_verb.hpp"
 #include "dry_run_verb.hpp"
 #include "nodes_verb.hpp"
+#include "plan_verb.hpp"
 #include "verb_failed.hpp"
 
 int main(int argc, char** argv) {
@@ -14,8 +16,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("talon ") + TALON_VERSION);
   app.require_subcommand(1);
   talon::tools::AddCheckVerb(app);
+  talon::tools::AddDetectVerb(app);
   talon::tools::AddDryRunVerb(app);
   talon::tools::AddNodesVerb(app);
+  talon::tools::AddPlanVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
