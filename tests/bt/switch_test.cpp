@@ -132,5 +132,32 @@ TEST_F(SwitchTest, CaseNeverWrittenIsNotAMatch) {
   EXPECT_FALSE(tree_->last_error().has_value());
 }
 
+TEST_F(SwitchTest, CaseNotWrittenNeverMatchesEvenAnEmptyVariable) {
+  // Given a Switch2 with only case_1 written, and an empty string variable,
+  LoadMain(R"(<Switch2 name="sw" variable="{v}" case_1="a">
+      <AlwaysFailure name="ca"/>
+      <AlwaysFailure name="cb"/>
+      <AlwaysSuccess name="d"/>
+    </Switch2>)");
+  Board().Set("v", std::string());
+  // when ticked, then the default runs: an unwritten case is no case (BT.CPP's getInput fails
+  // for it), it is not the empty string.
+  // tick | root    | changes
+  // 1    | SUCCESS | d I->S, d S->I, sw I->S, sw S->I
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Changes(), (List{"d I->S", "d S->I", "sw I->S", "sw S->I"}));
+}
+
+TEST_F(SwitchTest, NumbersCompareByTheirLeadingIntegerLikeBehaviorTreeCpp) {
+  // BT.CPP's CheckStringEquality reads "1.5" as the integer 1 (from_chars stops at '.'), so
+  // cases 1.5 and 1.7 both match a variable 1.7: the first one wins. Kept on purpose.
+  LoadMain(R"(<Switch2 name="sw" variable="1.7" case_1="1.5" case_2="1.7">
+      <AlwaysSuccess name="first"/>
+      <AlwaysFailure name="second"/>
+      <AlwaysFailure name="d"/>
+    </Switch2>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+}
+
 }  // namespace
 }  // namespace talon::bt
