@@ -65,6 +65,9 @@ World::World(const Scenario& scenario)
   InitialiseOde();
   PrepareOdeForThisThread();
   world_ = dWorldCreate();
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
   dWorldSetGravity(world_, 0, 0, -kGravity_mps2);
   dWorldSetContactSurfaceLayer(world_, 0.001);
   contacts_ = dJointGroupCreate(0);
@@ -85,7 +88,9 @@ World::~World() {
   balloons_.clear();
   arena_.reset();
   dJointGroupDestroy(contacts_);
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
 }
 
 SimulatedUav& World::uav(int uav_index) {

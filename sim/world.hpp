@@ -97,6 +97,9 @@ class World {
 
   Scenario scenario_;
   dWorldID world_ = nullptr;
+  /// This world's own ODE job scheduler: ODE's default one is shared by all worlds and is
+  /// not safe when worlds step on different threads.
+  dThreadingImplementationID threading_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::unique_ptr<Arena> arena_;
   WindField wind_;
