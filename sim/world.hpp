@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "perception/camera/pinhole_camera.hpp"
 #include "sim/arena.hpp"
 #include "sim/balloon.hpp"
 #include "sim/camera_frame.hpp"
@@ -62,6 +63,8 @@ class World {
   std::vector<CameraFrame> TakeCameraFrames(int uav_index);
   /// Depth readings since the last call, oldest first.
   std::vector<DepthReading> TakeDepthReadings(int uav_index);
+  /// The camera model a UAV's camera renders with (the intrinsics perception should use).
+  const perception::PinholeCamera& camera_model(int uav_index, int camera_index) const;
   /// Every event so far (pops, crashes, net contacts, failures), in time order.
   const std::vector<SimEvent>& events() const { return events_; }
 

@@ -75,6 +75,12 @@ CameraFrame World::Render(SimulatedUav& slot, int camera_index, const SceneView&
   return frame;
 }
 
+const perception::PinholeCamera& World::camera_model(int uav_index, int camera_index) const {
+  const SimulatedUav& slot = uav(uav_index);
+  TALON_SIM_CHECK(camera_index >= 0 && camera_index < static_cast<int>(slot.renderers.size()));
+  return slot.renderers[camera_index]->camera();
+}
+
 CameraFrame World::RenderCamera(int uav_index, int camera_index) {
   SimulatedUav& slot = uav(uav_index);
   TALON_SIM_CHECK(camera_index >= 0 && camera_index < static_cast<int>(slot.spec.cameras.size()));

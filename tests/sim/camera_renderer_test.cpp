@@ -141,6 +141,9 @@ TEST(WorldSensors, CamerasRunAtTheirRatesWithTimestampsAndPoses) {
   // (1.0, 1.1] s holds forward frames 31, 32, 33 (k / 30 s) and manipulator frame 16 (k / 15 s)
   EXPECT_EQ(world.TakeCameraFrames(0).size(), 3u + 1u);
   EXPECT_GT(forward + manipulator, 0);
+  // and the camera model is the one the frames were rendered with
+  EXPECT_EQ(world.camera_model(0, 1).intrinsics().width_px, 320);
+  EXPECT_NEAR(world.camera_model(0, 0).intrinsics().HorizontalFov_rad(), M_PI / 2, 1e-12);
 }
 
 TEST(WorldSensors, DepthSensorSeesBalloonsInViewAndRange) {
