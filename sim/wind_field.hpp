@@ -7,13 +7,16 @@
 
 namespace talon::sim {
 
-/// The wind over the arena: the mean wind plus Dryden-style gusts, uniform in space.
-/// Each gust component is the first-order (exponentially correlated) Dryden form, a
-/// Gauss-Markov process with correlation time T = gust_length_m / V, V the mean wind speed
-/// (at least 1 m/s so calm air still decorrelates). It is discretised exactly,
-///   g[k+1] = a * g[k] + sigma * sqrt(1 - a^2) * n[k],  a = exp(-dt / T),  n ~ N(0, 1),
-/// so its stationary standard deviation is sigma for any dt, with no dt scaling to get
-/// wrong (the classic bug scales white noise by dt and makes gusts tens of times too weak).
+/// The wind over the arena: the mean wind plus Dryden gusts, uniform in space, with the
+/// correlation time T = gust_length_m / V, V the mean wind speed (at least 1 m/s so calm air
+/// still decorrelates). Along the mean wind the gust is Dryden's first-order form,
+///   H_u(s) ~ 1 / (1 + T s);
+/// across it and vertically, Dryden's second-order form,
+///   H_v(s) = H_w(s) ~ (1 + sqrt(3) T s) / (1 + T s)^2.
+/// Each filter is sampled exactly: with state x, x[k+1] = Phi x[k] + n[k], Phi = exp(A dt)
+/// and cov(n) = P - Phi P Phi^T, P the filter's stationary covariance, so the gust's
+/// standard deviation is the configured one for any dt. There is no dt scaling of white noise
+/// to get wrong (the classic bug that makes gusts tens of times too weak).
 class WindField {
  public:
   /// Starts the gusts from their stationary distribution, so there is no warm-up.
@@ -30,12 +33,24 @@ class WindField {
   double CorrelationTime_s() const;
 
  private:
+  void Discretise(double dt_s);
+  Eigen::Vector2d Draw2();
+
   WindParams params_;
   std::mt19937_64 noise_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   Eigen::Vector3d mean_W_ = Eigen::Vector3d::Zero();
-  /// Gust components along the mean wind, across it, and vertical.
-  Eigen::Vector3d gust_local_ = Eigen::Vector3d::Zero();
+  /// Along-wind filter state (unit variance).
+  double along_ = 0.0;
+  /// Cross-wind and vertical filter states (two per axis; output variance 1).
+  Eigen::Vector2d across_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d vertical_ = Eigen::Vector2d::Zero();
+  /// Discretisation for the last dt: along-wind decay, second-order Phi and noise factor.
+  double cached_dt_s_ = -1.0;
+  double along_decay_ = 0.0;
+  double along_innovation_ = 0.0;
+  Eigen::Matrix2d phi_ = Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d noise_factor_ = Eigen::Matrix2d::Zero();
   Eigen::Vector3d gust_W_ = Eigen::Vector3d::Zero();
 };
 

@@ -65,6 +65,30 @@ TEST(WindField, StandardDeviationDoesNotDependOnTheStep) {
   }
 }
 
+TEST(WindField, CrossWindGustFollowsTheSecondOrderDrydenCorrelation) {
+  // Dryden's (1 + sqrt(3) T s) / (1 + T s)^2 has autocorrelation (1 - tau / (2 T)) e^(-tau/T).
+  WindParams params;
+  params.mean_speed_mps = 3.0;
+  params.gust_std_mps = 1.0;
+  params.gust_length_m = 15.0;  // T = 5 s; mean wind along x, so y is across it
+  WindField wind(params, MakeNoiseSource(12, "wind"));
+  const double dt_s = 0.01;
+  std::vector<double> y;
+  for (int n = 0; n < 2'000'000; ++n) {
+    wind.Step(dt_s);
+    y.push_back(wind.gust_W().y());
+  }
+  for (const double tau_s : {2.5, 5.0, 10.0}) {
+    const int lag = static_cast<int>(tau_s / dt_s);
+    double c0 = 0.0, c1 = 0.0;
+    for (std::size_t n = 0; n + lag < y.size(); ++n) {
+      c0 += y[n] * y[n];
+      c1 += y[n] * y[n + lag];
+    }
+    EXPECT_NEAR(c1 / c0, (1.0 - tau_s / 10.0) * std::exp(-tau_s / 5.0), 0.05) << tau_s;
+  }
+}
+
 TEST(WindField, GustsDecorrelateOverTheCorrelationTime) {
   WindParams params;
   params.mean_speed_mps = 3.0;
