@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "bt/core/action_node.hpp"
 #include "bt/core/sync_action_node.hpp"
 #include "bt_test_support.hpp"
 
@@ -33,6 +34,15 @@ class Thrower : public SyncActionNode {
   NodeStatus OnTick() override { throw std::runtime_error("gimbal driver gone"); }
 };
 
+/// A leaf that implements Tick itself and wrongly returns IDLE.
+class Idler : public ActionNode {
+ public:
+  Idler(std::string name, const NodeConfig& config) : ActionNode(std::move(name), config) {}
+
+ private:
+  NodeStatus Tick() override { return NodeStatus::kIdle; }
+};
+
 class ErrorRecorder : public TreeObserver {
  public:
   void OnStatusChange(const TreeNode&, NodeStatus, NodeStatus, double) override {}
@@ -49,6 +59,7 @@ class RuntimeErrorsTest : public TreeTest {
   void SetUp() override {
     factory_.Register<Hasty>("Hasty");
     factory_.Register<Thrower>("Thrower");
+    factory_.Register<Idler>("Idler");
     Hasty::misbehave = true;
   }
 
@@ -194,6 +205,27 @@ TEST_F(RuntimeErrorsTest, ScriptWritingTheWrongTypeIntoATypedEntryNamesTheScript
   EXPECT_EQ(Tick(), NodeStatus::kFailure);
   ASSERT_TRUE(tree_->last_error().has_value());
   EXPECT_EQ(tree_->last_error()->path, "sc") << tree_->last_error()->ToString();
+}
+
+TEST_F(RuntimeErrorsTest, NodeReturningIdleIsAFaultOfThatNode) {
+  // Given a leaf returning IDLE (which no node may return), alone or under various parents,
+  for (const std::string parent :
+       {"", "Sequence", "ForceSuccess", "ForceFailure", "RunOnce", "Precondition if=\"true\"",
+        "Timeout msec=\"10\"", "Delay delay_msec=\"0\"", "IfThenElse", "WhileDoElse"}) {
+    SCOPED_TRACE(parent);
+    const std::string type = parent.substr(0, parent.find(' '));
+    const std::string second =
+        (type == "IfThenElse" || type == "WhileDoElse") ? "<AlwaysSuccess/>" : "";
+    LoadMain(parent.empty() ? R"(<Idler name="x"/>)"
+                            : "<" + parent + R"(><Idler name="x"/>)" + second + "</" + type + ">");
+    // when ticked, then the tick fails and the fault is the leaf's (BT.CPP: setStatus(IDLE)
+    // throws inside the leaf's executeTick).
+    EXPECT_EQ(Tick(), NodeStatus::kFailure);
+    ASSERT_TRUE(tree_->last_error().has_value());
+    EXPECT_EQ(tree_->last_error()->path, "x") << tree_->last_error()->ToString();
+    EXPECT_EQ(tree_->last_error()->registration_id, "Idler");
+    EXPECT_NE(tree_->last_error()->message.find("IDLE"), std::string::npos);
+  }
 }
 
 }  // namespace
