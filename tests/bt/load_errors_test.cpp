@@ -287,5 +287,39 @@ TEST_F(LoadErrorsTest, CheckFileReportsEveryProblemOfEveryTree) {
   EXPECT_TRUE(TreeLoader(factory_).CheckFile(path.string(), {}).empty());
 }
 
+TEST_F(LoadErrorsTest, EveryProblemOfTheTreeIsReportedAtOnce) {
+  // Given three problems on lines 4, 5 and 6,
+  try {
+    TreeLoader(factory_).LoadText(
+        "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<Sequence>\n<Sleep/>\n<Nope/>\n"
+        "<Sleep msec=\"x\"/>\n</Sequence>\n</BehaviorTree>\n</root>\n",
+        {}, "mission.xml");
+    ADD_FAILURE() << "loaded";
+  } catch (const LoadError& error) {
+    // then all three are in the one LoadError, in file order.
+    ASSERT_EQ(error.diagnostics().size(), 3u) << error.what();
+    EXPECT_EQ(error.diagnostics()[0].location.line, 4);
+    EXPECT_EQ(error.diagnostics()[1].location.line, 5);
+    EXPECT_EQ(error.diagnostics()[2].location.line, 6);
+  }
+}
+
+TEST_F(LoadErrorsTest, WindowsLineEndingsDoNotShiftLocations) {
+  ExpectError(
+      "<root BTCPP_format=\"4\">\r\n<BehaviorTree ID=\"M\">\r\n  <Sleep/>\r\n"
+      "</BehaviorTree>\r\n</root>\r\n",
+      "missing required port 'msec'", 3, 3);
+}
+
+TEST_F(LoadErrorsTest, CommentsAndTextAreNotChildren) {
+  NodeFactory factory;
+  Tree tree = TreeLoader(factory).LoadText(
+      "<?xml version=\"1.0\"?>\n<!-- mission -->\n<root BTCPP_format=\"4\"><!-- a -->"
+      "<BehaviorTree ID=\"M\"><!-- b --><Inverter><!-- c -->text<![CDATA[ <x> ]]>"
+      "<AlwaysFailure/></Inverter></BehaviorTree></root>",
+      {}, "mission.xml");
+  EXPECT_EQ(tree.TickOnce(0.0), NodeStatus::kSuccess);
+}
+
 }  // namespace
 }  // namespace talon::bt

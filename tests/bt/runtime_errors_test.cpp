@@ -228,5 +228,29 @@ TEST_F(RuntimeErrorsTest, NodeReturningIdleIsAFaultOfThatNode) {
   }
 }
 
+TEST_F(RuntimeErrorsTest, FaultInAnOnHaltedScriptOfAReactiveHaltNamesThatNode) {
+  LoadMain(R"(<ReactiveSequence name="rs">
+      <TestCondition name="gate" script="SUCCESS,FAILURE"/>
+      <TestAction name="a" script="RUNNING" _onHalted="x := nope"/>
+    </ReactiveSequence>)");
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "a");
+  for (const auto& node : tree_->nodes()) {
+    EXPECT_EQ(node->status(), NodeStatus::kIdle) << node->path();
+  }
+}
+
+TEST_F(RuntimeErrorsTest, FaultInTheRootsPostConditionLeavesTheTreeIdle) {
+  LoadMain(R"(<Sequence name="seq" _post="x := nope"><AlwaysSuccess name="s"/></Sequence>)");
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "seq");
+  for (const auto& node : tree_->nodes()) {
+    EXPECT_EQ(node->status(), NodeStatus::kIdle) << node->path();
+  }
+}
+
 }  // namespace
 }  // namespace talon::bt
