@@ -170,5 +170,28 @@ TEST_F(TickAllocationTest, TimeoutsFiringAllocateNothing) {
   EXPECT_EQ(allocations, 0);
 }
 
+TEST_F(TickAllocationTest, SetBlackboardOfLongStringsAllocatesNothing) {
+  // Given SetBlackboard writing a long literal and copying a long entry, every tick,
+  LoadMain(R"(<Sequence name="seq">
+      <SetBlackboard name="set" value="return_to_launch_point" output_key="mode"/>
+      <SetBlackboard name="copy" value="{mode}" output_key="{previous_mode}"/>
+      <TestAction name="wait" script="RUNNING"/>
+    </Sequence>)");
+  for (int tick = 0; tick < 3; ++tick) {
+    ASSERT_EQ(Tick(), NodeStatus::kRunning);
+    tree_->Halt();  // so the Sequence runs the two writes again on every tick
+  }
+  tree_->RemoveObserver(recorder_);
+  // when ticked again, then the entries' string buffers are reused: no allocation.
+  const long allocations = AllocationsOf([&] {
+    for (int tick = 0; tick < 10; ++tick) {
+      tree_->TickOnce(0.0);
+      tree_->Halt();
+    }
+  });
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(Board().Get<std::string>("previous_mode"), "return_to_launch_point");
+}
+
 }  // namespace
 }  // namespace talon::bt
