@@ -193,5 +193,25 @@ TEST_F(TickAllocationTest, SetBlackboardOfLongStringsAllocatesNothing) {
   EXPECT_EQ(Board().Get<std::string>("previous_mode"), "return_to_launch_point");
 }
 
+TEST_F(TickAllocationTest, ScriptsComparingLongStringsAllocateNothing) {
+  // Given conditions comparing a long string entry with a long literal,
+  LoadMain(R"(<ReactiveSequence name="rs">
+      <ScriptCondition name="is_approach" code="mode == 'approach_balloon_visual'"/>
+      <Precondition name="pre" if="mode != 'return_to_launch_point'">
+        <TestAction name="work" script="RUNNING" _skipIf="mode == 'search_pattern_lawnmower'"/>
+      </Precondition>
+    </ReactiveSequence>)");
+  Board().Set("mode", std::string("approach_balloon_visual"));
+  for (int tick = 0; tick < 3; ++tick)
+    ASSERT_EQ(Tick(), NodeStatus::kRunning);
+  tree_->RemoveObserver(recorder_);
+  // when ticked, then evaluating them allocates nothing.
+  const long allocations = AllocationsOf([&] {
+    for (int tick = 0; tick < 10; ++tick)
+      tree_->TickOnce(0.0);
+  });
+  EXPECT_EQ(allocations, 0);
+}
+
 }  // namespace
 }  // namespace talon::bt
