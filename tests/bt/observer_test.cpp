@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bt/trace/tick_log_writer.hpp"
 #include "bt/trace/tick_status_recorder.hpp"
 #include "bt/trace/trace_writer.hpp"
+#include "bt/trace/tree_printer.hpp"
 #include "bt_test_support.hpp"
 
 namespace talon::bt {
@@ -237,6 +239,70 @@ TEST_F(ObserverTest, TraceWriterRecordsFailureReasonsAndErrors) {
   EXPECT_EQ(error_lines[1]["uid"], 1);
   EXPECT_EQ(error_lines[1]["path"], "bad");
   EXPECT_EQ(error_lines[2]["root"], "FAILURE");
+}
+
+TEST_F(ObserverTest, TickLogWriterWritesTheConformanceFormat) {
+  // Given a tree with an integer, a double, a subtree entry, a missing key and a fault,
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence name="seq">
+      <Script name="init" code="i := 2; d := i * 1.5"/>
+      <SubTree ID="Sub" name="sub"/>
+      <Script name="bad" code="x := fault_on_second_tick"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Sub"><Script name="local" code="k := 'v'"/></BehaviorTree>
+</root>)");
+  std::ostringstream out;
+  TickLogWriter writer(out, *tree_, {"i", "d", "sub/k", "missing"});
+  tree_->AddObserver(writer);
+  Board().Set("fault_on_second_tick", 1);
+  Tick();
+  Board().Find("fault_on_second_tick")->Clear();
+  Tick();
+  const std::vector<json> lines = ParseLines(out.str());
+  ASSERT_EQ(lines.size(), 2u);
+  // then each line has the tick, the root, the changes as [uid, name, from, to] and typed bb,
+  EXPECT_EQ(lines[0]["tick"], 1);
+  EXPECT_EQ(lines[0]["root"], "SUCCESS");
+  EXPECT_EQ(lines[0]["changes"][0], (json{1, "seq", "IDLE", "RUNNING"}));
+  EXPECT_TRUE(lines[0]["bb"]["i"].is_number_integer());
+  EXPECT_TRUE(lines[0]["bb"]["d"].is_number_float());
+  EXPECT_EQ(lines[0]["bb"]["d"], 3.0);
+  EXPECT_EQ(lines[0]["bb"]["sub/k"], "v");
+  EXPECT_TRUE(lines[0]["bb"]["missing"].is_null());
+  EXPECT_FALSE(lines[0].contains("error"));
+  // and a tick that faulted carries "error".
+  EXPECT_EQ(lines[1]["root"], "FAILURE");
+  ASSERT_TRUE(lines[1].contains("error"));
+  EXPECT_NE(lines[1]["error"].get<std::string>().find("fault_on_second_tick"), std::string::npos);
+}
+
+TEST_F(ObserverTest, PrintTreeDrawsOneMarkedLinePerNode) {
+  LoadMain(R"(<Sequence name="seq">
+      <AlwaysSuccess name="ok"/>
+      <TestAction name="run" script="RUNNING"/>
+      <AlwaysFailure name="later"/>
+    </Sequence>)");
+  TickStatusRecorder shown(*tree_);
+  Tick();
+  const std::string text = PrintTree(
+      *tree_, [&](const TreeNode& node) { return shown.ShownStatus(node); },
+      [&](const TreeNode& node) { return shown.WasTicked(node); });
+  // then there are four lines, indented by depth, with py_trees' marks.
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u) << text;
+  EXPECT_NE(lines[0].find(std::string(StatusMark(NodeStatus::kRunning))), std::string::npos);
+  EXPECT_NE(lines[0].find("seq"), std::string::npos);
+  EXPECT_NE(lines[1].find(std::string(StatusMark(NodeStatus::kSuccess))), std::string::npos);
+  EXPECT_NE(lines[1].find("ok"), std::string::npos);
+  EXPECT_GT(lines[1].find_first_not_of(' '), lines[0].find_first_not_of(' '));
+  EXPECT_NE(lines[3].find(std::string(StatusMark(NodeStatus::kIdle))), std::string::npos);
+  EXPECT_EQ(lines[3].find('<'), std::string::npos) << "never ticked: " << lines[3];
+  EXPECT_NE(lines[2].find('<'), std::string::npos) << "ticked: " << lines[2];
 }
 
 }  // namespace
