@@ -252,5 +252,25 @@ TEST_F(RuntimeErrorsTest, FaultInTheRootsPostConditionLeavesTheTreeIdle) {
   }
 }
 
+TEST_F(RuntimeErrorsTest, ValuesThatDoNotFitTheTypedEntryAreFaults) {
+  // Given {nap} declared unsigned by Sleep's msec port,
+  LoadMain(R"(<Sequence name="seq">
+      <Script name="set" code="nap := 0 - 5"/>
+      <Sleep name="nap_node" msec="{nap}"/>
+    </Sequence>)");
+  // when a script stores -5 there, then the script is the culprit (the entry stays unsigned),
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "set") << tree_->last_error()->ToString();
+  // and when C++ code stores text that is no number, the reader is.
+  LoadMain(R"(<Sleep name="nap_node" msec="{nap}"/>)");
+  Board().Set("nap", std::string("soon"));
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_EQ(tree_->last_error()->path, "nap_node");
+  EXPECT_NE(tree_->last_error()->message.find("msec"), std::string::npos)
+      << tree_->last_error()->message;
+}
+
 }  // namespace
 }  // namespace talon::bt
