@@ -2,6 +2,8 @@
 // the nearest valid name as a hint. Each case checks the message and the location.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -319,6 +321,38 @@ TEST_F(LoadErrorsTest, CommentsAndTextAreNotChildren) {
       "<AlwaysFailure/></Inverter></BehaviorTree></root>",
       {}, "mission.xml");
   EXPECT_EQ(tree.TickOnce(0.0), NodeStatus::kSuccess);
+}
+
+std::string NestedInverters(int depth) {
+  std::string xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\">";
+  for (int i = 0; i < depth; ++i)
+    xml += "<Inverter>";
+  xml += "<AlwaysSuccess/>";
+  for (int i = 0; i < depth; ++i)
+    xml += "</Inverter>";
+  return xml + "</BehaviorTree></root>";
+}
+
+TEST(LoadErrorsDeathTest, NestingTooDeepIsALoadErrorNotACrash) {
+  // Given a tree nested 200 deep, then it loads and ticks (200 inverters: SUCCESS),
+  NodeFactory factory;
+  Tree tree = TreeLoader(factory).LoadText(NestedInverters(200), {}, "mission.xml");
+  EXPECT_EQ(tree.TickOnce(0.0), NodeStatus::kSuccess);
+  // and given one nested 100000 deep, then loading it is a LoadError, not a stack overflow
+  // (run in a child process, so a crash fails this test rather than the suite).
+  EXPECT_EXIT(
+      {
+        NodeFactory child_factory;
+        try {
+          TreeLoader(child_factory).LoadText(NestedInverters(100000), {}, "mission.xml");
+          std::fprintf(stderr, "loaded\n");
+          std::exit(1);
+        } catch (const LoadError& error) {
+          std::fprintf(stderr, "%s\n", error.what());
+          std::exit(0);
+        }
+      },
+      ::testing::ExitedWithCode(0), "mission.xml:1:");
 }
 
 }  // namespace
