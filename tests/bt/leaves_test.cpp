@@ -26,17 +26,33 @@ TEST_F(LeafTest, AlwaysSuccessAndAlwaysFailureReturnTheirStatusAndHaveNoPorts) {
   EXPECT_EQ(factory_.Find("AlwaysFailure")->max_children, 0);
 }
 
-TEST_F(LeafTest, SynchronousLeavesAreNeverLeftRunningSoHaltingChangesNothing) {
+TEST_F(LeafTest, HaltingSynchronousLeavesOnlyResetsThem) {
+  // Given every synchronous leaf type finished before a running action,
   LoadMain(R"(<Sequence name="seq">
       <Script name="sc" code="x := 1"/>
+      <ScriptCondition name="cond" code="x == 1"/>
+      <SetBlackboard name="set" value="7" output_key="y"/>
+      <UnsetBlackboard name="unset" key="y"/>
       <AlwaysSuccess name="s"/>
+      <ForceSuccess name="fs"><AlwaysFailure name="f"/></ForceSuccess>
+      <TestCondition name="tc" script="SUCCESS"/>
       <TestAction name="a" script="RUNNING"/>
     </Sequence>)");
+  // tick | root    | changes
+  // 1    | RUNNING | seq I->R, sc I->S, cond I->S, set I->S, unset I->S, s I->S, fs I->R,
+  //      |         | f I->F, f F->I, fs R->S, tc I->S, a I->R
+  const List run = {"seq I->R", "sc I->S", "cond I->S", "set I->S", "unset I->S", "s I->S",
+                    "fs I->R",  "f I->F",  "f F->I",    "fs R->S",  "tc I->S",    "a I->R"};
   EXPECT_EQ(Tick(), NodeStatus::kRunning);
-  Changes();
+  EXPECT_EQ(Changes(), run);
+  // when the tree is halted, then each is reset to IDLE in order, and only `a` was RUNNING:
+  // halt | sc S->I, cond S->I, set S->I, unset S->I, s S->I, fs S->I, tc S->I, a R->I, seq R->I
   tree_->Halt();
-  // halt | sc S->I, s S->I, a R->I, seq R->I  (completed leaves are only reset)
-  EXPECT_EQ(Changes(), (List{"sc S->I", "s S->I", "a R->I", "seq R->I"}));
+  EXPECT_EQ(Changes(), (List{"sc S->I", "cond S->I", "set S->I", "unset S->I", "s S->I", "fs S->I",
+                             "tc S->I", "a R->I", "seq R->I"}));
+  // and the next run does them all again, in the same order.
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), run);
 }
 
 TEST_F(LeafTest, ScriptWritesTheBlackboardWithBehaviorTreeCppNumberKinds) {

@@ -173,5 +173,24 @@ TEST_F(ReactiveFallbackTest, EarlierChildThatStartsRunningHaltsTheLaterRunningOn
   EXPECT_EQ(Changes(), (List{"a1 I->R", "a2 R->I"}));
 }
 
+TEST_F(ReactiveFallbackTest, HaltedByItsParentHaltsItsRunningChild) {
+  // Given a ReactiveFallback with a running child under a ReactiveSequence whose gate fails,
+  LoadMain(R"(<ReactiveSequence name="rs">
+      <TestCondition name="gate" script="SUCCESS,FAILURE"/>
+      <ReactiveFallback name="rf">
+        <AlwaysFailure name="no"/>
+        <TestAction name="a" script="RUNNING"/>
+      </ReactiveFallback>
+    </ReactiveSequence>)");
+  // tick | root    | changes
+  // 1    | RUNNING | rs I->R, gate I->S, rf I->R, no I->F, a I->R, no F->I, gate S->I
+  // 2    | FAILURE | gate I->F, gate F->I, a R->I, rf R->I, rs R->F, rs F->I
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(),
+            (List{"rs I->R", "gate I->S", "rf I->R", "no I->F", "a I->R", "no F->I", "gate S->I"}));
+  EXPECT_EQ(Tick(), NodeStatus::kFailure);
+  EXPECT_EQ(Changes(), (List{"gate I->F", "gate F->I", "a R->I", "rf R->I", "rs R->F", "rs F->I"}));
+}
+
 }  // namespace
 }  // namespace talon::bt
