@@ -377,5 +377,39 @@ TEST_F(SubTreeTest, SkippedSubTreeRootMakesTheSubTreeSkipped) {
   EXPECT_EQ(Tick(), NodeStatus::kSkipped);
 }
 
+TEST_F(SubTreeTest, TwoInstancesOfOneTreeHaveTheirOwnNodesAndBlackboards) {
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Parallel name="par">
+      <SubTree ID="W" name="w1" out="{r1}" n="1"/>
+      <SubTree ID="W" name="w2" out="{r2}" n="2"/>
+    </Parallel>
+  </BehaviorTree>
+  <BehaviorTree ID="W">
+    <Sequence name="s">
+      <TestAction name="a" script="RUNNING,SUCCESS"/>
+      <Script name="c" code="out := n * 10"/>
+    </Sequence>
+  </BehaviorTree>
+</root>)");
+  // uid: par 1, w1 2, w1/s 3, w1/a 4, w1/c 5, w2 6, w2/s 7, w2/a 8, w2/c 9
+  EXPECT_EQ(Node("w1/a").uid(), 4);
+  EXPECT_EQ(Node("w2/a").uid(), 8);
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Board().Get<double>("r1"), 10.0);
+  EXPECT_EQ(Board().Get<double>("r2"), 20.0);
+}
+
+TEST_F(SubTreeTest, RemapToAnAtKeyReachesTheRoot) {
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><SubTree ID="A" name="a"/></BehaviorTree>
+  <BehaviorTree ID="A"><SubTree ID="B" name="b" x="{@g}"/></BehaviorTree>
+  <BehaviorTree ID="B"><Script name="w" code="x := 4"/></BehaviorTree>
+</root>)");
+  EXPECT_EQ(Tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(Board().Get<std::int64_t>("g"), 4);
+}
+
 }  // namespace
 }  // namespace talon::bt
