@@ -335,13 +335,15 @@ TEST_F(DecoratorTest, PreconditionTicksTheChildOnlyWhenTheScriptHolds) {
       R"(<Precondition name="pre" if="go" else="SUCCESS"><TestAction name="a" script="FAILURE"/></Precondition>)");
   // go    | root    | changes
   // false | SUCCESS | pre I->S, pre S->I                (the else status; a not ticked)
-  // true  | FAILURE | a I->F, pre I->F, a F->I, pre F->I
+  // true  | FAILURE | a I->F, a F->I, pre I->F, pre F->I
+  // (BT.CPP's PreconditionNode::tick resets a finished child before returning, so the child's
+  // reset comes before the Precondition's own status, as for SubTree and Inverter.)
   Board().Set("go", false);
   EXPECT_EQ(Tick(), NodeStatus::kSuccess);
   EXPECT_EQ(Changes(), (List{"pre I->S", "pre S->I"}));
   Board().Set("go", true);
   EXPECT_EQ(Tick(), NodeStatus::kFailure);
-  EXPECT_EQ(Changes(), (List{"a I->F", "pre I->F", "a F->I", "pre F->I"}));
+  EXPECT_EQ(Changes(), (List{"a I->F", "a F->I", "pre I->F", "pre F->I"}));
 }
 
 TEST_F(DecoratorTest, PreconditionDoesNotRecheckWhileTheChildRuns) {
@@ -349,14 +351,14 @@ TEST_F(DecoratorTest, PreconditionDoesNotRecheckWhileTheChildRuns) {
       R"(<Precondition name="pre" if="go"><TestAction name="a" script="RUNNING,SUCCESS"/></Precondition>)");
   // go    | root    | changes
   // true  | RUNNING | a I->R, pre I->R
-  // false | SUCCESS | a R->S, pre R->S, a S->I, pre S->I     (started child runs to the end)
+  // false | SUCCESS | a R->S, a S->I, pre R->S, pre S->I     (started child runs to the end)
   // false | FAILURE | pre I->F, pre F->I                     (default else)
   Board().Set("go", true);
   EXPECT_EQ(Tick(), NodeStatus::kRunning);
   EXPECT_EQ(Changes(), (List{"a I->R", "pre I->R"}));
   Board().Set("go", false);
   EXPECT_EQ(Tick(), NodeStatus::kSuccess);
-  EXPECT_EQ(Changes(), (List{"a R->S", "pre R->S", "a S->I", "pre S->I"}));
+  EXPECT_EQ(Changes(), (List{"a R->S", "a S->I", "pre R->S", "pre S->I"}));
   EXPECT_EQ(Tick(), NodeStatus::kFailure);
   EXPECT_EQ(Changes(), (List{"pre I->F", "pre F->I"}));
 }

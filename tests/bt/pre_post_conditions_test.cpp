@@ -54,7 +54,9 @@ TEST_F(PrePostConditionsTest, FailureIfIsCheckedBeforeSuccessIfAndSkipIf) {
 TEST_F(PrePostConditionsTest, PreConditionsAreCheckedOnlyWhenTheNodeStarts) {
   // Given a running action whose _failureIf becomes true while it runs,
   LoadMain(R"(<TestAction name="a" script="RUNNING,RUNNING,SUCCESS" _failureIf="stop"/>)");
-  // when ticked, then the action runs to its end (BT.CPP checks these only from IDLE):
+  // when ticked, then the action runs to its end: BT.CPP checks these only from IDLE
+  // (BT.CPP issue #533; only _while is re-checked while RUNNING). BT.CPP PR #1101 proposes
+  // re-checking _successIf/_failureIf while RUNNING; this follows checkPreConditions without it.
   // stop  | root
   // false | RUNNING
   // true  | RUNNING
