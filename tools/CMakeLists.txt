@@ -9,6 +9,7 @@ add_executable(talon
   talon/nodes_verb.cpp
   talon/node_catalogue.cpp
   talon/plan_verb.cpp
-  talon/detect_verb.cpp)
-target_link_libraries(talon PRIVATE talon_bt talon_control talon_perception CLI11::CLI11
-                                    nlohmann_json::nlohmann_json)
+  talon/detect_verb.cpp
+  talon/snapshot_verb.cpp)
+target_link_libraries(talon PRIVATE talon_bt talon_control talon_perception talon_sim CLI11::CLI11
+                                    nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -14,7 +14,7 @@ SetBlackboard::SetBlackboard(std::string name, const NodeConfig& config)
 NodeStatus SetBlackboard::OnTick() {
   const Value& value = source_ != nullptr ? source_->value() : literal_;
   if (value.empty()) {
-    SetFailureReason("blackboard entry '" + source_->key() + "' was never written");
+    SetFailureReason("source is empty");
     return NodeStatus::kFailure;
   }
   const TypeInfo* target = destination_->declared_type();

@@ -56,8 +56,14 @@ class Entry {
     value_.Assign(std::forward<T>(value));
     MarkWritten();
   }
-  void SetValue(Value value) {
+  void SetValue(Value&& value) {
     value_ = std::move(value);
+    MarkWritten();
+  }
+  /// Copies `value` in, in place when the type is unchanged (no allocation for strings that fit
+  /// the entry's buffer).
+  void SetValue(const Value& value) {
+    value_ = value;
     MarkWritten();
   }
   /// Direct access for in-place updates; call MarkWritten afterwards.

@@ -26,6 +26,7 @@ struct TypeInfo {
   std::size_t size = 0;
   std::size_t align = 0;
   void (*copy_construct)(void* destination, const void* source) = nullptr;
+  void (*copy_assign)(void* destination, const void* source) = nullptr;
   void (*move_construct)(void* destination, void* source) = nullptr;
   void (*destroy)(void* object) = nullptr;
   void (*default_construct)(void* destination) = nullptr;
@@ -102,6 +103,9 @@ constexpr TypeInfo MakeTypeInfo() {
   info.align = alignof(T);
   info.copy_construct = [](void* destination, const void* source) {
     new (destination) T(*static_cast<const T*>(source));
+  };
+  info.copy_assign = [](void* destination, const void* source) {
+    *static_cast<T*>(destination) = *static_cast<const T*>(source);
   };
   info.move_construct = [](void* destination, void* source) {
     new (destination) T(std::move(*static_cast<T*>(source)));

@@ -7,10 +7,14 @@ Value::Value(const Value& other) { CopyFrom(other); }
 Value::Value(Value&& other) noexcept { MoveFrom(other); }
 
 Value& Value::operator=(const Value& other) {
-  if (this != &other) {
-    Reset();
-    CopyFrom(other);
+  if (this == &other) return *this;
+  // Same type: assign in place, so a string keeps its buffer and nothing is allocated.
+  if (type_ != nullptr && type_ == other.type_) {
+    type_->copy_assign(data(), other.data());
+    return *this;
   }
+  Reset();
+  CopyFrom(other);
   return *this;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "bt/core/control_node.hpp"
+#include "bt/controls/reactive_composite.hpp"
 
 namespace talon::bt {
 
@@ -8,7 +8,7 @@ namespace talon::bt {
 /// child that starts succeeding pre-empts a lower one that runs.
 /// SUCCESS as soon as one succeeds (a running later child is halted); FAILURE when all fail;
 /// RUNNING when a child runs (every other child is reset). Halting resets every child.
-class ReactiveFallback : public ControlNode {
+class ReactiveFallback : public ReactiveComposite<NodeStatus::kSuccess> {
  public:
   static constexpr std::string_view kDescription =
       "Ticks all children from the first on every tick until one succeeds. SUCCESS as soon as "
@@ -16,13 +16,7 @@ class ReactiveFallback : public ControlNode {
       "runs. Halting resets all children.";
 
   ReactiveFallback(std::string name, const NodeConfig& config)
-      : ControlNode(std::move(name), config) {}
-
- private:
-  NodeStatus Tick() override;
-  void Halt() override;
-
-  int running_child_ = -1;
+      : ReactiveComposite(std::move(name), config) {}
 };
 
 }  // namespace talon::bt

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "bt/core/control_node.hpp"
+#include "bt/controls/reactive_composite.hpp"
 
 namespace talon::bt {
 
@@ -9,7 +9,7 @@ namespace talon::bt {
 /// SUCCESS when all succeed; FAILURE as soon as one fails (a running later child is halted);
 /// RUNNING when a child runs, and every other child is then reset (a RUNNING one halted).
 /// Halting resets every child.
-class ReactiveSequence : public ControlNode {
+class ReactiveSequence : public ReactiveComposite<NodeStatus::kFailure> {
  public:
   static constexpr std::string_view kDescription =
       "Ticks all children from the first on every tick. SUCCESS when all succeed; FAILURE as "
@@ -17,13 +17,7 @@ class ReactiveSequence : public ControlNode {
       "reset). Halting resets all children.";
 
   ReactiveSequence(std::string name, const NodeConfig& config)
-      : ControlNode(std::move(name), config) {}
-
- private:
-  NodeStatus Tick() override;
-  void Halt() override;
-
-  int running_child_ = -1;
+      : ReactiveComposite(std::move(name), config) {}
 };
 
 }  // namespace talon::bt

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "bt/core/control_node.hpp"
+#include "bt/controls/ordered_composite.hpp"
 
 namespace talon::bt {
 
@@ -9,21 +9,15 @@ namespace talon::bt {
 /// as soon as one fails, and the next run starts again at the first child; RUNNING while a
 /// child runs, and the next tick resumes at that child without re-ticking earlier ones.
 /// Halting resets every child and starts the next run from the first.
-class Sequence : public ControlNode {
+class Sequence : public OrderedComposite<NodeStatus::kFailure> {
  public:
   static constexpr std::string_view kDescription =
       "Ticks children in order while they succeed. SUCCESS when all succeed; FAILURE as soon "
       "as one fails (restarting from the first child); RUNNING while a child runs, resuming at "
       "that child. Halting resets all children.";
 
-  Sequence(std::string name, const NodeConfig& config) : ControlNode(std::move(name), config) {}
-
- private:
-  NodeStatus Tick() override;
-  void Halt() override;
-
-  int current_child_ = 0;
-  int skipped_count_ = 0;
+  Sequence(std::string name, const NodeConfig& config)
+      : OrderedComposite(std::move(name), config) {}
 };
 
 }  // namespace talon::bt

@@ -48,13 +48,28 @@ SwitchNode<N>::SwitchNode(std::string name, const NodeConfig& config)
   for (int index = 0; index < N; ++index) cases_[index].emplace(config, kCaseNames[index]);
 }
 
+namespace {
+
+// The port's text without a copy when it holds a string, else converted into `buffer`.
+const std::string* TextOf(const Input<std::string>& port, std::string& buffer) {
+  if (const std::string* text = port.Peek()) return text;
+  std::optional<std::string> converted = port.TryGet();
+  if (!converted) return nullptr;
+  buffer = std::move(*converted);
+  return &buffer;
+}
+
+}  // namespace
+
 template <int N>
 NodeStatus SwitchNode<N>::Tick() {
   int match = N;
-  if (const std::optional<std::string> variable = variable_.TryGet()) {
+  std::string variable_buffer;
+  if (const std::string* variable = TextOf(variable_, variable_buffer)) {
+    std::string case_buffer;
     for (int index = 0; index < N; ++index) {
-      const std::optional<std::string> case_value = cases_[index]->TryGet();
-      if (case_value && SwitchCaseMatches(*variable, *case_value, enums_)) {
+      const std::string* case_value = TextOf(*cases_[index], case_buffer);
+      if (case_value != nullptr && SwitchCaseMatches(*variable, *case_value, enums_)) {
         match = index;
         break;
       }

@@ -33,7 +33,7 @@ class SwitchNode : public ControlNode {
   static PortList Ports() {
     PortList ports{InputPort<std::string>(kVariable, "value compared with the cases")};
     for (int index = 0; index < N; ++index) {
-      ports.push_back(InputPort<std::string>(kCaseNames[index], "", "value of this case"));
+      ports.push_back(OptionalInputPort<std::string>(kCaseNames[index], "value of this case"));
     }
     return ports;
   }

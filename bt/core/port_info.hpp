@@ -65,6 +65,13 @@ PortInfo InputPort(std::string_view name, std::string_view default_text,
                    std::string_view description) {
   return MakePort<T>(PortDirection::kInput, name, default_text, description);
 }
+/// An input that may be left out; reading it then gives no value (TryGet is nullopt).
+template <typename T>
+PortInfo OptionalInputPort(std::string_view name, std::string_view description) {
+  PortInfo port = MakePort<T>(PortDirection::kInput, name, std::nullopt, description);
+  port.optional = true;
+  return port;
+}
 template <typename T>
 PortInfo OutputPort(std::string_view name, std::string_view description) {
   return MakePort<T>(PortDirection::kOutput, name, std::nullopt, description);

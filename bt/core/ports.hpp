@@ -59,6 +59,13 @@ class Input {
     return literal_;
   }
 
+  /// The value in place when it already is a T (a literal, or an entry holding a T); nullptr
+  /// otherwise (then use TryGet, which converts). Reads without copying.
+  const T* Peek() const {
+    if (entry_ != nullptr) return entry_->value().template TryGet<T>();
+    return literal_ ? &*literal_ : nullptr;
+  }
+
   /// The entry behind a `{key}` port; nullptr for a literal.
   const Entry* entry() const { return entry_; }
 

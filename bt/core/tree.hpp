@@ -72,7 +72,7 @@ class Tree {
   /// the load, so the tree keeps its own copies. Factory types must outlive the tree.
   std::deque<NodeManifest> model_manifests_;
   /// Node configs in chunks of kConfigChunk: stable addresses, few allocations.
-  static constexpr int kConfigChunk = 64;
+  static constexpr int kConfigChunk = 16;
   NodeConfig& NewConfig();
   std::vector<std::unique_ptr<NodeConfig[]>> config_chunks_;
   int configs_in_last_chunk_ = kConfigChunk;

@@ -33,6 +33,9 @@ NodeStatus TreeNode::ExecuteTick() {
   NodeStatus result = NodeStatus::kIdle;
   try {
     result = conditions_ == nullptr ? Tick() : TickWithConditions();
+    if (result == NodeStatus::kIdle) {
+      throw RuntimeError("returned IDLE; a tick must return RUNNING, SUCCESS, FAILURE or SKIPPED");
+    }
   } catch (...) {
     RethrowWithNode(*this);
   }

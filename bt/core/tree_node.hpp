@@ -51,7 +51,7 @@ class TreeNode {
   void SetStatus(NodeStatus status);
   /// Mission time of the tick in progress, from the tick; never the wall clock.
   double now_s() const { return context_->now_s(); }
-  void SetFailureReason(std::string reason) { failure_reason_ = std::move(reason); }
+  void SetFailureReason(std::string_view reason) { failure_reason_.assign(reason); }
   /// Decorators name their child so a completed child is reset after the decorator's own
   /// status is set, in BehaviorTree.CPP's order.
   void ResetChildAfterTick(TreeNode* child) { reset_after_tick_ = child; }

@@ -13,7 +13,11 @@ NodeStatus Precondition::Tick() {
   if (child_running_ || condition_.ExecuteAsCondition()) {
     child_running_ = true;
     const NodeStatus child_status = child_->ExecuteTick();
-    child_running_ = child_status == NodeStatus::kRunning;
+    if (IsCompleted(child_status)) {
+      // Reset before this node reports its own status, in BehaviorTree.CPP's order.
+      ResetChild();
+      child_running_ = false;
+    }
     return child_status;
   }
   return else_.Get();

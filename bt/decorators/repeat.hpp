@@ -1,7 +1,6 @@
 #pragma once
 
-#include "bt/core/decorator_node.hpp"
-#include "bt/core/ports.hpp"
+#include "bt/decorators/loop_decorator.hpp"
 
 namespace talon::bt {
 
@@ -10,7 +9,7 @@ namespace talon::bt {
 /// the child runs, and between cycles when a cycle succeeded at once from IDLE (the next one
 /// starts next tick); a cycle that had been RUNNING is followed by the next in the same tick.
 /// Halting halts the child and forgets the count.
-class Repeat : public DecoratorNode {
+class Repeat : public LoopDecorator<NodeStatus::kSuccess> {
  public:
   static constexpr std::string_view kNumCycles = "num_cycles";
   static constexpr std::string_view kDescription =
@@ -21,14 +20,8 @@ class Repeat : public DecoratorNode {
     return {InputPort<int>(kNumCycles, "successful cycles to run (-1: forever)")};
   }
 
-  Repeat(std::string name, const NodeConfig& config);
-
- private:
-  NodeStatus Tick() override;
-  void Halt() override;
-
-  Input<int> num_cycles_;
-  int cycles_ = 0;
+  Repeat(std::string name, const NodeConfig& config)
+      : LoopDecorator(std::move(name), config, kNumCycles) {}
 };
 
 }  // namespace talon::bt

@@ -1,7 +1,6 @@
 #pragma once
 
-#include "bt/core/decorator_node.hpp"
-#include "bt/core/ports.hpp"
+#include "bt/decorators/loop_decorator.hpp"
 
 namespace talon::bt {
 
@@ -10,7 +9,7 @@ namespace talon::bt {
 /// while the child runs, and between attempts when an attempt failed at once from IDLE (the
 /// next attempt then starts on the next tick, as in BehaviorTree.CPP). Halting halts the
 /// child and forgets the attempts.
-class RetryUntilSuccessful : public DecoratorNode {
+class RetryUntilSuccessful : public LoopDecorator<NodeStatus::kFailure> {
  public:
   static constexpr std::string_view kNumAttempts = "num_attempts";
   static constexpr std::string_view kDescription =
@@ -21,14 +20,8 @@ class RetryUntilSuccessful : public DecoratorNode {
     return {InputPort<int>(kNumAttempts, "attempts before giving up (-1: forever)")};
   }
 
-  RetryUntilSuccessful(std::string name, const NodeConfig& config);
-
- private:
-  NodeStatus Tick() override;
-  void Halt() override;
-
-  Input<int> num_attempts_;
-  int attempts_ = 0;
+  RetryUntilSuccessful(std::string name, const NodeConfig& config)
+      : LoopDecorator(std::move(name), config, kNumAttempts) {}
 };
 
 }  // namespace talon::bt

@@ -17,7 +17,8 @@ NodeStatus Timeout::Tick() {
   if (timeout_s > 0.0 && now_s() - started_s_ >= timeout_s) {
     started_ = false;
     ResetChild();
-    SetFailureReason("timed out after " + std::to_string(timeout_s) + " s");
+    // Short fixed text: a firing timeout must not allocate on the tick path.
+    SetFailureReason("timed out");
     return NodeStatus::kFailure;
   }
   const NodeStatus child_status = child_->ExecuteTick();

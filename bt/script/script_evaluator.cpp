@@ -54,7 +54,7 @@ Scalar Read(const Program& program, const Node& node) {
       value.ToDouble(number);
       return Scalar::Real(number);
     case ValueKind::kString:
-      return Scalar::String(*value.TryGet<std::string>());
+      return Scalar::Borrow(*value.TryGet<std::string>());
     case ValueKind::kOther:
       break;
   }
@@ -233,6 +233,7 @@ Scalar Evaluate(const Program& program, std::int32_t index) {
   const Node& node = program.nodes[index];
   switch (node.op) {
     case Op::kLiteral:
+      if (node.literal.type == Scalar::Type::kString) return Scalar::Borrow(node.literal.text());
       return node.literal;
     case Op::kRead:
       return Read(program, node);

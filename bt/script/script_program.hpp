@@ -27,7 +27,8 @@ struct Scalar {
         boolean(other.boolean),
         integer(other.integer),
         real(other.real),
-        string(other.string ? std::make_unique<std::string>(*other.string) : nullptr) {}
+        string(other.string ? std::make_unique<std::string>(*other.string) : nullptr),
+        borrowed(other.borrowed) {}
   Scalar& operator=(const Scalar& other) {
     if (this != &other) *this = Scalar(other);
     return *this;
@@ -57,6 +58,16 @@ struct Scalar {
     return scalar;
   }
 
+  /// A string value that refers to text owned elsewhere (a blackboard entry, a literal of the
+  /// program) for the length of one evaluation, so reading and comparing strings allocates
+  /// nothing.
+  static Scalar Borrow(const std::string& text) {
+    Scalar scalar;
+    scalar.type = Type::kString;
+    scalar.borrowed = &text;
+    return scalar;
+  }
+
   bool IsNumber() const { return type != Type::kString; }
   /// Numeric view: integers and reals as they are, bools as 1 and 0.
   double Number() const {
@@ -73,15 +84,21 @@ struct Scalar {
     return 0.0;
   }
   /// The text of a string value; empty for numbers.
-  const std::string& text() const { return string ? *string : kNoText; }
-  /// Moves the text out (a string value is used up by storing it).
-  std::string TakeText() { return string ? std::move(*string) : std::string(); }
+  const std::string& text() const {
+    return string ? *string : (borrowed ? *borrowed : kNoText);
+  }
+  /// Moves the text out (a string value is used up by storing it); copies borrowed text.
+  std::string TakeText() {
+    if (string) return std::move(*string);
+    return borrowed ? *borrowed : std::string();
+  }
 
   Type type = Type::kInteger;
   bool boolean = false;
   std::int64_t integer = 0;
   double real = 0.0;
   std::unique_ptr<std::string> string;
+  const std::string* borrowed = nullptr;
 };
 
 enum class Op : std::uint8_t {

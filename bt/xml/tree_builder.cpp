@@ -176,8 +176,10 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
                             const std::string& name) {
   const std::size_t port_count = manifest.ports.size();
   config.ports.resize(port_count);
-  // Small fixed buffer: a node type with more ports than this is not a real case.
-  const XmlAttribute* given[32] = {};
+  // Small fixed buffer (only the used part is cleared): no node type has more ports.
+  constexpr std::size_t kMaxPorts = 32;
+  const XmlAttribute* given[kMaxPorts];
+  std::fill_n(given, std::min(port_count, kMaxPorts), nullptr);
   const bool is_explicit = element.name != manifest.registration_id;
   for (const XmlAttribute& attribute : document.attributes(element)) {
     if (attribute.name == "name" || (is_explicit && attribute.name == "ID")) continue;
@@ -200,13 +202,14 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
                  " (" + PortNames(manifest) + ")");
       continue;
     }
-    if (index < 32) given[index] = &attribute;
+    if (index < kMaxPorts) given[index] = &attribute;
   }
   for (std::size_t index = 0; index < port_count; ++index) {
     const PortInfo& port = manifest.ports[index];
     PortBinding& binding = config.ports[index];
     binding.port = &port;
-    if (given[index] == nullptr && !port.default_text) {
+    const XmlAttribute* attribute = index < kMaxPorts ? given[index] : nullptr;
+    if (attribute == nullptr && !port.default_text) {
       if (port.required()) {
         Report(document.LocationOf(element),
                "missing required port '" + port.name + "' on " + manifest.registration_id +
@@ -215,7 +218,7 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
       }
       continue;
     }
-    BindPort(document, given[index], binding, config, name);
+    BindPort(document, attribute, binding, config, name);
   }
 }
 
@@ -264,6 +267,11 @@ void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attr
 
 void TreeBuilder::CompileConditions(const XmlDocument& document, const XmlElement& element,
                                     NodeConfig& config) {
+  bool any = false;
+  for (const XmlAttribute& attribute : document.attributes(element)) {
+    any = any || attribute.name.front() == '_';
+  }
+  if (!any) return;
   std::shared_ptr<NodeConditions> conditions;
   auto compile = [&](std::string_view attribute_name, Script& script) {
     const XmlAttribute* attribute = document.FindAttribute(element, attribute_name);
@@ -361,6 +369,18 @@ std::unique_ptr<TreeNode> TreeBuilder::Instantiate(const XmlDocument& document,
 
 TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElement& element,
                                     const Scope& scope) {
+  // Building, ticking and halting recurse once per level: a bound keeps a pathological file
+  // from overflowing the stack.
+  if (depth_ >= kMaxDepth) {
+    Report(document.LocationOf(element),
+           "nesting deeper than " + std::to_string(kMaxDepth) + " levels (SubTrees included)");
+    return nullptr;
+  }
+  struct DepthGuard {
+    int& depth;
+    explicit DepthGuard(int& d) : depth(++d) {}
+    ~DepthGuard() { --depth; }
+  } guard(depth_);
   if (element.name == "SubTree") return BuildSubTree(document, element, scope);
   std::string_view id;
   std::optional<NodeKind> explicit_kind;

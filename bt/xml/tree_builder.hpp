@@ -67,6 +67,8 @@ class TreeBuilder {
   std::vector<Diagnostic> diagnostics_;
   std::vector<std::pair<std::string_view, const NodeManifest*>> type_cache_;
   int next_uid_ = 1;
+  static constexpr int kMaxDepth = 1000;
+  int depth_ = 0;
 };
 
 }  // namespace talon::bt
