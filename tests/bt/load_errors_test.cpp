@@ -355,5 +355,28 @@ TEST(LoadErrorsDeathTest, NestingTooDeepIsALoadErrorNotACrash) {
       ::testing::ExitedWithCode(0), "mission.xml:1:");
 }
 
+TEST(LoadErrorsDeathTest, SubTreeChainTooDeepIsALoadErrorNotACrash) {
+  // Given 20000 trees, each only a SubTree of the next (no cycle, but as deep as nesting),
+  std::string xml = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">\n";
+  for (int i = 0; i < 20000; ++i) {
+    xml += "<BehaviorTree ID=\"T" + std::to_string(i) + "\"><SubTree ID=\"T" +
+           std::to_string(i + 1) + "\"/></BehaviorTree>\n";
+  }
+  xml += "<BehaviorTree ID=\"T20000\"><AlwaysSuccess/></BehaviorTree>\n</root>";
+  // then loading it is a LoadError, not a stack overflow.
+  EXPECT_EXIT(
+      {
+        NodeFactory factory;
+        try {
+          TreeLoader(factory).LoadText(xml, {}, "mission.xml");
+          std::exit(1);
+        } catch (const LoadError& error) {
+          std::fprintf(stderr, "%s\n", error.what());
+          std::exit(0);
+        }
+      },
+      ::testing::ExitedWithCode(0), "mission.xml:");
+}
+
 }  // namespace
 }  // namespace talon::bt
