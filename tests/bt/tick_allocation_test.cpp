@@ -213,5 +213,62 @@ TEST_F(TickAllocationTest, ScriptsComparingLongStringsAllocateNothing) {
   EXPECT_EQ(allocations, 0);
 }
 
+TEST_F(TickAllocationTest, EveryBuiltInNodeRunningToCompletionEachTickAllocatesNothing) {
+  // Given a loop whose body uses every built-in node type and finishes within each tick,
+  Load(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <KeepRunningUntilFailure name="loop">
+      <Sequence name="body">
+        <SequenceWithMemory name="swm"><AlwaysSuccess name="s1"/></SequenceWithMemory>
+        <IfThenElse name="ite">
+          <ScriptCondition name="pos" code="n &gt;= 0"/>
+          <AlwaysSuccess name="s2"/>
+          <AlwaysFailure name="f1"/>
+        </IfThenElse>
+        <WhileDoElse name="wde">
+          <TestCondition name="tc" script="SUCCESS"/>
+          <AlwaysSuccess name="s3"/>
+        </WhileDoElse>
+        <Switch2 name="sw" variable="{mode}" case_1="a" case_2="b">
+          <AlwaysFailure name="fa"/><AlwaysSuccess name="sb"/><AlwaysFailure name="fd"/>
+        </Switch2>
+        <RunOnce name="once"><AlwaysSuccess name="s4"/></RunOnce>
+        <Precondition name="pre" if="n &gt;= 0"><AlwaysSuccess name="s5"/></Precondition>
+        <Delay name="d" delay_msec="0"><AlwaysSuccess name="s6"/></Delay>
+        <Timeout name="to" msec="1000"><AlwaysSuccess name="s7"/></Timeout>
+        <ParallelAll name="pall"><AlwaysSuccess name="s8"/><AlwaysSuccess name="s9"/></ParallelAll>
+        <Parallel name="par"><AlwaysSuccess name="s10"/><AlwaysSuccess name="s11"/></Parallel>
+        <Fallback name="fb"><AlwaysFailure name="f2"/><AlwaysSuccess name="s12"/></Fallback>
+        <ReactiveFallback name="rf"><AlwaysFailure name="f3"/><AlwaysSuccess name="s13"/></ReactiveFallback>
+        <ReactiveSequence name="rs"><AlwaysSuccess name="s14"/><TestAction name="t1"/></ReactiveSequence>
+        <Inverter name="inv"><AlwaysFailure name="f4"/></Inverter>
+        <ForceSuccess name="fs"><AlwaysFailure name="f5"/></ForceSuccess>
+        <Fallback name="fb2"><ForceFailure name="ff"><AlwaysSuccess name="s15"/></ForceFailure><AlwaysSuccess name="s16"/></Fallback>
+        <RetryUntilSuccessful name="retry" num_attempts="2"><AlwaysSuccess name="s17"/></RetryUntilSuccessful>
+        <Repeat name="rep" num_cycles="1"><AlwaysSuccess name="s18"/></Repeat>
+        <SubTree ID="Count" name="count" _autoremap="true"/>
+        <SetBlackboard name="set" value="x" output_key="tmp"/>
+        <UnsetBlackboard name="unset" key="tmp"/>
+        <Sleep name="nap" msec="0"/>
+      </Sequence>
+    </KeepRunningUntilFailure>
+  </BehaviorTree>
+  <BehaviorTree ID="Count"><Script name="inc" code="n += 1" _post="last := n"/></BehaviorTree>
+</root>)");
+  Board().Set("n", 0);
+  Board().Set("mode", std::string("b"));
+  for (int tick = 0; tick < 5; ++tick)
+    ASSERT_EQ(Tick(), NodeStatus::kRunning);
+  tree_->RemoveObserver(recorder_);
+  // when fifty more runs happen, then none allocates.
+  const long allocations = AllocationsOf([&] {
+    for (int tick = 0; tick < 50; ++tick)
+      tree_->TickOnce(0.0);
+  });
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(Board().Get<std::int64_t>("n"), 55);
+  EXPECT_FALSE(tree_->last_error().has_value());
+}
+
 }  // namespace
 }  // namespace talon::bt
