@@ -419,12 +419,23 @@ TEST_F(DecoratorTest, RepeatMinusOneRepeatsForever) {
 TEST_F(DecoratorTest, SkippedChildMakesTheDecoratorSkipped) {
   // Given each decorator over a skipped child, then the decorator returns SKIPPED.
   for (const std::string open :
-       {"<Inverter>", "<ForceSuccess>", "<ForceFailure>", "<KeepRunningUntilFailure>",
+       {"<Inverter>", "<ForceSuccess>", "<ForceFailure>",
         "<RetryUntilSuccessful num_attempts=\"3\">", "<Repeat num_cycles=\"3\">"}) {
     const std::string type = open.substr(1, open.find_first_of(" >") - 1);
     LoadMain(open + R"(<AlwaysFailure name="f" _skipIf="true"/></)" + type + ">");
     EXPECT_EQ(Tick(), NodeStatus::kSkipped) << type;
   }
+}
+
+TEST_F(DecoratorTest, KeepRunningUntilFailureOverASkippedChildKeepsRunning) {
+  // BT.CPP's KeepRunningUntilFailureNode::tick has no SKIPPED case: it returns its own status,
+  // the RUNNING it set at the top of the tick.
+  LoadMain(
+      R"(<KeepRunningUntilFailure name="k"><AlwaysFailure name="f" _skipIf="true"/></KeepRunningUntilFailure>)");
+  // tick | root    | changes
+  // 1    | RUNNING | k I->R
+  EXPECT_EQ(Tick(), NodeStatus::kRunning);
+  EXPECT_EQ(Changes(), (List{"k I->R"}));
 }
 
 }  // namespace
