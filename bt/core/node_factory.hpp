@@ -83,8 +83,8 @@ void NodeFactory::Register(std::string registration_id) {
   if constexpr (requires { T::kMaxChildren; }) manifest.max_children = T::kMaxChildren;
   if constexpr (requires { T::Ports(); }) manifest.ports = T::Ports();
   if constexpr (requires { T::kDescription; }) manifest.description = T::kDescription;
-  manifest.builder = [](std::string name, const NodeConfig& config) -> std::unique_ptr<TreeNode> {
-    return std::make_unique<T>(std::move(name), config);
+  manifest.builder = [](NodeArena& arena, std::string name, const NodeConfig& config) {
+    return NodePtr(arena.Make<T>(std::move(name), config));
   };
   RegisterManifest(std::move(manifest));
 }

@@ -3,13 +3,15 @@
 #include <memory>
 #include <string>
 
+#include "bt/core/node_arena.hpp"
 #include "bt/core/node_config.hpp"
 #include "bt/core/tree_node.hpp"
 
 namespace talon::bt {
 
-/// Makes one node instance; null for types known only from a TreeNodesModel.
-using NodeBuilder = std::unique_ptr<TreeNode> (*)(std::string name, const NodeConfig& config);
+/// Makes one node instance in the tree's arena; null for types known only from a
+/// TreeNodesModel.
+using NodeBuilder = NodePtr (*)(NodeArena& arena, std::string name, const NodeConfig& config);
 
 /// Everything known about one node type: its kind, ports, how many children it takes,
 /// what it does, and how to build it.

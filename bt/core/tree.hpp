@@ -38,7 +38,7 @@ class Tree {
 
   TreeNode& root() const { return *nodes_.front(); }
   /// Nodes by uid: nodes()[uid - 1].
-  const std::vector<std::unique_ptr<TreeNode>>& nodes() const { return nodes_; }
+  const std::vector<NodePtr>& nodes() const { return nodes_; }
   TreeNode* FindNode(int uid) const;
   TreeNode* FindNodeByPath(std::string_view path) const;
 
@@ -70,13 +70,15 @@ class Tree {
   std::unique_ptr<TreeContext> context_;
   /// Types known only from the file's TreeNodesModel; the file's document does not outlive
   /// the load, so the tree keeps its own copies. Factory types must outlive the tree.
-  std::deque<NodeManifest> model_manifests_;
+  std::vector<std::unique_ptr<NodeManifest>> model_manifests_;
+  /// Declared before nodes_, so it is destroyed after them.
+  std::unique_ptr<NodeArena> arena_ = std::make_unique<NodeArena>();
   /// Node configs in chunks of kConfigChunk: stable addresses, few allocations.
   static constexpr int kConfigChunk = 16;
   NodeConfig& NewConfig();
   std::vector<std::unique_ptr<NodeConfig[]>> config_chunks_;
   int configs_in_last_chunk_ = kConfigChunk;
-  std::vector<std::unique_ptr<TreeNode>> nodes_;
+  std::vector<NodePtr> nodes_;
   std::vector<std::shared_ptr<Blackboard>> scopes_;
   std::vector<SubtreeInstance> subtrees_;
   std::optional<TickError> last_error_;

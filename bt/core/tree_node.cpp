@@ -1,5 +1,6 @@
 #include "bt/core/tree_node.hpp"
 
+#include "bt/core/node_arena.hpp"
 #include "bt/core/node_conditions.hpp"
 #include "bt/core/node_manifest.hpp"
 
@@ -25,6 +26,8 @@ TreeNode::TreeNode(std::string name, const NodeConfig& config)
       config_(&config),
       context_(config.context),
       conditions_(config.conditions.get()) {}
+
+void NodeDestroyer::operator()(TreeNode* node) const noexcept { node->~TreeNode(); }
 
 const std::string& TreeNode::registration_id() const { return config_->registration_id(); }
 

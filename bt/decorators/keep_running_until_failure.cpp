@@ -15,7 +15,8 @@ NodeStatus KeepRunningUntilFailure::Tick() {
     case NodeStatus::kRunning:
       return NodeStatus::kRunning;
     case NodeStatus::kSkipped:
-      return NodeStatus::kSkipped;
+      // BehaviorTree.CPP returns its own status here, which it has just set to RUNNING.
+      return NodeStatus::kRunning;
     case NodeStatus::kIdle:
       break;
   }

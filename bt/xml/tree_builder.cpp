@@ -1,6 +1,7 @@
 #include "bt/xml/tree_builder.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 #include "bt/actions/stub_leaf.hpp"
 #include "bt/controls/sequence.hpp"
@@ -132,10 +133,11 @@ const NodeManifest* TreeBuilder::FindType(const XmlDocument& document, const Xml
   }
   if (auto model = document_.models().find(id); model != document_.models().end()) {
     if (model->second.kind != NodeKind::kSubTree) {
-      for (const NodeManifest& owned : tree_.model_manifests_) {
-        if (owned.registration_id == id) return &owned;
+      for (const auto& owned : tree_.model_manifests_) {
+        if (owned->registration_id == id) return owned.get();
       }
-      return &tree_.model_manifests_.emplace_back(model->second);
+      return tree_.model_manifests_.emplace_back(std::make_unique<NodeManifest>(model->second))
+          .get();
     }
   }
   if (document_.FindTree(id) != nullptr) {
@@ -163,11 +165,18 @@ NodeConfig& TreeBuilder::NewConfig(const XmlDocument& document, const XmlElement
   config.script_enums = &factory_.script_enums();
   const XmlAttribute* name_attribute = document.FindAttribute(element, "name");
   name = name_attribute != nullptr ? std::string(name_attribute->value) : manifest.registration_id;
-  config.path.reserve(scope.prefix.size() + name.size());
-  config.path.append(scope.prefix).append(name);
   // BehaviorTree.CPP's convention: a node named after its type (or not named at all) gets its
-  // uid in the path, so paths stay unique.
-  if (name == manifest.registration_id) config.path += "::" + std::to_string(config.uid);
+  // uid in the path, so paths stay unique. Built in one allocation at most.
+  char uid_text[16];
+  std::size_t uid_length = 0;
+  if (name == manifest.registration_id) {
+    uid_text[0] = ':';
+    uid_text[1] = ':';
+    uid_length = static_cast<std::size_t>(
+        std::to_chars(uid_text + 2, uid_text + sizeof(uid_text), config.uid).ptr - uid_text);
+  }
+  config.path.reserve(scope.prefix.size() + name.size() + uid_length);
+  config.path.append(scope.prefix).append(name).append(uid_text, uid_length);
   return config;
 }
 
@@ -318,17 +327,18 @@ bool TreeBuilder::CheckChildCount(const XmlDocument& document, const XmlElement&
   return false;
 }
 
-std::unique_ptr<TreeNode> TreeBuilder::Instantiate(const XmlDocument& document,
+NodePtr TreeBuilder::Instantiate(const XmlDocument& document,
                                                    const XmlElement& element,
                                                    const NodeManifest& manifest,
                                                    const NodeConfig& config, std::string&& name) {
+  NodeArena& arena = *tree_.arena_;
   const auto stub = options_.stubs.find(manifest.registration_id);
   const bool is_leaf = manifest.kind == NodeKind::kAction || manifest.kind == NodeKind::kCondition;
   try {
     if (stub != options_.stubs.end() && is_leaf) {
-      return std::make_unique<StubLeaf>(std::move(name), config, stub->second);
+      return NodePtr(arena.Make<StubLeaf>(std::move(name), config, stub->second));
     }
-    if (manifest.builder != nullptr) return manifest.builder(std::move(name), config);
+    if (manifest.builder != nullptr) return manifest.builder(arena, std::move(name), config);
     if (!options_.stub_unimplemented) {
       Report(document.LocationOf(element),
              "node type '" + manifest.registration_id +
@@ -338,15 +348,15 @@ std::unique_ptr<TreeNode> TreeBuilder::Instantiate(const XmlDocument& document,
     }
     switch (manifest.kind) {
       case NodeKind::kAction:
-        return std::make_unique<StubLeaf>(std::move(name), config, options_.default_action_stub);
+        return NodePtr(arena.Make<StubLeaf>(std::move(name), config, options_.default_action_stub));
       case NodeKind::kCondition:
-        return std::make_unique<StubLeaf>(std::move(name), config,
-                                          options_.default_condition_stub);
+        return NodePtr(
+            arena.Make<StubLeaf>(std::move(name), config, options_.default_condition_stub));
       case NodeKind::kControl:
-        return std::make_unique<Sequence>(std::move(name), config);
+        return NodePtr(arena.Make<Sequence>(std::move(name), config));
       case NodeKind::kDecorator:
       case NodeKind::kSubTree:
-        return std::make_unique<PassThrough>(std::move(name), config);
+        return NodePtr(arena.Make<PassThrough>(std::move(name), config));
     }
   } catch (const PortValueError& error) {
     const XmlAttribute* attribute = document.FindAttribute(element, error.port());
@@ -405,8 +415,7 @@ TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElemen
   const std::size_t errors_before = diagnostics_.size();
   // Instantiated even after earlier problems, so that `talon check` also reports what the
   // node's constructor finds (a syntax error in a Script's code).
-  std::unique_ptr<TreeNode> node =
-      Instantiate(document, element, *manifest, config, std::move(name));
+  NodePtr node = Instantiate(document, element, *manifest, config, std::move(name));
   TreeNode* raw = node.get();
   if (node) tree_.nodes_.push_back(std::move(node));
   BuildChildren(document, element, scope, children_ok ? raw : nullptr);
@@ -479,9 +488,8 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   tree_.scopes_.push_back(child_blackboard);
   tree_.subtrees_.push_back(SubtreeInstance{config.path, tree_id, child_blackboard.get()});
   RemapSubTreePorts(document, element, tree_id, scope, *child_blackboard);
-  auto node = std::make_unique<SubTreeNode>(name, config);
-  SubTreeNode* raw = node.get();
-  tree_.nodes_.push_back(std::move(node));
+  SubTreeNode* raw = tree_.arena_->Make<SubTreeNode>(name, config);
+  tree_.nodes_.push_back(NodePtr(raw));
   const XmlElement* root = SingleRootOf(*definition);
   if (root == nullptr) return raw;
   subtree_stack_.push_back(tree_id);

@@ -52,7 +52,7 @@ class TreeBuilder {
                         Blackboard& child);
   bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
                        const NodeManifest& manifest, std::string_view id);
-  std::unique_ptr<TreeNode> Instantiate(const XmlDocument& document, const XmlElement& element,
+  NodePtr Instantiate(const XmlDocument& document, const XmlElement& element,
                                         const NodeManifest& manifest, const NodeConfig& config,
                                         std::string&& name);
   void BuildChildren(const XmlDocument& document, const XmlElement& element, const Scope& scope,
