@@ -1,6 +1,7 @@
 #include "tools/talon/plan_verb.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -14,6 +15,8 @@
 #include "control/geometry/convex_polygon.hpp"
 #include "control/search/plan_svg.hpp"
 #include "control/search/search_plan.hpp"
+#include "sim/scenario.hpp"
+#include "sim/scenario_loader.hpp"
 
 namespace talon::tools {
 namespace {
@@ -40,6 +43,16 @@ struct PlanOptions {
   std::optional<double> lane_direction_deg;
   std::vector<double> start_m;
   std::string svg_path;
+  std::string scenario_path;
+  std::optional<std::uint64_t> seed;
+};
+
+// Which scenario figures the command line overrides (given explicitly, CLI11 count() > 0).
+struct PlanOverrides {
+  bool arena = false;
+  bool z_max = false;
+  bool resolution = false;
+  bool hfov = false;
 };
 
 Eigen::Vector2d ParsePoint(const std::string& text) {
@@ -92,6 +105,46 @@ SearchPlan::Request MakeRequest(const PlanOptions& o) {
   return request;
 }
 
+// The forward camera of the scenario's first UAV: the one the search plans for.
+const sim::CameraSpec& ForwardCamera(const sim::Scenario& scenario) {
+  const sim::UavSpec& uav = scenario.uavs.front();
+  for (const sim::CameraSpec& camera : uav.cameras) {
+    if (camera.name == "forward") return camera;
+  }
+  std::string names;
+  for (const sim::CameraSpec& camera : uav.cameras)
+    names += (names.empty() ? "'" : ", '") + camera.name + "'";
+  throw std::invalid_argument("--scenario: " + scenario.source_path + ": UAV '" + uav.name +
+                              "' has no camera named 'forward' (it has " + names +
+                              "); expected the search camera to be named 'forward'");
+}
+
+// Replaces the defaults in `request` with the scenario's arena box, fence ceiling and
+// forward camera, except where the command line gave a value explicitly.
+void ApplyScenario(const sim::Scenario& scenario, const PlanOverrides& overrides,
+                   SearchPlan::Request& request) {
+  const sim::ArenaSpec& arena = scenario.arena;
+  if (!overrides.arena) {
+    request.arena = ConvexPolygon::Box({0.0, 0.0}, {arena.length_m, arena.width_m});
+  }
+  if (!overrides.z_max) request.z_max_m = arena.height_m;
+  const sim::CameraSpec& camera = ForwardCamera(scenario);
+  if (!overrides.resolution) {
+    request.camera.width_px = camera.width_px;
+    request.camera.height_px = camera.height_px;
+  }
+  if (!overrides.hfov) request.camera.hfov_rad = camera.hfov_rad;
+}
+
+void PrintScenario(const sim::Scenario& scenario) {
+  const sim::ArenaSpec& arena = scenario.arena;
+  std::printf(
+      "scenario          %s from %s, seed %llu: arena %.1f x %.1f x %.1f m, %s forward camera\n",
+      scenario.name.c_str(), scenario.source_path.c_str(),
+      static_cast<unsigned long long>(scenario.seed), arena.length_m, arena.width_m, arena.height_m,
+      scenario.uavs.front().name.c_str());
+}
+
 void PrintPlan(const SearchPlan::Request& request, const SearchPlan& plan) {
   const Eigen::Vector2d ex = plan.search_area.ExtentAlong(Eigen::Vector2d::UnitX());
   const Eigen::Vector2d ey = plan.search_area.ExtentAlong(Eigen::Vector2d::UnitY());
@@ -112,9 +165,16 @@ void PrintPlan(const SearchPlan::Request& request, const SearchPlan& plan) {
               100.0 * plan.covered_fraction_search, 100.0 * plan.covered_fraction_arena);
 }
 
-void RunPlan(const PlanOptions& options) {
+void RunPlan(const PlanOptions& options, const PlanOverrides& overrides) {
+  // A bad scenario file throws sim::ScenarioError ("file:line: ..."); main reports it and
+  // exits non-zero.
+  std::optional<sim::Scenario> scenario;
+  if (!options.scenario_path.empty()) {
+    scenario = sim::LoadScenario(options.scenario_path, options.seed);
+  }
   try {
-    const SearchPlan::Request request = MakeRequest(options);
+    SearchPlan::Request request = MakeRequest(options);
+    if (scenario) ApplyScenario(*scenario, overrides, request);
     const SearchPlan plan = SearchPlan::Make(request);
     // Open the SVG before printing, so a bad path fails before any output.
     std::ofstream svg;
@@ -122,6 +182,7 @@ void RunPlan(const PlanOptions& options) {
       svg.open(options.svg_path);
       if (!svg) throw std::invalid_argument("--svg: cannot write '" + options.svg_path + "'");
     }
+    if (scenario) PrintScenario(*scenario);
     PrintPlan(request, plan);
     if (svg.is_open()) {
       svg << control::RenderPlanSvg(request.arena, plan);
@@ -141,13 +202,20 @@ void AddPlanVerb(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* plan = app.add_subcommand(
       "plan", "Plan one UAV's lawn-mower search: path length, lane spacing, time, coverage");
-  plan->add_option("--arena-box", options->arena_box_m,
-                   "Arena as a box from (0,0) to (LENGTH,WIDTH), metres")
-      ->expected(2)
-      ->delimiter(',')
-      ->capture_default_str();
-  plan->add_option("--arena-polygon", options->arena_polygon,
-                   "Arena as convex polygon corners X,Y ... in metres (replaces --arena-box)");
+  plan->add_option("--scenario", options->scenario_path,
+                   "Scenario XML (sim/SCENARIO_FORMAT.md): arena, fence ceiling and the first "
+                   "UAV's forward camera; options given explicitly override it");
+  plan->add_option("--seed", options->seed,
+                   "Scenario seed (default: the scenario's); places its random balloons")
+      ->needs("--scenario");
+  CLI::Option* arena_box = plan->add_option("--arena-box", options->arena_box_m,
+                                            "Arena as a box from (0,0) to (LENGTH,WIDTH), metres")
+                               ->expected(2)
+                               ->delimiter(',')
+                               ->capture_default_str();
+  CLI::Option* arena_polygon =
+      plan->add_option("--arena-polygon", options->arena_polygon,
+                       "Arena as convex polygon corners X,Y ... in metres (replaces --arena-box)");
   plan->add_option("--margin", options->margin_m, "Distance kept from the nets, m")
       ->capture_default_str();
   plan->add_option("--clearance", options->clearance_m,
@@ -155,14 +223,18 @@ void AddPlanVerb(CLI::App& app) {
       ->capture_default_str();
   plan->add_option("--altitude", options->altitude_m, "Search altitude, m")->capture_default_str();
   plan->add_option("--z-min", options->z_min_m, "Geofence floor, m")->capture_default_str();
-  plan->add_option("--z-max", options->z_max_m, "Geofence ceiling, m")->capture_default_str();
+  CLI::Option* z_max = plan->add_option("--z-max", options->z_max_m,
+                                        "Geofence ceiling, m (scenario: the arena's height)")
+                           ->capture_default_str();
   plan->add_option("--speed", options->speed_m_s, "Search speed, m/s")->capture_default_str();
   plan->add_option("--accel", options->accel_m_s2, "Acceleration limit, m/s^2")
       ->capture_default_str();
-  plan->add_option("--resolution", options->resolution, "Camera resolution WIDTHxHEIGHT")
-      ->capture_default_str();
-  plan->add_option("--hfov-deg", options->hfov_deg, "Camera horizontal field of view, degrees")
-      ->capture_default_str();
+  CLI::Option* resolution =
+      plan->add_option("--resolution", options->resolution, "Camera resolution WIDTHxHEIGHT")
+          ->capture_default_str();
+  CLI::Option* hfov =
+      plan->add_option("--hfov-deg", options->hfov_deg, "Camera horizontal field of view, degrees")
+          ->capture_default_str();
   plan->add_option("--detection-range", options->detection_range_m,
                    "Range at which a balloon is detected, m")
       ->capture_default_str();
@@ -177,7 +249,14 @@ void AddPlanVerb(CLI::App& app) {
       ->expected(2)
       ->delimiter(',');
   plan->add_option("--svg", options->svg_path, "Write the path over the arena to this SVG file");
-  plan->callback([options] { RunPlan(*options); });
+  plan->callback([=] {
+    PlanOverrides overrides;
+    overrides.arena = arena_box->count() > 0 || arena_polygon->count() > 0;
+    overrides.z_max = z_max->count() > 0;
+    overrides.resolution = resolution->count() > 0;
+    overrides.hfov = hfov->count() > 0;
+    RunPlan(*options, overrides);
+  });
 }
 
 }  // namespace talon::tools
