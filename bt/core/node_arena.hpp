@@ -1,8 +1,11 @@
 #pragma once
 
+#include <cstring>
+#include <initializer_list>
 #include <memory>
 #include <memory_resource>
 #include <new>
+#include <string_view>
 #include <utility>
 
 namespace talon::bt {
@@ -17,6 +20,19 @@ class NodeArena {
   T* Make(Args&&... args) {
     void* memory = resource_.allocate(sizeof(T), alignof(T));
     return new (memory) T(std::forward<Args>(args)...);
+  }
+
+  /// The concatenation of `parts`, kept for the arena's lifetime (node paths).
+  std::string_view Concatenate(std::initializer_list<std::string_view> parts) {
+    std::size_t size = 0;
+    for (std::string_view part : parts) size += part.size();
+    char* text = static_cast<char*>(resource_.allocate(size == 0 ? 1 : size, 1));
+    std::size_t offset = 0;
+    for (std::string_view part : parts) {
+      std::memcpy(text + offset, part.data(), part.size());
+      offset += part.size();
+    }
+    return {text, size};
   }
 
  private:

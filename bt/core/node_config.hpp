@@ -32,8 +32,9 @@ struct PortBinding {
 /// pointer, so names and paths are not copied per node.
 struct NodeConfig {
   int uid = 0;
-  /// BehaviorTree.CPP's fullPath(): SubTree instance names joined with '/'.
-  std::string path;
+  /// BehaviorTree.CPP's fullPath(): SubTree instance names joined with '/'. The text lives in
+  /// the tree's arena.
+  std::string_view path;
   /// The node type's manifest: registration ID, kind, declared ports.
   const struct NodeManifest* manifest = nullptr;
   /// What the node is (a stub stands in for an unimplemented type but keeps its kind).

@@ -33,7 +33,7 @@ NodeStatus Tree::TickOnce(double now_s) {
     RecordError(error.error());
     status = NodeStatus::kFailure;
   } catch (const std::exception& error) {
-    RecordError(TickError{root_node.uid(), root_node.path(), root_node.registration_id(),
+    RecordError(TickError{root_node.uid(), std::string(root_node.path()), root_node.registration_id(),
                           error.what()});
     status = NodeStatus::kFailure;
   }

@@ -15,7 +15,7 @@ namespace {
     throw;
   } catch (const std::exception& error) {
     throw NodeRuntimeError(
-        TickError{node.uid(), node.path(), node.registration_id(), error.what()});
+        TickError{node.uid(), std::string(node.path()), node.registration_id(), error.what()});
   }
 }
 

@@ -29,7 +29,7 @@ class TreeNode {
 
   NodeStatus status() const { return status_; }
   const std::string& name() const { return name_; }
-  const std::string& path() const { return config_->path; }
+  std::string_view path() const { return config_->path; }
   const std::string& registration_id() const;
   int uid() const { return config_->uid; }
   NodeKind kind() const { return config_->kind; }

@@ -42,7 +42,7 @@ nlohmann::json TraceWriter::Header(const Tree& tree, const nlohmann::json& run) 
   for (const auto& node : tree.nodes()) {
     nodes.push_back({{"uid", node->uid()},
                      {"name", node->name()},
-                     {"path", node->path()},
+                     {"path", std::string(node->path())},
                      {"type", node->registration_id()},
                      {"kind", ToString(node->kind())},
                      {"ports", PortsOf(*node)},

@@ -175,8 +175,8 @@ NodeConfig& TreeBuilder::NewConfig(const XmlDocument& document, const XmlElement
     uid_length = static_cast<std::size_t>(
         std::to_chars(uid_text + 2, uid_text + sizeof(uid_text), config.uid).ptr - uid_text);
   }
-  config.path.reserve(scope.prefix.size() + name.size() + uid_length);
-  config.path.append(scope.prefix).append(name).append(uid_text, uid_length);
+  config.path = tree_.arena_->Concatenate(
+      {scope.prefix, name, std::string_view(uid_text, uid_length)});
   return config;
 }
 
@@ -481,12 +481,14 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   if (document.FindAttribute(element, "name") == nullptr) {
     // Unnamed SubTrees are named after their tree, with the uid for uniqueness.
     name = tree_id;
-    config.path = scope.prefix + tree_id + "::" + std::to_string(config.uid);
+    const std::string uid = std::to_string(config.uid);
+    config.path = tree_.arena_->Concatenate({scope.prefix, tree_id, "::", uid});
   }
   CompileConditions(document, element, config);
-  auto child_blackboard = Blackboard::Create(scope.blackboard, config.path);
+  auto child_blackboard = Blackboard::Create(scope.blackboard, std::string(config.path));
   tree_.scopes_.push_back(child_blackboard);
-  tree_.subtrees_.push_back(SubtreeInstance{config.path, tree_id, child_blackboard.get()});
+  tree_.subtrees_.push_back(
+      SubtreeInstance{std::string(config.path), tree_id, child_blackboard.get()});
   RemapSubTreePorts(document, element, tree_id, scope, *child_blackboard);
   SubTreeNode* raw = tree_.arena_->Make<SubTreeNode>(name, config);
   tree_.nodes_.push_back(NodePtr(raw));
@@ -494,7 +496,8 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   if (root == nullptr) return raw;
   subtree_stack_.push_back(tree_id);
   TreeNode* child =
-      BuildElement(*definition->document, *root, Scope{child_blackboard, config.path + "/"});
+      BuildElement(*definition->document, *root,
+                   Scope{child_blackboard, std::string(config.path) + "/"});
   subtree_stack_.pop_back();
   if (child != nullptr) raw->SetChild(*child);
   return raw;
