@@ -38,6 +38,8 @@ class TreeDocument {
   const TreeDefinition& MainTree(const std::string& preferred) const;
 
   const XmlDocument& main_document() const { return documents_.front(); }
+  /// True when the main file names its main tree (main_tree_to_execute).
+  bool names_main_tree() const { return !main_tree_to_execute_.empty(); }
 
  private:
   TreeDocument() = default;

@@ -24,10 +24,14 @@ std::vector<Diagnostic> TreeLoader::CheckFile(const std::string& path,
   std::vector<Diagnostic> problems;
   try {
     const TreeDocument document = TreeDocument::FromFile(path, factory_);
-    try {
-      document.MainTree(options.main_tree_id);
-    } catch (const LoadError& error) {
-      problems = error.diagnostics();
+    // A file of several trees without a main one is a library to include, not an error,
+    // unless it (or the caller) names a main tree that is missing.
+    if (document.names_main_tree() || !options.main_tree_id.empty()) {
+      try {
+        document.MainTree(options.main_tree_id);
+      } catch (const LoadError& error) {
+        problems = error.diagnostics();
+      }
     }
     for (const std::string& id : document.tree_ids()) {
       LoadOptions tree_options = options;

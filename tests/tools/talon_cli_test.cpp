@@ -64,6 +64,16 @@ TEST(TalonCheck, UsesAPaletteForNodeTypesOfOtherPlugins) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+TEST(TalonCheck, AcceptsALibraryOfSubtreesWithoutAMainTree) {
+  const CommandResult run = Talon("check " + Data("subtree_library.xml"));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  // Running it still needs a main tree.
+  const CommandResult dry = Talon("dry-run " + Data("subtree_library.xml") + " --ticks 1");
+  EXPECT_EQ(dry.exit_code, 1);
+  EXPECT_NE(dry.output.find("several trees (Hover, Climb) and no main tree"), std::string::npos)
+      << dry.output;
+}
+
 TEST(TalonCheck, SaysWhenAFileCannotBeRead) {
   const CommandResult run = Talon("check " + Data("no_such_tree.xml"));
   EXPECT_EQ(run.exit_code, 1);
