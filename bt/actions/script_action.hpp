@@ -11,8 +11,7 @@ namespace talon::bt {
 class ScriptAction : public SyncActionNode {
  public:
   static constexpr std::string_view kCode = "code";
-  static constexpr std::string_view kDescription =
-      "Runs the script in `code` and returns SUCCESS.";
+  static constexpr std::string_view kDescription = "Runs the script in `code` and returns SUCCESS.";
   static PortList Ports() { return {InputPort<std::string>(kCode, "statements to run")}; }
 
   ScriptAction(std::string name, const NodeConfig& config);

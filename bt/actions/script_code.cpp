@@ -1,7 +1,7 @@
 #include "bt/actions/script_code.hpp"
 
-#include "bt/script/script_syntax_error.hpp"
 #include "bt/core/node_manifest.hpp"
+#include "bt/script/script_syntax_error.hpp"
 
 namespace talon::bt {
 

@@ -5,21 +5,22 @@
 
 namespace talon::bt {
 
-StatusScript::StatusScript(std::string_view text, std::string_view port_name,
-                           bool allow_running) {
+StatusScript::StatusScript(std::string_view text, std::string_view port_name, bool allow_running) {
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t end = text.find(',', start);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view item = detail::Trim(text.substr(start, end - start));
     const std::optional<NodeStatus> status = ParseNodeStatus(item);
-    const bool allowed = status && *status != NodeStatus::kIdle && *status != NodeStatus::kSkipped &&
+    const bool allowed = status && *status != NodeStatus::kIdle &&
+                         *status != NodeStatus::kSkipped &&
                          (allow_running || *status != NodeStatus::kRunning);
     if (!allowed) {
-      const std::string expected = allow_running ? "RUNNING, SUCCESS or FAILURE" : "SUCCESS or FAILURE";
-      const std::vector<std::string> names = allow_running
-                                                 ? std::vector<std::string>{"RUNNING", "SUCCESS", "FAILURE"}
-                                                 : std::vector<std::string>{"SUCCESS", "FAILURE"};
+      const std::string expected =
+          allow_running ? "RUNNING, SUCCESS or FAILURE" : "SUCCESS or FAILURE";
+      const std::vector<std::string> names =
+          allow_running ? std::vector<std::string>{"RUNNING", "SUCCESS", "FAILURE"}
+                        : std::vector<std::string>{"SUCCESS", "FAILURE"};
       throw PortValueError(std::string(port_name),
                            "'" + std::string(item) + "' is not a status (expected " + expected +
                                ")" + DidYouMean(std::string(item), names),

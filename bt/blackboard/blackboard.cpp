@@ -13,8 +13,16 @@ void WriteLog::Record(Entry& entry) {
 const std::vector<Entry*>& WriteLog::Drain() {
   drained_.swap(written_);
   written_.clear();
-  for (Entry* entry : drained_) entry->in_write_log_ = false;
+  for (Entry* entry : drained_)
+    entry->in_write_log_ = false;
   return drained_;
+}
+
+std::string Entry::declared_by() const {
+  if (declared_by_port_ == nullptr) return "nothing";
+  return "port '" + *declared_by_port_ + "' of " +
+         (declared_by_type_ ? *declared_by_type_ : std::string("a node")) + " '" +
+         std::string(declared_by_node_) + "'";
 }
 
 bool Entry::GetSlow(const TypeInfo& type, void* out, std::string& error) const {
@@ -31,7 +39,13 @@ bool Entry::GetSlow(const TypeInfo& type, void* out, std::string& error) const {
 
 std::shared_ptr<Blackboard> Blackboard::Create(std::shared_ptr<Blackboard> parent,
                                                std::string instance_path) {
-  return std::shared_ptr<Blackboard>(new Blackboard(std::move(parent), std::move(instance_path)));
+  // One allocation for the scope and its control block (the constructor is private, so
+  // make_shared needs a way in).
+  struct Constructible : Blackboard {
+    Constructible(std::shared_ptr<Blackboard> p, std::string path)
+        : Blackboard(std::move(p), std::move(path)) {}
+  };
+  return std::make_shared<Constructible>(std::move(parent), std::move(instance_path));
 }
 
 Blackboard::Blackboard(std::shared_ptr<Blackboard> parent, std::string instance_path)
@@ -83,7 +97,8 @@ void Blackboard::AddRemap(std::string internal_key, std::string parent_key) {
 std::vector<std::string> Blackboard::LocalKeys() const {
   std::vector<std::string> keys;
   keys.reserve(entries_.size());
-  for (const auto& [key, entry] : entries_) keys.push_back(key);
+  for (const auto& [key, entry] : entries_)
+    keys.push_back(key);
   std::sort(keys.begin(), keys.end());
   return keys;
 }

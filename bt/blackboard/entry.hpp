@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -39,11 +40,16 @@ class Entry {
 
   /// The type the ports using this key agreed on; nullptr while any type is allowed.
   const TypeInfo* declared_type() const { return declared_type_; }
-  /// Who declared the type first ("PortWriter.out at tree.xml:5:7"), for clash messages.
-  const std::string& declared_by() const { return declared_by_; }
-  void Declare(const TypeInfo& type, std::string declared_by) {
+  /// Which port of which node declared the type first, for clash messages. The strings
+  /// belong to the tree (port list, node path), so declaring copies nothing.
+  /// "port 'out' of PortWriter 'phase00/p_w'".
+  std::string declared_by() const;
+  void Declare(const TypeInfo& type, const std::string& port_name, const std::string& node_type,
+               std::string_view node_path) {
     declared_type_ = &type;
-    declared_by_ = std::move(declared_by);
+    declared_by_port_ = &port_name;
+    declared_by_type_ = &node_type;
+    declared_by_node_ = node_path;
   }
 
   bool has_value() const { return !value_.empty(); }
@@ -93,7 +99,9 @@ class Entry {
   std::string key_;
   Blackboard* owner_ = nullptr;
   const TypeInfo* declared_type_ = nullptr;
-  std::string declared_by_;
+  const std::string* declared_by_port_ = nullptr;
+  const std::string* declared_by_type_ = nullptr;
+  std::string_view declared_by_node_;
   std::uint64_t version_ = 0;
   bool in_write_log_ = false;
 };

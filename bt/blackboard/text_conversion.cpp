@@ -41,7 +41,8 @@ bool ParseInt64(std::string_view text, std::int64_t& out, std::string& error) {
     digits.remove_prefix(3);
   }
   std::int64_t value = 0;
-  const auto [end, code] = std::from_chars(digits.data(), digits.data() + digits.size(), value, base);
+  const auto [end, code] =
+      std::from_chars(digits.data(), digits.data() + digits.size(), value, base);
   if (digits.empty() || code != std::errc() || end != digits.data() + digits.size()) {
     error = "'" + std::string(text) + "' is not an integer";
     return false;

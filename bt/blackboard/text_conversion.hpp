@@ -37,7 +37,9 @@ concept HasTextConversion = requires(std::string_view text, T& out, std::string&
 };
 
 template <typename E>
-concept NamedEnum = std::is_enum_v<E> && requires { EnumNames<E>::kValues; };
+concept NamedEnum = std::is_enum_v<E> && requires {
+  EnumNames<E>::kValues;
+};
 
 namespace detail {
 
@@ -92,8 +94,7 @@ struct TextConversion<float> {
 };
 
 template <std::signed_integral T>
-  requires(!std::same_as<T, bool> && !std::same_as<T, char>)
-struct TextConversion<T> {
+requires(!std::same_as<T, bool> && !std::same_as<T, char>) struct TextConversion<T> {
   static constexpr std::string_view kName = sizeof(T) == 8 ? "int64" : "int";
   static bool Parse(std::string_view text, T& out, std::string& error) {
     std::int64_t wide = 0;
@@ -109,8 +110,7 @@ struct TextConversion<T> {
 };
 
 template <std::unsigned_integral T>
-  requires(!std::same_as<T, bool>)
-struct TextConversion<T> {
+requires(!std::same_as<T, bool>) struct TextConversion<T> {
   static constexpr std::string_view kName = sizeof(T) == 8 ? "uint64" : "unsigned";
   static bool Parse(std::string_view text, T& out, std::string& error) {
     std::uint64_t wide = 0;
@@ -162,7 +162,7 @@ struct TextConversion<E> {
 
 /// `;`-separated vectors: "1;2;3".
 template <typename T>
-  requires HasTextConversion<T>
+requires HasTextConversion<T>
 struct TextConversion<std::vector<T>> {
   static constexpr std::string_view kName = "vector";
   static bool Parse(std::string_view text, std::vector<T>& out, std::string& error) {

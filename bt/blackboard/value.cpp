@@ -2,9 +2,13 @@
 
 namespace talon::bt {
 
-Value::Value(const Value& other) { CopyFrom(other); }
+Value::Value(const Value& other) {
+  CopyFrom(other);
+}
 
-Value::Value(Value&& other) noexcept { MoveFrom(other); }
+Value::Value(Value&& other) noexcept {
+  MoveFrom(other);
+}
 
 Value& Value::operator=(const Value& other) {
   if (this == &other) return *this;

@@ -13,8 +13,7 @@ class Value {
  public:
   Value() = default;
   template <typename T>
-    requires(!std::is_same_v<std::remove_cvref_t<T>, Value>)
-  explicit Value(T&& value) {
+  requires(!std::is_same_v<std::remove_cvref_t<T>, Value>) explicit Value(T&& value) {
     Emplace<std::remove_cvref_t<T>>(std::forward<T>(value));
   }
   Value(const Value& other);

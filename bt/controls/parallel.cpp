@@ -9,7 +9,9 @@ Parallel::Parallel(std::string name, const NodeConfig& config)
       success_count_port_(config, kSuccessCount),
       failure_count_port_(config, kFailureCount) {}
 
-int Parallel::Threshold(int count) const { return count < 0 ? child_count() + count + 1 : count; }
+int Parallel::Threshold(int count) const {
+  return count < 0 ? child_count() + count + 1 : count;
+}
 
 void Parallel::Validate() const {
   // Only literal thresholds can be checked before the first tick.

@@ -14,7 +14,8 @@ NodeStatus SequenceWithMemory::Tick() {
       case NodeStatus::kRunning:
         return NodeStatus::kRunning;
       case NodeStatus::kFailure:
-        for (int index = current_child_; index < count; ++index) HaltChild(index);
+        for (int index = current_child_; index < count; ++index)
+          HaltChild(index);
         return NodeStatus::kFailure;
       case NodeStatus::kSuccess:
         ++current_child_;

@@ -31,8 +31,8 @@ bool SwitchCaseMatches(const std::string& variable, const std::string& case_valu
   if (variable == case_value) return true;
   long long variable_int = 0;
   long long case_int = 0;
-  if (LeadingInteger(variable, enums, variable_int) && LeadingInteger(case_value, enums, case_int) &&
-      variable_int == case_int) {
+  if (LeadingInteger(variable, enums, variable_int) &&
+      LeadingInteger(case_value, enums, case_int) && variable_int == case_int) {
     return true;
   }
   double variable_real = 0.0;
@@ -44,8 +44,11 @@ bool SwitchCaseMatches(const std::string& variable, const std::string& case_valu
 
 template <int N>
 SwitchNode<N>::SwitchNode(std::string name, const NodeConfig& config)
-    : ControlNode(std::move(name), config), variable_(config, kVariable), enums_(config.script_enums) {
-  for (int index = 0; index < N; ++index) cases_[index].emplace(config, kCaseNames[index]);
+    : ControlNode(std::move(name), config),
+      variable_(config, kVariable),
+      enums_(config.script_enums) {
+  for (int index = 0; index < N; ++index)
+    cases_[index].emplace(config, kCaseNames[index]);
 }
 
 namespace {

@@ -24,7 +24,7 @@ class SwitchNode : public ControlNode {
   static constexpr int kMaxChildren = N + 1;
   static constexpr std::string_view kVariable = "variable";
   static constexpr std::array<std::string_view, 6> kCaseNames = {"case_1", "case_2", "case_3",
-                                                                   "case_4", "case_5", "case_6"};
+                                                                 "case_4", "case_5", "case_6"};
   static constexpr std::string_view kDescription =
       "N cases and a default (N + 1 children). Ticks the child whose case_i equals variable "
       "(text, integer, enum name or number), else the last child, and returns its result. A "

@@ -41,7 +41,9 @@ std::string SourceLocation::ToString() const {
   return text;
 }
 
-std::string Diagnostic::ToString() const { return location.ToString() + ": error: " + message; }
+std::string Diagnostic::ToString() const {
+  return location.ToString() + ": error: " + message;
+}
 
 LoadError::LoadError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(JoinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}

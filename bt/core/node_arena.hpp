@@ -25,7 +25,8 @@ class NodeArena {
   /// The concatenation of `parts`, kept for the arena's lifetime (node paths).
   std::string_view Concatenate(std::initializer_list<std::string_view> parts) {
     std::size_t size = 0;
-    for (std::string_view part : parts) size += part.size();
+    for (std::string_view part : parts)
+      size += part.size();
     char* text = static_cast<char*>(resource_.allocate(size == 0 ? 1 : size, 1));
     std::size_t offset = 0;
     for (std::string_view part : parts) {

@@ -4,7 +4,9 @@
 
 namespace talon::bt {
 
-NodeFactory::NodeFactory(BuiltinsTag) { RegisterBuiltinNodes(*this); }
+NodeFactory::NodeFactory(BuiltinsTag) {
+  RegisterBuiltinNodes(*this);
+}
 
 const NodeFactory::ManifestMap& NodeFactory::Builtins() {
   static const NodeFactory builtins{BuiltinsTag{}};
@@ -40,18 +42,22 @@ const NodeManifest* NodeFactory::Find(std::string_view registration_id) const {
 std::vector<const NodeManifest*> NodeFactory::Manifests() const {
   std::map<std::string_view, const NodeManifest*> sorted;
   if (builtins_ != nullptr) {
-    for (const auto& [id, manifest] : *builtins_) sorted[id] = &manifest;
+    for (const auto& [id, manifest] : *builtins_)
+      sorted[id] = &manifest;
   }
-  for (const auto& [id, manifest] : manifests_) sorted[id] = &manifest;
+  for (const auto& [id, manifest] : manifests_)
+    sorted[id] = &manifest;
   std::vector<const NodeManifest*> all;
   all.reserve(sorted.size());
-  for (const auto& [id, manifest] : sorted) all.push_back(manifest);
+  for (const auto& [id, manifest] : sorted)
+    all.push_back(manifest);
   return all;
 }
 
 std::vector<std::string> NodeFactory::RegistrationIds() const {
   std::vector<std::string> ids;
-  for (const NodeManifest* manifest : Manifests()) ids.push_back(manifest->registration_id);
+  for (const NodeManifest* manifest : Manifests())
+    ids.push_back(manifest->registration_id);
   return ids;
 }
 

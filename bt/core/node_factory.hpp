@@ -2,10 +2,10 @@
 
 #include <map>
 #include <memory>
-#include <unordered_map>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "bt/core/condition_node.hpp"
@@ -50,8 +50,7 @@ class NodeFactory {
       return std::hash<std::string_view>{}(text);
     }
   };
-  using ManifestMap =
-      std::unordered_map<std::string, NodeManifest, StringHash, std::equal_to<>>;
+  using ManifestMap = std::unordered_map<std::string, NodeManifest, StringHash, std::equal_to<>>;
 
   /// Made once: a factory used only to hold the built-in types.
   struct BuiltinsTag {};

@@ -1,4 +1,5 @@
 #include "bt/core/ports.hpp"
+
 #include "bt/core/node_manifest.hpp"
 
 namespace talon::bt::detail {
@@ -11,11 +12,10 @@ void ThrowUndeclaredPort(const NodeConfig& config, std::string_view port_name) {
 }
 
 void ThrowPortReadError(const PortBinding& binding, const std::string& reason) {
-  std::string source = binding.entry != nullptr
-                           ? "blackboard key '" + binding.entry->key() + "'"
-                           : "value '" + binding.text + "'";
-  throw RuntimeError("cannot read input port '" + binding.port->name + "' from " + source +
-                     ": " + reason);
+  std::string source = binding.entry != nullptr ? "blackboard key '" + binding.entry->key() + "'"
+                                                : "value '" + binding.text + "'";
+  throw RuntimeError("cannot read input port '" + binding.port->name + "' from " + source + ": " +
+                     reason);
 }
 
 const PortBinding& FindBinding(const NodeConfig& config, std::string_view port_name) {

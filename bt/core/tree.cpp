@@ -33,8 +33,8 @@ NodeStatus Tree::TickOnce(double now_s) {
     RecordError(error.error());
     status = NodeStatus::kFailure;
   } catch (const std::exception& error) {
-    RecordError(TickError{root_node.uid(), std::string(root_node.path()), root_node.registration_id(),
-                          error.what()});
+    RecordError(TickError{root_node.uid(), std::string(root_node.path()),
+                          root_node.registration_id(), error.what()});
     status = NodeStatus::kFailure;
   }
   for (TreeObserver* observer : context_->observers()) {
@@ -52,7 +52,8 @@ NodeConfig& Tree::NewConfig() {
 }
 
 void Tree::RecordError(TickError error) {
-  for (TreeObserver* observer : context_->observers()) observer->OnError(error, now_s());
+  for (TreeObserver* observer : context_->observers())
+    observer->OnError(error, now_s());
   last_error_ = std::move(error);
   // Stop cleanly: whatever was RUNNING is halted, so no actuator is left commanded by a node
   // that will never be ticked again. A second fault while halting is not news.

@@ -27,9 +27,13 @@ TreeNode::TreeNode(std::string name, const NodeConfig& config)
       context_(config.context),
       conditions_(config.conditions.get()) {}
 
-void NodeDestroyer::operator()(TreeNode* node) const noexcept { node->~TreeNode(); }
+void NodeDestroyer::operator()(TreeNode* node) const noexcept {
+  node->~TreeNode();
+}
 
-const std::string& TreeNode::registration_id() const { return config_->registration_id(); }
+const std::string& TreeNode::registration_id() const {
+  return config_->registration_id();
+}
 
 NodeStatus TreeNode::ExecuteTick() {
   if (context_->records_ticked()) context_->MarkTicked(config_->uid);

@@ -16,8 +16,9 @@ class RunOnce : public DecoratorNode {
       "Runs the child to completion once; afterwards SKIPPED (then_skip=true) or the first "
       "result again. Halting halts the child.";
   static PortList Ports() {
-    return {InputPort<bool>(kThenSkip, "true", "after the first run: skip (true) or repeat the "
-                                               "first result (false)")};
+    return {InputPort<bool>(kThenSkip, "true",
+                            "after the first run: skip (true) or repeat the "
+                            "first result (false)")};
   }
 
   RunOnce(std::string name, const NodeConfig& config);

@@ -84,9 +84,7 @@ struct Scalar {
     return 0.0;
   }
   /// The text of a string value; empty for numbers.
-  const std::string& text() const {
-    return string ? *string : (borrowed ? *borrowed : kNoText);
-  }
+  const std::string& text() const { return string ? *string : (borrowed ? *borrowed : kNoText); }
   /// Moves the text out (a string value is used up by storing it); copies borrowed text.
   std::string TakeText() {
     if (string) return std::move(*string);

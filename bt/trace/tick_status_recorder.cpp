@@ -9,14 +9,15 @@ TickStatusRecorder::TickStatusRecorder(Tree& tree)
   tree_.AddObserver(*this);
 }
 
-TickStatusRecorder::~TickStatusRecorder() { tree_.RemoveObserver(*this); }
+TickStatusRecorder::~TickStatusRecorder() {
+  tree_.RemoveObserver(*this);
+}
 
 void TickStatusRecorder::OnTickStart(std::int64_t, double) {
   std::fill(changed_.begin(), changed_.end(), false);
 }
 
-void TickStatusRecorder::OnStatusChange(const TreeNode& node, NodeStatus, NodeStatus next,
-                                        double) {
+void TickStatusRecorder::OnStatusChange(const TreeNode& node, NodeStatus, NodeStatus next, double) {
   if (next == NodeStatus::kIdle) return;
   reached_[static_cast<std::size_t>(node.uid())] = next;
   changed_[static_cast<std::size_t>(node.uid())] = true;

@@ -56,9 +56,10 @@ nlohmann::json TraceWriter::Header(const Tree& tree, const nlohmann::json& run) 
           {"format", kFormat},
           {"version", kVersion},
           {"talon_version", TALON_VERSION},
-          {"tree", {{"main_tree_id", tree.main_tree_id()},
-                    {"file", tree.source_file()},
-                    {"xml", tree.source_xml()}}},
+          {"tree",
+           {{"main_tree_id", tree.main_tree_id()},
+            {"file", tree.source_file()},
+            {"xml", tree.source_xml()}}},
           {"nodes", std::move(nodes)},
           {"subtrees", std::move(subtrees)},
           {"run", run}};
@@ -78,7 +79,9 @@ TraceWriter::~TraceWriter() {
   }
 }
 
-void TraceWriter::WriteRecord(const nlohmann::json& record) { out_ << record.dump() << '\n'; }
+void TraceWriter::WriteRecord(const nlohmann::json& record) {
+  out_ << record.dump() << '\n';
+}
 
 void TraceWriter::OnStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus next,
                                  double) {

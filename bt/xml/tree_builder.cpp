@@ -32,8 +32,10 @@ bool IsEditorAttribute(std::string_view name) {
 
 std::vector<std::string> SpecialAttributeNames() {
   std::vector<std::string> names = {"name", "ID", "_description", "_autoremap"};
-  for (std::string_view name : NodeConditions::kPreAttributes) names.emplace_back(name);
-  for (std::string_view name : NodeConditions::kPostAttributes) names.emplace_back(name);
+  for (std::string_view name : NodeConditions::kPreAttributes)
+    names.emplace_back(name);
+  for (std::string_view name : NodeConditions::kPostAttributes)
+    names.emplace_back(name);
   return names;
 }
 
@@ -43,7 +45,8 @@ std::string ChildCountText(int count) {
 
 std::string PortNames(const NodeManifest& manifest) {
   std::string names;
-  for (const PortInfo& port : manifest.ports) names += (names.empty() ? "" : ", ") + port.name;
+  for (const PortInfo& port : manifest.ports)
+    names += (names.empty() ? "" : ", ") + port.name;
   return names.empty() ? "it has no ports" : "its ports: " + names;
 }
 
@@ -147,9 +150,10 @@ const NodeManifest* TreeBuilder::FindType(const XmlDocument& document, const Xml
     return nullptr;
   }
   std::vector<std::string> candidates = factory_.RegistrationIds();
-  for (const auto& [model_id, model] : document_.models()) candidates.push_back(model_id);
-  Report(document.LocationOf(element), "unknown node type '" + std::string(id) + "'" +
-                                           DidYouMean(std::string(id), candidates));
+  for (const auto& [model_id, model] : document_.models())
+    candidates.push_back(model_id);
+  Report(document.LocationOf(element),
+         "unknown node type '" + std::string(id) + "'" + DidYouMean(std::string(id), candidates));
   return nullptr;
 }
 
@@ -175,8 +179,8 @@ NodeConfig& TreeBuilder::NewConfig(const XmlDocument& document, const XmlElement
     uid_length = static_cast<std::size_t>(
         std::to_chars(uid_text + 2, uid_text + sizeof(uid_text), config.uid).ptr - uid_text);
   }
-  config.path = tree_.arena_->Concatenate(
-      {scope.prefix, name, std::string_view(uid_text, uid_length)});
+  config.path =
+      tree_.arena_->Concatenate({scope.prefix, name, std::string_view(uid_text, uid_length)});
   return config;
 }
 
@@ -196,19 +200,20 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
       if (IsConditionAttribute(attribute.name) || IsEditorAttribute(attribute.name)) continue;
       Report(document.LocationOf(attribute),
              "unknown attribute '" + std::string(attribute.name) + "' on " +
-                 manifest.registration_id + DidYouMean(std::string(attribute.name),
-                                                       SpecialAttributeNames()));
+                 manifest.registration_id +
+                 DidYouMean(std::string(attribute.name), SpecialAttributeNames()));
       continue;
     }
     std::size_t index = 0;
-    while (index < port_count && manifest.ports[index].name != attribute.name) ++index;
+    while (index < port_count && manifest.ports[index].name != attribute.name)
+      ++index;
     if (index == port_count) {
       std::vector<std::string> names;
-      for (const PortInfo& port : manifest.ports) names.push_back(port.name);
+      for (const PortInfo& port : manifest.ports)
+        names.push_back(port.name);
       Report(document.LocationOf(attribute),
-             "unknown port '" + std::string(attribute.name) + "' on " +
-                 manifest.registration_id + DidYouMean(std::string(attribute.name), names) +
-                 " (" + PortNames(manifest) + ")");
+             "unknown port '" + std::string(attribute.name) + "' on " + manifest.registration_id +
+                 DidYouMean(std::string(attribute.name), names) + " (" + PortNames(manifest) + ")");
       continue;
     }
     if (index < kMaxPorts) given[index] = &attribute;
@@ -221,18 +226,18 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
     if (attribute == nullptr && !port.default_text) {
       if (port.required()) {
         Report(document.LocationOf(element),
-               "missing required port '" + port.name + "' on " + manifest.registration_id +
-                   " '" + name + "'" + (port.type_name.empty() ? "" : " (" + port.type_name + ")") +
+               "missing required port '" + port.name + "' on " + manifest.registration_id + " '" +
+                   name + "'" + (port.type_name.empty() ? "" : " (" + port.type_name + ")") +
                    (port.description.empty() ? "" : ": " + port.description));
       }
       continue;
     }
-    BindPort(document, attribute, binding, config, name);
+    BindPort(document, attribute, binding, config);
   }
 }
 
 void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attribute,
-                           PortBinding& binding, NodeConfig& config, const std::string& name) {
+                           PortBinding& binding, NodeConfig& config) {
   const PortInfo& port = *binding.port;
   binding.text = attribute ? std::string(attribute->value) : *port.default_text;
   auto location = [&] {
@@ -247,12 +252,13 @@ void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attr
     // BehaviorTree.CPP, where a script may still make the entry an integer).
     if (port.type == nullptr || port.type == &TypeOf<std::string>()) return;
     if (entry.declared_type() == nullptr) {
-      entry.Declare(*port.type, "port '" + port.name + "' of " + type_id + " '" + name + "'");
+      entry.Declare(*port.type, port.name, type_id, config.path);
     } else if (entry.declared_type() != port.type) {
       Report(location(), "type clash on blackboard key '" + std::string(key) + "': port '" +
-                             port.name + "' of " + type_id + " '" + name + "' is " +
-                             std::string(port.type->name) + ", but " + entry.declared_by() +
-                             " made it " + std::string(entry.declared_type()->name));
+                             port.name + "' of " + type_id + " '" + std::string(config.path) +
+                             "' is " + std::string(port.type->name) + ", but " +
+                             entry.declared_by() + " made it " +
+                             std::string(entry.declared_type()->name));
     }
     return;
   }
@@ -327,10 +333,9 @@ bool TreeBuilder::CheckChildCount(const XmlDocument& document, const XmlElement&
   return false;
 }
 
-NodePtr TreeBuilder::Instantiate(const XmlDocument& document,
-                                                   const XmlElement& element,
-                                                   const NodeManifest& manifest,
-                                                   const NodeConfig& config, std::string&& name) {
+NodePtr TreeBuilder::Instantiate(const XmlDocument& document, const XmlElement& element,
+                                 const NodeManifest& manifest, const NodeConfig& config,
+                                 std::string&& name) {
   NodeArena& arena = *tree_.arena_;
   const auto stub = options_.stubs.find(manifest.registration_id);
   const bool is_leaf = manifest.kind == NodeKind::kAction || manifest.kind == NodeKind::kCondition;
@@ -366,10 +371,11 @@ NodePtr TreeBuilder::Instantiate(const XmlDocument& document,
                      ? document.LocationInValue(*attribute, error.column_in_value())
                      : document.LocationOf(*attribute);
     }
-    Report(location, "port '" + error.port() + "' of " + manifest.registration_id + ": " +
-                         error.what());
+    Report(location,
+           "port '" + error.port() + "' of " + manifest.registration_id + ": " + error.what());
   } catch (const LoadError& error) {
-    for (const Diagnostic& diagnostic : error.diagnostics()) diagnostics_.push_back(diagnostic);
+    for (const Diagnostic& diagnostic : error.diagnostics())
+      diagnostics_.push_back(diagnostic);
   } catch (const std::exception& error) {
     Report(document.LocationOf(element),
            "cannot create " + manifest.registration_id + ": " + error.what());
@@ -401,11 +407,10 @@ TreeNode* TreeBuilder::BuildElement(const XmlDocument& document, const XmlElemen
   }
   if (explicit_kind && *explicit_kind != manifest->kind) {
     const std::string type(id);
-    Report(document.LocationOf(element), "'" + type + "' is a " +
-                                             std::string(ToString(manifest->kind)) + ", not a " +
-                                             std::string(ToString(*explicit_kind)) + "; write <" +
-                                             std::string(ToString(manifest->kind)) + " ID=\"" +
-                                             type + "\"> or <" + type + ">");
+    Report(document.LocationOf(element),
+           "'" + type + "' is a " + std::string(ToString(manifest->kind)) + ", not a " +
+               std::string(ToString(*explicit_kind)) + "; write <" +
+               std::string(ToString(manifest->kind)) + " ID=\"" + type + "\"> or <" + type + ">");
   }
   std::string name;
   NodeConfig& config = NewConfig(document, element, *manifest, scope, name);
@@ -466,7 +471,8 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   }
   if (std::find(subtree_stack_.begin(), subtree_stack_.end(), tree_id) != subtree_stack_.end()) {
     std::string cycle;
-    for (const std::string& id : subtree_stack_) cycle += id + " -> ";
+    for (const std::string& id : subtree_stack_)
+      cycle += id + " -> ";
     Report(document.LocationOf(*id_attribute), "subtree cycle: " + cycle + tree_id);
     return nullptr;
   }
@@ -495,9 +501,8 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   const XmlElement* root = SingleRootOf(*definition);
   if (root == nullptr) return raw;
   subtree_stack_.push_back(tree_id);
-  TreeNode* child =
-      BuildElement(*definition->document, *root,
-                   Scope{child_blackboard, std::string(config.path) + "/"});
+  TreeNode* child = BuildElement(*definition->document, *root,
+                                 Scope{child_blackboard, std::string(config.path) + "/"});
   subtree_stack_.pop_back();
   if (child != nullptr) raw->SetChild(*child);
   return raw;
@@ -509,7 +514,8 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
   const auto model_entry = document_.models().find(tree_id);
   const NodeManifest* model =
       model_entry != document_.models().end() ? &model_entry->second : nullptr;
-  std::vector<std::string> given;
+  std::vector<std::string_view> given;
+  given.reserve(element.attribute_count);
   // Auto-remapping is switched on last: literals belong to the subtree's own scope, as in
   // BehaviorTree.CPP, whatever the order of the attributes.
   bool auto_remap = false;
@@ -526,16 +532,16 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
       continue;
     }
     if (key.front() == '_') {
-      Report(document.LocationOf(attribute), "unknown attribute '" + std::string(key) +
-                                                 "' on SubTree" +
-                                                 DidYouMean(std::string(key),
-                                                            SpecialAttributeNames()));
+      Report(document.LocationOf(attribute),
+             "unknown attribute '" + std::string(key) + "' on SubTree" +
+                 DidYouMean(std::string(key), SpecialAttributeNames()));
       continue;
     }
     const PortInfo* port = model ? model->FindPort(key) : nullptr;
     if (model != nullptr && port == nullptr) {
       std::vector<std::string> names;
-      for (const PortInfo& candidate : model->ports) names.push_back(candidate.name);
+      for (const PortInfo& candidate : model->ports)
+        names.push_back(candidate.name);
       Report(document.LocationOf(attribute),
              "unknown port '" + std::string(key) + "' of subtree '" + tree_id + "'" +
                  DidYouMean(std::string(key), names) + " (" + PortNames(*model) + ")");
@@ -554,8 +560,8 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
       Value value = Value::Parse(*port->type, attribute.value, error);
       if (value.empty()) {
         Report(document.LocationOf(attribute), "port '" + std::string(key) + "' of subtree '" +
-                                                   tree_id + "' expects " + port->type_name +
-                                                   ": " + error);
+                                                   tree_id + "' expects " + port->type_name + ": " +
+                                                   error);
         continue;
       }
       child.Resolve(key).SetValue(std::move(value));
@@ -567,8 +573,8 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
   child.EnableAutoRemap(auto_remap);
 }
 
-void TreeBuilder::AddModelDefaults(const NodeManifest& model, const std::vector<std::string>& given,
-                                   Blackboard& child) {
+void TreeBuilder::AddModelDefaults(const NodeManifest& model,
+                                   const std::vector<std::string_view>& given, Blackboard& child) {
   for (const PortInfo& port : model.ports) {
     if (!port.default_text || std::find(given.begin(), given.end(), port.name) != given.end()) {
       continue;

@@ -16,8 +16,7 @@ namespace talon::bt {
 /// instantiates SubTrees with their scopes, and collects every problem it finds.
 class TreeBuilder {
  public:
-  TreeBuilder(const NodeFactory& factory, const TreeDocument& document,
-              const LoadOptions& options);
+  TreeBuilder(const NodeFactory& factory, const TreeDocument& document, const LoadOptions& options);
 
   /// Throws LoadError listing every problem.
   Tree Build(const TreeDefinition& main);
@@ -43,18 +42,17 @@ class TreeBuilder {
   void BindPorts(const XmlDocument& document, const XmlElement& element,
                  const NodeManifest& manifest, NodeConfig& config, const std::string& name);
   void BindPort(const XmlDocument& document, const XmlAttribute* attribute, PortBinding& binding,
-                NodeConfig& config, const std::string& name);
+                NodeConfig& config);
   void CompileConditions(const XmlDocument& document, const XmlElement& element,
                          NodeConfig& config);
   void RemapSubTreePorts(const XmlDocument& document, const XmlElement& element,
                          const std::string& tree_id, const Scope& parent, Blackboard& child);
-  void AddModelDefaults(const NodeManifest& model, const std::vector<std::string>& given,
+  void AddModelDefaults(const NodeManifest& model, const std::vector<std::string_view>& given,
                         Blackboard& child);
   bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
                        const NodeManifest& manifest, std::string_view id);
   NodePtr Instantiate(const XmlDocument& document, const XmlElement& element,
-                                        const NodeManifest& manifest, const NodeConfig& config,
-                                        std::string&& name);
+                      const NodeManifest& manifest, const NodeConfig& config, std::string&& name);
   void BuildChildren(const XmlDocument& document, const XmlElement& element, const Scope& scope,
                      TreeNode* parent);
   void Report(SourceLocation location, std::string message);

@@ -42,9 +42,11 @@ const TypeInfo* TypeFromModelName(std::string_view name) {
   if (name == "double") return &TypeOf<double>();
   if (name == "float") return &TypeOf<float>();
   if (name == "bool") return &TypeOf<bool>();
-  if (name == "std::string" || name == "string" || name == "std::__cxx11::basic_string<char, "
-                                                            "std::char_traits<char>, "
-                                                            "std::allocator<char> >") {
+  if (name == "std::string" || name == "string" ||
+      name ==
+          "std::__cxx11::basic_string<char, "
+          "std::char_traits<char>, "
+          "std::allocator<char> >") {
     return &TypeOf<std::string>();
   }
   return nullptr;
@@ -71,9 +73,8 @@ void TreeDocument::AddFile(std::string text, std::string file_name, const NodeFa
   const XmlDocument& document = documents_.back();
   const XmlElement& root = document.root();
   if (root.name != "root") {
-    throw LoadError(document.LocationOf(root),
-                    "the root element is <" + std::string(root.name) +
-                        ">, expected <root BTCPP_format=\"4\">");
+    throw LoadError(document.LocationOf(root), "the root element is <" + std::string(root.name) +
+                                                   ">, expected <root BTCPP_format=\"4\">");
   }
   const XmlAttribute* format = document.FindAttribute(root, "BTCPP_format");
   if (format == nullptr) {
@@ -111,8 +112,8 @@ void TreeDocument::AddFile(std::string text, std::string file_name, const NodeFa
       if (const NodeManifest* type = factory.Find(tree_id); type != nullptr) {
         problems.push_back({document.LocationOf(*id),
                             "tree ID '" + tree_id + "' is also the name of a node type (" +
-                                std::string(ToString(type->kind)) +
-                                "); rename the tree so <" + tree_id + "> is not ambiguous"});
+                                std::string(ToString(type->kind)) + "); rename the tree so <" +
+                                tree_id + "> is not ambiguous"});
         return;
       }
       trees_.emplace(tree_id, TreeDefinition{tree_id, &document, &child});
@@ -137,8 +138,8 @@ void TreeDocument::AddFile(std::string text, std::string file_name, const NodeFa
       include_stack.push_back(document.file());
       if (std::find(include_stack.begin(), include_stack.end(), target_name) !=
           include_stack.end()) {
-        problems.push_back({document.LocationOf(*path),
-                            "include cycle: '" + target_name + "' includes itself"});
+        problems.push_back(
+            {document.LocationOf(*path), "include cycle: '" + target_name + "' includes itself"});
         include_stack.pop_back();
         return;
       }
@@ -146,8 +147,8 @@ void TreeDocument::AddFile(std::string text, std::string file_name, const NodeFa
       try {
         text = ReadTextFile(target_name);
       } catch (const LoadError&) {
-        problems.push_back({document.LocationOf(*path),
-                            "cannot read included file '" + target_name + "'"});
+        problems.push_back(
+            {document.LocationOf(*path), "cannot read included file '" + target_name + "'"});
         include_stack.pop_back();
         return;
       }
@@ -213,8 +214,8 @@ void TreeDocument::ReadModel(const XmlDocument& document, const XmlElement& mode
       }
       port.name = Attribute(document, port_element, "name");
       if (port.name.empty()) {
-        problems.push_back({document.LocationOf(port_element), "a port of '" + id +
-                                                                   "' needs a name attribute"});
+        problems.push_back(
+            {document.LocationOf(port_element), "a port of '" + id + "' needs a name attribute"});
         return;
       }
       port.type_name = Attribute(document, port_element, "type");
@@ -244,22 +245,23 @@ const TreeDefinition& TreeDocument::MainTree(const std::string& preferred) const
   const XmlDocument& main = documents_.front();
   if (!preferred.empty()) {
     if (const TreeDefinition* tree = FindTree(preferred)) return *tree;
-    throw LoadError(SourceLocation{main.file(), 0, 0},
-                    "no BehaviorTree with ID '" + preferred + "'" +
-                        DidYouMean(preferred, tree_ids_));
+    throw LoadError(SourceLocation{main.file(), 0, 0}, "no BehaviorTree with ID '" + preferred +
+                                                           "'" + DidYouMean(preferred, tree_ids_));
   }
   if (!main_tree_to_execute_.empty()) {
     if (const TreeDefinition* tree = FindTree(main_tree_to_execute_)) return *tree;
-    throw LoadError(main.LocationOf(main_tree_offset_), "main_tree_to_execute names '" + main_tree_to_execute_ +
-                                             "', but there is no BehaviorTree with that ID" +
-                                             DidYouMean(main_tree_to_execute_, tree_ids_));
+    throw LoadError(main.LocationOf(main_tree_offset_),
+                    "main_tree_to_execute names '" + main_tree_to_execute_ +
+                        "', but there is no BehaviorTree with that ID" +
+                        DidYouMean(main_tree_to_execute_, tree_ids_));
   }
   if (tree_ids_.empty()) {
     throw LoadError(main.LocationOf(main.root()), "the file defines no <BehaviorTree>");
   }
   if (tree_ids_.size() > 1) {
     std::string names;
-    for (const std::string& id : tree_ids_) names += (names.empty() ? "" : ", ") + id;
+    for (const std::string& id : tree_ids_)
+      names += (names.empty() ? "" : ", ") + id;
     throw LoadError(main.LocationOf(main.root()),
                     "several trees (" + names +
                         ") and no main tree; add main_tree_to_execute=\"...\" to <root>");

@@ -23,8 +23,7 @@ class TreeDocument {
  public:
   /// Throws LoadError for unreadable files, malformed XML and a wrong document shape.
   static TreeDocument FromFile(const std::string& path, const NodeFactory& factory);
-  static TreeDocument FromText(std::string text, std::string file_name,
-                               const NodeFactory& factory);
+  static TreeDocument FromText(std::string text, std::string file_name, const NodeFactory& factory);
 
   TreeDocument(TreeDocument&&) noexcept = default;
 

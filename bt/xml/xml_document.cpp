@@ -9,13 +9,17 @@ namespace {
 
 constexpr std::array<bool, 256> MakeNameTable(bool first) {
   std::array<bool, 256> table{};
-  for (int c = 'a'; c <= 'z'; ++c) table[c] = true;
-  for (int c = 'A'; c <= 'Z'; ++c) table[c] = true;
+  for (int c = 'a'; c <= 'z'; ++c)
+    table[c] = true;
+  for (int c = 'A'; c <= 'Z'; ++c)
+    table[c] = true;
   table['_'] = true;
   table[':'] = true;
-  for (int c = 0x80; c < 256; ++c) table[c] = true;  // UTF-8 bytes of non-ASCII names
+  for (int c = 0x80; c < 256; ++c)
+    table[c] = true;  // UTF-8 bytes of non-ASCII names
   if (!first) {
-    for (int c = '0'; c <= '9'; ++c) table[c] = true;
+    for (int c = '0'; c <= '9'; ++c)
+      table[c] = true;
     table['-'] = true;
     table['.'] = true;
   }
@@ -24,13 +28,17 @@ constexpr std::array<bool, 256> MakeNameTable(bool first) {
 constexpr std::array<bool, 256> kNameStart = MakeNameTable(true);
 constexpr std::array<bool, 256> kNameChar = MakeNameTable(false);
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool IsSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 
 std::string_view TrimView(std::string_view text) {
   std::size_t first = 0;
-  while (first < text.size() && IsSpace(text[first])) ++first;
+  while (first < text.size() && IsSpace(text[first]))
+    ++first;
   std::size_t last = text.size();
-  while (last > first && IsSpace(text[last - 1])) --last;
+  while (last > first && IsSpace(text[last - 1]))
+    --last;
   return text.substr(first, last - first);
 }
 
@@ -76,7 +84,8 @@ class XmlParser {
   }
 
   void SkipSpaces() {
-    while (position_ < size_ && IsSpace(text_[position_])) ++position_;
+    while (position_ < size_ && IsSpace(text_[position_]))
+      ++position_;
   }
 
   bool StartsWith(std::string_view prefix) const {
@@ -183,13 +192,14 @@ class XmlParser {
       ++position_;
       SkipSpaces();
       if (position_ >= size_ || (text_[position_] != '"' && text_[position_] != '\'')) {
-        Fail(position_, "expected a quoted value for attribute '" +
-                            std::string(attribute.name) + "'");
+        Fail(position_,
+             "expected a quoted value for attribute '" + std::string(attribute.name) + "'");
       }
       const char quote = text_[position_++];
       const std::size_t value_start = position_;
       const std::size_t value_end = text_.find(quote, position_);
-      if (value_end == std::string_view::npos) Fail(value_start - 1, "unterminated attribute value");
+      if (value_end == std::string_view::npos)
+        Fail(value_start - 1, "unterminated attribute value");
       const std::string_view raw = text_.substr(value_start, value_end - value_start);
       if (raw.find('<') != std::string_view::npos) {
         Fail(value_start + raw.find('<'), "'<' is not allowed in an attribute value; write &lt;");

@@ -17,7 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path DataDir() { return fs::path(TALON_BT_TEST_DATA) / "conformance"; }
+fs::path DataDir() {
+  return fs::path(TALON_BT_TEST_DATA) / "conformance";
+}
 
 std::vector<std::string> ConformanceCases() {
   std::vector<std::string> names;
@@ -73,7 +75,8 @@ TEST_P(Conformance, MatchesBehaviorTreeCppTickByTick) {
   TickLogWriter writer(log, tree, manifest["bb_keys"].get<std::vector<std::string>>());
   tree.AddObserver(writer);
   const int ticks = manifest["ticks"].get<int>();
-  for (int tick = 1; tick <= ticks; ++tick) tree.TickOnce(0.0);
+  for (int tick = 1; tick <= ticks; ++tick)
+    tree.TickOnce(0.0);
   std::istringstream ours_in(log.str());
   const std::vector<json> ours = ReadJsonLines(ours_in);
 
@@ -83,8 +86,8 @@ TEST_P(Conformance, MatchesBehaviorTreeCppTickByTick) {
     SCOPED_TRACE("tick " + std::to_string(i + 1));
     EXPECT_EQ(ours[i]["root"], expected[i]["root"]);
     EXPECT_EQ(ours[i]["changes"], expected[i]["changes"])
-        << "ours:     " << ours[i]["changes"].dump() << "\nexpected: "
-        << expected[i]["changes"].dump();
+        << "ours:     " << ours[i]["changes"].dump()
+        << "\nexpected: " << expected[i]["changes"].dump();
     EXPECT_FALSE(ours[i].contains("error")) << ours[i]["error"];
     for (const auto& [key, value] : expected[i]["bb"].items()) {
       EXPECT_TRUE(SameTypedValue(ours[i]["bb"][key], value))

@@ -196,8 +196,8 @@ TEST_F(LoadErrorsTest, SubTreeCycle) {
 TEST_F(LoadErrorsTest, TypeClashOnASharedKey) {
   // Repeat's num_cycles is an int, Sleep's msec an unsigned.
   ExpectError(Tree3("<Repeat num_cycles=\"{k}\">\n  <Sleep msec=\"{k}\"/>\n</Repeat>"),
-              "type clash on blackboard key 'k': port 'msec' of Sleep 'Sleep' is unsigned, but "
-              "port 'num_cycles' of Repeat 'Repeat' made it int",
+              "type clash on blackboard key 'k': port 'msec' of Sleep 'Sleep::2' is unsigned, but "
+              "port 'num_cycles' of Repeat 'Repeat::1' made it int",
               4, 10);
 }
 

@@ -11,6 +11,9 @@
 namespace talon::bt {
 namespace {
 
+// A port name that outlives the entries that point at it.
+const std::string kDeclaringPort = "speed";
+
 class ScriptValues : public ::testing::Test {
  protected:
   Value Run(std::string_view code) { return Script::Compile(code, *board_, enums_).Execute(); }
@@ -161,11 +164,14 @@ TEST_F(ScriptValues, EntriesOfPortTypesKeepTheirType) {
 }
 
 TEST_F(ScriptValues, AnEmptyEntryWithADeclaredTypeTakesThatType) {
-  board_->Resolve("speed").Declare(TypeOf<int>(), "Fly.speed at test.xml:3:5");
-  board_->Resolve("gain").Declare(TypeOf<double>(), "Fly.gain");
-  board_->Resolve("label").Declare(TypeOf<std::string>(), "Fly.label");
-  board_->Resolve("armed").Declare(TypeOf<bool>(), "Fly.armed");
-  board_->Resolve("offsets").Declare(TypeOf<std::vector<double>>(), "Fly.offsets");
+  board_->Resolve("speed").Declare(TypeOf<int>(), kDeclaringPort, kDeclaringPort,
+                                   "Fly.speed at test.xml:3:5");
+  board_->Resolve("gain").Declare(TypeOf<double>(), kDeclaringPort, kDeclaringPort, "Fly.gain");
+  board_->Resolve("label").Declare(TypeOf<std::string>(), kDeclaringPort, kDeclaringPort,
+                                   "Fly.label");
+  board_->Resolve("armed").Declare(TypeOf<bool>(), kDeclaringPort, kDeclaringPort, "Fly.armed");
+  board_->Resolve("offsets").Declare(TypeOf<std::vector<double>>(), kDeclaringPort, kDeclaringPort,
+                                     "Fly.offsets");
   Run("speed := 2 * 3; gain := 2; label := 5; armed := 'true'; offsets := '1;2.5'");
   ASSERT_NE(Stored("speed").TryGet<int>(), nullptr);
   EXPECT_EQ(*Stored("speed").TryGet<int>(), 6);
@@ -180,7 +186,7 @@ TEST_F(ScriptValues, AnEmptyEntryWithADeclaredTypeTakesThatType) {
 }
 
 TEST_F(ScriptValues, ADeclaredIntegerEntryRefusesAFraction) {
-  board_->Resolve("speed").Declare(TypeOf<int>(), "Fly.speed");
+  board_->Resolve("speed").Declare(TypeOf<int>(), kDeclaringPort, kDeclaringPort, "Fly.speed");
   try {
     Run("speed := 2.5");
     FAIL() << "expected a RuntimeError";
@@ -194,7 +200,7 @@ TEST_F(ScriptValues, ADeclaredIntegerEntryRefusesAFraction) {
 
 TEST_F(ScriptValues, PlainAssignWorksOnADeclaredButUnwrittenEntry) {
   // A typed port created the entry, as in BT.CPP, so '=' may write it.
-  board_->Resolve("speed").Declare(TypeOf<int>(), "Fly.speed");
+  board_->Resolve("speed").Declare(TypeOf<int>(), kDeclaringPort, kDeclaringPort, "Fly.speed");
   Run("speed = 4");
   ASSERT_NE(Stored("speed").TryGet<int>(), nullptr);
   EXPECT_EQ(*Stored("speed").TryGet<int>(), 4);

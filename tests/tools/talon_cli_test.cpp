@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace {
 
@@ -32,7 +31,9 @@ CommandResult Talon(const std::string& arguments) {
   return run;
 }
 
-std::string Data(const std::string& name) { return std::string(TALON_TOOLS_TEST_DATA) + "/" + name; }
+std::string Data(const std::string& name) {
+  return std::string(TALON_TOOLS_TEST_DATA) + "/" + name;
+}
 
 std::string TempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("talon_cli_test_" + name)).string();
@@ -59,8 +60,8 @@ TEST(TalonCheck, ReportsEachProblemAsFileLineColumnAndExitsOne) {
 
 TEST(TalonCheck, UsesAPaletteForNodeTypesOfOtherPlugins) {
   EXPECT_EQ(Talon("check " + Data("plugin_tree.xml")).exit_code, 1);
-  const CommandResult run = Talon("check " + Data("plugin_tree.xml") + " --palette " +
-                        Data("gripper_palette.xml"));
+  const CommandResult run =
+      Talon("check " + Data("plugin_tree.xml") + " --palette " + Data("gripper_palette.xml"));
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
@@ -83,7 +84,7 @@ TEST(TalonCheck, SaysWhenAFileCannotBeRead) {
 
 TEST(TalonDryRun, PrintsTheTreeWithStatusMarksAfterEachTick) {
   const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
-                        "/mbzirc_single.xml --ticks 3 --stub BalloonInView=FAILURE");
+                                  "/mbzirc_single.xml --ticks 3 --stub BalloonInView=FAILURE");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("tick 3"), std::string::npos);
   EXPECT_NE(run.output.find("[*] Sequence 'mission'"), std::string::npos) << run.output;
@@ -94,8 +95,8 @@ TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
   const std::string trace = TempPath("trace.jsonl");
   const std::string ticks = TempPath("ticks.jsonl");
   const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
-                        "/mbzirc_single.xml --ticks 5 --quiet --trace " + trace + " --tick-log " +
-                        ticks + " --bb popped");
+                                  "/mbzirc_single.xml --ticks 5 --quiet --trace " + trace +
+                                  " --tick-log " + ticks + " --bb popped");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream trace_file(trace);
   std::string line;
@@ -105,7 +106,8 @@ TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
   EXPECT_EQ(header["version"], 1);
   EXPECT_EQ(header["nodes"][0]["uid"], 1);
   int tick_lines = 0;
-  while (std::getline(trace_file, line)) tick_lines += nlohmann::json::parse(line)["type"] == "tick";
+  while (std::getline(trace_file, line))
+    tick_lines += nlohmann::json::parse(line)["type"] == "tick";
   EXPECT_EQ(tick_lines, 5);
   std::ifstream ticks_file(ticks);
   ASSERT_TRUE(std::getline(ticks_file, line));
@@ -115,11 +117,11 @@ TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
 }
 
 TEST(TalonDryRun, RejectsABadStubAndAnUnwritableOutput) {
-  EXPECT_EQ(Talon("dry-run " + std::string(TALON_TREES_DIR) + "/mbzirc_single.xml --stub Bad")
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      Talon("dry-run " + std::string(TALON_TREES_DIR) + "/mbzirc_single.xml --stub Bad").exit_code,
+      2);
   const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
-                        "/mbzirc_single.xml --trace /nonexistent/dir/trace.jsonl");
+                                  "/mbzirc_single.xml --trace /nonexistent/dir/trace.jsonl");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("cannot write the trace"), std::string::npos) << run.output;
 }

@@ -33,15 +33,16 @@ void RunCheck(const CheckOptions& options) {
   int valid_files = 0;
   for (const std::string& file : options.files) {
     const std::vector<bt::Diagnostic> diagnostics = loader.CheckFile(file, load_options);
-    for (const bt::Diagnostic& diagnostic : diagnostics) std::cerr << diagnostic.ToString() << '\n';
+    for (const bt::Diagnostic& diagnostic : diagnostics)
+      std::cerr << diagnostic.ToString() << '\n';
     problems += static_cast<int>(diagnostics.size());
     if (diagnostics.empty()) ++valid_files;
   }
   const int files = static_cast<int>(options.files.size());
   if (problems > 0) {
-    std::cerr << "talon check: " << problems << (problems == 1 ? " problem" : " problems")
-              << " in " << (files - valid_files) << " of " << files
-              << (files == 1 ? " file" : " files") << '\n';
+    std::cerr << "talon check: " << problems << (problems == 1 ? " problem" : " problems") << " in "
+              << (files - valid_files) << " of " << files << (files == 1 ? " file" : " files")
+              << '\n';
     throw VerbFailed(1);
   }
   std::cout << "talon check: " << files << (files == 1 ? " file" : " files") << " valid\n";

@@ -93,11 +93,10 @@ void RunDryRun(const DryRunOptions& options) {
   for (int tick = 1; tick <= options.ticks; ++tick) {
     const double now_s = (tick - 1) / options.rate_hz;
     const bt::NodeStatus status = tree.TickOnce(now_s);
-    const bool faulted = tree.last_error() && tree.tick_count() == tick &&
-                         status == bt::NodeStatus::kFailure;
+    const bool faulted =
+        tree.last_error() && tree.tick_count() == tick && status == bt::NodeStatus::kFailure;
     if (!options.quiet) {
-      std::cout << "tick " << tick << "  t=" << now_s << " s  root " << bt::ToString(status)
-                << '\n'
+      std::cout << "tick " << tick << "  t=" << now_s << " s  root " << bt::ToString(status) << '\n'
                 << bt::PrintTree(
                        tree, [&](const bt::TreeNode& n) { return recorder.ShownStatus(n); },
                        [&](const bt::TreeNode& n) { return recorder.WasTicked(n); }, print)

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   } catch (const talon::tools::VerbFailed& failed) {
     return failed.code;
   } catch (const talon::bt::LoadError& error) {
-    for (const auto& diagnostic : error.diagnostics()) std::cerr << diagnostic.ToString() << '\n';
+    for (const auto& diagnostic : error.diagnostics())
+      std::cerr << diagnostic.ToString() << '\n';
     return 1;
   } catch (const std::exception& error) {
     std::cerr << "talon: error: " << error.what() << '\n';

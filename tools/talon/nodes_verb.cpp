@@ -54,7 +54,8 @@ void RunNodes(const NodesOptions& options) {
     return;
   }
   if (options.types.empty()) {
-    for (const bt::NodeManifest* manifest : factory.Manifests()) PrintManifest(*manifest);
+    for (const bt::NodeManifest* manifest : factory.Manifests())
+      PrintManifest(*manifest);
     return;
   }
   for (const std::string& type : options.types) {

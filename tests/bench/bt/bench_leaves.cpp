@@ -112,7 +112,8 @@ class BBSetInt : public bt::SyncActionNode {
 
  private:
   NodeStatus OnTick() override {
-    for (int i = 0; i < kRepetitions; ++i) out_.Set(i);
+    for (int i = 0; i < kRepetitions; ++i)
+      out_.Set(i);
     return NodeStatus::kSuccess;
   }
   Output<int> out_;
@@ -128,7 +129,8 @@ class BBGetInt : public bt::SyncActionNode {
  private:
   NodeStatus OnTick() override {
     std::int64_t sum = 0;
-    for (int i = 0; i < kRepetitions; ++i) sum += in_.Get();
+    for (int i = 0; i < kRepetitions; ++i)
+      sum += in_.Get();
     GlobalCounters().checksum += sum;
     return NodeStatus::kSuccess;
   }
@@ -163,7 +165,8 @@ class BBGetVec3 : public bt::SyncActionNode {
  private:
   NodeStatus OnTick() override {
     double sum = 0.0;
-    for (int i = 0; i < kRepetitions; ++i) sum += in_.Get().y;
+    for (int i = 0; i < kRepetitions; ++i)
+      sum += in_.Get().y;
     GlobalCounters().checksum += static_cast<std::int64_t>(sum);
     return NodeStatus::kSuccess;
   }
@@ -188,15 +191,15 @@ void RegisterBenchLeaves(bt::NodeFactory& factory) {
 }  // namespace talon::bench
 
 bool talon::bt::TextConversion<talon::bench::Vec3>::Parse(std::string_view text,
-                                                         talon::bench::Vec3& out,
-                                                         std::string& error) {
+                                                          talon::bench::Vec3& out,
+                                                          std::string& error) {
   const std::vector<std::string_view> parts = detail::SplitSemicolons(text);
   if (parts.size() != 3) {
     error = "'" + std::string(text) + "' is not a Vec3 (expected x;y;z)";
     return false;
   }
-  return detail::ParseDouble(parts[0], out.x, error) && detail::ParseDouble(parts[1], out.y, error) &&
-         detail::ParseDouble(parts[2], out.z, error);
+  return detail::ParseDouble(parts[0], out.x, error) &&
+         detail::ParseDouble(parts[1], out.y, error) && detail::ParseDouble(parts[2], out.z, error);
 }
 
 std::string talon::bt::TextConversion<talon::bench::Vec3>::Format(const talon::bench::Vec3& v) {

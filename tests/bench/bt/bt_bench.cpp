@@ -39,16 +39,16 @@ void TickLoop(benchmark::State& state, bt::Tree& tree) {
     now_s += 0.01;
     benchmark::DoNotOptimize(tree.TickOnce(now_s));
   }
-  state.counters["checksum"] = static_cast<double>(GlobalCounters().ticks % 1000003 +
-                                                   GlobalCounters().checksum % 1000003);
+  state.counters["checksum"] =
+      static_cast<double>(GlobalCounters().ticks % 1000003 + GlobalCounters().checksum % 1000003);
 }
 
 // Per port operation: each tick of these trees does 1000 reads or writes.
 void PerOperationLoop(benchmark::State& state, bt::Tree& tree) {
   TickLoop(state, tree);
-  state.counters["per_op"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1000.0,
-                                                benchmark::Counter::kIsRate |
-                                                    benchmark::Counter::kInvert);
+  state.counters["per_op"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1000.0,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // BT.CPP 4.10: 22.1 us.
@@ -121,7 +121,9 @@ void ParseCreate(benchmark::State& state, const std::string& name) {
 }
 
 // BT.CPP 4.10: 528 us.
-void tree200_parse_create(benchmark::State& state) { ParseCreate(state, "tree200.xml"); }
+void tree200_parse_create(benchmark::State& state) {
+  ParseCreate(state, "tree200.xml");
+}
 BENCHMARK(tree200_parse_create);
 
 // Breakdown of tree200_parse_create: the XML parse alone (tinyxml2 takes 45 us here).
