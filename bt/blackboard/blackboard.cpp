@@ -58,9 +58,7 @@ Entry& Blackboard::Resolve(std::string_view key) {
     return root_->Resolve(key.substr(1));
   }
   if (parent_) {
-    if (auto remap = remaps_.find(key); remap != remaps_.end()) {
-      return parent_->Resolve(remap->second);
-    }
+    if (const Remap* remap = FindRemap(key)) return parent_->Resolve(remap->parent_key);
   }
   if (auto found = entries_.find(key); found != entries_.end()) return *found->second;
   if (auto_remap_ && parent_ && (key.empty() || key.front() != '_')) {
@@ -79,8 +77,8 @@ Entry* Blackboard::Find(std::string_view key) {
 const Entry* Blackboard::Find(std::string_view key) const {
   if (!key.empty() && key.front() == '@') return root_->Find(key.substr(1));
   if (parent_) {
-    if (auto remap = remaps_.find(key); remap != remaps_.end()) {
-      return static_cast<const Blackboard*>(parent_.get())->Find(remap->second);
+    if (const Remap* remap = FindRemap(key)) {
+      return static_cast<const Blackboard*>(parent_.get())->Find(remap->parent_key);
     }
   }
   if (auto found = entries_.find(key); found != entries_.end()) return found->second.get();
@@ -91,7 +89,13 @@ const Entry* Blackboard::Find(std::string_view key) const {
 }
 
 void Blackboard::AddRemap(std::string internal_key, std::string parent_key) {
-  remaps_[std::move(internal_key)] = std::move(parent_key);
+  for (Remap& remap : remaps_) {
+    if (remap.internal_key == internal_key) {
+      remap.parent_key = std::move(parent_key);
+      return;
+    }
+  }
+  remaps_.push_back(Remap{std::move(internal_key), std::move(parent_key)});
 }
 
 std::vector<std::string> Blackboard::LocalKeys() const {

@@ -71,7 +71,18 @@ class Blackboard {
   using StringMap = std::unordered_map<std::string, V, StringHash, std::equal_to<>>;
 
   StringMap<std::unique_ptr<Entry>> entries_;
-  StringMap<std::string> remaps_;
+  /// A SubTree remaps a handful of ports: a short list beats a hash map (no buckets to allocate).
+  struct Remap {
+    std::string internal_key;
+    std::string parent_key;
+  };
+  const Remap* FindRemap(std::string_view key) const {
+    for (const Remap& remap : remaps_) {
+      if (remap.internal_key == key) return &remap;
+    }
+    return nullptr;
+  }
+  std::vector<Remap> remaps_;
   std::shared_ptr<Blackboard> parent_;
   Blackboard* root_ = nullptr;
   WriteLog* write_log_ = nullptr;
