@@ -1,7 +1,6 @@
 // Runs `talon plan --scenario` as a user would (tools/talon/plan_verb.cpp) and checks its
 // figures, its SVG and its errors for scenario files that cannot be loaded.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -10,27 +9,12 @@
 #include <sstream>
 #include <string>
 
+#include "talon_runner.hpp"
+
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult Talon(const std::string& arguments) {
-  const std::string command = std::string(TALON_EXECUTABLE) + " " + arguments + " 2>&1";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t read = 0;
-  while ((read = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    run.output.append(buffer.data(), read);
-  }
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using talon::tools::test::CommandResult;
+using talon::tools::test::Talon;
 
 // The repository's default scenario, sim/scenarios/mbzirc2020.xml.
 std::string DefaultScenario() {

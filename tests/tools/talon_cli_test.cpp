@@ -1,6 +1,5 @@
 // Runs the `talon` executable as a user would and checks its output and exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,27 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "talon_runner.hpp"
+
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult Talon(const std::string& arguments) {
-  const std::string command = std::string(TALON_EXECUTABLE) + " " + arguments + " 2>&1";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t read = 0;
-  while ((read = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    run.output.append(buffer.data(), read);
-  }
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using talon::tools::test::CommandResult;
+using talon::tools::test::Talon;
 
 std::string Data(const std::string& name) {
   return std::string(TALON_TOOLS_TEST_DATA) + "/" + name;
