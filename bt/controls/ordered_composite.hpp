@@ -29,7 +29,6 @@ class OrderedComposite : public ControlNode {
         current_child_ = 0;
         return kDecisive;
       }
-      if (child_status == NodeStatus::kIdle) throw RuntimeError("child returned IDLE");
       if (child_status == NodeStatus::kSkipped) ++skipped_count_;
       ++current_child_;
     }

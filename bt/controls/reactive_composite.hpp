@@ -37,7 +37,6 @@ class ReactiveComposite : public ControlNode {
         ResetChildren();
         return kDecisive;
       }
-      if (child_status == NodeStatus::kIdle) throw RuntimeError("child returned IDLE");
       // Reset a skipped child so that it can be skipped (or run) again next tick.
       if (child_status == NodeStatus::kSkipped) HaltChild(index);
     }

@@ -14,6 +14,8 @@ class DecoratorNode : public TreeNode {
     ResetChildAfterTick(child_);
   }
   TreeNode* child() const { return child_; }
+  /// The child slot itself, so ChildrenOf can present it as a one-element list.
+  TreeNode* const& child_ref() const { return child_; }
 
  protected:
   /// Halts the child if RUNNING and resets it to IDLE.

@@ -28,7 +28,6 @@ class LoopDecorator : public DecoratorNode {
       const NodeStatus previous = child_->status();
       const NodeStatus child_status = child_->ExecuteTick();
       if (child_status == NodeStatus::kRunning) return NodeStatus::kRunning;
-      if (child_status == NodeStatus::kIdle) throw RuntimeError("child returned IDLE");
       ResetChild();
       if (child_status == NodeStatus::kSkipped) return NodeStatus::kSkipped;
       if (child_status == kDone) {

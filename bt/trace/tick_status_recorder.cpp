@@ -5,7 +5,10 @@
 namespace talon::bt {
 
 TickStatusRecorder::TickStatusRecorder(Tree& tree)
-    : tree_(tree), reached_(tree.nodes().size() + 1), changed_(tree.nodes().size() + 1) {
+    : tree_(tree),
+      reached_(tree.nodes().size() + 1),
+      changed_(tree.nodes().size() + 1),
+      ticked_(tree.nodes().size() + 1) {
   tree_.AddObserver(*this);
 }
 
@@ -15,6 +18,12 @@ TickStatusRecorder::~TickStatusRecorder() {
 
 void TickStatusRecorder::OnTickStart(std::int64_t, double) {
   std::fill(changed_.begin(), changed_.end(), false);
+}
+
+void TickStatusRecorder::OnTickEnd(std::int64_t, double, NodeStatus) {
+  std::fill(ticked_.begin(), ticked_.end(), false);
+  for (const int uid : tree_.ticked_uids())
+    ticked_[static_cast<std::size_t>(uid)] = true;
 }
 
 void TickStatusRecorder::OnStatusChange(const TreeNode& node, NodeStatus, NodeStatus next, double) {
@@ -29,8 +38,7 @@ NodeStatus TickStatusRecorder::ShownStatus(const TreeNode& node) const {
 }
 
 bool TickStatusRecorder::WasTicked(const TreeNode& node) const {
-  const std::vector<int>& ticked = tree_.ticked_uids();
-  return std::find(ticked.begin(), ticked.end(), node.uid()) != ticked.end();
+  return ticked_[static_cast<std::size_t>(node.uid())];
 }
 
 }  // namespace talon::bt

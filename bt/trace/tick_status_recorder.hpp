@@ -19,6 +19,7 @@ class TickStatusRecorder : public TreeObserver {
   void OnTickStart(std::int64_t tick, double time_s) override;
   void OnStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus next,
                       double time_s) override;
+  void OnTickEnd(std::int64_t tick, double time_s, NodeStatus root_status) override;
   bool WantsTickedNodes() const override { return true; }
 
   /// What the node did this tick: its last non-IDLE status, else its current status.
@@ -29,6 +30,7 @@ class TickStatusRecorder : public TreeObserver {
   Tree& tree_;
   std::vector<NodeStatus> reached_;
   std::vector<bool> changed_;
+  std::vector<bool> ticked_;
 };
 
 }  // namespace talon::bt

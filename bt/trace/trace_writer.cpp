@@ -1,23 +1,15 @@
 #include "bt/trace/trace_writer.hpp"
 
-#include "bt/core/control_node.hpp"
-#include "bt/core/decorator_node.hpp"
+#include "bt/core/node_children.hpp"
 #include "bt/trace/json_value.hpp"
 
 namespace talon::bt {
 namespace {
 
-nlohmann::json ChildrenOf(const TreeNode& node) {
+nlohmann::json ChildUids(const TreeNode& node) {
   nlohmann::json children = nlohmann::json::array();
-  if (node.kind() == NodeKind::kControl) {
-    for (const TreeNode* child : static_cast<const ControlNode&>(node).children()) {
-      children.push_back(child->uid());
-    }
-  } else if (node.kind() == NodeKind::kDecorator || node.kind() == NodeKind::kSubTree) {
-    if (const TreeNode* child = static_cast<const DecoratorNode&>(node).child()) {
-      children.push_back(child->uid());
-    }
-  }
+  for (const TreeNode* child : ChildrenOf(node))
+    children.push_back(child->uid());
   return children;
 }
 
@@ -46,7 +38,7 @@ nlohmann::json TraceWriter::Header(const Tree& tree, const nlohmann::json& run) 
                      {"type", node->registration_id()},
                      {"kind", ToString(node->kind())},
                      {"ports", PortsOf(*node)},
-                     {"children", ChildrenOf(*node)}});
+                     {"children", ChildUids(*node)}});
   }
   nlohmann::json subtrees = nlohmann::json::array();
   for (const SubtreeInstance& instance : tree.subtrees()) {

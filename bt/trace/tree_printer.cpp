@@ -1,7 +1,6 @@
 #include "bt/trace/tree_printer.hpp"
 
-#include "bt/core/control_node.hpp"
-#include "bt/core/decorator_node.hpp"
+#include "bt/core/node_children.hpp"
 
 namespace talon::bt {
 namespace {
@@ -40,14 +39,8 @@ void PrintNode(const TreeNode& node, int depth, std::string& out,
   if (options.colour) out += "\033[0m";
   if (options.mark_ticked && ticked(node)) out += "  <";
   out += '\n';
-  if (node.kind() == NodeKind::kControl) {
-    for (const TreeNode* child : static_cast<const ControlNode&>(node).children()) {
-      PrintNode(*child, depth + 1, out, status_of, ticked, options);
-    }
-  } else if (node.kind() == NodeKind::kDecorator || node.kind() == NodeKind::kSubTree) {
-    if (const TreeNode* child = static_cast<const DecoratorNode&>(node).child()) {
-      PrintNode(*child, depth + 1, out, status_of, ticked, options);
-    }
+  for (const TreeNode* child : ChildrenOf(node)) {
+    PrintNode(*child, depth + 1, out, status_of, ticked, options);
   }
 }
 
