@@ -49,6 +49,11 @@ class Tree {
   Blackboard* FindBlackboard(std::string_view instance_path) const;
 
   void AddObserver(TreeObserver& observer) { context_->AddObserver(observer); }
+  /// Lends the leaves a service (see TreeContext::Provide).
+  template <typename Service>
+  void Provide(Service* service) {
+    context_->Provide(service);
+  }
   void RemoveObserver(TreeObserver& observer) { context_->RemoveObserver(observer); }
 
   const std::optional<TickError>& last_error() const { return last_error_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "bt/core/tree_observer.hpp"
@@ -36,11 +37,39 @@ class TreeContext {
   /// Nodes ticked in the current (or last) tick, each once, in first-tick order.
   const std::vector<int>& ticked_uids() const { return ticked_uids_; }
 
+  /// Services the embedding program lends the tree's leaves (a mission's vehicle and world
+  /// model), found by type, so leaves need no globals. The engine itself uses none; the
+  /// provider keeps the service alive as long as the tree ticks.
+  template <typename Service>
+  void Provide(Service* service) {
+    const void* tag = &service_tag<Service>;
+    for (auto& [key, value] : services_) {
+      if (key == tag) {
+        value = service;
+        return;
+      }
+    }
+    services_.emplace_back(tag, service);
+  }
+  /// The service of that type, or nullptr when none was provided.
+  template <typename Service>
+  Service* Find() const {
+    for (const auto& [key, value] : services_) {
+      if (key == &service_tag<Service>) return static_cast<Service*>(value);
+    }
+    return nullptr;
+  }
+
   /// Called by Tree at the start of each tick.
   void BeginTick(double now_s, int node_count);
 
  private:
+  /// One address per service type: a type id that needs no RTTI.
+  template <typename Service>
+  static inline char service_tag = 0;  // not const: distinct addresses guaranteed
+
   std::vector<TreeObserver*> observers_;
+  std::vector<std::pair<const void*, void*>> services_;
   std::vector<std::uint8_t> ticked_flags_;
   std::vector<int> ticked_uids_;
   double now_s_ = 0.0;

@@ -40,6 +40,12 @@ class TreeNode {
   /// with its children or ports as given (a threshold above the number of children).
   virtual void Validate() const {}
 
+  /// A service the program lent the tree (TreeContext::Provide); nullptr when none.
+  template <typename Service>
+  Service* FindService() const {
+    return context_->Find<Service>();
+  }
+
   /// Why the node last returned FAILURE, if it said; the trace records it.
   const std::string& failure_reason() const { return failure_reason_; }
 

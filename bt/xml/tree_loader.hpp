@@ -14,7 +14,8 @@ namespace talon::bt {
 ///   factory.Register<MyAction>("MyAction");
 ///   Tree tree = TreeLoader(factory).LoadFile("trees/mission.xml");
 ///   while (tree.TickOnce(now_s) == NodeStatus::kRunning) { ... }
-/// Every problem is a LoadError with file:line:col, thrown before the first tick.
+/// Every problem is a LoadError with file:line:col, thrown before the first tick. The factory
+/// must outlive the trees it builds: their nodes point at its manifests (ports, defaults).
 class TreeLoader {
  public:
   explicit TreeLoader(const NodeFactory& factory) : factory_(factory) {}
