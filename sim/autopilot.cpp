@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kGravity_mps2 = 9.81;
 constexpr double kAirDensity_kgpm3 = 1.225;
+constexpr double kMaxYawLead_rad = 0.2;
 
 double WrapAngle_rad(double angle_rad) {
   return std::remainder(angle_rad, 2.0 * std::numbers::pi);
@@ -64,6 +65,12 @@ const std::vector<double>& Autopilot::Update(const MultirotorState& state,
   const double yaw_rate_radps =
       std::clamp(command.yaw_rate_radps, -params_.max_yaw_rate_radps, params_.max_yaw_rate_radps);
   yaw_ref_rad_ = WrapAngle_rad(yaw_ref_rad_ + yaw_rate_radps * dt_s);
+  // The reference may lead the vehicle by a bounded angle only: yaw authority is the weakest
+  // a multirotor has (and the mixer gives it up first), so an unbounded reference would wind
+  // up ahead of the vehicle and the outer loop's yaw-rate commands would make it overshoot.
+  const double lead_rad = WrapAngle_rad(yaw_ref_rad_ - state.Yaw_rad());
+  yaw_ref_rad_ =
+      WrapAngle_rad(state.Yaw_rad() + std::clamp(lead_rad, -kMaxYawLead_rad, kMaxYawLead_rad));
 
   const Eigen::Vector3d a_W = DesiredAcceleration_W(state, dt_s);
   // Feed forward the drag the vehicle will meet at the reference speed in still air, so the
@@ -148,9 +155,24 @@ Eigen::Vector3d Autopilot::DesiredBodyRates_B(const MultirotorState& state,
 }
 
 void Autopilot::Mix(double thrust_N, const Eigen::Vector3d& tau_B) {
-  const Eigen::Vector4d wrench(thrust_N, tau_B.x(), tau_B.y(), tau_B.z());
-  rotor_thrust_N_.noalias() = allocation_pinv_ * wrench;
+  // Yaw comes last, as in PX4's mixer: a multirotor's yaw authority is drag torque, small
+  // beside its thrust, so a full yaw demand would drive rotors to their limits and cost the
+  // thrust and tilt that keep it in the air. Yaw is scaled down until every rotor fits.
+  const Eigen::Vector4d lift_and_tilt(thrust_N, tau_B.x(), tau_B.y(), 0.0);
+  rotor_thrust_N_.noalias() = allocation_pinv_ * lift_and_tilt;
+  const Eigen::VectorXd yaw_thrust_N = allocation_pinv_.col(3) * tau_B.z();
   const double max_thrust_N = vehicle_.MaxTotalThrust_N() / vehicle_.rotor_count;
+  double yaw_share = 1.0;
+  for (int i = 0; i < vehicle_.rotor_count; ++i) {
+    const double base_N = rotor_thrust_N_(i);
+    const double yaw_N = yaw_thrust_N(i);
+    if (yaw_N > 0.0 && base_N + yaw_N > max_thrust_N) {
+      yaw_share = std::min(yaw_share, std::max(0.0, (max_thrust_N - base_N) / yaw_N));
+    } else if (yaw_N < 0.0 && base_N + yaw_N < 0.0) {
+      yaw_share = std::min(yaw_share, std::max(0.0, -base_N / yaw_N));
+    }
+  }
+  rotor_thrust_N_ += yaw_share * yaw_thrust_N;
   for (int i = 0; i < vehicle_.rotor_count; ++i) {
     const double t_N = std::clamp(rotor_thrust_N_(i), 0.0, max_thrust_N);
     rotor_command_radps_[i] = std::sqrt(t_N / vehicle_.thrust_coefficient_N_per_radps2);
