@@ -7,6 +7,7 @@
 #include "sim/arena_spec.hpp"
 #include "sim/balloon_spec.hpp"
 #include "sim/distractor_spec.hpp"
+#include "sim/expectation_spec.hpp"
 #include "sim/fault_spec.hpp"
 #include "sim/uav_spec.hpp"
 #include "sim/wind_params.hpp"
@@ -31,6 +32,8 @@ struct Scenario {
   std::vector<UavSpec> uavs = {UavSpec{}};
   std::vector<DistractorSpec> distractors;
   FaultSpec faults;
+  /// What `talon test` asserts about a mission flown here; empty for a plain scenario.
+  std::vector<ExpectationSpec> expectations;
 };
 
 }  // namespace talon::sim

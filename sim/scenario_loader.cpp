@@ -125,6 +125,39 @@ void ReadBalloons(const XmlReader& xml, const XMLElement& e, std::uint64_t seed,
   }
 }
 
+void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& scenario) {
+  xml.CheckAttributes(element, {"result", "balloons_popped_min", "all_popped_by_s", "max_attempts",
+                                "max_false_approaches", "max_geofence_violations", "max_crashes",
+                                "max_mission_time_s"});
+  ExpectationSpec expect;
+  expect.line = element.GetLineNum();
+  const auto given = [&](const char* name) { return element.Attribute(name) != nullptr; };
+  if (given("result")) {
+    expect.result =
+        xml.Choice(element, "result", "success", {"success", "timeout", "crash", "tree_failure"});
+  }
+  const auto count = [&](const char* name, std::optional<int>& out) {
+    if (given(name)) out = xml.Integer(element, name, 0, 0, 1000000);
+  };
+  const auto seconds = [&](const char* name, std::optional<double>& out) {
+    if (given(name)) out = xml.Number(element, name, 0.0, 0.0, 1e7);
+  };
+  count("balloons_popped_min", expect.balloons_popped_min);
+  seconds("all_popped_by_s", expect.all_popped_by_s);
+  count("max_attempts", expect.max_attempts);
+  count("max_false_approaches", expect.max_false_approaches);
+  count("max_geofence_violations", expect.max_geofence_violations);
+  count("max_crashes", expect.max_crashes);
+  seconds("max_mission_time_s", expect.max_mission_time_s);
+  if (expect.balloons_popped_min &&
+      *expect.balloons_popped_min > static_cast<int>(scenario.balloons.size())) {
+    xml.Fail(element, "balloons_popped_min is " + std::to_string(*expect.balloons_popped_min) +
+                          " but the scenario has " + std::to_string(scenario.balloons.size()) +
+                          " balloons");
+  }
+  scenario.expectations.push_back(expect);
+}
+
 }  // namespace
 
 Scenario ParseScenario(std::string_view text, const std::string& source_name,
@@ -141,7 +174,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
                         "expected the root element <scenario>");
   }
   xml.CheckAttributes(*root, {"name", "seed", "step_ms", "time_limit_s"});
-  xml.CheckChildren(*root, {"arena", "wind", "balloons", "uav", "distractor", "faults"});
+  xml.CheckChildren(*root, {"arena", "wind", "balloons", "uav", "distractor", "faults", "expect"});
   Scenario scenario;
   scenario.source_path = source_name;
   scenario.name = xml.Text(*root, "name", "unnamed");
@@ -162,6 +195,10 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
   }
   if (const XMLElement* e = root->FirstChildElement("faults"))
     detail::ReadFaults(xml, *e, scenario);
+  for (const XMLElement* e = root->FirstChildElement("expect"); e != nullptr;
+       e = e->NextSiblingElement("expect")) {
+    ReadExpectation(xml, *e, scenario);
+  }
   return scenario;
 }
 
