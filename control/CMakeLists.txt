@@ -7,10 +7,12 @@ add_library(talon_control
   frames/attitude.cpp
   frames/gimbal_angles.cpp
   geometry/convex_polygon.cpp
+  guidance/go_to_point.cpp
   guidance/pixel_direction_guidance.cpp
   guidance/revisit_planner.cpp
   guidance/yaw_controller.cpp
   safety/geofence.cpp
+  safety/pole_clearance.cpp
   search/coverage.cpp
   search/lawnmower_pattern.cpp
   search/path.cpp

@@ -7,6 +7,7 @@
 #include "control/common/require.hpp"
 #include "control/frames/angles.hpp"
 #include "control/frames/attitude.hpp"
+#include "control/guidance/go_to_point.hpp"
 
 namespace talon::control {
 
@@ -59,11 +60,9 @@ RevisitPlanner::Output RevisitPlanner::Command(const UavState& state,
       state.p_WB.allFinite() && viewpoint.p_WG.allFinite() && std::isfinite(viewpoint.yaw_WG_rad),
       "state and viewpoint must be finite");
   Output out;
-  const Eigen::Vector3d to_goal = viewpoint.p_WG - state.p_WB;
-  const double distance_m = to_goal.norm();
-  const double speed =
-      std::min(params_.speed_max_m_s, std::sqrt(2.0 * params_.accel_max_m_s2 * distance_m));
-  if (distance_m > 1e-9) out.command.v_WB = to_goal * (speed / distance_m);
+  const double distance_m = (viewpoint.p_WG - state.p_WB).norm();
+  out.command.v_WB = GoToPointVelocity_W(state.p_WB, viewpoint.p_WG, params_.speed_max_m_s,
+                                         params_.accel_max_m_s2);
   const double yaw_WB_rad = Attitude::YawOf(state.R_WB);
   out.command.yaw_rate_rad_s = params_.yaw.Command(yaw_WB_rad, viewpoint.yaw_WG_rad);
   out.arrived = distance_m <= params_.arrive_tolerance_m &&
