@@ -1,0 +1,92 @@
+#include "nodes/leaves/approach_while_in_frame.hpp"
+
+#include <cstdio>
+
+#include "bt/core/port_info.hpp"
+#include "control/guidance/pixel_direction_guidance.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList ApproachWhileInFrame::Ports() {
+  return {bt::InputPort<int>("target", "the balloon to intercept"),
+          bt::InputPort<double>("speed_mps", "2.0", "approach speed"),
+          bt::InputPort<double>("terminal_speed_mps", "1.0", "speed over the last metres"),
+          bt::InputPort<double>("close_range_m", "3.0",
+                                "losing the target closer than this ends the approach"),
+          bt::InputPort<double>("pass_range_m", "1.5",
+                                "camera-to-balloon range at which the spike has reached it"),
+          bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost"),
+          bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer")};
+}
+
+ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      target_(config, "target"),
+      speed_mps_(config, "speed_mps"),
+      terminal_speed_mps_(config, "terminal_speed_mps"),
+      close_range_m_(config, "close_range_m"),
+      pass_range_m_(config, "pass_range_m"),
+      lost_timeout_s_(config, "lost_timeout_s"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus ApproachWhileInFrame::OnStart() {
+  MissionContext& mission = MissionOf(*this);
+  BelievedBalloon& target = TargetOf(mission, target_.Get());
+  if (!target.in_view) {
+    SetFailureReason("the target is not in view");
+    return bt::NodeStatus::kFailure;
+  }
+  ++target.attempts;
+  mission.RecordApproach(target.id, target.p_W);
+  mission.SetCurrentTarget(target.id);
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  last_range_m_ = target.range_m;
+  last_command_ = {};
+  return OnRunning();
+}
+
+bt::NodeStatus ApproachWhileInFrame::OnRunning() {
+  MissionContext& mission = MissionOf(*this);
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  const double close_range_m = RequirePositive(close_range_m_.Get(), "close_range_m");
+  if (target.in_view) {
+    last_range_m_ = target.range_m;
+    if (target.range_m <= pass_range_m_.Get()) return bt::NodeStatus::kSuccess;
+    control::PixelDirectionGuidance::Params params;
+    const perception::CameraIntrinsics& camera = mission.camera().intrinsics();
+    params.focal_length_px = camera.fx_px;
+    params.principal_point_px = Eigen::Vector2d(camera.cx_px, camera.cy_px);
+    params.cruise_speed_m_s = RequirePositive(speed_mps_.Get(), "speed_mps");
+    params.terminal_speed_m_s = std::min(
+        RequirePositive(terminal_speed_mps_.Get(), "terminal_speed_mps"), params.cruise_speed_m_s);
+    params.terminal_range_m = pass_range_m_.Get() + 0.5;
+    params.slow_down_range_m = std::max(params.slow_down_range_m, params.terminal_range_m);
+    params.p_BC = mission.description().p_BC;
+    params.p_BS = mission.description().p_BS;
+    params.lead_time_max_s = 0.0;  // the pixel's velocity is not tracked here yet
+    control::PixelDirectionGuidance::Observation observation;
+    observation.pixel_px = target.pixel_px;
+    observation.range_m = target.range_m;
+    last_command_ = control::PixelDirectionGuidance(params)
+                        .Compute(mission.state(), mission.R_BC(), observation)
+                        .command;
+  } else if (now_s() - target.last_seen_s >= lost_timeout_s_.Get()) {
+    if (last_range_m_ <= close_range_m) return bt::NodeStatus::kSuccess;
+    char reason[96];
+    std::snprintf(reason, sizeof reason, "lost the target at %.1f m", last_range_m_);
+    SetFailureReason(reason);
+    return bt::NodeStatus::kFailure;
+  } else if (last_range_m_ <= close_range_m) {
+    // Out of frame close in: most likely popped. Stop rather than coast toward the pole.
+    last_command_ = {};
+  }
+  if (now_s() >= give_up_s_) {
+    SetFailureReason("the approach took longer than timeout_s");
+    return bt::NodeStatus::kFailure;
+  }
+  mission.Command(last_command_);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "bt/core/ports.hpp"
+#include "bt/core/stateful_action_node.hpp"
+#include "control/common/velocity_command.hpp"
+
+namespace talon::nodes {
+
+/// The reference design's terminal phase: fly along the ray through the target's pixel
+/// (control::PixelDirectionGuidance, aiming the spike, slowing to terminal_speed_mps near the
+/// balloon) while it stays in frame. SUCCESS when the spike has reached it (range under
+/// pass_range_m) or it leaves the frame at close range (popped, or passed); FAILURE when it
+/// is lost further out, or after timeout_s. Each start counts as an attempt on the target.
+class ApproachWhileInFrame : public bt::StatefulActionNode {
+ public:
+  static constexpr std::string_view kDescription =
+      "Fly along the target pixel's ray while it stays in frame; SUCCESS when it leaves the "
+      "frame at close range.";
+  static bt::PortList Ports();
+  ApproachWhileInFrame(std::string name, const bt::NodeConfig& config);
+
+ private:
+  bt::NodeStatus OnStart() override;
+  bt::NodeStatus OnRunning() override;
+  void OnHalted() override {}
+
+  bt::Input<int> target_;
+  bt::Input<double> speed_mps_;
+  bt::Input<double> terminal_speed_mps_;
+  bt::Input<double> close_range_m_;
+  bt::Input<double> pass_range_m_;
+  bt::Input<double> lost_timeout_s_;
+  bt::Input<double> timeout_s_;
+  double give_up_s_ = 0.0;
+  double last_range_m_ = 0.0;
+  control::VelocityCommand last_command_;
+};
+
+}  // namespace talon::nodes

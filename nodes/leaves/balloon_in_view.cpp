@@ -1,0 +1,25 @@
+#include "nodes/leaves/balloon_in_view.hpp"
+
+#include "bt/core/port_info.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList BalloonInView::Ports() {
+  return {bt::InputPort<int>("min_consecutive", "3", "frames a balloon must be seen in a row"),
+          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored")};
+}
+
+BalloonInView::BalloonInView(std::string name, const bt::NodeConfig& config)
+    : ConditionNode(std::move(name), config),
+      min_consecutive_(config, "min_consecutive"),
+      max_attempts_(config, "max_attempts") {}
+
+bool BalloonInView::Check() {
+  return MissionOf(*this)
+      .world_model()
+      .NearestInView(min_consecutive_.Get(), max_attempts_.Get())
+      .has_value();
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,66 @@
+#include "nodes/leaves/change_course.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bt/core/port_info.hpp"
+#include "control/frames/attitude.hpp"
+#include "control/guidance/go_to_point.hpp"
+#include "control/guidance/yaw_controller.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList ChangeCourse::Ports() {
+  return {bt::InputPort<int>("target", "the balloon to fly toward"),
+          bt::InputPort<double>("range_m", "8.0", "succeed once it is in view within this range"),
+          bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
+          bt::InputPort<double>("timeout_s", "30", "fail if it is not in view in range by then")};
+}
+
+ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      target_(config, "target"),
+      range_m_(config, "range_m"),
+      speed_mps_(config, "speed_mps"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus ChangeCourse::OnStart() {
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  MissionOf(*this).SetCurrentTarget(target_.Get());
+  return OnRunning();
+}
+
+bt::NodeStatus ChangeCourse::OnRunning() {
+  MissionContext& mission = MissionOf(*this);
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  if (target.popped) {
+    SetFailureReason("the target is believed popped");
+    return bt::NodeStatus::kFailure;
+  }
+  const double range_m = RequirePositive(range_m_.Get(), "range_m");
+  if (target.in_view && target.range_m <= range_m) return bt::NodeStatus::kSuccess;
+  if (now_s() >= give_up_s_) {
+    SetFailureReason("the target was not in view within range by the timeout");
+    return bt::NodeStatus::kFailure;
+  }
+  const control::UavState state = mission.state();
+  const Eigen::Vector3d to_target = target.p_W - state.p_WB;
+  const Eigen::Vector2d to_target_xy = to_target.head<2>();
+  const double horizontal_m = to_target_xy.norm();
+  Eigen::Vector3d p_W_goal = target.p_W;
+  if (horizontal_m > 1e-6) {
+    const double standoff_m = std::min(0.7 * range_m, horizontal_m);
+    p_W_goal.head<2>() -= to_target_xy * (standoff_m / horizontal_m);
+  }
+  p_W_goal.z() = std::clamp(target.p_W.z(), 1.0, mission.geofence().params().z_max_m);
+  control::VelocityCommand command;
+  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal,
+                                              RequirePositive(speed_mps_.Get(), "speed_mps"), 1.0);
+  command.yaw_rate_rad_s = control::YawController{}.Command(
+      control::Attitude::YawOf(state.R_WB), std::atan2(to_target.y(), to_target.x()));
+  mission.Command(command);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

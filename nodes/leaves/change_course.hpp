@@ -1,0 +1,31 @@
+#pragma once
+
+#include "bt/core/ports.hpp"
+#include "bt/core/stateful_action_node.hpp"
+
+namespace talon::nodes {
+
+/// Turns off the search toward the target's estimated position: flies to a point range_m *
+/// 0.7 short of it, at its height, facing it. SUCCESS as soon as the target is in view within
+/// range_m (at once if it already is); FAILURE when the target is believed popped, or when it
+/// is not in view by timeout_s.
+class ChangeCourse : public bt::StatefulActionNode {
+ public:
+  static constexpr std::string_view kDescription =
+      "Fly toward the target until it is in view within range_m.";
+  static bt::PortList Ports();
+  ChangeCourse(std::string name, const bt::NodeConfig& config);
+
+ private:
+  bt::NodeStatus OnStart() override;
+  bt::NodeStatus OnRunning() override;
+  void OnHalted() override {}
+
+  bt::Input<int> target_;
+  bt::Input<double> range_m_;
+  bt::Input<double> speed_mps_;
+  bt::Input<double> timeout_s_;
+  double give_up_s_ = 0.0;
+};
+
+}  // namespace talon::nodes

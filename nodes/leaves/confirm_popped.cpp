@@ -1,0 +1,78 @@
+#include "nodes/leaves/confirm_popped.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "bt/core/port_info.hpp"
+#include "control/frames/attitude.hpp"
+#include "control/guidance/yaw_controller.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList ConfirmPopped::Ports() {
+  return {bt::InputPort<int>("target", "the balloon to look for"),
+          bt::InputPort<int>("frames", "15", "frames with the spot in view to decide"),
+          bt::InputPort<int>("max_seen_frames", "2",
+                             "a balloon seen in more of them than this has survived"),
+          bt::InputPort<double>("gate_m", "1.0",
+                                "a balloon this close to the recorded spot is the target"),
+          bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")};
+}
+
+ConfirmPopped::ConfirmPopped(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      target_(config, "target"),
+      frames_(config, "frames"),
+      max_seen_frames_(config, "max_seen_frames"),
+      gate_m_(config, "gate_m"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus ConfirmPopped::OnStart() {
+  MissionContext& mission = MissionOf(*this);
+  last_frame_ = mission.frame_count();
+  looked_ = 0;
+  seen_ = 0;
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  mission.SetCurrentTarget(target_.Get());
+  return OnRunning();
+}
+
+bt::NodeStatus ConfirmPopped::OnRunning() {
+  MissionContext& mission = MissionOf(*this);
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  if (mission.frame_count() != last_frame_) {
+    last_frame_ = mission.frame_count();
+    const auto pixel = mission.camera().ProjectWorldPointToPixel(mission.X_WC(), target.p_W);
+    if (pixel && mission.camera().IsInImage(*pixel)) {
+      ++looked_;
+      bool seen = target.in_view;
+      const double gate_m = gate_m_.Get() + 2.0 * target.sigma_m;
+      for (const perception::BalloonEstimate& estimate : mission.estimates()) {
+        if ((estimate.p_WT - target.p_W).norm() <= gate_m) seen = true;
+      }
+      if (seen) ++seen_;
+    }
+  }
+  if (seen_ > max_seen_frames_.Get()) {
+    char reason[96];
+    std::snprintf(reason, sizeof reason, "a balloon is still there (seen in %d of %d frames)",
+                  seen_, looked_);
+    SetFailureReason(reason);
+    return bt::NodeStatus::kFailure;
+  }
+  if (looked_ >= frames_.Get()) return bt::NodeStatus::kSuccess;
+  if (now_s() >= give_up_s_) {
+    SetFailureReason("the spot was not in view for enough frames by the timeout");
+    return bt::NodeStatus::kFailure;
+  }
+  const control::UavState state = mission.state();
+  const Eigen::Vector3d to_target = target.p_W - state.p_WB;
+  control::VelocityCommand command;
+  command.yaw_rate_rad_s = control::YawController{}.Command(
+      control::Attitude::YawOf(state.R_WB), std::atan2(to_target.y(), to_target.x()));
+  mission.Command(command);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string_view>
+
+#include "control/geometry/convex_polygon.hpp"
+
+namespace talon::nodes {
+
+/// Parses a polygon typed in a port: vertices "x,y" in metres, separated by ';', counter-
+/// clockwise or clockwise ("0,0; 50,0; 50,40; 0,40"). Throws bt::RuntimeError saying what
+/// is wrong (a bad number, fewer than three vertices, not convex).
+control::ConvexPolygon ParsePolygonText(std::string_view text);
+
+}  // namespace talon::nodes

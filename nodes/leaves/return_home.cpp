@@ -1,0 +1,54 @@
+#include "nodes/leaves/return_home.hpp"
+
+#include "bt/core/port_info.hpp"
+#include "control/frames/attitude.hpp"
+#include "control/guidance/go_to_point.hpp"
+#include "control/guidance/yaw_controller.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList ReturnHome::Ports() {
+  return {bt::InputPort<double>("altitude_m", "4.0", "height to fly home at"),
+          bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
+          bt::InputPort<double>("tolerance_m", "0.5", "succeed this close to home"),
+          bt::InputPort<double>("timeout_s", "120", "fail if not home by then")};
+}
+
+ReturnHome::ReturnHome(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      altitude_m_(config, "altitude_m"),
+      speed_mps_(config, "speed_mps"),
+      tolerance_m_(config, "tolerance_m"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus ReturnHome::OnStart() {
+  MissionOf(*this).geofence().RequireAltitudeInside(altitude_m_.Get());
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  MissionOf(*this).SetCurrentTarget(std::nullopt);
+  return OnRunning();
+}
+
+bt::NodeStatus ReturnHome::OnRunning() {
+  MissionContext& mission = MissionOf(*this);
+  Eigen::Vector3d p_W_goal = mission.setup().p_W_home;
+  p_W_goal.z() = altitude_m_.Get();
+  const control::UavState state = mission.state();
+  const Eigen::Vector3d to_goal = p_W_goal - state.p_WB;
+  if (to_goal.norm() <= tolerance_m_.Get()) return bt::NodeStatus::kSuccess;
+  if (now_s() >= give_up_s_) {
+    SetFailureReason("not home by the timeout");
+    return bt::NodeStatus::kFailure;
+  }
+  control::VelocityCommand command;
+  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal,
+                                              RequirePositive(speed_mps_.Get(), "speed_mps"), 1.0);
+  if (to_goal.head<2>().norm() > 1.0) {
+    command.yaw_rate_rad_s = control::YawController{}.Command(control::Attitude::YawOf(state.R_WB),
+                                                              std::atan2(to_goal.y(), to_goal.x()));
+  }
+  mission.Command(command);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

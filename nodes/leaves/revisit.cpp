@@ -1,0 +1,62 @@
+#include "nodes/leaves/revisit.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "bt/core/errors.hpp"
+#include "bt/core/port_info.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList Revisit::Ports() {
+  return {bt::InputPort<int>("target", "the balloon whose spot to look at again"),
+          bt::InputPort<double>("standoff_m", "4.0", "viewing distance"),
+          bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
+          bt::InputPort<double>("timeout_s", "25", "fail if not at the viewpoint by then")};
+}
+
+Revisit::Revisit(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      target_(config, "target"),
+      standoff_m_(config, "standoff_m"),
+      speed_mps_(config, "speed_mps"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus Revisit::OnStart() {
+  MissionContext& mission = MissionOf(*this);
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  control::RevisitPlanner::Params params;
+  params.standoff_m = RequirePositive(standoff_m_.Get(), "standoff_m");
+  params.speed_max_m_s = RequirePositive(speed_mps_.Get(), "speed_mps");
+  params.altitude_m = std::clamp(target.p_W.z(), 1.0, mission.geofence().params().z_max_m);
+  try {
+    planner_.emplace(params);
+  } catch (const std::invalid_argument& error) {
+    throw bt::RuntimeError(error.what());
+  }
+  const auto viewpoint =
+      planner_->ComputeViewpoint(target.p_W, mission.pose().p_WB, &mission.geofence());
+  if (!viewpoint) {
+    SetFailureReason("no viewpoint at the stand-off lies inside the geofence");
+    return bt::NodeStatus::kFailure;
+  }
+  viewpoint_ = *viewpoint;
+  mission.SetCurrentTarget(target.id);
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  return OnRunning();
+}
+
+bt::NodeStatus Revisit::OnRunning() {
+  MissionContext& mission = MissionOf(*this);
+  const control::RevisitPlanner::Output out = planner_->Command(mission.state(), viewpoint_);
+  if (out.arrived) return bt::NodeStatus::kSuccess;
+  if (now_s() >= give_up_s_) {
+    SetFailureReason("not at the viewpoint by the timeout");
+    return bt::NodeStatus::kFailure;
+  }
+  mission.Command(out.command);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,60 @@
+#include "nodes/mission/mission_context.hpp"
+
+#include <cmath>
+
+namespace talon::nodes {
+
+MissionContext::MissionContext(const MissionSetup& setup, const PlatformDescription& description,
+                               const control::Geofence::Params& fence)
+    : setup_(setup),
+      description_(description),
+      camera_(description.forward_camera),
+      geofence_(fence) {
+  setup_.Validate();
+}
+
+control::UavState MissionContext::state() const {
+  control::UavState state;
+  state.p_WB = pose_.p_WB;
+  state.v_WB = pose_.v_WB;
+  state.R_WB = control::Rotation<control::World, control::Body>(pose_.q_WB);
+  state.w_WB_B = pose_.w_WB_B;
+  return state;
+}
+
+double MissionContext::yaw_rad() const {
+  const Eigen::Vector3d forward_W = pose_.q_WB.normalized() * Eigen::Vector3d::UnitX();
+  return std::atan2(forward_W.y(), forward_W.x());
+}
+
+void MissionContext::Command(const control::VelocityCommand& command) {
+  command_ = command;
+}
+
+void MissionContext::RecordApproach(int target_id, const Eigen::Vector3d& p_W_target) {
+  approaches_.push_back({time_s(), target_id, p_W_target});
+}
+
+void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& health) {
+  pose_ = pose;
+  health_ = health;
+}
+
+void MissionContext::SetFrame(std::vector<perception::BalloonEstimate> estimates, double time_s,
+                              const Eigen::Isometry3d& X_WC) {
+  estimates_ = std::move(estimates);
+  world_model_.Update(estimates_, time_s);
+  ++frame_count_;
+  last_frame_time_s_ = time_s;
+  X_WC_ = X_WC;
+  const Eigen::Matrix3d R_WB = pose_.q_WB.normalized().toRotationMatrix();
+  R_BC_ = control::Rotation<control::Body, control::Camera>(R_WB.transpose() * X_WC.linear());
+}
+
+control::VelocityCommand MissionContext::TakeCommand() {
+  control::VelocityCommand command = command_.value_or(control::VelocityCommand{});
+  command_.reset();
+  return command;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/common/uav_state.hpp"
+#include "control/common/velocity_command.hpp"
+#include "control/frames/rotation.hpp"
+#include "control/safety/geofence.hpp"
+#include "nodes/mission/mission_setup.hpp"
+#include "nodes/platform/platform.hpp"
+#include "nodes/world_model/world_model.hpp"
+#include "perception/camera/pinhole_camera.hpp"
+#include "perception/localisation/balloon_estimate.hpp"
+
+namespace talon::nodes {
+
+/// An approach a leaf started, for the summary and for scoring against the truth afterwards.
+struct ApproachRecord {
+  double time_s = 0.0;
+  int target_id = 0;
+  Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();
+};
+
+/// What the mission's leaves see and do, lent to the tree as a service
+/// (bt::TreeContext::Provide) by the MissionRuntime that owns it. Leaves read the vehicle's
+/// state, the latest perception and the world model, and ask for a command; the runtime
+/// filters and sends it. One per UAV.
+class MissionContext {
+ public:
+  MissionContext(const MissionSetup& setup, const PlatformDescription& description,
+                 const control::Geofence::Params& fence);
+
+  const MissionSetup& setup() const { return setup_; }
+  const PlatformDescription& description() const { return description_; }
+  const perception::PinholeCamera& camera() const { return camera_; }
+  const control::Geofence& geofence() const { return geofence_; }
+
+  double time_s() const { return pose_.time_s; }
+  /// Mission time between two ticks of the tree.
+  double tick_period_s() const { return tick_period_s_; }
+  void set_tick_period_s(double period_s) { tick_period_s_ = period_s; }
+  const PoseEstimate& pose() const { return pose_; }
+  /// The pose as guidance takes it.
+  control::UavState state() const;
+  double yaw_rad() const;
+  const PlatformHealth& health() const { return health_; }
+
+  WorldModel& world_model() { return world_model_; }
+  const WorldModel& world_model() const { return world_model_; }
+  /// This frame's balloons in view, nearest first, with world positions.
+  const std::vector<perception::BalloonEstimate>& estimates() const { return estimates_; }
+  /// Frames processed so far: leaves that count frames compare this.
+  std::int64_t frame_count() const { return frame_count_; }
+  double last_frame_time_s() const { return last_frame_time_s_; }
+  /// The camera's attitude relative to the body at the latest frame (a gimbal moves it).
+  const control::Rotation<control::Body, control::Camera>& R_BC() const { return R_BC_; }
+  const Eigen::Isometry3d& X_WC() const { return X_WC_; }
+
+  /// A leaf asks for this command this tick; the last one asked wins. With none, the
+  /// vehicle holds still.
+  void Command(const control::VelocityCommand& command);
+  /// The target leaves are working on, for the trace.
+  void SetCurrentTarget(std::optional<int> target_id) { current_target_ = target_id; }
+  std::optional<int> current_target() const { return current_target_; }
+  void RecordApproach(int target_id, const Eigen::Vector3d& p_W_target);
+  const std::vector<ApproachRecord>& approaches() const { return approaches_; }
+  /// The search area a search leaf is flying, for the trace.
+  void SetSearchArea(const control::ConvexPolygon& area) { search_area_ = area; }
+  const std::optional<control::ConvexPolygon>& search_area() const { return search_area_; }
+
+  /// For MissionRuntime: what came in this cycle, and the command the leaves asked for.
+  void SetVehicle(const PoseEstimate& pose, const PlatformHealth& health);
+  void SetFrame(std::vector<perception::BalloonEstimate> estimates, double time_s,
+                const Eigen::Isometry3d& X_WC);
+  /// The command asked for since the last call (hold still when none), and forgets it.
+  control::VelocityCommand TakeCommand();
+
+ private:
+  MissionSetup setup_;
+  PlatformDescription description_;
+  perception::PinholeCamera camera_;
+  control::Geofence geofence_;
+  PoseEstimate pose_;
+  PlatformHealth health_;
+  WorldModel world_model_;
+  std::vector<perception::BalloonEstimate> estimates_;
+  double tick_period_s_ = 0.05;
+  std::int64_t frame_count_ = 0;
+  double last_frame_time_s_ = -1.0;
+  control::Rotation<control::Body, control::Camera> R_BC_;
+  Eigen::Isometry3d X_WC_ = Eigen::Isometry3d::Identity();
+  std::optional<control::VelocityCommand> command_;
+  std::optional<int> current_target_;
+  std::vector<ApproachRecord> approaches_;
+  std::optional<control::ConvexPolygon> search_area_;
+};
+
+}  // namespace talon::nodes

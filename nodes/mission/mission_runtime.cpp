@@ -1,0 +1,103 @@
+#include "nodes/mission/mission_runtime.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "nodes/mission/range_fusion.hpp"
+
+namespace talon::nodes {
+namespace {
+
+/// Images more than this apart restart the tracker's motion model rather than predict
+/// across the gap (a camera dropout).
+constexpr double kMaxImageGap_s = 0.5;
+
+}  // namespace
+
+control::Geofence::Params MissionRuntime::FenceFor(const MissionSetup& setup,
+                                                   const MissionParams& params) {
+  control::Geofence::Params fence;
+  fence.area = setup.fence_margin_m > 0.0 ? setup.arena.Inset(setup.fence_margin_m) : setup.arena;
+  fence.z_min_m = -1.0;
+  fence.z_max_m = setup.arena_height_m - 2.0;
+  fence.decel_max_m_s2 = params.fence_decel_m_s2;
+  fence.reaction_time_s = params.fence_reaction_s;
+  return fence;
+}
+
+MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const MissionSetup& setup,
+                               const MissionParams& params)
+    : platform_(platform),
+      tree_(tree),
+      params_(params),
+      context_(setup, platform.description(), FenceFor(setup, params)),
+      pipeline_(platform.description().forward_camera, params.perception),
+      pole_clearance_(params.poles) {
+  if (!(params.tick_period_s > 0.0) || !std::isfinite(params.tick_period_s)) {
+    throw std::invalid_argument("MissionParams: tick_period_s must be positive");
+  }
+  context_.set_tick_period_s(params.tick_period_s);
+  tree_.Provide(&context_);
+  next_tick_s_ = platform_.time_s();
+}
+
+bt::NodeStatus MissionRuntime::Update() {
+  context_.SetVehicle(platform_.pose(), platform_.health());
+  ProcessImages();
+  if (platform_.time_s() + 1e-9 >= next_tick_s_) {
+    Tick();
+    next_tick_s_ += params_.tick_period_s;
+  }
+  return status_;
+}
+
+void MissionRuntime::ProcessImages() {
+  std::vector<CameraImage> images = platform_.TakeCameraImages();
+  const std::vector<RangeReading> readings = platform_.TakeRangeReadings();
+  for (const CameraImage& image : images) {
+    double dt_s = last_image_s_ < 0.0 ? 0.0 : image.time_s - last_image_s_;
+    if (dt_s > kMaxImageGap_s) dt_s = 0.0;
+    last_image_s_ = image.time_s;
+    std::vector<perception::BalloonEstimate> estimates =
+        pipeline_.Process(image.image_bgr, dt_s, image.X_WC);
+    counters_.ranges_fused +=
+        FuseRangeReadings(readings, image.time_s, params_.range_pairing_s,
+                          params_.perception.localiser, image.X_WC, estimates);
+    context_.SetFrame(std::move(estimates), image.time_s, image.X_WC);
+    ++counters_.frames;
+  }
+}
+
+void MissionRuntime::Tick() {
+  control::VelocityCommand command;
+  if (!finished_) {
+    status_ = tree_.TickOnce(platform_.time_s());
+    ++counters_.ticks;
+    finished_ = status_ == bt::NodeStatus::kSuccess || status_ == bt::NodeStatus::kFailure;
+    command = context_.TakeCommand();
+  }
+  const control::PoleClearance::Result clear =
+      pole_clearance_.Filter(context_.state(), command, KnownPoles());
+  if (clear.acted) ++counters_.pole_interventions;
+  command = clear.command;
+  const control::Geofence::Result filtered =
+      context_.geofence().Filter(context_.state(), command, params_.tick_period_s);
+  if (filtered.acted) ++counters_.geofence_interventions;
+  last_fence_reason_ = filtered.reason;
+  last_command_ = filtered.command;
+  platform_.Send(last_command_);
+}
+
+std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
+  std::vector<control::PoleObstacle> poles;
+  const std::optional<int> target = context_.current_target();
+  for (const BelievedBalloon& belief : context_.world_model().balloons()) {
+    // The approach must come close to its own target's pole; once popped it is an obstacle.
+    if (target && belief.id == *target && !belief.popped) continue;
+    const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
+    poles.push_back({belief.p_W.head<2>(), belief.p_W.z() + balloon_radius_m});
+  }
+  return poles;
+}
+
+}  // namespace talon::nodes

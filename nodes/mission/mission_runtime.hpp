@@ -1,0 +1,88 @@
+#pragma once
+
+#include <memory>
+
+#include "bt/core/node_status.hpp"
+#include "bt/core/tree.hpp"
+#include "control/safety/pole_clearance.hpp"
+#include "nodes/mission/mission_context.hpp"
+#include "nodes/platform/platform.hpp"
+#include "perception/pipeline/balloon_pipeline.hpp"
+
+namespace talon::nodes {
+
+/// Tunables of the mission loop that no tree needs to see.
+struct MissionParams {
+  /// The tree ticks at this period of mission time.
+  double tick_period_s = 0.05;
+  perception::BalloonPipelineParams perception;
+  WorldModel::Params world_model;
+  double fence_decel_m_s2 = 1.0;
+  double fence_reaction_s = 0.15;
+  /// A depth reading belongs to a balloon whose box holds its pixel within this many seconds.
+  double range_pairing_s = 0.05;
+  /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
+  control::PoleClearance::Params poles;
+};
+
+/// Counts the loop keeps for the summary.
+struct MissionCounters {
+  std::int64_t ticks = 0;
+  std::int64_t frames = 0;
+  std::int64_t geofence_interventions = 0;  ///< Ticks on which the fence changed the command.
+  std::int64_t ranges_fused = 0;
+  std::int64_t pole_interventions = 0;  ///< Ticks on which a pole's clearance changed it.
+};
+
+/// The loop of one UAV's mission, as DESIGN.md describes it: pull what is new from the
+/// Platform, run perception once per image and update the world model, tick the tree at a
+/// fixed mission rate, pass the leaves' command through the safety filters (clearance from
+/// known poles, then the geofence, which has the last word) and send it. Leaves
+/// therefore never run perception or safety themselves.
+class MissionRuntime {
+ public:
+  /// Lends the tree its MissionContext. Throws std::invalid_argument on bad parameters.
+  MissionRuntime(Platform& platform, bt::Tree& tree, const MissionSetup& setup,
+                 const MissionParams& params = {});
+  MissionRuntime(const MissionRuntime&) = delete;
+  MissionRuntime& operator=(const MissionRuntime&) = delete;
+
+  /// Processes what arrived since the last call and ticks the tree when a tick is due.
+  /// Returns the tree's status after its latest tick (IDLE before the first). Call it as
+  /// often as the platform's clock advances; once the tree has finished it only holds still.
+  bt::NodeStatus Update();
+
+  bool finished() const { return finished_; }
+  bt::NodeStatus status() const { return status_; }
+  const MissionContext& context() const { return context_; }
+  const MissionCounters& counters() const { return counters_; }
+  const perception::BalloonPipeline& pipeline() const { return pipeline_; }
+  /// The command sent on the latest tick, after the geofence.
+  const control::VelocityCommand& last_command() const { return last_command_; }
+  const std::string& last_fence_reason() const { return last_fence_reason_; }
+
+  /// The fence the runtime enforces for a setup: the arena less fence_margin_m, from just
+  /// below the ground (take-off and landing cross any floor) to 2 m under the nets' top.
+  static control::Geofence::Params FenceFor(const MissionSetup& setup, const MissionParams& params);
+
+ private:
+  void ProcessImages();
+  void Tick();
+  std::vector<control::PoleObstacle> KnownPoles() const;
+
+  Platform& platform_;
+  bt::Tree& tree_;
+  MissionParams params_;
+  MissionContext context_;
+  perception::BalloonPipeline pipeline_;
+  control::PoleClearance pole_clearance_;
+  MissionCounters counters_;
+  control::VelocityCommand last_command_;
+  std::string last_fence_reason_;
+  double next_tick_s_ = 0.0;
+  double last_image_s_ = -1.0;
+  bt::NodeStatus status_ = bt::NodeStatus::kIdle;
+  bool finished_ = false;
+};
+
+}  // namespace talon::nodes

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "control/geometry/convex_polygon.hpp"
+
+namespace talon::nodes {
+
+/// What a team knows before the flight, from the competition's rules and the arena's survey:
+/// the nets, the take-off point, the time allowed and how many balloons there are. Nothing in
+/// it is measured during the trial.
+struct MissionSetup {
+  control::ConvexPolygon arena = control::ConvexPolygon::Box({0.0, 0.0}, {100.0, 40.0});
+  double arena_height_m = 20.0;
+  Eigen::Vector3d p_W_home = Eigen::Vector3d(7.0, 20.0, 0.0);
+  double time_limit_s = 900.0;
+  int balloons_expected = 5;
+  /// The search area is the arena less this margin from the nets.
+  double search_margin_m = 5.0;
+  /// The geofence keeps the UAV this far inside the nets.
+  double fence_margin_m = 1.5;
+
+  /// Throws std::invalid_argument naming the field when a value is out of range.
+  void Validate() const;
+};
+
+}  // namespace talon::nodes

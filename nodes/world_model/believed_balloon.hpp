@@ -1,0 +1,28 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace talon::nodes {
+
+/// One balloon the UAV believes in, built from the tracker's confirmed tracks.
+struct BelievedBalloon {
+  int id = 0;  ///< Unique within the world model, never reused; what trees call a target.
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< Estimated centre.
+  double sigma_m = 1.0;  ///< One standard deviation of the estimate, each axis.
+  double first_seen_s = 0.0;
+  double last_seen_s = 0.0;
+  int sightings = 0;  ///< Frames in which a confirmed track was fused into it.
+  /// Frames in a row, up to the latest, in which it was seen; 0 when the latest missed it.
+  int consecutive_frames = 0;
+  std::int64_t track_id = -1;  ///< The tracker's track last fused into it.
+  /// In the latest frame: pixel box centre, range from the camera and the track's id.
+  bool in_view = false;
+  Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
+  double box_width_px = 0.0;
+  double range_m = 0.0;
+  int attempts = 0;     ///< Approaches flown at it.
+  bool popped = false;  ///< Believed popped (MarkPopped), so never chased again.
+};
+
+}  // namespace talon::nodes

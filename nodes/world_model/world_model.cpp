@@ -1,0 +1,172 @@
+#include "nodes/world_model/world_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace talon::nodes {
+namespace {
+
+/// One standard deviation of a single-frame estimate: the larger of its error along the ray
+/// and across it.
+double EstimateSigma_m(const perception::BalloonEstimate& estimate) {
+  return std::max({estimate.range_sigma_m, estimate.range_m * estimate.bearing_sigma_rad, 0.05});
+}
+
+}  // namespace
+
+WorldModel::WorldModel(const Params& params) : params_(params) {
+  if (!(params.gate_m > 0.0) || !(params.sigma_floor_m > 0.0) || !(params.popped_gate_m >= 0.0) ||
+      !(params.max_range_m > 0.0)) {
+    throw std::invalid_argument(
+        "WorldModel: gate_m, sigma_floor_m and max_range_m must be positive, popped_gate_m not "
+        "negative");
+  }
+}
+
+void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s) {
+  for (BelievedBalloon& belief : balloons_)
+    belief.in_view = false;
+  for (const perception::BalloonEstimate& estimate : estimates) {
+    if (!estimate.p_WT.allFinite() || estimate.range_m > params_.max_range_m) continue;
+    BelievedBalloon* belief = Associate(estimate);
+    if (belief == nullptr) {
+      if (!estimate.confirmed) continue;
+      BelievedBalloon born;
+      born.id = next_id_++;
+      born.p_W = estimate.p_WT;
+      born.sigma_m = std::max(EstimateSigma_m(estimate), params_.sigma_floor_m);
+      born.first_seen_s = time_s;
+      balloons_.push_back(born);
+      belief = &balloons_.back();
+      belief->sightings = 0;
+    } else if (belief->popped) {
+      continue;
+    } else {
+      Fuse(*belief, estimate, time_s);
+    }
+    belief->track_id = estimate.track_id;
+    belief->last_seen_s = time_s;
+    belief->in_view = true;
+    belief->pixel_px = Eigen::Vector2d(estimate.box_px.x + 0.5 * estimate.box_px.width,
+                                       estimate.box_px.y + 0.5 * estimate.box_px.height);
+    belief->box_width_px = estimate.box_px.width;
+    belief->range_m = estimate.range_m;
+    ++belief->sightings;
+  }
+  for (BelievedBalloon& belief : balloons_) {
+    belief.consecutive_frames = belief.in_view ? belief.consecutive_frames + 1 : 0;
+  }
+  MergeDuplicates();
+}
+
+void WorldModel::MergeDuplicates() {
+  // Two tracks of one balloon (a track lost and reborn before the beliefs met) leave two
+  // beliefs a sway apart; the older one, seen more, absorbs the other.
+  for (std::size_t i = 0; i < balloons_.size(); ++i) {
+    for (std::size_t j = i + 1; j < balloons_.size();) {
+      BelievedBalloon& keep = balloons_[i];
+      const BelievedBalloon& other = balloons_[j];
+      const bool same = !other.popped && (keep.p_W - other.p_W).norm() <= params_.merge_distance_m;
+      if (!same) {
+        ++j;
+        continue;
+      }
+      if (!keep.popped) {
+        const double total = keep.sightings + other.sightings;
+        if (total > 0) {
+          keep.p_W = (keep.sightings * keep.p_W + other.sightings * other.p_W) / total;
+        }
+        keep.sightings += other.sightings;
+        keep.sigma_m = std::min(keep.sigma_m, other.sigma_m);
+        keep.attempts = std::max(keep.attempts, other.attempts);
+        if (other.in_view) {
+          keep.in_view = true;
+          keep.track_id = other.track_id;
+          keep.pixel_px = other.pixel_px;
+          keep.box_width_px = other.box_width_px;
+          keep.range_m = other.range_m;
+          keep.last_seen_s = std::max(keep.last_seen_s, other.last_seen_s);
+          keep.consecutive_frames = std::max(keep.consecutive_frames, other.consecutive_frames);
+        }
+      }
+      balloons_.erase(balloons_.begin() + static_cast<std::ptrdiff_t>(j));
+    }
+  }
+}
+
+BelievedBalloon* WorldModel::Associate(const perception::BalloonEstimate& estimate) {
+  if (estimate.track_id >= 0) {
+    for (BelievedBalloon& belief : balloons_) {
+      if (belief.track_id != estimate.track_id) continue;
+      // The tracker matches boxes on image distance alone, so a track can jump to another
+      // balloon behind the one just popped: a track that moved in the world is let go.
+      if ((belief.p_W - estimate.p_WT).norm() <= params_.gate_m + 3.0 * belief.sigma_m) {
+        return &belief;
+      }
+      belief.track_id = -1;
+      break;
+    }
+  }
+  if (!estimate.confirmed) return nullptr;
+  BelievedBalloon* nearest = nullptr;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (BelievedBalloon& belief : balloons_) {
+    if (belief.in_view) continue;  // already holds another track of this frame
+    const double distance_m = (belief.p_W - estimate.p_WT).norm();
+    const double gate_m =
+        belief.popped ? params_.popped_gate_m : params_.gate_m + 3.0 * belief.sigma_m;
+    if (distance_m <= gate_m && distance_m < nearest_m) {
+      nearest = &belief;
+      nearest_m = distance_m;
+    }
+  }
+  return nearest;
+}
+
+void WorldModel::Fuse(BelievedBalloon& belief, const perception::BalloonEstimate& estimate,
+                      double time_s) const {
+  (void)time_s;
+  const double variance_belief = belief.sigma_m * belief.sigma_m;
+  const double sigma_estimate = EstimateSigma_m(estimate);
+  const double variance_estimate = sigma_estimate * sigma_estimate;
+  const double gain = variance_belief / (variance_belief + variance_estimate);
+  belief.p_W += gain * (estimate.p_WT - belief.p_W);
+  belief.sigma_m = std::max(std::sqrt(variance_belief * (1.0 - gain)), params_.sigma_floor_m);
+}
+
+const BelievedBalloon* WorldModel::Find(int id) const {
+  for (const BelievedBalloon& belief : balloons_) {
+    if (belief.id == id) return &belief;
+  }
+  return nullptr;
+}
+
+BelievedBalloon* WorldModel::Find(int id) {
+  return const_cast<BelievedBalloon*>(std::as_const(*this).Find(id));
+}
+
+int WorldModel::RemainingCount() const {
+  return static_cast<int>(std::count_if(balloons_.begin(), balloons_.end(),
+                                        [](const BelievedBalloon& b) { return !b.popped; }));
+}
+
+std::optional<int> WorldModel::NearestInView(int min_consecutive, int max_attempts) const {
+  std::optional<int> nearest;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const BelievedBalloon& belief : balloons_) {
+    if (!belief.in_view || belief.popped || belief.attempts >= max_attempts ||
+        belief.consecutive_frames < min_consecutive) {
+      continue;
+    }
+    if (belief.range_m < nearest_m) {
+      nearest = belief.id;
+      nearest_m = belief.range_m;
+    }
+  }
+  return nearest;
+}
+
+}  // namespace talon::nodes

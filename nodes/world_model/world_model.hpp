@@ -1,0 +1,62 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "nodes/world_model/believed_balloon.hpp"
+#include "perception/localisation/balloon_estimate.hpp"
+
+namespace talon::nodes {
+
+/// The balloons a UAV believes in. Each frame's confirmed estimates are fused into the
+/// belief that already holds their track, else into the nearest belief within a gate (a track
+/// lost and found again, or seen from elsewhere), else become a new belief. Estimates are
+/// fused by inverse variance, with a floor on the variance because the balloon sways on its
+/// pole: averaging cannot place it better than its sway.
+class WorldModel {
+ public:
+  struct Params {
+    /// A new sighting joins a belief within gate_m + 3 sigma of it.
+    double gate_m = 1.5;
+    /// Balloons sway by a few decimetres: the floor on a belief's standard deviation.
+    double sigma_floor_m = 0.15;
+    /// A sighting this close to a believed-popped balloon is taken as that balloon's remains
+    /// (or a missed pop not yet known), not a new balloon.
+    double popped_gate_m = 1.0;
+    /// Estimates further than this are ignored: a balloon of a few pixels gives a range
+    /// too poor to fly to, and a distractor far off looks like one.
+    double max_range_m = 14.0;
+    /// Two beliefs closer than this are one balloon seen by two tracks. Below the closest
+    /// spacing two real balloons can have and still be told apart in the image.
+    double merge_distance_m = 1.2;
+  };
+
+  WorldModel() : WorldModel(Params{}) {}
+  explicit WorldModel(const Params& params);
+
+  /// Fuses one frame's estimates (p_WT already in world), taken at time_s. Unconfirmed
+  /// estimates only refresh a belief that already holds their track.
+  void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
+
+  const std::vector<BelievedBalloon>& balloons() const { return balloons_; }
+  const BelievedBalloon* Find(int id) const;
+  BelievedBalloon* Find(int id);
+  /// Beliefs not believed popped.
+  int RemainingCount() const;
+  /// The nearest in-view belief not popped, with fewer than max_attempts approaches and at
+  /// least min_consecutive frames in a row; nullopt when none.
+  std::optional<int> NearestInView(int min_consecutive, int max_attempts) const;
+  const Params& params() const { return params_; }
+
+ private:
+  BelievedBalloon* Associate(const perception::BalloonEstimate& estimate);
+  void MergeDuplicates();
+  void Fuse(BelievedBalloon& belief, const perception::BalloonEstimate& estimate,
+            double time_s) const;
+
+  Params params_;
+  std::vector<BelievedBalloon> balloons_;
+  int next_id_ = 1;
+};
+
+}  // namespace talon::nodes
