@@ -1,15 +1,29 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The mission wiring: SimPlatform, the run loop, scoring, the node catalogue. A library so
+# that the scenario tests fly missions exactly as `talon run` does.
+add_library(talon_mission_tools
+  mission/mission_run.cpp
+  mission/mission_scorer.cpp
+  mission/mission_setup_from_scenario.cpp
+  mission/mission_summary.cpp
+  mission/node_catalogue.cpp
+  mission/sim_platform.cpp
+  mission/world_record.cpp)
+target_include_directories(talon_mission_tools PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim nlohmann_json::nlohmann_json
+                                          PRIVATE opencv_videoio)
+
 # The `talon` command: main.cpp wires the verbs; each verb is a thin file over a library.
 add_executable(talon
   talon/main.cpp
   talon/check_verb.cpp
   talon/dry_run_verb.cpp
   talon/nodes_verb.cpp
-  talon/node_catalogue.cpp
+  talon/run_verb.cpp
   talon/plan_verb.cpp
   talon/detect_verb.cpp
   talon/snapshot_verb.cpp)
-target_link_libraries(talon PRIVATE talon_bt talon_control talon_perception talon_sim CLI11::CLI11
+target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
                                     nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -5,21 +5,25 @@
   the balloon, align the yaw to it, approach along the pixel's ray while it stays in frame,
   then revisit the spot to confirm the pop; retry up to three times on a miss; resume the
   search where it left off; go home and land when every balloon is down or time runs short.
-  The mission leaves are declared in the TreeNodesModel below, so Groot2 shows their ports.
+  Fly it: talon run --tree trees/mbzirc_single.xml --scenario sim/scenarios/mbzirc2020.xml
+  The TreeNodesModel at the end is `talon nodes --palette` for the mission leaves, so Groot2
+  shows their ports; tests/nodes checks that it matches the registered leaves.
 -->
 <root BTCPP_format="4" main_tree_to_execute="MbzircSingle">
   <BehaviorTree ID="MbzircSingle">
     <Sequence name="mission">
-      <Script name="init" code="popped := 0; balloons_to_pop := 5"/>
       <TakeOff name="take_off" altitude_m="4.0"/>
       <Fallback name="hunt_then_home">
+        <!-- Re-checked every tick: leaving the fence or running out of time ends the hunt. -->
         <ReactiveSequence name="hunt">
           <GeofenceOK name="inside_fence"/>
           <TimeRemaining name="time_left" min_remaining_s="45"/>
-          <Sequence name="rounds" _while="popped &lt; balloons_to_pop">
-            <KeepRunningUntilFailure name="round_loop">
-              <Fallback name="round">
-                <!-- A confirmed balloon in view pre-empts the search. -->
+          <KeepRunningUntilFailure name="round_loop">
+            <Sequence name="round">
+              <BalloonsRemaining name="balloons_left"/>
+              <!-- Reactive, so that a sighting pre-empts the search on the tick it happens;
+                   the search resumes where it left off. -->
+              <ReactiveFallback name="engage_or_search">
                 <Sequence name="engage">
                   <BalloonInView name="sighted" min_consecutive="3"/>
                   <SelectTarget name="nearest" target="{target}"/>
@@ -27,16 +31,15 @@
                     <SubTree ID="Intercept" name="intercept" target="{target}"/>
                   </RetryUntilSuccessful>
                   <MarkPopped name="mark" target="{target}"/>
-                  <Script name="count" code="popped += 1"/>
                 </Sequence>
                 <SearchArea name="search" altitude_m="4.0" speed_mps="2.0"/>
-              </Fallback>
-            </KeepRunningUntilFailure>
-          </Sequence>
+              </ReactiveFallback>
+            </Sequence>
+          </KeepRunningUntilFailure>
         </ReactiveSequence>
         <AlwaysSuccess name="stop_hunting"/>
       </Fallback>
-      <ReturnHome name="home"/>
+      <ReturnHome name="home" altitude_m="4.0"/>
       <Land name="land"/>
     </Sequence>
   </BehaviorTree>
@@ -56,47 +59,96 @@
     <SubTree ID="Intercept">
       <input_port name="target" type="int">balloon to intercept</input_port>
     </SubTree>
-    <Action ID="TakeOff">
-      <input_port name="altitude_m" type="double" default="4.0">climb to this height above ground</input_port>
+    <Action ID="AlignToTarget">
+      <input_port name="target" type="int">the balloon to face</input_port>
+      <input_port name="tolerance_deg" type="double" default="5.0">bearing error to accept</input_port>
+      <input_port name="timeout_s" type="double" default="10">fail if not aligned by then</input_port>
+      <description>Yaw toward the target until the bearing error is under tolerance_deg.</description>
     </Action>
-    <Action ID="Land"/>
-    <Action ID="ReturnHome"/>
+    <Action ID="ApproachWhileInFrame">
+      <input_port name="target" type="int">the balloon to intercept</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
+      <input_port name="terminal_speed_mps" type="double" default="1.0">speed over the last metres</input_port>
+      <input_port name="close_range_m" type="double" default="3.0">losing the target closer than this ends the approach</input_port>
+      <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
+      <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
+      <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
+      <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
+    </Action>
+    <Condition ID="BalloonInView">
+      <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <description>A confirmed balloon, not believed popped, is in view.</description>
+    </Condition>
+    <Condition ID="BalloonsRemaining">
+      <description>Fewer balloons believed popped than the arena holds.</description>
+    </Condition>
+    <Action ID="ChangeCourse">
+      <input_port name="target" type="int">the balloon to fly toward</input_port>
+      <input_port name="range_m" type="double" default="8.0">succeed once it is in view within this range</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
+      <description>Fly toward the target until it is in view within range_m.</description>
+    </Action>
+    <Action ID="ConfirmPopped">
+      <input_port name="target" type="int">the balloon to look for</input_port>
+      <input_port name="frames" type="int" default="15">frames with the spot in view to decide</input_port>
+      <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
+      <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
+      <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
+      <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
+    </Action>
+    <Condition ID="GeofenceOK">
+      <description>The vehicle is inside the geofence.</description>
+    </Condition>
+    <Action ID="Land">
+      <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
+      <input_port name="touchdown_height_m" type="double" default="0.5">body height above the ground when standing on it</input_port>
+      <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
+      <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
+      <description>Descend in place; SUCCESS once settled on the ground.</description>
+    </Action>
+    <Action ID="MarkPopped">
+      <input_port name="target" type="int">the balloon to mark as popped</input_port>
+      <description>Mark the target as believed popped.</description>
+    </Action>
+    <Action ID="ReturnHome">
+      <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
+      <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
+      <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
+    </Action>
+    <Action ID="Revisit">
+      <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
+      <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
+      <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
+    </Action>
     <Action ID="SearchArea">
       <input_port name="altitude_m" type="double" default="4.0">search altitude</input_port>
       <input_port name="speed_mps" type="double" default="2.0">search speed</input_port>
+      <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
+      <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
+      <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
     </Action>
-    <Condition ID="BalloonInView">
-      <input_port name="min_consecutive" type="int" default="3">frames a track must be confirmed in a row</input_port>
-    </Condition>
     <Action ID="SelectTarget">
-      <output_port name="target" type="int">the nearest balloon not believed popped</output_port>
+      <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
+      <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <description>Write the nearest balloon in view, not believed popped, to target.</description>
     </Action>
-    <Action ID="ChangeCourse">
-      <input_port name="target" type="int">balloon to fly toward</input_port>
-      <input_port name="range_m" type="double" default="8.0">succeed once in view within this range</input_port>
+    <Action ID="TakeOff">
+      <input_port name="altitude_m" type="double" default="4.0">climb to this height above the ground</input_port>
+      <input_port name="climb_speed_mps" type="double" default="1.0">vertical speed</input_port>
+      <input_port name="tolerance_m" type="double" default="0.2">succeed this close to the altitude</input_port>
+      <input_port name="timeout_s" type="double" default="30">fail if not there by then</input_port>
+      <description>Climb straight up to altitude_m; SUCCESS within tolerance_m of it.</description>
     </Action>
-    <Action ID="AlignToTarget">
-      <input_port name="target" type="int">balloon to face</input_port>
-      <input_port name="tolerance_deg" type="double" default="5.0">bearing error to accept</input_port>
-    </Action>
-    <Action ID="ApproachWhileInFrame">
-      <input_port name="target" type="int">balloon to intercept</input_port>
-      <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
-    </Action>
-    <Action ID="Revisit">
-      <input_port name="target" type="int">balloon whose spot to look at again</input_port>
-      <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
-    </Action>
-    <Condition ID="ConfirmPopped">
-      <input_port name="target" type="int">balloon to look for</input_port>
-      <input_port name="frames" type="int" default="15">frames without the balloon to confirm</input_port>
-    </Condition>
-    <Action ID="MarkPopped">
-      <input_port name="target" type="int">balloon to mark as popped</input_port>
-    </Action>
-    <Condition ID="GeofenceOK"/>
     <Condition ID="TimeRemaining">
       <input_port name="min_remaining_s" type="double" default="30">mission time that must remain</input_port>
+      <description>At least min_remaining_s of mission time is left.</description>
     </Condition>
   </TreeNodesModel>
 </root>

@@ -72,7 +72,8 @@ TEST(TalonDryRun, PrintsTheTreeWithStatusMarksAfterEachTick) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("tick 3"), std::string::npos);
   EXPECT_NE(run.output.find("[*] Sequence 'mission'"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("[✓] Script 'init'"), std::string::npos) << run.output;
+  // A dry run scripts the mission leaves: the take-off stub succeeds at once.
+  EXPECT_NE(run.output.find("[✓] TakeOff 'take_off'"), std::string::npos) << run.output;
 }
 
 TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
@@ -80,7 +81,7 @@ TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
   const std::string ticks = TempPath("ticks.jsonl");
   const CommandResult run = Talon("dry-run " + std::string(TALON_TREES_DIR) +
                                   "/mbzirc_single.xml --ticks 5 --quiet --trace " + trace +
-                                  " --tick-log " + ticks + " --bb popped");
+                                  " --tick-log " + ticks + " --bb target");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream trace_file(trace);
   std::string line;
@@ -97,7 +98,7 @@ TEST(TalonDryRun, WritesATraceAndAConformanceTickLog) {
   ASSERT_TRUE(std::getline(ticks_file, line));
   const nlohmann::json first = nlohmann::json::parse(line);
   EXPECT_EQ(first["tick"], 1);
-  EXPECT_EQ(first["bb"]["popped"], 0);
+  EXPECT_TRUE(first["bb"].contains("target"));
 }
 
 TEST(TalonDryRun, RejectsABadStubAndAnUnwritableOutput) {

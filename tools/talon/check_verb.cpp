@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "bt/xml/tree_loader.hpp"
-#include "node_catalogue.hpp"
+#include "tools/mission/node_catalogue.hpp"
 #include "verb_failed.hpp"
 
 namespace talon::tools {

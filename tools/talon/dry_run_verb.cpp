@@ -11,7 +11,7 @@
 #include "bt/trace/trace_writer.hpp"
 #include "bt/trace/tree_printer.hpp"
 #include "bt/xml/tree_loader.hpp"
-#include "node_catalogue.hpp"
+#include "tools/mission/node_catalogue.hpp"
 #include "verb_failed.hpp"
 
 namespace talon::tools {
@@ -64,7 +64,7 @@ void RunDryRun(const DryRunOptions& options) {
     std::cerr << "talon dry-run: --rate-hz must be positive\n";
     throw VerbFailed(2);
   }
-  const bt::NodeFactory factory = MakeNodeFactory();
+  const bt::NodeFactory factory = MakeDryRunNodeFactory();
   const bt::LoadOptions load = MakeLoadOptions(options);
   for (const auto& [type, statuses] : load.stubs) {
     if (factory.Find(type) == nullptr) {

@@ -9,6 +9,7 @@
 #include "dry_run_verb.hpp"
 #include "nodes_verb.hpp"
 #include "plan_verb.hpp"
+#include "run_verb.hpp"
 #include "snapshot_verb.hpp"
 #include "verb_failed.hpp"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   talon::tools::AddDryRunVerb(app);
   talon::tools::AddNodesVerb(app);
   talon::tools::AddPlanVerb(app);
+  talon::tools::AddRunVerb(app);
   talon::tools::AddSnapshotVerb(app);
   try {
     app.parse(argc, argv);

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "bt/xml/palette_writer.hpp"
-#include "node_catalogue.hpp"
+#include "tools/mission/node_catalogue.hpp"
 #include "verb_failed.hpp"
 
 namespace talon::tools {

@@ -1,0 +1,26 @@
+#include "tools/mission/mission_setup_from_scenario.hpp"
+
+#include <algorithm>
+
+namespace talon::tools {
+
+nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index) {
+  nodes::MissionSetup setup;
+  setup.arena =
+      control::ConvexPolygon::Box({0.0, 0.0}, {scenario.arena.length_m, scenario.arena.width_m});
+  setup.arena_height_m = scenario.arena.height_m;
+  const sim::UavSpec& uav = scenario.uavs.at(uav_index);
+  setup.p_W_home = Eigen::Vector3d(uav.p_WB.x(), uav.p_WB.y(), 0.0);
+  setup.time_limit_s = scenario.time_limit_s;
+  setup.balloons_expected = static_cast<int>(scenario.balloons.size());
+  return setup;
+}
+
+std::string BalloonColourPreset(const sim::Scenario& scenario) {
+  if (scenario.balloons.empty()) return "green";
+  const sim::Colour& colour = scenario.balloons.front().colour;
+  if (std::min({colour.r, colour.g, colour.b}) > 170) return "white";
+  return colour.r > colour.g ? "red" : "green";
+}
+
+}  // namespace talon::tools

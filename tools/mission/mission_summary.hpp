@@ -1,0 +1,45 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace talon::tools {
+
+/// The outcome of one simulated mission, as `talon run --summary` writes it and `talon test`
+/// checks it. Counts come from the simulator's truth (pops, crashes, where the UAV really
+/// was) and from the mission loop (approaches, geofence interventions).
+struct MissionSummary {
+  /// success: every balloon popped, no crash, the tree did not fail. Otherwise crash,
+  /// tree_failure (a leaf fault or the tree returned FAILURE), or timeout.
+  std::string result = "timeout";
+  std::string tree;
+  std::string scenario;
+  std::uint64_t seed = 0;
+  int balloons_total = 0;
+  int balloons_popped = 0;
+  double mission_time_s = 0.0;    ///< When the run ended: the tree finished, a crash, or the limit.
+  double last_pop_time_s = -1.0;  ///< When the last balloon popped; -1 if none did.
+  std::vector<double> pop_times_s;
+  std::string tree_status;  ///< The tree's last status: RUNNING, SUCCESS or FAILURE.
+  std::string failed_node;  ///< The path of the node whose fault ended the mission, if any.
+  std::string failure_message;
+  int attempts = 0;          ///< Approaches flown.
+  int false_approaches = 0;  ///< Approaches at something that was not a balloon.
+  int balloons_believed_popped = 0;
+  std::int64_t geofence_interventions = 0;
+  int geofence_violations = 0;  ///< Times the UAV really left the geofence.
+  double max_fence_excursion_m = 0.0;
+  int crashes = 0;
+  std::int64_t ticks = 0;
+  std::int64_t frames = 0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+
+  nlohmann::json ToJson() const;
+  /// "success: 5/5 balloons in 281.3 s (last pop 244.0 s), 6 attempts, 0 false approaches,
+  /// 0 crashes, 0 geofence violations; 93x real time".
+  std::string OneLine() const;
+};
+
+}  // namespace talon::tools

@@ -1,0 +1,67 @@
+#include "tools/mission/sim_platform.hpp"
+
+namespace talon::tools {
+namespace {
+
+/// Without an image for this long, the camera counts as down.
+constexpr double kCameraSilence_s = 0.5;
+
+}  // namespace
+
+SimPlatform::SimPlatform(sim::World& world, int uav_index) : world_(world), uav_index_(uav_index) {
+  const sim::UavSpec& spec = world.scenario().uavs.at(uav_index);
+  description_.name = spec.name;
+  description_.forward_camera = world.camera_model(uav_index, 0).intrinsics();
+  description_.p_BC = spec.cameras.at(0).p_BC;
+  const sim::MultirotorParams& airframe = spec.multirotor;
+  description_.p_BS = airframe.spike_base_B + airframe.spike_length_m * Eigen::Vector3d::UnitX();
+}
+
+nodes::PoseEstimate SimPlatform::pose() const {
+  const sim::EstimatedState& estimate = world_.estimated_state(uav_index_);
+  nodes::PoseEstimate pose;
+  pose.time_s = world_.time_s();
+  pose.p_WB = estimate.p_WB;
+  pose.v_WB = estimate.v_WB;
+  pose.q_WB = estimate.q_WB;
+  pose.w_WB_B = estimate.w_WB_B;
+  return pose;
+}
+
+std::vector<nodes::CameraImage> SimPlatform::TakeCameraImages() {
+  std::vector<nodes::CameraImage> images;
+  for (sim::CameraFrame& frame : world_.TakeCameraFrames(uav_index_)) {
+    if (frame.camera_index != 0) continue;
+    images.push_back({frame.time_s, std::move(frame.image), frame.X_WC});
+    last_image_s_ = frame.time_s;
+    if (image_sink_) image_sink_(images.back());
+  }
+  return images;
+}
+
+std::vector<nodes::RangeReading> SimPlatform::TakeRangeReadings() {
+  std::vector<nodes::RangeReading> readings;
+  for (const sim::DepthReading& reading : world_.TakeDepthReadings(uav_index_)) {
+    readings.push_back({reading.time_s, reading.pixel, reading.range_m});
+  }
+  return readings;
+}
+
+nodes::PlatformHealth SimPlatform::health() const {
+  const sim::MultirotorState& state = world_.true_state(uav_index_);
+  nodes::PlatformHealth health;
+  // A real autopilot reports its motors and power; the simulator's truth stands in for it.
+  health.flying_ok = !state.crashed && !state.motors_off;
+  health.camera_ok = world_.time_s() - last_image_s_ < kCameraSilence_s;
+  return health;
+}
+
+void SimPlatform::Send(const control::VelocityCommand& command) {
+  sim::VelocityCommand sim_command;
+  sim_command.v = command.v_WB;
+  sim_command.yaw_rate_radps = command.yaw_rate_rad_s;
+  sim_command.frame = sim::CommandFrame::kWorld;
+  world_.SetCommand(uav_index_, sim_command);
+}
+
+}  // namespace talon::tools

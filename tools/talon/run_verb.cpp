@@ -1,0 +1,58 @@
+#include "tools/talon/run_verb.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "tools/mission/mission_run.hpp"
+#include "tools/talon/verb_failed.hpp"
+
+namespace talon::tools {
+namespace {
+
+void Run(const MissionRunRequest& options) {
+  MissionRunRequest request = options;
+  if (isatty(fileno(stderr))) {
+    request.on_progress = [](double time_s, int popped, int total) {
+      std::fprintf(stderr, "\r  t = %6.1f s   popped %d/%d ", time_s, popped, total);
+      std::fflush(stderr);
+    };
+  }
+  MissionSummary summary;
+  try {
+    summary = RunMission(request);
+  } catch (const MissionSetupError& error) {
+    std::cerr << "talon run: " << error.what() << "\n";
+    throw VerbFailed(2);
+  }
+  if (request.on_progress) std::fprintf(stderr, "\n");
+  std::cout << summary.OneLine() << "\n";
+  if (!request.trace_path.empty()) std::cout << "trace: " << request.trace_path << "\n";
+  if (!request.summary_path.empty()) std::cout << "summary: " << request.summary_path << "\n";
+  if (summary.result != "success") throw VerbFailed(1);
+}
+
+}  // namespace
+
+void AddRunVerb(CLI::App& app) {
+  auto options = std::make_shared<MissionRunRequest>();
+  CLI::App* verb = app.add_subcommand("run", "Fly a mission tree in the simulator");
+  verb->add_option("--tree", options->tree_path, "mission tree XML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  verb->add_option("--scenario", options->scenario_path, "scenario XML (sim/SCENARIO_FORMAT.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  verb->add_option("--seed", options->seed, "seed (default: the scenario's)");
+  verb->add_option("--trace", options->trace_path, "write the tick and world trace (JSON lines)");
+  verb->add_option("--summary", options->summary_path, "write the mission summary (JSON)");
+  verb->add_option("--video", options->video_path, "write the forward camera's video (MP4)");
+  verb->add_flag("--realtime", options->realtime, "pace the simulation to the wall clock");
+  verb->add_option("--balloon-colour", options->balloon_colours,
+                   "colour classes to look for (red, green, white); default: the scenario's");
+  verb->callback([options] { Run(*options); });
+}
+
+}  // namespace talon::tools
