@@ -3,9 +3,7 @@
 #include "bt/core/node_children.hpp"
 
 namespace talon::bt {
-namespace {
-
-std::string_view Colour(NodeStatus status) {
+std::string_view StatusColour(NodeStatus status) {
   switch (status) {
     case NodeStatus::kSuccess:
       return "\033[32m";
@@ -21,13 +19,15 @@ std::string_view Colour(NodeStatus status) {
   return "\033[2m";
 }
 
+namespace {
+
 void PrintNode(const TreeNode& node, int depth, std::string& out,
                const std::function<NodeStatus(const TreeNode&)>& status_of,
                const std::function<bool(const TreeNode&)>& ticked,
                const TreePrintOptions& options) {
   const NodeStatus status = status_of(node);
   out.append(static_cast<std::size_t>(depth) * 4, ' ');
-  if (options.colour) out += Colour(status);
+  if (options.colour) out += StatusColour(status);
   out += '[';
   out += StatusMark(status);
   out += "] ";

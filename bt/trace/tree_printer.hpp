@@ -20,6 +20,9 @@ struct TreePrintOptions {
 /// "✓" SUCCESS, "✕" FAILURE, "*" RUNNING, "-" IDLE, "~" SKIPPED (py_trees' marks).
 std::string_view StatusMark(NodeStatus status);
 
+/// The ANSI colour escape a terminal shows `status` in (green, red, yellow, cyan, dim IDLE).
+std::string_view StatusColour(NodeStatus status);
+
 /// Draws `tree`; `status_of` and `ticked` say what to show per node (defaults: the node's
 /// current status, nothing ticked).
 std::string PrintTree(const Tree& tree, const std::function<NodeStatus(const TreeNode&)>& status_of,
