@@ -1,0 +1,188 @@
+#include "tools/viewer/trace_file.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+namespace talon::viewer {
+namespace {
+
+int UavOf(const nlohmann::json& record) {
+  const auto uav = record.find("uav");
+  return uav != record.end() && uav->is_number_integer() ? uav->get<int>() : 0;
+}
+
+bt::NodeStatus StatusFrom(const nlohmann::json& text) {
+  const auto status =
+      text.is_string() ? bt::ParseNodeStatus(text.get<std::string>()) : std::nullopt;
+  if (!status) throw std::invalid_argument("not a status: " + text.dump());
+  return *status;
+}
+
+TraceNode NodeFrom(const nlohmann::json& node) {
+  TraceNode parsed;
+  parsed.uid = node.at("uid").get<int>();
+  parsed.name = node.value("name", "");
+  parsed.path = node.value("path", "");
+  parsed.type = node.value("type", "");
+  parsed.kind = node.value("kind", "");
+  parsed.ports = node.value("ports", nlohmann::json::object());
+  parsed.children = node.value("children", std::vector<int>{});
+  return parsed;
+}
+
+TraceRun RunFrom(const nlohmann::json& header) {
+  TraceRun run;
+  run.uav = UavOf(header);
+  run.header = header;
+  for (const nlohmann::json& node : header.at("nodes"))
+    run.nodes.push_back(NodeFrom(node));
+  for (const TraceNode& node : run.nodes) {
+    for (const int child : node.children) {
+      const auto found = std::find_if(run.nodes.begin(), run.nodes.end(),
+                                      [child](const TraceNode& n) { return n.uid == child; });
+      if (found != run.nodes.end()) found->parent_uid = node.uid;
+    }
+  }
+  return run;
+}
+
+TraceTick TickFrom(const nlohmann::json& record) {
+  TraceTick tick;
+  tick.tick = record.at("tick").get<std::int64_t>();
+  tick.t_s = record.at("t").get<double>();
+  tick.ticked = record.at("ticked").get<std::vector<int>>();
+  for (const nlohmann::json& change : record.at("changes")) {
+    StatusChange parsed;
+    parsed.uid = change.at(0).get<int>();
+    parsed.from = StatusFrom(change.at(1));
+    parsed.to = StatusFrom(change.at(2));
+    if (change.size() > 3 && change.at(3).is_string())
+      parsed.reason = change.at(3).get<std::string>();
+    tick.changes.push_back(std::move(parsed));
+  }
+  tick.blackboard = record.value("bb", nlohmann::json::object());
+  return tick;
+}
+
+std::string LinePrefix(const std::string& name, int line) {
+  return name + ":" + std::to_string(line) + ": ";
+}
+
+}  // namespace
+
+const TraceNode* TraceRun::FindNode(int uid) const {
+  const auto found =
+      std::find_if(nodes.begin(), nodes.end(), [uid](const TraceNode& n) { return n.uid == uid; });
+  return found == nodes.end() ? nullptr : &*found;
+}
+
+const TraceNode& TraceRun::Root() const {
+  for (const TraceNode& node : nodes) {
+    if (node.parent_uid < 0) return node;
+  }
+  return nodes.front();
+}
+
+const TraceNode* TraceRun::FindNode(const std::string& uid_name_or_path) const {
+  for (const TraceNode& node : nodes) {
+    if (node.path == uid_name_or_path) return &node;
+  }
+  for (const TraceNode& node : nodes) {
+    if (node.name == uid_name_or_path || std::to_string(node.uid) == uid_name_or_path) return &node;
+  }
+  return nullptr;
+}
+
+std::size_t TraceRun::TickIndexAt(double t_s) const {
+  const auto after = std::upper_bound(ticks.begin(), ticks.end(), t_s,
+                                      [](double t, const TraceTick& tick) { return t < tick.t_s; });
+  return after == ticks.begin() ? 0 : static_cast<std::size_t>(after - ticks.begin()) - 1;
+}
+
+const TraceRun* Trace::FindRun(int uav) const {
+  for (const TraceRun& run : runs) {
+    if (run.uav == uav) return &run;
+  }
+  return nullptr;
+}
+
+void CheckHeader(const nlohmann::json& header) {
+  if (!header.is_object() || header.value("type", "") != "header" ||
+      header.value("format", "") != kTraceFormat) {
+    throw TraceFormatError(
+        "not a talon-trace: the first line must be a header record with "
+        "\"format\":\"talon-trace\"");
+  }
+  const nlohmann::json version = header.value("version", nlohmann::json());
+  if (version != kTraceVersion) {
+    throw TraceFormatError("talon-trace version " + version.dump() +
+                           " is not one this talon reads (it reads version " +
+                           std::to_string(kTraceVersion) + ")");
+  }
+  if (!header.contains("nodes") || !header["nodes"].is_array() || header["nodes"].empty()) {
+    throw TraceFormatError("the header lists no nodes");
+  }
+}
+
+Trace ReadTrace(std::istream& in, const std::string& name) {
+  Trace trace;
+  std::string text;
+  int line = 0;
+  bool saw_header = false;
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    nlohmann::json record = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!saw_header) {
+      if (record.is_discarded()) {
+        throw TraceFormatError(LinePrefix(name, line) + "not a talon-trace: the line is not JSON");
+      }
+      try {
+        CheckHeader(record);
+      } catch (const TraceFormatError& error) {
+        throw TraceFormatError(LinePrefix(name, line) + error.what());
+      }
+    }
+    if (record.is_discarded() || !record.is_object()) {
+      trace.problems.push_back(LinePrefix(name, line) + "not a JSON object");
+      continue;
+    }
+    const std::string type = record.value("type", "");
+    try {
+      if (type == "header") {
+        CheckHeader(record);
+        if (trace.FindRun(UavOf(record)) != nullptr) {
+          trace.problems.push_back(LinePrefix(name, line) + "a second header for UAV " +
+                                   std::to_string(UavOf(record)));
+          continue;
+        }
+        trace.runs.push_back(RunFrom(record));
+        saw_header = true;
+      } else if (type == "tick") {
+        const int uav = UavOf(record);
+        const auto run = std::find_if(trace.runs.begin(), trace.runs.end(),
+                                      [uav](const TraceRun& r) { return r.uav == uav; });
+        if (run == trace.runs.end()) {
+          trace.problems.push_back(LinePrefix(name, line) + "a tick for UAV " +
+                                   std::to_string(UavOf(record)) + ", which has no header");
+          continue;
+        }
+        run->ticks.push_back(TickFrom(record));
+      }
+      // World snapshots, events, errors and newer record types are the page's to read.
+    } catch (const std::exception& error) {
+      trace.problems.push_back(LinePrefix(name, line) + "a damaged " + type + " record (" +
+                               error.what() + ")");
+    }
+  }
+  if (!saw_header) throw TraceFormatError(name + ": the trace is empty");
+  return trace;
+}
+
+Trace ReadTraceFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw TraceFormatError("cannot read '" + path + "'");
+  return ReadTrace(in, path);
+}
+
+}  // namespace talon::viewer
