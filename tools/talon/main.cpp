@@ -10,7 +10,9 @@
 #include "nodes_verb.hpp"
 #include "plan_verb.hpp"
 #include "snapshot_verb.hpp"
+#include "trace_verb.hpp"
 #include "verb_failed.hpp"
+#include "view_verb.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"talon: behaviour-tree missions for UAV interception"};
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   talon::tools::AddNodesVerb(app);
   talon::tools::AddPlanVerb(app);
   talon::tools::AddSnapshotVerb(app);
+  talon::tools::AddTraceVerb(app);
+  talon::tools::AddViewVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,116 @@
+#include "view_verb.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "tools/viewer/html_page.hpp"
+#include "tools/viewer/trace_file.hpp"
+#include "tools/viewer/tty_view.hpp"
+#include "verb_failed.hpp"
+
+namespace talon::tools {
+namespace {
+
+struct ViewOptions {
+  std::string trace_path;
+  std::string page_path;
+  bool tty = false;
+  double at_s = -1.0;
+  std::string follow;
+  int uav = 0;
+};
+
+[[noreturn]] void Fail(const std::string& message, int code) {
+  std::cerr << "talon view: " << message << '\n';
+  throw VerbFailed(code);
+}
+
+std::vector<std::string> ReadLines(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) Fail("cannot read '" + path + "'", 1);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(std::move(line));
+  return lines;
+}
+
+viewer::Trace CheckedTrace(const std::vector<std::string>& lines, const std::string& path) {
+  std::ostringstream text;
+  for (const std::string& line : lines)
+    text << line << '\n';
+  std::istringstream in(text.str());
+  try {
+    viewer::Trace trace = viewer::ReadTrace(in, path);
+    for (const std::string& problem : trace.problems)
+      std::cerr << "warning: " << problem << '\n';
+    return trace;
+  } catch (const viewer::TraceFormatError& error) {
+    Fail(std::string("error: ") + error.what(), 1);
+  }
+}
+
+void WritePage(const ViewOptions& options) {
+  const std::vector<std::string> lines = ReadLines(options.trace_path);
+  const viewer::Trace trace = CheckedTrace(lines, options.trace_path);
+  std::ofstream out(options.page_path, std::ios::binary);
+  if (!out) Fail("cannot write '" + options.page_path + "'", 1);
+  out << viewer::MakeViewerPage(lines, options.trace_path);
+  std::size_t ticks = 0;
+  for (const viewer::TraceRun& run : trace.runs)
+    ticks += run.ticks.size();
+  std::cout << "talon view: wrote " << options.page_path << " (" << trace.runs.size()
+            << " UAV tree(s), " << ticks << " ticks";
+  if (!trace.problems.empty()) std::cout << ", " << trace.problems.size() << " damaged lines";
+  std::cout << ")\n";
+}
+
+void PrintInTerminal(const ViewOptions& options) {
+  const viewer::Trace trace = CheckedTrace(ReadLines(options.trace_path), options.trace_path);
+  const viewer::TraceRun* run = trace.FindRun(options.uav);
+  if (run == nullptr) Fail("the trace has no tree for UAV " + std::to_string(options.uav), 2);
+  if (!options.follow.empty()) {
+    const viewer::TraceNode* node = run->FindNode(options.follow);
+    if (node == nullptr) {
+      Fail("--follow '" + options.follow + "' names no node (give a uid, a name or a path)", 2);
+    }
+    std::cout << "UAV " << run->uav << "  " << node->path << " (uid " << node->uid << ")\n"
+              << viewer::PrintNodeChanges(*run, *node, std::max(0.0, options.at_s));
+    return;
+  }
+  const std::size_t k = options.at_s < 0.0 && !run->ticks.empty() ? run->ticks.size() - 1
+                                                                  : run->TickIndexAt(options.at_s);
+  std::cout << viewer::PrintRunAt(*run, k, isatty(STDOUT_FILENO) != 0);
+}
+
+void RunView(const ViewOptions& options) {
+  if (options.tty == !options.page_path.empty()) {
+    Fail("give either -o VIEW.html (the page) or --tty (the terminal view)", 2);
+  }
+  if (options.tty) {
+    PrintInTerminal(options);
+  } else {
+    WritePage(options);
+  }
+}
+
+}  // namespace
+
+void AddViewVerb(CLI::App& app) {
+  auto options = std::make_shared<ViewOptions>();
+  CLI::App* view = app.add_subcommand(
+      "view", "Show a trace: a self-contained HTML page (-o) or the tree in the terminal (--tty)");
+  view->add_option("trace", options->trace_path, "trace file (JSON lines, talon-trace)")
+      ->required();
+  view->add_option("-o,--output", options->page_path, "write the viewer page here (.html)");
+  view->add_flag("--tty", options->tty, "print the tree with status marks instead");
+  view->add_option("--at", options->at_s, "mission time to show, s (default: the last tick)");
+  view->add_option("--follow", options->follow,
+                   "print this node's status changes (uid, name or path) from --at on");
+  view->add_option("--uav", options->uav, "which UAV's tree (--tty)")->capture_default_str();
+  view->callback([options] { RunView(*options); });
+}
+
+}  // namespace talon::tools
