@@ -25,7 +25,7 @@ function isStatus(text) {
 // Checks the header's own fields; returns a message for what is wrong, or null.
 function headerProblem(record) {
   if (record.format !== kTraceFormat) {
-    return `not a ${kTraceFormat} trace: its first line has format ${JSON.stringify(record.format)}`;
+    return `not a ${kTraceFormat} trace: the header has format ${JSON.stringify(record.format)}`;
   }
   if (!kKnownVersions.includes(record.version)) {
     return `${kTraceFormat} version ${JSON.stringify(record.version)} is not one this viewer ` +
@@ -102,7 +102,11 @@ export function parseTrace(lines) {
     try {
       record = JSON.parse(text);
     } catch (error) {
-      fail(model.problems, line, `not JSON (${error.message})`);
+      if (!sawHeader) {
+        model.fatal = `line ${line}: not a ${kTraceFormat} trace (the line is not JSON)`;
+      } else {
+        fail(model.problems, line, `not JSON (${error.message})`);
+      }
       return;
     }
     if (record === null || typeof record !== 'object' || Array.isArray(record)) {
