@@ -16,7 +16,7 @@ function(talon_add_test)
 endfunction()
 
 # Each folder under tests/ mirrors a library folder and owns its CMakeLists.txt.
-foreach(suite bt perception control sim nodes tools scenarios bench)
+foreach(suite bt perception control sim nodes tools viewer scenarios bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

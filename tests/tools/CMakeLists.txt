@@ -4,3 +4,12 @@ target_compile_definitions(tools_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
 add_dependencies(tools_tests talon)
+
+# The trace viewer's commands and exports (tools/viewer/), on tests/viewer/fixtures/.
+talon_add_test(NAME viewer_tests SOURCES viewer_cli_test.cpp btlog_export_test.cpp
+               LIBS talon_viewer)
+target_compile_definitions(viewer_tests PRIVATE
+  TALON_EXECUTABLE="$<TARGET_FILE:talon>"
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_VIEWER_FIXTURES="${PROJECT_SOURCE_DIR}/tests/viewer/fixtures")
+add_dependencies(viewer_tests talon)

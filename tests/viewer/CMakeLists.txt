@@ -1,0 +1,30 @@
+# The trace viewer page: its logic under node's test runner, and the page in Debian's chromium
+# (driven by playwright-core from tests/viewer/node_modules; tools/setup installs both).
+find_program(TALON_NODE node)
+if(NOT TALON_NODE)
+  message(STATUS "tests/viewer: node not found, the viewer page tests are not registered "
+                 "(tools/setup installs nodejs)")
+  return()
+endif()
+
+add_test(NAME viewer_page_logic COMMAND ${TALON_NODE} --test trace_model.test.mjs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The pages the browser opens, written by the talon under test from the fixtures.
+set(pages_dir ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME viewer_write_page
+         COMMAND talon view ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/two_uav_mission.jsonl
+                 -o ${pages_dir}/two_uav_mission.html)
+add_test(NAME viewer_write_damaged_page
+         COMMAND talon view ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/damaged.jsonl
+                 -o ${pages_dir}/damaged.html)
+set_tests_properties(viewer_write_page viewer_write_damaged_page
+                     PROPERTIES FIXTURES_SETUP viewer_pages)
+
+add_test(NAME viewer_page_in_chromium
+         COMMAND ${TALON_NODE} page_in_chromium.mjs ${pages_dir}/two_uav_mission.html
+                 ${pages_dir}/damaged.html ${pages_dir}/viewer_screenshot.png
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# 77: chromium or playwright-core missing, or chromium would not start; the output says which.
+set_tests_properties(viewer_page_in_chromium PROPERTIES FIXTURES_REQUIRED viewer_pages
+                     SKIP_RETURN_CODE 77 TIMEOUT 180)
