@@ -34,18 +34,32 @@ std::string EscapeHtml(const std::string& text) {
 
 // JSON inside <script> ends at the first "</script": a '<' can only stand inside a JSON
 // string, where "\u003c" means the same, so none is left for the HTML parser to see.
-std::string ScriptSafeJson(const nlohmann::json& value) {
-  const std::string json = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  std::string safe;
-  safe.reserve(json.size());
+void AppendScriptSafe(std::string_view json, std::string& out) {
   for (const char c : json) {
     if (c == '<') {
-      safe += "\\u003c";
+      out += "\\u003c";
     } else {
-      safe += c;
+      out += c;
     }
   }
-  return safe;
+}
+
+// {"source": ..., "lines": [...]}: a line that is JSON goes in as it is, so the page parses a
+// long trace once; any other line goes in as a string, for the page to report.
+std::string EmbeddedTrace(const std::vector<std::string>& lines, const std::string& source) {
+  const auto as_string = [](const std::string& text) {
+    return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  };
+  std::string data = "{\"source\":";
+  AppendScriptSafe(as_string(source), data);
+  data += ",\"lines\":[";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) data += ",\n";
+    const bool is_json = lines[i].find_first_not_of(" \t\r") != std::string::npos &&
+                         nlohmann::json::accept(lines[i]);
+    AppendScriptSafe(is_json ? lines[i] : as_string(lines[i]), data);
+  }
+  return data + "]}";
 }
 
 // One pass over the template, so a value that happens to contain a marker stays as it is.
@@ -74,7 +88,6 @@ std::string FillTemplate(std::string_view page, const std::map<std::string, std:
 
 std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
                            const std::string& source_name) {
-  const nlohmann::json data = {{"source", source_name}, {"lines", trace_lines}};
   std::string script;
   script.reserve(kTraceModelJs.size() + kViewJs.size() + 1);
   script += kTraceModelJs;
@@ -82,7 +95,7 @@ std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
   script += kViewJs;
   return FillTemplate(kViewerHtml, {{"@TALON_TITLE@", EscapeHtml(source_name)},
                                     {"@TALON_CSS@", std::string(kViewerCss)},
-                                    {"@TALON_TRACE@", ScriptSafeJson(data)},
+                                    {"@TALON_TRACE@", EmbeddedTrace(trace_lines, source_name)},
                                     {"@TALON_SCRIPT@", script}});
 }
 

@@ -84,6 +84,8 @@ function setDepths(run, uid, depth) {
 
 /// Parses the lines of a trace file. Never throws: `fatal` says why nothing can be shown
 /// (not a trace, unknown version), `problems` lists damaged lines that were skipped.
+/// A line may come already parsed (an object): `talon view` embeds the lines that are JSON
+/// as JSON, so a long trace is parsed once, and the others as their text.
 export function parseTrace(lines) {
   const model = {
     runs: new Map(),
@@ -96,11 +98,11 @@ export function parseTrace(lines) {
   };
   let sawHeader = false;
   lines.forEach((text, index) => {
-    if (model.fatal || text.trim() === '') return;
+    if (model.fatal || (typeof text === 'string' && text.trim() === '')) return;
     const line = index + 1;
-    let record;
+    let record = text;
     try {
-      record = JSON.parse(text);
+      if (typeof text === 'string') record = JSON.parse(text);
     } catch (error) {
       if (!sawHeader) {
         model.fatal = `line ${line}: not a ${kTraceFormat} trace (the line is not JSON)`;
@@ -122,10 +124,7 @@ export function parseTrace(lines) {
     if (record.type === 'header') sawHeader = true;
   });
   if (!model.fatal && !sawHeader) model.fatal = 'the trace is empty';
-  if (!model.fatal) {
-    for (const run of model.runs.values()) indexRun(run);
-    model.world.sort((a, b) => a.t - b.t);
-  }
+  if (!model.fatal) model.world.sort((a, b) => a.t - b.t);
   return model;
 }
 
@@ -152,7 +151,8 @@ function addRecord(model, record, line) {
         fail(model.problems, line, problem);
         return;
       }
-      run.ticks.push({ ...record, bb: record.bb ?? {} });
+      record.bb ??= {};
+      run.ticks.push(record);
       return;
     }
     case 'error': {
@@ -174,6 +174,12 @@ function addRecord(model, record, line) {
       // Newer writers may add record types; a viewer that knows them not still works.
       model.ignoredRecords += 1;
   }
+}
+
+// Runs are indexed when first asked about, so opening a trace of several UAVs costs one.
+function indexed(run) {
+  if (!run.history) indexRun(run);
+  return run;
 }
 
 // Per node: the ticks in which it changed, what it showed in that tick (its last non-IDLE
@@ -227,6 +233,7 @@ export function lastAtOrBefore(sorted, value, key = (x) => x) {
 /// What node `uid` showed at tick index k: the status it reached during that tick, or the
 /// one it kept from before when it did not change.
 export function statusAt(run, uid, k) {
+  indexed(run);
   const history = run.history.get(uid);
   if (!history) return 'IDLE';
   const i = lastAtOrBefore(history.at, k);
@@ -247,6 +254,7 @@ export function tickedAt(run, k) {
 /// The first tick index after k in which node `uid` changes to `status` (any status when
 /// null), or -1 when it never does again.
 export function nextChange(run, uid, k, status = null) {
+  indexed(run);
   const history = run.history.get(uid);
   if (!history) return -1;
   for (let i = lastAtOrBefore(history.at, k) + 1; i < history.at.length; ++i) {
@@ -265,6 +273,7 @@ export function tickIndexAtTime(run, t) {
 
 /// Every blackboard entry's value as of the end of tick index k.
 export function blackboardAt(run, k) {
+  indexed(run);
   const values = {};
   for (const [key, entry] of run.blackboard) {
     const i = lastAtOrBefore(entry.at, k);
@@ -278,22 +287,29 @@ export function isReactive(run, uid) {
   return parent !== undefined && kReactiveTypes.has(parent.type);
 }
 
+function reactiveChildren(run) {
+  return new Set([...run.nodes.keys()].filter((uid) => isReactive(run, uid)));
+}
+
 /// Every status change in order. `flicker` marks IDLE<->SUCCESS changes of a node that a
 /// reactive parent re-ticks, once it has already shown SUCCESS on its previous tick: the
 /// first success stays in the log, the repeats do not.
 export function changeLog(run) {
   const log = [];
   const lastShown = new Map();
+  const reactive = reactiveChildren(run);
   run.ticks.forEach((tick, k) => {
     const shownNow = new Map();
     for (const [uid, from, to, reason] of tick.changes) {
       const idleSuccess = (from === 'IDLE' && to === 'SUCCESS') ||
           (from === 'SUCCESS' && to === 'IDLE');
-      const flicker = idleSuccess && isReactive(run, uid) && lastShown.get(uid) === 'SUCCESS';
+      const flicker = idleSuccess && reactive.has(uid) && lastShown.get(uid) === 'SUCCESS';
       log.push({ k, tick: tick.tick, t: tick.t, uid, from, to, reason: reason ?? null, flicker });
       if (to !== 'IDLE') shownNow.set(uid, to);
     }
-    for (const uid of tick.ticked) lastShown.set(uid, shownNow.get(uid) ?? statusAt(run, uid, k));
+    for (const uid of tick.ticked) {
+      if (reactive.has(uid)) lastShown.set(uid, shownNow.get(uid) ?? statusAt(run, uid, k));
+    }
   });
   return log;
 }

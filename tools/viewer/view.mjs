@@ -72,17 +72,23 @@ function chooseRun(uav) {
   state.run = state.model.runs.get(uav);
   state.collapsed = new Set();
   state.selectedUid = null;
-  state.stats = nodeStatistics(state.run);
-  rebuildLog();
   const header = state.run.header;
   const scenario = header.run?.scenario ? `, scenario ${header.run.scenario}` : '';
   $('run-info').textContent = `${header.tree?.main_tree_id ?? ''} (${header.tree?.file ?? ''})` +
       `${scenario}, ${state.run.ticks.length} ticks, talon ${header.talon_version ?? '?'}`;
   const slider = $('tick-slider');
   slider.max = Math.max(0, state.run.ticks.length - 1);
+  state.log = [];
   drawTree();
-  drawStatistics();
   selectTick(tickIndexAtTime(state.run, previous_t));
+  // The log and the statistics read every tick: after the first paint, so the tree shows first.
+  setTimeout(() => {
+    state.stats = nodeStatistics(state.run);
+    rebuildLog();
+    drawStatistics();
+    drawLog();
+    drawNodeDetails();
+  }, 0);
 }
 
 function rebuildLog() {
@@ -264,7 +270,7 @@ function drawNodeDetails() {
     return;
   }
   const node = state.run.nodes.get(state.selectedUid);
-  const stats = state.stats.get(node.uid);
+  const stats = state.stats?.get(node.uid);
   const bb = blackboardAt(state.run, state.k);
   const table = element('table');
   const addRow = (name, value) => {
@@ -280,7 +286,7 @@ function drawNodeDetails() {
     const value = key !== undefined && bb[key] ? ` = ${JSON.stringify(bb[key].value)}` : '';
     addRow(`port ${port}`, `${text}${value}`);
   }
-  addRow('ticked', `${stats.ticks} ticks, ${stats.successes} successes, ${stats.failures} failures, ` +
+  if (stats) addRow('ticked', `${stats.ticks} ticks, ${stats.successes} successes, ${stats.failures} failures, ` +
       `${stats.running_s.toFixed(2)} s running`);
   details.replaceChildren(table);
 }
