@@ -15,6 +15,8 @@ target_include_directories(talon_mission_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim nlohmann_json::nlohmann_json
                                           PRIVATE opencv_videoio)
 
+add_subdirectory(viewer)
+
 # The `talon` command: main.cpp wires the verbs; each verb is a thin file over a library.
 add_executable(talon
   talon/main.cpp
@@ -24,6 +26,9 @@ add_executable(talon
   talon/run_verb.cpp
   talon/plan_verb.cpp
   talon/detect_verb.cpp
-  talon/snapshot_verb.cpp)
+  talon/snapshot_verb.cpp
+  talon/trace_verb.cpp
+  talon/view_verb.cpp)
 target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
                                     nlohmann_json::nlohmann_json opencv_imgcodecs)
+target_link_libraries(talon PRIVATE talon_viewer)

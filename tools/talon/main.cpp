@@ -11,7 +11,9 @@
 #include "plan_verb.hpp"
 #include "run_verb.hpp"
 #include "snapshot_verb.hpp"
+#include "trace_verb.hpp"
 #include "verb_failed.hpp"
+#include "view_verb.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"talon: behaviour-tree missions for UAV interception"};
@@ -24,6 +26,8 @@ int main(int argc, char** argv) {
   talon::tools::AddPlanVerb(app);
   talon::tools::AddRunVerb(app);
   talon::tools::AddSnapshotVerb(app);
+  talon::tools::AddTraceVerb(app);
+  talon::tools::AddViewVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
