@@ -12,6 +12,7 @@
 #include "nodes/leaves/return_home.hpp"
 #include "nodes/leaves/revisit.hpp"
 #include "nodes/leaves/search_area.hpp"
+#include "nodes/leaves/select_route_target.hpp"
 #include "nodes/leaves/select_target.hpp"
 #include "nodes/leaves/take_off.hpp"
 #include "nodes/leaves/time_remaining.hpp"
@@ -31,6 +32,7 @@ void RegisterMissionNodes(bt::NodeFactory& factory) {
   factory.Register<ReturnHome>("ReturnHome");
   factory.Register<Revisit>("Revisit");
   factory.Register<SearchArea>("SearchArea");
+  factory.Register<SelectRouteTarget>("SelectRouteTarget");
   factory.Register<SelectTarget>("SelectTarget");
   factory.Register<TakeOff>("TakeOff");
   factory.Register<TimeRemaining>("TimeRemaining");

@@ -133,6 +133,11 @@
       <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
       <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
     </Action>
+    <Action ID="SelectRouteTarget">
+      <output_port name="target" type="int">the balloon to fly to next (its world-model id)</output_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are skipped</input_port>
+      <description>Write the nearest believed balloon not popped to target: the next stop of the route.</description>
+    </Action>
     <Action ID="SelectTarget">
       <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
       <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>

@@ -11,11 +11,14 @@ namespace talon::nodes {
 bt::PortList ApproachWhileInFrame::Ports() {
   return {bt::InputPort<int>("target", "the balloon to intercept"),
           bt::InputPort<double>("speed_mps", "2.0", "approach speed"),
-          bt::InputPort<double>("terminal_speed_mps", "1.0", "speed over the last metres"),
-          bt::InputPort<double>("close_range_m", "3.0",
+          bt::InputPort<double>("terminal_speed_mps", "0.8", "speed over the last metres"),
+          bt::InputPort<double>("close_range_m", "2.5",
                                 "losing the target closer than this ends the approach"),
           bt::InputPort<double>("pass_range_m", "1.5",
                                 "camera-to-balloon range at which the spike has reached it"),
+          bt::InputPort<double>("aim_above_m", "0.2",
+                                "aim the spike this far above the balloon's centre, so the body "
+                                "passes over the pole's top"),
           bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost"),
           bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer")};
 }
@@ -27,8 +30,18 @@ ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfi
       terminal_speed_mps_(config, "terminal_speed_mps"),
       close_range_m_(config, "close_range_m"),
       pass_range_m_(config, "pass_range_m"),
+      aim_above_m_(config, "aim_above_m"),
       lost_timeout_s_(config, "lost_timeout_s"),
       timeout_s_(config, "timeout_s") {}
+
+void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
+  control::VelocityCommand command;
+  const Eigen::Vector3d& v_WB = mission.pose().v_WB;
+  const Eigen::Vector2d v_xy = v_WB.head<2>();
+  if (v_xy.norm() > 1e-3) command.v_WB.head<2>() = -0.5 * v_xy.normalized();
+  command.v_WB.z() = 1.0;
+  mission.Command(command);
+}
 
 bt::NodeStatus ApproachWhileInFrame::OnStart() {
   MissionContext& mission = MissionOf(*this);
@@ -52,7 +65,10 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
   const double close_range_m = RequirePositive(close_range_m_.Get(), "close_range_m");
   if (target.in_view) {
     last_range_m_ = target.range_m;
-    if (target.range_m <= pass_range_m_.Get()) return bt::NodeStatus::kSuccess;
+    if (target.range_m <= pass_range_m_.Get()) {
+      RetreatFromPole(mission);
+      return bt::NodeStatus::kSuccess;
+    }
     control::PixelDirectionGuidance::Params params;
     const perception::CameraIntrinsics& camera = mission.camera().intrinsics();
     params.focal_length_px = camera.fx_px;
@@ -63,7 +79,9 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     params.terminal_range_m = pass_range_m_.Get() + 0.5;
     params.slow_down_range_m = std::max(params.slow_down_range_m, params.terminal_range_m);
     params.p_BC = mission.description().p_BC;
-    params.p_BS = mission.description().p_BS;
+    // Guidance puts p_BS on the balloon's centre; a tip offset that much lower in the body
+    // leaves the real tip that much higher (the vehicle flies level).
+    params.p_BS = mission.description().p_BS - Eigen::Vector3d(0.0, 0.0, aim_above_m_.Get());
     params.lead_time_max_s = 0.0;  // the pixel's velocity is not tracked here yet
     control::PixelDirectionGuidance::Observation observation;
     observation.pixel_px = target.pixel_px;
@@ -71,21 +89,24 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     last_command_ = control::PixelDirectionGuidance(params)
                         .Compute(mission.state(), mission.R_BC(), observation)
                         .command;
+  } else if (last_range_m_ <= close_range_m) {
+    // Out of frame close in: popped, or passed; Revisit and ConfirmPopped tell which. A pole
+    // freed of its balloon's drag springs back, often toward the vehicle: climb and back off
+    // at once rather than coast on.
+    RetreatFromPole(mission);
+    return bt::NodeStatus::kSuccess;
   } else if (now_s() - target.last_seen_s >= lost_timeout_s_.Get()) {
-    if (last_range_m_ <= close_range_m) return bt::NodeStatus::kSuccess;
     char reason[96];
     std::snprintf(reason, sizeof reason, "lost the target at %.1f m", last_range_m_);
     SetFailureReason(reason);
     return bt::NodeStatus::kFailure;
-  } else if (last_range_m_ <= close_range_m) {
-    // Out of frame close in: most likely popped. Stop rather than coast toward the pole.
-    last_command_ = {};
   }
   if (now_s() >= give_up_s_) {
     SetFailureReason("the approach took longer than timeout_s");
     return bt::NodeStatus::kFailure;
   }
   mission.Command(last_command_);
+  mission.SetApproaching(true);
   return bt::NodeStatus::kRunning;
 }
 

@@ -3,6 +3,7 @@
 #include "bt/core/ports.hpp"
 #include "bt/core/stateful_action_node.hpp"
 #include "control/common/velocity_command.hpp"
+#include "nodes/mission/mission_context.hpp"
 
 namespace talon::nodes {
 
@@ -23,12 +24,14 @@ class ApproachWhileInFrame : public bt::StatefulActionNode {
   bt::NodeStatus OnStart() override;
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
+  void RetreatFromPole(MissionContext& mission) const;
 
   bt::Input<int> target_;
   bt::Input<double> speed_mps_;
   bt::Input<double> terminal_speed_mps_;
   bt::Input<double> close_range_m_;
   bt::Input<double> pass_range_m_;
+  bt::Input<double> aim_above_m_;
   bt::Input<double> lost_timeout_s_;
   bt::Input<double> timeout_s_;
   double give_up_s_ = 0.0;

@@ -13,6 +13,8 @@ bt::PortList Revisit::Ports() {
   return {bt::InputPort<int>("target", "the balloon whose spot to look at again"),
           bt::InputPort<double>("standoff_m", "4.0", "viewing distance"),
           bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
+          bt::InputPort<double>("height_above_m", "0.5",
+                                "look from this much above the balloon, clear of its pole"),
           bt::InputPort<double>("timeout_s", "25", "fail if not at the viewpoint by then")};
 }
 
@@ -21,6 +23,7 @@ Revisit::Revisit(std::string name, const bt::NodeConfig& config)
       target_(config, "target"),
       standoff_m_(config, "standoff_m"),
       speed_mps_(config, "speed_mps"),
+      height_above_m_(config, "height_above_m"),
       timeout_s_(config, "timeout_s") {}
 
 bt::NodeStatus Revisit::OnStart() {
@@ -29,7 +32,8 @@ bt::NodeStatus Revisit::OnStart() {
   control::RevisitPlanner::Params params;
   params.standoff_m = RequirePositive(standoff_m_.Get(), "standoff_m");
   params.speed_max_m_s = RequirePositive(speed_mps_.Get(), "speed_mps");
-  params.altitude_m = std::clamp(target.p_W.z(), 1.0, mission.geofence().params().z_max_m);
+  params.altitude_m =
+      std::clamp(target.p_W.z() + height_above_m_.Get(), 1.0, mission.geofence().params().z_max_m);
   try {
     planner_.emplace(params);
   } catch (const std::invalid_argument& error) {

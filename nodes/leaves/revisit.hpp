@@ -8,9 +8,9 @@
 
 namespace talon::nodes {
 
-/// Goes back to look at the target's recorded position from standoff_m away, at its height,
-/// facing it (control::RevisitPlanner, kept inside the geofence). SUCCESS there; FAILURE when
-/// no viewpoint fits inside the fence or after timeout_s.
+/// Goes back to look at the target's recorded position from standoff_m away, a little above
+/// its height (clear of the pole), facing it (control::RevisitPlanner, kept inside the geofence).
+/// SUCCESS there; FAILURE when no viewpoint fits inside the fence or after timeout_s.
 class Revisit : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =
@@ -26,6 +26,7 @@ class Revisit : public bt::StatefulActionNode {
   bt::Input<int> target_;
   bt::Input<double> standoff_m_;
   bt::Input<double> speed_mps_;
+  bt::Input<double> height_above_m_;
   bt::Input<double> timeout_s_;
   std::optional<control::RevisitPlanner> planner_;
   control::RevisitPlanner::Viewpoint viewpoint_;

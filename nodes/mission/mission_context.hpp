@@ -65,6 +65,10 @@ class MissionContext {
   /// The target leaves are working on, for the trace.
   void SetCurrentTarget(std::optional<int> target_id) { current_target_ = target_id; }
   std::optional<int> current_target() const { return current_target_; }
+  /// While a leaf flies the terminal approach, the target's pole is no obstacle: the spike
+  /// has to reach it. Outside the approach every known pole is kept clear of.
+  void SetApproaching(bool approaching) { approaching_ = approaching; }
+  bool approaching() const { return approaching_; }
   void RecordApproach(int target_id, const Eigen::Vector3d& p_W_target);
   const std::vector<ApproachRecord>& approaches() const { return approaches_; }
   /// The search area a search leaf is flying, for the trace.
@@ -94,6 +98,7 @@ class MissionContext {
   Eigen::Isometry3d X_WC_ = Eigen::Isometry3d::Identity();
   std::optional<control::VelocityCommand> command_;
   std::optional<int> current_target_;
+  bool approaching_ = false;
   std::vector<ApproachRecord> approaches_;
   std::optional<control::ConvexPolygon> search_area_;
 };

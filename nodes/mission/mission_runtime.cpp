@@ -71,13 +71,15 @@ void MissionRuntime::ProcessImages() {
 void MissionRuntime::Tick() {
   control::VelocityCommand command;
   if (!finished_) {
+    context_.SetApproaching(false);  // the approach leaf sets it on each tick it flies
     status_ = tree_.TickOnce(platform_.time_s());
     ++counters_.ticks;
     finished_ = status_ == bt::NodeStatus::kSuccess || status_ == bt::NodeStatus::kFailure;
     command = context_.TakeCommand();
   }
+  const std::vector<control::PoleObstacle> poles = KnownPoles();
   const control::PoleClearance::Result clear =
-      pole_clearance_.Filter(context_.state(), command, KnownPoles());
+      pole_clearance_.Filter(context_.state(), command, poles);
   if (clear.acted) ++counters_.pole_interventions;
   command = clear.command;
   const control::Geofence::Result filtered =
@@ -92,8 +94,9 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   std::vector<control::PoleObstacle> poles;
   const std::optional<int> target = context_.current_target();
   for (const BelievedBalloon& belief : context_.world_model().balloons()) {
-    // The approach must come close to its own target's pole; once popped it is an obstacle.
-    if (target && belief.id == *target && !belief.popped) continue;
+    // The approach must come close to its own target's pole; at any other time it is an
+    // obstacle like the rest (after a pop the pole stands, and springs back upright).
+    if (target && belief.id == *target && context_.approaching()) continue;
     const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
     poles.push_back({belief.p_W.head<2>(), belief.p_W.z() + balloon_radius_m});
   }

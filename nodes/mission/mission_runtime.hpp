@@ -22,7 +22,7 @@ struct MissionParams {
   /// A depth reading belongs to a balloon whose box holds its pixel within this many seconds.
   double range_pairing_s = 0.05;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
-  control::PoleClearance::Params poles;
+  control::PoleClearance::Params poles = {.clearance_m = 2.0};
 };
 
 /// Counts the loop keeps for the summary.

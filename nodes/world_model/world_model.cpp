@@ -92,6 +92,7 @@ void WorldModel::MergeDuplicates() {
           keep.consecutive_frames = std::max(keep.consecutive_frames, other.consecutive_frames);
         }
       }
+      merged_into_.emplace_back(other.id, keep.id);
       balloons_.erase(balloons_.begin() + static_cast<std::ptrdiff_t>(j));
     }
   }
@@ -138,6 +139,11 @@ void WorldModel::Fuse(BelievedBalloon& belief, const perception::BalloonEstimate
 }
 
 const BelievedBalloon* WorldModel::Find(int id) const {
+  // Later merges can only absorb into ids that exist at their time, so one pass in order
+  // follows a chain of merges.
+  for (const auto& [merged, absorbing] : merged_into_) {
+    if (merged == id) id = absorbing;
+  }
   for (const BelievedBalloon& belief : balloons_) {
     if (belief.id == id) return &belief;
   }

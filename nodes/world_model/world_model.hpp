@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "nodes/world_model/believed_balloon.hpp"
@@ -39,6 +40,8 @@ class WorldModel {
   void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
 
   const std::vector<BelievedBalloon>& balloons() const { return balloons_; }
+  /// The belief with that id; an id merged into another (MergeDuplicates) finds the one
+  /// that absorbed it, so a tree's target survives the merge.
   const BelievedBalloon* Find(int id) const;
   BelievedBalloon* Find(int id);
   /// Beliefs not believed popped.
@@ -56,6 +59,8 @@ class WorldModel {
 
   Params params_;
   std::vector<BelievedBalloon> balloons_;
+  /// (merged id, absorbing id), in merge order.
+  std::vector<std::pair<int, int>> merged_into_;
   int next_id_ = 1;
 };
 
