@@ -8,7 +8,7 @@ SetBlackboard::SetBlackboard(std::string name, const NodeConfig& config)
   destination_ = key.entry != nullptr ? key.entry : &config.blackboard->Resolve(key.text);
   const PortBinding& value = detail::FindBinding(config, kValue);
   source_ = value.entry;
-  if (source_ == nullptr) literal_ = Value(value.text);
+  if (source_ == nullptr) literal_ = Value(std::string(value.text));
 }
 
 NodeStatus SetBlackboard::OnTick() {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <memory_resource>
 #include <new>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -20,6 +21,16 @@ class NodeArena {
   T* Make(Args&&... args) {
     void* memory = resource_.allocate(sizeof(T), alignof(T));
     return new (memory) T(std::forward<Args>(args)...);
+  }
+
+  /// `count` value-initialised Ts. The arena frees the memory but runs no destructors: the
+  /// owner of the span destroys its elements (std::destroy) before the arena goes.
+  template <typename T>
+  std::span<T> MakeArray(std::size_t count) {
+    if (count == 0) return {};
+    T* first = static_cast<T*>(resource_.allocate(sizeof(T) * count, alignof(T)));
+    std::uninitialized_value_construct_n(first, count);
+    return {first, count};
   }
 
   /// The concatenation of `parts`, kept for the arena's lifetime (node paths).

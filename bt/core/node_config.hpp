@@ -2,9 +2,9 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "bt/blackboard/blackboard.hpp"
 #include "bt/core/errors.hpp"
@@ -21,8 +21,9 @@ struct NodeConditions;
 /// literal already converted to the port's type.
 struct PortBinding {
   const PortInfo* port = nullptr;
-  /// The text as written in the XML, or the port's default.
-  std::string text;
+  /// The text as written in the XML, or the port's default; it lives in the tree's arena or
+  /// in the port's manifest, both of which outlive the node.
+  std::string_view text;
   Entry* entry = nullptr;
   /// Set when the text is a literal and the port's type can be parsed.
   Value literal;
@@ -31,6 +32,12 @@ struct PortBinding {
 /// Everything the loader knows about one node instance. The tree owns it; the node keeps a
 /// pointer, so names and paths are not copied per node.
 struct NodeConfig {
+  NodeConfig() = default;
+  NodeConfig(const NodeConfig&) = delete;
+  NodeConfig& operator=(const NodeConfig&) = delete;
+  /// The bindings' memory is the tree's arena, which frees without destroying.
+  ~NodeConfig() { std::destroy(ports.begin(), ports.end()); }
+
   int uid = 0;
   /// BehaviorTree.CPP's fullPath(): SubTree instance names joined with '/'. The text lives in
   /// the tree's arena.
@@ -42,7 +49,8 @@ struct NodeConfig {
   Blackboard* blackboard = nullptr;
   TreeContext* context = nullptr;
   const ScriptEnums* script_enums = nullptr;
-  std::vector<PortBinding> ports;
+  /// One binding per declared port, in the manifest's order; the memory is the tree's arena.
+  std::span<PortBinding> ports;
   /// Pre- and post-condition scripts; null when the node has none, which is the fast path.
   std::shared_ptr<const NodeConditions> conditions;
 

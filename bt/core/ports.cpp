@@ -13,7 +13,7 @@ void ThrowUndeclaredPort(const NodeConfig& config, std::string_view port_name) {
 
 void ThrowPortReadError(const PortBinding& binding, const std::string& reason) {
   std::string source = binding.entry != nullptr ? "blackboard key '" + binding.entry->key() + "'"
-                                                : "value '" + binding.text + "'";
+                                                : "value '" + std::string(binding.text) + "'";
   throw RuntimeError("cannot read input port '" + binding.port->name + "' from " + source + ": " +
                      reason);
 }

@@ -1,13 +1,22 @@
 #include "bt/core/tree.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace talon::bt {
 
 Tree::Tree() : context_(std::make_unique<TreeContext>()) {}
 Tree::Tree(Tree&&) noexcept = default;
-Tree& Tree::operator=(Tree&&) noexcept = default;
+Tree& Tree::operator=(Tree&& other) noexcept {
+  // A member-wise move would free the old arena before destroying the nodes and configs that
+  // live in it; destruction runs in the safe order.
+  if (this != &other) {
+    std::destroy_at(this);
+    std::construct_at(this, std::move(other));
+  }
+  return *this;
+}
 Tree::~Tree() = default;
 
 NodeStatus Tree::TickOnce(double now_s) {

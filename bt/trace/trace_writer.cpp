@@ -17,7 +17,7 @@ nlohmann::json PortsOf(const TreeNode& node) {
   nlohmann::json ports = nlohmann::json::object();
   for (const PortBinding& binding : node.config().ports) {
     if (binding.port == nullptr) continue;
-    ports[binding.port->name] = binding.text;
+    ports[binding.port->name] = std::string(binding.text);
   }
   return ports;
 }

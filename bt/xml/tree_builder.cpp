@@ -188,7 +188,7 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
                             const NodeManifest& manifest, NodeConfig& config,
                             const std::string& name) {
   const std::size_t port_count = manifest.ports.size();
-  config.ports.resize(port_count);
+  config.ports = tree_.arena_->MakeArray<PortBinding>(port_count);
   // Small fixed buffer (only the used part is cleared): no node type has more ports.
   constexpr std::size_t kMaxPorts = 32;
   const XmlAttribute* given[kMaxPorts];
@@ -239,7 +239,9 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
 void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attribute,
                            PortBinding& binding, NodeConfig& config) {
   const PortInfo& port = *binding.port;
-  binding.text = attribute ? std::string(attribute->value) : *port.default_text;
+  // The document goes with the load (decoded values included), the arena stays with the tree.
+  binding.text = attribute ? tree_.arena_->Concatenate({attribute->value})
+                           : std::string_view(*port.default_text);
   auto location = [&] {
     return attribute ? document.LocationOf(*attribute) : document.LocationOf(document.root());
   };
@@ -265,11 +267,11 @@ void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attr
   if (port.direction == PortDirection::kOutput) {
     Report(location(), "output port '" + port.name + "' of " + type_id +
                            " must name a blackboard key, like \"{" + port.name + "}\"; got \"" +
-                           binding.text + "\"");
+                           std::string(binding.text) + "\"");
     return;
   }
   if (port.type == nullptr) {
-    binding.literal = Value(binding.text);
+    binding.literal = Value(std::string(binding.text));
     return;
   }
   std::string error;
