@@ -60,14 +60,11 @@ Entry& Blackboard::Resolve(std::string_view key) {
   if (parent_) {
     if (const Remap* remap = FindRemap(key)) return parent_->Resolve(remap->parent_key);
   }
-  if (auto found = entries_.find(key); found != entries_.end()) return *found->second;
+  if (auto found = entries_.find(key); found != entries_.end()) return found->second;
   if (auto_remap_ && parent_ && (key.empty() || key.front() != '_')) {
     return parent_->Resolve(key);
   }
-  auto entry = std::make_unique<Entry>(std::string(key), *this);
-  Entry& created = *entry;
-  entries_.emplace(std::string(key), std::move(entry));
-  return created;
+  return entries_.try_emplace(std::string(key), std::string(key), *this).first->second;
 }
 
 Entry* Blackboard::Find(std::string_view key) {
@@ -81,7 +78,7 @@ const Entry* Blackboard::Find(std::string_view key) const {
       return static_cast<const Blackboard*>(parent_.get())->Find(remap->parent_key);
     }
   }
-  if (auto found = entries_.find(key); found != entries_.end()) return found->second.get();
+  if (auto found = entries_.find(key); found != entries_.end()) return &found->second;
   if (auto_remap_ && parent_ && (key.empty() || key.front() != '_')) {
     return static_cast<const Blackboard*>(parent_.get())->Find(key);
   }

@@ -70,7 +70,8 @@ class Blackboard {
   template <typename V>
   using StringMap = std::unordered_map<std::string, V, StringHash, std::equal_to<>>;
 
-  StringMap<std::unique_ptr<Entry>> entries_;
+  /// Entries live in the map's nodes, which never move: one allocation per key.
+  StringMap<Entry> entries_;
   /// A SubTree remaps a handful of ports: a short list beats a hash map (no buckets to allocate).
   struct Remap {
     std::string internal_key;
