@@ -6,10 +6,16 @@
 namespace talon::bt::detail {
 
 std::string_view Trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
+  // A plain loop: find_first_not_of searches its set with memchr once per character, and
+  // every port binding is trimmed while loading.
+  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  std::size_t first = 0;
+  while (first < text.size() && is_space(text[first]))
+    ++first;
+  std::size_t last = text.size();
+  while (last > first && is_space(text[last - 1]))
+    --last;
+  return text.substr(first, last - first);
 }
 
 bool ParseBool(std::string_view text, bool& out, std::string& error) {
