@@ -53,11 +53,18 @@ NodeStatus Tree::TickOnce(double now_s) {
 }
 
 NodeConfig& Tree::NewConfig() {
-  if (configs_in_last_chunk_ == kConfigChunk) {
-    config_chunks_.push_back(std::make_unique<NodeConfig[]>(kConfigChunk));
+  if (configs_in_last_chunk_ == last_chunk_size_) {
+    last_chunk_size_ = last_chunk_size_ == 0 ? kFirstConfigChunk : 2 * last_chunk_size_;
+    config_chunks_.push_back(
+        std::make_unique<NodeConfig[]>(static_cast<std::size_t>(last_chunk_size_)));
     configs_in_last_chunk_ = 0;
   }
   return config_chunks_.back()[configs_in_last_chunk_++];
+}
+
+std::shared_ptr<const std::string> Tree::EmptyText() {
+  static const std::shared_ptr<const std::string> empty = std::make_shared<const std::string>();
+  return empty;
 }
 
 void Tree::RecordError(TickError error) {

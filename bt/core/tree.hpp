@@ -66,6 +66,8 @@ class Tree {
   friend class TreeBuilder;
 
   void RecordError(TickError error);
+  /// One empty text shared by every tree not loaded from XML, instead of one allocation each.
+  static std::shared_ptr<const std::string> EmptyText();
 
   std::unique_ptr<TreeContext> context_;
   /// Types known only from the file's TreeNodesModel; the file's document does not outlive
@@ -73,17 +75,19 @@ class Tree {
   std::vector<std::unique_ptr<NodeManifest>> model_manifests_;
   /// Declared before nodes_, so it is destroyed after them.
   std::unique_ptr<NodeArena> arena_ = std::make_unique<NodeArena>();
-  /// Node configs in chunks of kConfigChunk: stable addresses, few allocations.
-  static constexpr int kConfigChunk = 16;
+  /// Node configs in chunks, the first of kFirstConfigChunk, each next one twice as large:
+  /// stable addresses, a handful of allocations whatever the tree's size.
+  static constexpr int kFirstConfigChunk = 16;
   NodeConfig& NewConfig();
   std::vector<std::unique_ptr<NodeConfig[]>> config_chunks_;
-  int configs_in_last_chunk_ = kConfigChunk;
+  int last_chunk_size_ = 0;
+  int configs_in_last_chunk_ = 0;
   std::vector<NodePtr> nodes_;
   std::vector<std::shared_ptr<Blackboard>> scopes_;
   std::vector<SubtreeInstance> subtrees_;
   std::optional<TickError> last_error_;
   std::string main_tree_id_;
-  std::shared_ptr<const std::string> source_xml_ = std::make_shared<const std::string>();
+  std::shared_ptr<const std::string> source_xml_ = EmptyText();
   std::string source_file_;
   bool ticked_once_ = false;
 };

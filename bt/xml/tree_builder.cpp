@@ -30,6 +30,12 @@ bool IsEditorAttribute(std::string_view name) {
   return name == "_description" || name == "_uid" || name == "_fullpath";
 }
 
+// An attribute of <SubTree> that gives a port of its tree: anything but the SubTree's own
+// attributes (ID, name, scripts, editor data, _autoremap and other '_' names).
+bool IsSubTreePortAttribute(std::string_view name) {
+  return name != "ID" && name != "name" && !name.empty() && name.front() != '_';
+}
+
 std::vector<std::string> SpecialAttributeNames() {
   std::vector<std::string> names = {"name", "ID", "_description", "_autoremap"};
   for (std::string_view name : NodeConditions::kPreAttributes)
@@ -503,8 +509,9 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   const XmlElement* root = SingleRootOf(*definition);
   if (root == nullptr) return raw;
   subtree_stack_.push_back(tree_id);
-  TreeNode* child = BuildElement(*definition->document, *root,
-                                 Scope{child_blackboard, std::string(config.path) + "/"});
+  TreeNode* child =
+      BuildElement(*definition->document, *root,
+                   Scope{child_blackboard, tree_.arena_->Concatenate({config.path, "/"})});
   subtree_stack_.pop_back();
   if (child != nullptr) raw->SetChild(*child);
   return raw;
@@ -516,8 +523,6 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
   const auto model_entry = document_.models().find(tree_id);
   const NodeManifest* model =
       model_entry != document_.models().end() ? &model_entry->second : nullptr;
-  std::vector<std::string_view> given;
-  given.reserve(element.attribute_count);
   // Auto-remapping is switched on last: literals belong to the subtree's own scope, as in
   // BehaviorTree.CPP, whatever the order of the attributes.
   bool auto_remap = false;
@@ -549,7 +554,6 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
                  DidYouMean(std::string(key), names) + " (" + PortNames(*model) + ")");
       continue;
     }
-    given.emplace_back(key);
     if (IsBlackboardReference(attribute.value)) {
       const std::string_view parent_key = ReferencedKey(attribute.value, key);
       child.AddRemap(std::string(key), std::string(parent_key));
@@ -571,16 +575,17 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
       child.Resolve(key).SetValue(InferLiteral(attribute.value));
     }
   }
-  if (model != nullptr) AddModelDefaults(*model, given, child);
+  if (model != nullptr) AddModelDefaults(document, element, *model, child);
   child.EnableAutoRemap(auto_remap);
 }
 
-void TreeBuilder::AddModelDefaults(const NodeManifest& model,
-                                   const std::vector<std::string_view>& given, Blackboard& child) {
+void TreeBuilder::AddModelDefaults(const XmlDocument& document, const XmlElement& element,
+                                   const NodeManifest& model, Blackboard& child) {
   for (const PortInfo& port : model.ports) {
-    if (!port.default_text || std::find(given.begin(), given.end(), port.name) != given.end()) {
-      continue;
-    }
+    if (!port.default_text) continue;
+    // Looked up again rather than collected while remapping: no list to allocate per SubTree.
+    const XmlAttribute* given = document.FindAttribute(element, port.name);
+    if (given != nullptr && IsSubTreePortAttribute(port.name)) continue;
     if (IsBlackboardReference(*port.default_text)) {
       child.AddRemap(port.name, std::string(ReferencedKey(*port.default_text, port.name)));
     } else {

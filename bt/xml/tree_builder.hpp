@@ -26,7 +26,8 @@ class TreeBuilder {
  private:
   struct Scope {
     std::shared_ptr<Blackboard> blackboard;
-    std::string prefix;
+    /// The instance path and '/', in the tree's arena ("" for the main tree).
+    std::string_view prefix;
   };
 
   void BuildTree(const TreeDefinition& main);
@@ -47,8 +48,8 @@ class TreeBuilder {
                          NodeConfig& config);
   void RemapSubTreePorts(const XmlDocument& document, const XmlElement& element,
                          const std::string& tree_id, const Scope& parent, Blackboard& child);
-  void AddModelDefaults(const NodeManifest& model, const std::vector<std::string_view>& given,
-                        Blackboard& child);
+  void AddModelDefaults(const XmlDocument& document, const XmlElement& element,
+                        const NodeManifest& model, Blackboard& child);
   bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
                        const NodeManifest& manifest, std::string_view id);
   NodePtr Instantiate(const XmlDocument& document, const XmlElement& element,
