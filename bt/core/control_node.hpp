@@ -1,6 +1,7 @@
 #pragma once
 
-#include <vector>
+#include <span>
+#include <stdexcept>
 
 #include "bt/core/tree_node.hpp"
 
@@ -11,9 +12,20 @@ class ControlNode : public TreeNode {
  public:
   using TreeNode::TreeNode;
 
-  void ReserveChildren(int count) { children_.reserve(static_cast<std::size_t>(count)); }
-  void AddChild(TreeNode& child) { children_.push_back(&child); }
-  const std::vector<TreeNode*>& children() const { return children_; }
+  /// Room for the children, from the tree's arena so that loading does not allocate a list
+  /// per control node; AddChild fills it in order.
+  void ReserveChildren(std::span<TreeNode*> storage) {
+    storage_ = storage;
+    children_ = storage_.first(0);
+  }
+  void AddChild(TreeNode& child) {
+    if (children_.size() == storage_.size()) {
+      throw std::logic_error("ControlNode::AddChild: more children than reserved");
+    }
+    storage_[children_.size()] = &child;
+    children_ = storage_.first(children_.size() + 1);
+  }
+  std::span<TreeNode* const> children() const { return children_; }
   int child_count() const { return static_cast<int>(children_.size()); }
 
  protected:
@@ -24,7 +36,11 @@ class ControlNode : public TreeNode {
   void HaltChildren() { ResetChildren(); }
   void Halt() override;
 
-  std::vector<TreeNode*> children_;
+  /// The children added so far: the front of storage_.
+  std::span<TreeNode*> children_;
+
+ private:
+  std::span<TreeNode*> storage_;
 };
 
 }  // namespace talon::bt

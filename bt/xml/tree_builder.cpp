@@ -450,7 +450,8 @@ void TreeBuilder::BuildChildren(const XmlDocument& document, const XmlElement& e
   DecoratorNode* decorator = nullptr;
   if (parent != nullptr && parent->kind() == NodeKind::kControl) {
     control = static_cast<ControlNode*>(parent);
-    control->ReserveChildren(element.child_count);
+    control->ReserveChildren(
+        tree_.arena_->MakeArray<TreeNode*>(static_cast<std::size_t>(element.child_count)));
   } else if (parent != nullptr &&
              (parent->kind() == NodeKind::kDecorator || parent->kind() == NodeKind::kSubTree)) {
     decorator = static_cast<DecoratorNode*>(parent);
