@@ -197,15 +197,23 @@ class XmlParser {
       }
       const char quote = text_[position_++];
       const std::size_t value_start = position_;
-      const std::size_t value_end = text_.find(quote, position_);
-      if (value_end == std::string_view::npos)
-        Fail(value_start - 1, "unterminated attribute value");
-      const std::string_view raw = text_.substr(value_start, value_end - value_start);
-      if (raw.find('<') != std::string_view::npos) {
-        Fail(value_start + raw.find('<'), "'<' is not allowed in an attribute value; write &lt;");
+      // One pass for the closing quote, a stray '<' and entities, instead of three searches.
+      std::size_t value_end = value_start;
+      std::size_t first_lt = std::string_view::npos;
+      bool has_entity = false;
+      while (value_end < size_ && text_[value_end] != quote) {
+        const char v = text_[value_end];
+        if (v == '<' && first_lt == std::string_view::npos) first_lt = value_end;
+        has_entity = has_entity || v == '&';
+        ++value_end;
+      }
+      if (value_end >= size_) Fail(value_start - 1, "unterminated attribute value");
+      if (first_lt != std::string_view::npos) {
+        Fail(first_lt, "'<' is not allowed in an attribute value; write &lt;");
       }
       attribute.value_offset = static_cast<std::uint32_t>(value_start);
-      attribute.value = Decode(value_start, value_end);
+      attribute.value = has_entity ? Decode(value_start, value_end)
+                                   : text_.substr(value_start, value_end - value_start);
       position_ = value_end + 1;
       for (int i = element.first_attribute; i < static_cast<int>(document_.attributes_.size());
            ++i) {
@@ -257,17 +265,26 @@ class XmlParser {
     open_element();
     while (!stack.empty()) {
       const std::size_t text_start = position_;
-      const std::size_t next = text_.find('<', position_);
+      // Between elements there is mostly indentation: skip it before searching, and keep no
+      // text when nothing else is there.
+      std::size_t after_spaces = position_;
+      while (after_spaces < size_ && IsSpace(text_[after_spaces]))
+        ++after_spaces;
+      const std::size_t next = after_spaces < size_ && text_[after_spaces] == '<'
+                                   ? after_spaces
+                                   : text_.find('<', after_spaces);
       if (next == std::string_view::npos) {
         const XmlElement& open = document_.elements_[static_cast<std::size_t>(stack.back().index)];
         Fail(open.offset, "element <" + std::string(open.name) + "> is never closed");
       }
-      if (next > text_start) {
+      if (next > after_spaces) {
         const std::string_view piece = Decode(text_start, next);
         if (!TrimView(piece).empty()) stack.back().text += piece;
       }
       position_ = next;
-      if (StartsWith("</")) {
+      // Dispatch on the character after '<': most tags are elements, so most compare nothing.
+      const char after_lt = position_ + 1 < size_ ? text_[position_ + 1] : '\0';
+      if (after_lt == '/') {
         const std::size_t close_start = position_;
         position_ += 2;
         const std::string_view name = ParseName();
@@ -286,13 +303,13 @@ class XmlParser {
           element.text = document_.decoded_.back();
         }
         stack.pop_back();
-      } else if (StartsWith("<!--")) {
+      } else if (after_lt == '!' && StartsWith("<!--")) {
         SkipPast("-->", "comment");
-      } else if (StartsWith("<![CDATA[")) {
+      } else if (after_lt == '!' && StartsWith("<![CDATA[")) {
         const std::size_t start = position_ + 9;
         SkipPast("]]>", "CDATA section");
         stack.back().text += text_.substr(start, position_ - 3 - start);
-      } else if (StartsWith("<?")) {
+      } else if (after_lt == '?') {
         SkipPast("?>", "processing instruction");
       } else {
         open_element();
