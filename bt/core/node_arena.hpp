@@ -41,6 +41,8 @@ class NodeArena {
     char* text = static_cast<char*>(resource_.allocate(size == 0 ? 1 : size, 1));
     std::size_t offset = 0;
     for (std::string_view part : parts) {
+      // Empty parts are common (the main tree's prefix, a named node's uid suffix).
+      if (part.empty()) continue;
       std::memcpy(text + offset, part.data(), part.size());
       offset += part.size();
     }

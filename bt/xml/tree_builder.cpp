@@ -490,7 +490,8 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
                                              std::to_string(element.child_count) +
                                              "; its nodes live in BehaviorTree '" + tree_id + "'");
   }
-  const NodeManifest& manifest = *factory_.Find("SubTree");
+  if (subtree_manifest_ == nullptr) subtree_manifest_ = factory_.Find("SubTree");
+  const NodeManifest& manifest = *subtree_manifest_;
   std::string name;
   NodeConfig& config = NewConfig(document, element, manifest, scope, name);
   if (document.FindAttribute(element, "name") == nullptr) {

@@ -65,6 +65,8 @@ class TreeBuilder {
   std::vector<std::string> subtree_stack_;
   std::vector<Diagnostic> diagnostics_;
   std::vector<std::pair<std::string_view, const NodeManifest*>> type_cache_;
+  /// Found once: every SubTree instance needs it.
+  const NodeManifest* subtree_manifest_ = nullptr;
   int next_uid_ = 1;
   static constexpr int kMaxDepth = 1000;
   int depth_ = 0;
