@@ -162,6 +162,27 @@ TEST_F(TreeLoaderTest, IncludedTreesAreUsableAsSubTrees) {
   EXPECT_EQ(std::filesystem::path(tree.source_file()).filename(), "main.xml");
 }
 
+TEST_F(TreeLoaderTest, MovingATreeOntoALoadedTreeReplacesIt) {
+  // Given two loaded trees, whose nodes, configs and port texts live in their arenas,
+  Tree tree = TreeLoader(factory_).LoadText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="A"><Sequence name="a">
+  <Script name="s" code="x := 1"/><AlwaysSuccess name="ok"/></Sequence></BehaviorTree></root>)",
+      {}, "a.xml");
+  Tree other = TreeLoader(factory_).LoadText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="B"><Inverter name="b">
+  <Script name="s" code="y := 2"/></Inverter></BehaviorTree></root>)",
+      {}, "b.xml");
+  // when one is moved onto the other (the old nodes go before the arena they live in),
+  tree = std::move(other);
+  // then the tree is the moved one and ticks as it would have:
+  // tick | b (Inverter) | s (Script)
+  // 1    | FAILURE      | SUCCESS, y := 2
+  EXPECT_EQ(tree.main_tree_id(), "B");
+  EXPECT_EQ(tree.TickOnce(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree.root_blackboard().Get<std::int64_t>("y"), 2);
+  EXPECT_EQ(tree.FindNodeByPath("a"), nullptr);
+}
+
 TEST_F(TreeLoaderTest, AnIncludeCycleIsALoadError) {
   const std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) / "talon_tree_loader_cycle";
