@@ -5,6 +5,7 @@
 #include <memory>
 #include <memory_resource>
 #include <new>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -22,6 +23,16 @@ class NodeArena {
     return new (memory) T(std::forward<Args>(args)...);
   }
 
+  /// `count` value-initialised Ts. The arena frees the memory but runs no destructors: the
+  /// owner of the span destroys its elements (std::destroy) before the arena goes.
+  template <typename T>
+  std::span<T> MakeArray(std::size_t count) {
+    if (count == 0) return {};
+    T* first = static_cast<T*>(resource_.allocate(sizeof(T) * count, alignof(T)));
+    std::uninitialized_value_construct_n(first, count);
+    return {first, count};
+  }
+
   /// The concatenation of `parts`, kept for the arena's lifetime (node paths).
   std::string_view Concatenate(std::initializer_list<std::string_view> parts) {
     std::size_t size = 0;
@@ -30,6 +41,8 @@ class NodeArena {
     char* text = static_cast<char*>(resource_.allocate(size == 0 ? 1 : size, 1));
     std::size_t offset = 0;
     for (std::string_view part : parts) {
+      // Empty parts are common (the main tree's prefix, a named node's uid suffix).
+      if (part.empty()) continue;
       std::memcpy(text + offset, part.data(), part.size());
       offset += part.size();
     }

@@ -1,13 +1,22 @@
 #include "bt/core/tree.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace talon::bt {
 
 Tree::Tree() : context_(std::make_unique<TreeContext>()) {}
 Tree::Tree(Tree&&) noexcept = default;
-Tree& Tree::operator=(Tree&&) noexcept = default;
+Tree& Tree::operator=(Tree&& other) noexcept {
+  // A member-wise move would free the old arena before destroying the nodes and configs that
+  // live in it; destruction runs in the safe order.
+  if (this != &other) {
+    std::destroy_at(this);
+    std::construct_at(this, std::move(other));
+  }
+  return *this;
+}
 Tree::~Tree() = default;
 
 NodeStatus Tree::TickOnce(double now_s) {
@@ -44,11 +53,18 @@ NodeStatus Tree::TickOnce(double now_s) {
 }
 
 NodeConfig& Tree::NewConfig() {
-  if (configs_in_last_chunk_ == kConfigChunk) {
-    config_chunks_.push_back(std::make_unique<NodeConfig[]>(kConfigChunk));
+  if (configs_in_last_chunk_ == last_chunk_size_) {
+    last_chunk_size_ = last_chunk_size_ == 0 ? kFirstConfigChunk : 2 * last_chunk_size_;
+    config_chunks_.push_back(
+        std::make_unique<NodeConfig[]>(static_cast<std::size_t>(last_chunk_size_)));
     configs_in_last_chunk_ = 0;
   }
   return config_chunks_.back()[configs_in_last_chunk_++];
+}
+
+std::shared_ptr<const std::string> Tree::EmptyText() {
+  static const std::shared_ptr<const std::string> empty = std::make_shared<const std::string>();
+  return empty;
 }
 
 void Tree::RecordError(TickError error) {

@@ -30,6 +30,12 @@ bool IsEditorAttribute(std::string_view name) {
   return name == "_description" || name == "_uid" || name == "_fullpath";
 }
 
+// An attribute of <SubTree> that gives a port of its tree: anything but the SubTree's own
+// attributes (ID, name, scripts, editor data, _autoremap and other '_' names).
+bool IsSubTreePortAttribute(std::string_view name) {
+  return name != "ID" && name != "name" && !name.empty() && name.front() != '_';
+}
+
 std::vector<std::string> SpecialAttributeNames() {
   std::vector<std::string> names = {"name", "ID", "_description", "_autoremap"};
   for (std::string_view name : NodeConditions::kPreAttributes)
@@ -188,7 +194,7 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
                             const NodeManifest& manifest, NodeConfig& config,
                             const std::string& name) {
   const std::size_t port_count = manifest.ports.size();
-  config.ports.resize(port_count);
+  config.ports = tree_.arena_->MakeArray<PortBinding>(port_count);
   // Small fixed buffer (only the used part is cleared): no node type has more ports.
   constexpr std::size_t kMaxPorts = 32;
   const XmlAttribute* given[kMaxPorts];
@@ -239,7 +245,9 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
 void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attribute,
                            PortBinding& binding, NodeConfig& config) {
   const PortInfo& port = *binding.port;
-  binding.text = attribute ? std::string(attribute->value) : *port.default_text;
+  // The document goes with the load (decoded values included), the arena stays with the tree.
+  binding.text = attribute ? tree_.arena_->Concatenate({attribute->value})
+                           : std::string_view(*port.default_text);
   auto location = [&] {
     return attribute ? document.LocationOf(*attribute) : document.LocationOf(document.root());
   };
@@ -265,11 +273,11 @@ void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attr
   if (port.direction == PortDirection::kOutput) {
     Report(location(), "output port '" + port.name + "' of " + type_id +
                            " must name a blackboard key, like \"{" + port.name + "}\"; got \"" +
-                           binding.text + "\"");
+                           std::string(binding.text) + "\"");
     return;
   }
   if (port.type == nullptr) {
-    binding.literal = Value(binding.text);
+    binding.literal = Value(std::string(binding.text));
     return;
   }
   std::string error;
@@ -442,7 +450,8 @@ void TreeBuilder::BuildChildren(const XmlDocument& document, const XmlElement& e
   DecoratorNode* decorator = nullptr;
   if (parent != nullptr && parent->kind() == NodeKind::kControl) {
     control = static_cast<ControlNode*>(parent);
-    control->ReserveChildren(element.child_count);
+    control->ReserveChildren(
+        tree_.arena_->MakeArray<TreeNode*>(static_cast<std::size_t>(element.child_count)));
   } else if (parent != nullptr &&
              (parent->kind() == NodeKind::kDecorator || parent->kind() == NodeKind::kSubTree)) {
     decorator = static_cast<DecoratorNode*>(parent);
@@ -481,7 +490,8 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
                                              std::to_string(element.child_count) +
                                              "; its nodes live in BehaviorTree '" + tree_id + "'");
   }
-  const NodeManifest& manifest = *factory_.Find("SubTree");
+  if (subtree_manifest_ == nullptr) subtree_manifest_ = factory_.Find("SubTree");
+  const NodeManifest& manifest = *subtree_manifest_;
   std::string name;
   NodeConfig& config = NewConfig(document, element, manifest, scope, name);
   if (document.FindAttribute(element, "name") == nullptr) {
@@ -501,8 +511,9 @@ TreeNode* TreeBuilder::BuildSubTree(const XmlDocument& document, const XmlElemen
   const XmlElement* root = SingleRootOf(*definition);
   if (root == nullptr) return raw;
   subtree_stack_.push_back(tree_id);
-  TreeNode* child = BuildElement(*definition->document, *root,
-                                 Scope{child_blackboard, std::string(config.path) + "/"});
+  TreeNode* child =
+      BuildElement(*definition->document, *root,
+                   Scope{child_blackboard, tree_.arena_->Concatenate({config.path, "/"})});
   subtree_stack_.pop_back();
   if (child != nullptr) raw->SetChild(*child);
   return raw;
@@ -514,8 +525,6 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
   const auto model_entry = document_.models().find(tree_id);
   const NodeManifest* model =
       model_entry != document_.models().end() ? &model_entry->second : nullptr;
-  std::vector<std::string_view> given;
-  given.reserve(element.attribute_count);
   // Auto-remapping is switched on last: literals belong to the subtree's own scope, as in
   // BehaviorTree.CPP, whatever the order of the attributes.
   bool auto_remap = false;
@@ -547,7 +556,6 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
                  DidYouMean(std::string(key), names) + " (" + PortNames(*model) + ")");
       continue;
     }
-    given.emplace_back(key);
     if (IsBlackboardReference(attribute.value)) {
       const std::string_view parent_key = ReferencedKey(attribute.value, key);
       child.AddRemap(std::string(key), std::string(parent_key));
@@ -569,16 +577,17 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
       child.Resolve(key).SetValue(InferLiteral(attribute.value));
     }
   }
-  if (model != nullptr) AddModelDefaults(*model, given, child);
+  if (model != nullptr) AddModelDefaults(document, element, *model, child);
   child.EnableAutoRemap(auto_remap);
 }
 
-void TreeBuilder::AddModelDefaults(const NodeManifest& model,
-                                   const std::vector<std::string_view>& given, Blackboard& child) {
+void TreeBuilder::AddModelDefaults(const XmlDocument& document, const XmlElement& element,
+                                   const NodeManifest& model, Blackboard& child) {
   for (const PortInfo& port : model.ports) {
-    if (!port.default_text || std::find(given.begin(), given.end(), port.name) != given.end()) {
-      continue;
-    }
+    if (!port.default_text) continue;
+    // Looked up again rather than collected while remapping: no list to allocate per SubTree.
+    const XmlAttribute* given = document.FindAttribute(element, port.name);
+    if (given != nullptr && IsSubTreePortAttribute(port.name)) continue;
     if (IsBlackboardReference(*port.default_text)) {
       child.AddRemap(port.name, std::string(ReferencedKey(*port.default_text, port.name)));
     } else {

@@ -26,7 +26,8 @@ class TreeBuilder {
  private:
   struct Scope {
     std::shared_ptr<Blackboard> blackboard;
-    std::string prefix;
+    /// The instance path and '/', in the tree's arena ("" for the main tree).
+    std::string_view prefix;
   };
 
   void BuildTree(const TreeDefinition& main);
@@ -47,8 +48,8 @@ class TreeBuilder {
                          NodeConfig& config);
   void RemapSubTreePorts(const XmlDocument& document, const XmlElement& element,
                          const std::string& tree_id, const Scope& parent, Blackboard& child);
-  void AddModelDefaults(const NodeManifest& model, const std::vector<std::string_view>& given,
-                        Blackboard& child);
+  void AddModelDefaults(const XmlDocument& document, const XmlElement& element,
+                        const NodeManifest& model, Blackboard& child);
   bool CheckChildCount(const XmlDocument& document, const XmlElement& element,
                        const NodeManifest& manifest, std::string_view id);
   NodePtr Instantiate(const XmlDocument& document, const XmlElement& element,
@@ -64,6 +65,8 @@ class TreeBuilder {
   std::vector<std::string> subtree_stack_;
   std::vector<Diagnostic> diagnostics_;
   std::vector<std::pair<std::string_view, const NodeManifest*>> type_cache_;
+  /// Found once: every SubTree instance needs it.
+  const NodeManifest* subtree_manifest_ = nullptr;
   int next_uid_ = 1;
   static constexpr int kMaxDepth = 1000;
   int depth_ = 0;
