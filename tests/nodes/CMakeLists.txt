@@ -1,0 +1,11 @@
+# The mission library's tests: world model, range fusion, the leaves on a FakePlatform, and
+# the boundary that keeps nodes/ away from the simulator (it scans the sources, hence the
+# source directory).
+talon_add_test(NAME nodes_tests
+  SOURCES
+    leaves_test.cpp
+    platform_boundary_test.cpp
+    range_fusion_test.cpp
+    world_model_test.cpp
+  LIBS talon_nodes)
+target_compile_definitions(nodes_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,239 @@
+#include "nodes/world_model/world_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace talon::nodes {
+namespace {
+
+/// A confirmed estimate of a balloon at p_WT from track_id, at range_m, with one sigma of
+/// sigma_m (the larger of along and across the ray; no bearing error here).
+perception::BalloonEstimate At(const Eigen::Vector3d& p_WT, std::int64_t track_id,
+                               double range_m = 5.0, double sigma_m = 0.5, bool confirmed = true) {
+  perception::BalloonEstimate estimate;
+  estimate.track_id = track_id;
+  estimate.confirmed = confirmed;
+  estimate.p_WT = p_WT;
+  estimate.range_m = range_m;
+  estimate.range_sigma_m = sigma_m;
+  estimate.bearing_sigma_rad = 0.0;
+  estimate.box_px = cv::Rect2d(300.0, 200.0, 20.0, 30.0);
+  return estimate;
+}
+
+const Eigen::Vector3d kA(20.0, 10.0, 2.5);
+
+TEST(WorldModel, ConfirmedEstimateMakesABelief) {
+  WorldModel model;
+  model.Update({At(kA, 7, 6.0)}, 1.0);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  const BelievedBalloon& belief = model.balloons().front();
+  EXPECT_EQ(belief.id, 1);
+  EXPECT_EQ(belief.p_W, kA);
+  EXPECT_DOUBLE_EQ(belief.sigma_m, 0.5);
+  EXPECT_EQ(belief.track_id, 7);
+  EXPECT_TRUE(belief.in_view);
+  EXPECT_EQ(belief.sightings, 1);
+  EXPECT_EQ(belief.consecutive_frames, 1);
+  EXPECT_DOUBLE_EQ(belief.first_seen_s, 1.0);
+  EXPECT_DOUBLE_EQ(belief.last_seen_s, 1.0);
+  EXPECT_DOUBLE_EQ(belief.range_m, 6.0);
+  // The box (300, 200, 20, 30) has its centre at (310, 215).
+  EXPECT_EQ(belief.pixel_px, Eigen::Vector2d(310.0, 215.0));
+  EXPECT_DOUBLE_EQ(belief.box_width_px, 20.0);
+  EXPECT_EQ(model.RemainingCount(), 1);
+}
+
+TEST(WorldModel, BeliefSigmaHasTheSwayFloor) {
+  // An estimate better than the 0.15 m floor still makes a belief of 0.15 m.
+  WorldModel model;
+  model.Update({At(kA, 7, 5.0, 0.02)}, 0.0);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_DOUBLE_EQ(model.balloons().front().sigma_m, 0.15);
+}
+
+TEST(WorldModel, SameTrackFusesByInverseVariance) {
+  // Given a belief of sigma 0.5 at A, when the same track reports B with sigma 0.5, then the
+  // belief moves to the midpoint and its sigma falls to 0.5 / sqrt(2).
+  WorldModel model;
+  const Eigen::Vector3d kB = kA + Eigen::Vector3d(0.4, -0.2, 0.1);
+  model.Update({At(kA, 7)}, 0.0);
+  model.Update({At(kB, 7)}, 0.1);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  const BelievedBalloon& belief = model.balloons().front();
+  EXPECT_LT((belief.p_W - 0.5 * (kA + kB)).norm(), 1e-12);
+  EXPECT_NEAR(belief.sigma_m, 0.5 / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(belief.sightings, 2);
+  EXPECT_DOUBLE_EQ(belief.first_seen_s, 0.0);
+  EXPECT_DOUBLE_EQ(belief.last_seen_s, 0.1);
+}
+
+TEST(WorldModel, UnequalSigmasWeighByInverseVariance) {
+  // Belief sigma 0.5 (variance 0.25), estimate sigma 1.0 (variance 1): gain 0.25 / 1.25.
+  WorldModel model;
+  const Eigen::Vector3d kB = kA + Eigen::Vector3d(1.0, 0.0, 0.0);
+  model.Update({At(kA, 7, 5.0, 0.5)}, 0.0);
+  model.Update({At(kB, 7, 5.0, 1.0)}, 0.1);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_NEAR(model.balloons().front().p_W.x(), kA.x() + 0.2, 1e-12);
+  EXPECT_NEAR(model.balloons().front().sigma_m, std::sqrt(0.25 * 0.8), 1e-12);
+}
+
+TEST(WorldModel, UnconfirmedEstimateAloneMakesNothing) {
+  WorldModel model;
+  model.Update({At(kA, 7, 5.0, 0.5, /*confirmed=*/false)}, 0.0);
+  EXPECT_TRUE(model.balloons().empty());
+}
+
+TEST(WorldModel, UnconfirmedEstimateRefreshesItsOwnTrack) {
+  WorldModel model;
+  model.Update({At(kA, 7)}, 0.0);
+  model.Update({At(kA, 7, 4.0, 0.5, /*confirmed=*/false)}, 0.1);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_TRUE(model.balloons().front().in_view);
+  EXPECT_DOUBLE_EQ(model.balloons().front().range_m, 4.0);
+  EXPECT_EQ(model.balloons().front().consecutive_frames, 2);
+}
+
+TEST(WorldModel, FarEstimateIsIgnored) {
+  // max_range_m is 14 m by default: 14.5 m is ignored, 13.5 m is not.
+  WorldModel model;
+  model.Update({At(kA, 7, 14.5)}, 0.0);
+  EXPECT_TRUE(model.balloons().empty());
+  model.Update({At(kA, 7, 13.5)}, 0.1);
+  EXPECT_EQ(model.balloons().size(), 1u);
+}
+
+TEST(WorldModel, TrackThatJumpsInTheWorldIsReleasedAndMakesANewBelief) {
+  // Track 7 at A, then at A + 5 m: beyond gate_m + 3 sigma = 1.5 + 1.5 m. The first belief
+  // lets the track go and stays where it was; a second belief takes the track.
+  WorldModel model;
+  const Eigen::Vector3d kFar = kA + Eigen::Vector3d(5.0, 0.0, 0.0);
+  model.Update({At(kA, 7)}, 0.0);
+  model.Update({At(kFar, 7)}, 0.1);
+  ASSERT_EQ(model.balloons().size(), 2u);
+  const BelievedBalloon* first = model.Find(1);
+  const BelievedBalloon* second = model.Find(2);
+  ASSERT_NE(first, nullptr);
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(first->p_W, kA);
+  EXPECT_EQ(first->track_id, -1);
+  EXPECT_FALSE(first->in_view);
+  EXPECT_EQ(second->p_W, kFar);
+  EXPECT_EQ(second->track_id, 7);
+  EXPECT_TRUE(second->in_view);
+}
+
+TEST(WorldModel, TrackThatMovesWithinTheGateStaysFused) {
+  // The counterpart: 2.5 m is inside gate_m + 3 sigma = 3 m, so the belief keeps the track.
+  WorldModel model;
+  model.Update({At(kA, 7)}, 0.0);
+  model.Update({At(kA + Eigen::Vector3d(2.5, 0.0, 0.0), 7)}, 0.1);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_EQ(model.balloons().front().track_id, 7);
+}
+
+TEST(WorldModel, TwoBeliefsWithinMergeDistanceMergeKeepingTheOlderId) {
+  // Given belief 1 from track 1 at A, when track 1 sees A again and a second track sees a
+  // balloon 1 m away (under merge_distance_m = 1.2) in the same frame, then the second belief
+  // is merged into belief 1, weighted by sightings: (2 A + 1 B) / 3.
+  WorldModel model;
+  const Eigen::Vector3d kB = kA + Eigen::Vector3d(0.0, 1.0, 0.0);
+  model.Update({At(kA, 1)}, 0.0);
+  model.Update({At(kA, 1), At(kB, 2)}, 0.1);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  const BelievedBalloon& kept = model.balloons().front();
+  EXPECT_EQ(kept.id, 1);
+  EXPECT_DOUBLE_EQ(kept.first_seen_s, 0.0);
+  EXPECT_EQ(kept.sightings, 3);
+  EXPECT_LT((kept.p_W - (2.0 * kA + kB) / 3.0).norm(), 1e-12);
+  // The merged id still finds the belief that absorbed it, so a tree's target survives.
+  ASSERT_NE(model.Find(2), nullptr);
+  EXPECT_EQ(model.Find(2)->id, 1);
+  // A later balloon gets a fresh id: ids are never reused.
+  model.Update({At(kA + Eigen::Vector3d(8.0, 0.0, 0.0), 3)}, 0.2);
+  EXPECT_NE(model.Find(3), nullptr);
+}
+
+TEST(WorldModel, TwoBeliefsBeyondMergeDistanceStayApart) {
+  WorldModel model;
+  model.Update({At(kA, 1), At(kA + Eigen::Vector3d(0.0, 1.5, 0.0), 2)}, 0.0);
+  EXPECT_EQ(model.balloons().size(), 2u);
+}
+
+TEST(WorldModel, SightingNearAPoppedBeliefMakesNoNewOne) {
+  // Merging is shrunk to 0.3 m so only the popped gate (1 m) decides.
+  WorldModel::Params params;
+  params.merge_distance_m = 0.3;
+  WorldModel model(params);
+  model.Update({At(kA, 1)}, 0.0);
+  model.Find(1)->popped = true;
+  model.Update({At(kA + Eigen::Vector3d(0.8, 0.0, 0.0), 5)}, 0.1);
+  EXPECT_EQ(model.balloons().size(), 1u);
+  EXPECT_FALSE(model.Find(1)->in_view);
+  EXPECT_EQ(model.RemainingCount(), 0);
+  // Beyond the popped gate a sighting is a new balloon.
+  model.Update({At(kA + Eigen::Vector3d(2.0, 0.0, 0.0), 6)}, 0.2);
+  EXPECT_EQ(model.balloons().size(), 2u);
+  EXPECT_EQ(model.RemainingCount(), 1);
+}
+
+TEST(WorldModel, NearestInViewPicksTheNearestByRange) {
+  WorldModel model;
+  model.Update({At(kA, 1, 9.0), At(kA + Eigen::Vector3d(0.0, 5.0, 0.0), 2, 4.0)}, 0.0);
+  EXPECT_EQ(model.NearestInView(1, 6), 2);
+}
+
+TEST(WorldModel, NearestInViewHonoursMinConsecutive) {
+  WorldModel model;
+  model.Update({At(kA, 1)}, 0.0);
+  EXPECT_EQ(model.NearestInView(2, 6), std::nullopt);
+  model.Update({At(kA, 1)}, 0.1);
+  EXPECT_EQ(model.NearestInView(2, 6), 1);
+}
+
+TEST(WorldModel, NearestInViewHonoursMaxAttempts) {
+  WorldModel model;
+  model.Update({At(kA, 1)}, 0.0);
+  model.Find(1)->attempts = 3;
+  EXPECT_EQ(model.NearestInView(1, 3), std::nullopt);
+  EXPECT_EQ(model.NearestInView(1, 4), 1);
+}
+
+TEST(WorldModel, NearestInViewSkipsPoppedAndTakesTheNextNearest) {
+  WorldModel model;
+  model.Update({At(kA, 1, 4.0), At(kA + Eigen::Vector3d(0.0, 5.0, 0.0), 2, 9.0)}, 0.0);
+  model.Find(1)->popped = true;
+  EXPECT_EQ(model.NearestInView(1, 6), 2);
+  model.Find(2)->popped = true;
+  EXPECT_EQ(model.NearestInView(1, 6), std::nullopt);
+}
+
+TEST(WorldModel, ConsecutiveFramesResetOnAFrameThatMisses) {
+  WorldModel model;
+  model.Update({At(kA, 1)}, 0.0);
+  model.Update({At(kA, 1)}, 0.1);
+  EXPECT_EQ(model.Find(1)->consecutive_frames, 2);
+  model.Update({}, 0.2);
+  EXPECT_EQ(model.Find(1)->consecutive_frames, 0);
+  EXPECT_FALSE(model.Find(1)->in_view);
+  EXPECT_EQ(model.NearestInView(0, 6), std::nullopt);
+  model.Update({At(kA, 1)}, 0.3);
+  EXPECT_EQ(model.Find(1)->consecutive_frames, 1);
+  EXPECT_EQ(model.Find(1)->sightings, 3);
+}
+
+TEST(WorldModel, RejectsBadParams) {
+  WorldModel::Params params;
+  params.gate_m = 0.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+  params = {};
+  params.max_range_m = -1.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace talon::nodes
