@@ -1,0 +1,420 @@
+// The mission leaves, each against a FakePlatform under a MissionRuntime (closed loop: the
+// fake vehicle follows the command exactly) or against a MissionContext filled by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "fake_platform.hpp"
+#include "mission_test_support.hpp"
+
+namespace talon::nodes::test {
+namespace {
+
+using bt::NodeStatus;
+
+// ---------------------------------------------------------------- closed loop, runtime ----
+
+TEST(TakeOffLeaf, ClimbsAndSucceedsWithinTolerance) {
+  // Given the vehicle on the ground at home, when TakeOff to 4 m runs, then every command
+  // climbs (0 < vz <= climb speed) without drifting sideways, and it succeeds within 0.2 m.
+  MissionHarness mission(
+      "<TakeOff altitude_m=\"4\" climb_speed_mps=\"1\" tolerance_m=\"0.2\" timeout_s=\"30\"/>");
+  mission.platform().SetPose(Eigen::Vector3d(7.0, 20.0, 0.0));
+  EXPECT_EQ(mission.RunFor(20.0), NodeStatus::kSuccess);
+  EXPECT_NEAR(mission.platform().pose().p_WB.z(), 4.0, 0.2);
+  ASSERT_GT(mission.platform().commands().size(), 4u);
+  // The commands before the one sent on the finishing tick.
+  const auto& commands = mission.platform().commands();
+  for (std::size_t i = 0; i + 1 < commands.size(); ++i) {
+    EXPECT_GT(commands[i].v_WB.z(), 0.0) << "command " << i;
+    EXPECT_LE(commands[i].v_WB.z(), 1.0 + 1e-12) << "command " << i;
+    EXPECT_NEAR(commands[i].v_WB.head<2>().norm(), 0.0, 1e-12) << "command " << i;
+  }
+  EXPECT_DOUBLE_EQ(commands.front().v_WB.z(), 1.0);  // 4 m to go: saturated at climb speed
+}
+
+TEST(LandLeaf, DescendsAndSucceedsOnTheGround) {
+  MissionHarness mission("<Land descent_mps=\"0.6\" settle_s=\"1.0\" timeout_s=\"60\"/>");
+  mission.platform().SetPose(Eigen::Vector3d(7.0, 20.0, 2.0));
+  EXPECT_EQ(mission.RunFor(30.0), NodeStatus::kSuccess);
+  EXPECT_DOUBLE_EQ(mission.platform().pose().p_WB.z(), 0.0);
+  EXPECT_LT(mission.platform().commands().front().v_WB.z(), 0.0);
+  EXPECT_EQ(mission.runtime().counters().geofence_interventions, 0);
+}
+
+TEST(ReturnHomeLeaf, FliesTowardHomeAndSucceedsNearIt) {
+  // Given the vehicle at (30, 25, 4) facing +x and home at (7, 20, 0), the goal is
+  // (7, 20, 4): the first command points straight at it at the cruise speed (2 m/s; the
+  // braking limit sqrt(2 * 1 * 23.5) is higher), turning clockwise toward the heading
+  // (-167 degrees is the short way), and the leaf succeeds within 0.5 m of it.
+  MissionHarness mission("<ReturnHome altitude_m=\"4\" speed_mps=\"2\" tolerance_m=\"0.5\"/>");
+  mission.platform().SetPose(Eigen::Vector3d(30.0, 25.0, 4.0));
+  const Eigen::Vector3d p_W_goal(7.0, 20.0, 4.0);
+  const Eigen::Vector3d to_goal = p_W_goal - Eigen::Vector3d(30.0, 25.0, 4.0);
+  mission.runtime().Update();
+  ASSERT_EQ(mission.platform().commands().size(), 1u);
+  const control::VelocityCommand& first = mission.platform().commands().front();
+  EXPECT_NEAR(first.v_WB.normalized().dot(to_goal.normalized()), 1.0, 1e-9);
+  EXPECT_NEAR(first.v_WB.norm(), 2.0, 1e-9);
+  EXPECT_LT(first.yaw_rate_rad_s, 0.0);
+  EXPECT_EQ(mission.RunFor(60.0), NodeStatus::kSuccess);
+  EXPECT_LE((mission.platform().pose().p_WB - p_W_goal).norm(), 0.5);
+}
+
+TEST(MissionRuntimeWithFakePlatform, ProcessesEveryQueuedImage) {
+  MissionHarness mission("<TakeOff altitude_m=\"4\"/>");
+  mission.platform().QueueImage();
+  mission.platform().QueueImage();
+  mission.runtime().Update();
+  EXPECT_EQ(mission.runtime().counters().frames, 2);
+  EXPECT_EQ(mission.runtime().context().frame_count(), 2);
+  EXPECT_TRUE(mission.runtime().context().world_model().balloons().empty());  // blank images
+}
+
+// ------------------------------------------------------------- hand-filled context ----
+
+class LeafTest : public MissionContextTest {};
+
+TEST_F(LeafTest, TakeOffFailsAfterTheTimeout) {
+  SetPose(Eigen::Vector3d(7.0, 20.0, 0.0), 0.0, 0.0);
+  Load("<TakeOff altitude_m=\"4\" timeout_s=\"2\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.9), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(2.0), NodeStatus::kFailure);
+  EXPECT_FALSE(tree_->last_error().has_value());  // an outcome, not a fault
+}
+
+TEST_F(LeafTest, LandSucceedsAfterSettleStillBelowTouchdown) {
+  // tick  t     pose                 Land
+  //  1    0.0   z 0.5, still         RUNNING (still since 0.0), commands down at 0.3 m/s
+  //  2    0.5   z 0.5, still         RUNNING
+  //  3    0.99  z 0.5, still         RUNNING
+  //  4    1.0   z 0.5, still         SUCCESS (settle_s = 1 elapsed)
+  SetPose(Eigen::Vector3d(7.0, 20.0, 0.5), 0.0, 0.0);
+  Load("<Land descent_mps=\"0.6\" touchdown_height_m=\"1.5\" settle_s=\"1.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  // Descent slows near the ground: -min(0.6, max(0.5 * 0.5, 0.3)).
+  EXPECT_DOUBLE_EQ(context().TakeCommand().v_WB.z(), -0.3);
+  EXPECT_EQ(Tick(0.5), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(0.99), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kSuccess);
+}
+
+TEST_F(LeafTest, LandRestartsTheSettleTimerWhenTheVehicleMoves) {
+  SetPose(Eigen::Vector3d(7.0, 20.0, 0.5), 0.0, 0.0);
+  Load("<Land settle_s=\"1.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  SetPose(Eigen::Vector3d(7.0, 20.0, 0.5), 0.0, 0.5, Eigen::Vector3d(0.0, 0.0, -0.3));
+  EXPECT_EQ(Tick(0.5), NodeStatus::kRunning);
+  SetPose(Eigen::Vector3d(7.0, 20.0, 0.4), 0.0, 0.6);
+  EXPECT_EQ(Tick(0.6), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.5), NodeStatus::kRunning);  // 1.0 s since 0.0, but only 0.9 s still
+  EXPECT_EQ(Tick(1.6), NodeStatus::kSuccess);
+}
+
+TEST_F(LeafTest, LandDoesNotSucceedHoveringAboveTouchdownHeight) {
+  SetPose(Eigen::Vector3d(7.0, 20.0, 3.0), 0.0, 0.0);
+  Load("<Land touchdown_height_m=\"1.5\" settle_s=\"1.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(5.0), NodeStatus::kRunning);
+}
+
+TEST_F(LeafTest, SelectTargetWritesTheNearestInViewAndFailsWithNone) {
+  // Two balloons ahead: the first seen at about 9 m, the second at about 5.1 m.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1), Seen(Eigen::Vector3d(15.0, 19.0, 3.0), 2)});
+  ASSERT_EQ(context().world_model().balloons().size(), 2u);
+  ASSERT_GT(Belief(1).range_m, Belief(2).range_m);
+  Load("<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"6\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 2);
+  EXPECT_EQ(context().current_target(), 2);
+  // Nothing in view in the next frame: FAILURE, and the board keeps the old value.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.1);
+  Frame({});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+  EXPECT_FALSE(tree_->last_error().has_value());
+}
+
+TEST_F(LeafTest, SelectTargetSkipsABalloonApproachedTooOften) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1), Seen(Eigen::Vector3d(15.0, 19.0, 3.0), 2)});
+  context().world_model().Find(2)->attempts = 2;
+  Load("<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"2\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 1);
+}
+
+TEST_F(LeafTest, MarkPoppedMarksTheTarget) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1), Seen(Eigen::Vector3d(15.0, 24.0, 3.0), 2)});
+  context().SetCurrentTarget(1);
+  Load("<MarkPopped target=\"1\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_TRUE(Belief(1).popped);
+  EXPECT_FALSE(Belief(2).popped);
+  EXPECT_EQ(context().current_target(), std::nullopt);
+  EXPECT_EQ(context().world_model().RemainingCount(), 1);
+}
+
+TEST_F(LeafTest, MarkPoppedOfAnUnknownIdIsAFaultNamingIt) {
+  Load("<MarkPopped target=\"9\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_NE(tree_->last_error()->message.find("no balloon with id 9"), std::string::npos)
+      << tree_->last_error()->message;
+}
+
+TEST_F(LeafTest, BalloonsRemainingFlipsWhenTheExpectedNumberIsPopped) {
+  MissionSetup setup;
+  setup.balloons_expected = 2;
+  UseSetup(setup);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(15.0, 16.0, 3.0), 1), Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 2),
+         Seen(Eigen::Vector3d(15.0, 24.0, 3.0), 3)});
+  ASSERT_EQ(context().world_model().balloons().size(), 3u);
+  Load("<BalloonsRemaining/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  context().world_model().Find(1)->popped = true;
+  EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
+  context().world_model().Find(3)->popped = true;
+  EXPECT_EQ(Tick(0.2), NodeStatus::kFailure);
+}
+
+TEST_F(LeafTest, TimeRemainingComparesWithTheTimeLimit) {
+  MissionSetup setup;
+  setup.time_limit_s = 100.0;
+  UseSetup(setup);
+  Load("<TimeRemaining min_remaining_s=\"30\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_EQ(Tick(69.9), NodeStatus::kSuccess);
+  EXPECT_EQ(Tick(70.0), NodeStatus::kSuccess);  // exactly 30 s left
+  EXPECT_EQ(Tick(70.1), NodeStatus::kFailure);
+}
+
+TEST_F(LeafTest, GeofenceOkIsFailureOutsideTheFence) {
+  // The fence is the 100 x 40 m arena less 1.5 m, from -1 m to 18 m (2 m under the nets).
+  Load("<GeofenceOK/>");
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  SetPose(Eigen::Vector3d(1.0, 20.0, 3.0), 0.0, 0.1);
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+  SetPose(Eigen::Vector3d(10.0, 39.0, 3.0), 0.0, 0.2);
+  EXPECT_EQ(Tick(0.2), NodeStatus::kFailure);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 18.5), 0.0, 0.3);
+  EXPECT_EQ(Tick(0.3), NodeStatus::kFailure);
+  SetPose(Eigen::Vector3d(2.0, 20.0, 17.5), 0.0, 0.4);
+  EXPECT_EQ(Tick(0.4), NodeStatus::kSuccess);
+}
+
+TEST_F(LeafTest, AlignToTargetTurnsClockwiseToATargetRightOfCentre) {
+  // A balloon 6 m ahead and 1 m to the right: its pixel is fx / 6 right of centre, a bearing
+  // error of -atan(1 / 6) (clockwise), so the yaw rate is 1.5 * that (YawController's gain,
+  // under its 1 rad/s limit) and the vehicle holds still.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  const Eigen::Vector3d p_WT(16.0, 19.0, 3.0);
+  Frame({Seen(p_WT, 1)});
+  ASSERT_GT(Belief(1).pixel_px.x(), context().camera().intrinsics().cx_px);
+  Load("<AlignToTarget target=\"1\" tolerance_deg=\"5\" timeout_s=\"10\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  const control::VelocityCommand command = context().TakeCommand();
+  EXPECT_LT(command.yaw_rate_rad_s, 0.0);
+  EXPECT_NEAR(command.yaw_rate_rad_s, -1.5 * std::atan(1.0 / 6.0), 1e-9);
+  EXPECT_EQ(command.v_WB, Eigen::Vector3d::Zero());
+  EXPECT_EQ(context().current_target(), 1);
+  // Turned to face it, the pixel is at the centre: SUCCESS.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), std::atan2(-1.0, 6.0), 0.1);
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
+}
+
+TEST_F(LeafTest, AlignToTargetTurnsCounterClockwiseToATargetLeftOfCentre) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(16.0, 21.0, 3.0), 1)});
+  Load("<AlignToTarget target=\"1\" tolerance_deg=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_NEAR(context().TakeCommand().yaw_rate_rad_s, 1.5 * std::atan(1.0 / 6.0), 1e-9);
+}
+
+TEST_F(LeafTest, AlignToTargetSucceedsInsideTheTolerance) {
+  // Bearing atan(0.4 / 8) = 2.9 degrees, under 5: SUCCESS at once.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 19.6, 3.0), 1)});
+  Load("<AlignToTarget target=\"1\" tolerance_deg=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+}
+
+TEST_F(LeafTest, AlignToTargetKeepsTurningOutsideTheTolerance) {
+  // Bearing atan(0.8 / 8) = 5.7 degrees, over 5: RUNNING.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.8, 3.0), 1)});
+  Load("<AlignToTarget target=\"1\" tolerance_deg=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_GT(context().TakeCommand().yaw_rate_rad_s, 0.0);
+}
+
+TEST_F(LeafTest, AlignToTargetFailsAfterTheTimeoutWithTheTargetOutOfView) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(16.0, 20.0, 3.0), 1)});
+  Frame({});
+  Load("<AlignToTarget target=\"1\" timeout_s=\"2\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(2.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "the target is not in view");
+}
+
+TEST_F(LeafTest, ApproachCountsAnAttemptAndFailsWhenLostFar) {
+  // tick  t    frame                       Approach
+  //  1    0.0  balloon 8 m ahead           RUNNING: attempt 1 recorded, flies at 2 m/s
+  //  2    0.1  nothing                     RUNNING: lost 0.1 s < 0.3 s, keeps the command
+  //  3    0.3  nothing                     FAILURE: lost 0.3 s at 8 m > close_range_m 3
+  //  4    0.4  balloon again               RUNNING: attempt 2
+  // The spike (at the body origin here) is aimed aim_above_m = 0.2 m over the centre: the
+  // ray to (8, 0, 0.2) in the body.
+  const Eigen::Vector3d p_WT(18.0, 20.0, 3.0);
+  const std::string approach =
+      "<ApproachWhileInFrame target=\"1\" speed_mps=\"2\" close_range_m=\"3\" "
+      "pass_range_m=\"1.5\" aim_above_m=\"0.2\" lost_timeout_s=\"0.3\" timeout_s=\"25\"/>";
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(approach);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Belief(1).attempts, 1);
+  ASSERT_EQ(context().approaches().size(), 1u);
+  EXPECT_EQ(context().approaches()[0].target_id, 1);
+  EXPECT_EQ(context().approaches()[0].p_W_target, Belief(1).p_W);
+  EXPECT_EQ(context().current_target(), 1);
+  EXPECT_TRUE(context().approaching());
+  const control::VelocityCommand first = context().TakeCommand();
+  EXPECT_NEAR(first.v_WB.normalized().dot(Eigen::Vector3d(8.0, 0.0, 0.2).normalized()), 1.0, 1e-9);
+  EXPECT_NEAR(first.v_WB.norm(), 2.0, 1e-9);
+
+  SetPose(Eigen::Vector3d(10.2, 20.0, 3.0), 0.0, 0.1);
+  Frame({});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kRunning);
+  EXPECT_EQ(context().TakeCommand().v_WB, first.v_WB);
+  SetPose(Eigen::Vector3d(10.6, 20.0, 3.0), 0.0, 0.3);
+  EXPECT_EQ(Tick(0.3), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "lost the target at 8.0 m");
+  EXPECT_FALSE(tree_->last_error().has_value());
+
+  SetPose(Eigen::Vector3d(10.6, 20.0, 3.0), 0.0, 0.4);
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(0.4), NodeStatus::kRunning);
+  EXPECT_EQ(Belief(1).attempts, 2);
+  EXPECT_EQ(context().approaches().size(), 2u);
+}
+
+TEST_F(LeafTest, ApproachSucceedsWhenLostWithinCloseRangeAndBacksOff) {
+  // Lost at 2.5 m (inside close_range_m 3, outside pass_range_m 1.5): SUCCESS on the first
+  // frame without it, not waiting for lost_timeout_s, and the last command climbs at 1 m/s
+  // and backs off at 0.5 m/s against the way the vehicle was moving (+x).
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(12.5, 20.0, 3.0), 1)});
+  Load(
+      "<ApproachWhileInFrame target=\"1\" close_range_m=\"3\" pass_range_m=\"1.5\" "
+      "lost_timeout_s=\"0.3\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_GT(context().TakeCommand().v_WB.x(), 0.0);
+  SetPose(Eigen::Vector3d(10.1, 20.0, 3.0), 0.0, 0.1, Eigen::Vector3d(1.0, 0.0, 0.0));
+  Frame({});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
+  const control::VelocityCommand retreat = context().TakeCommand();
+  EXPECT_LT((retreat.v_WB - Eigen::Vector3d(-0.5, 0.0, 1.0)).norm(), 1e-12);
+  EXPECT_EQ(Belief(1).attempts, 1);
+}
+
+TEST_F(LeafTest, ApproachSucceedsAtPassRange) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(11.2, 20.0, 3.0), 1)});
+  Load("<ApproachWhileInFrame target=\"1\" pass_range_m=\"1.5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_EQ(Belief(1).attempts, 1);
+}
+
+TEST_F(LeafTest, ApproachFailsAtOnceWithTheTargetOutOfView) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(16.0, 20.0, 3.0), 1)});
+  Frame({});
+  Load("<ApproachWhileInFrame target=\"1\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(Belief(1).attempts, 0);
+  EXPECT_TRUE(context().approaches().empty());
+}
+
+class ConfirmPoppedTest : public LeafTest {
+ protected:
+  // The balloon was at (16, 20, 3), 6 m ahead of the vehicle.
+  const Eigen::Vector3d p_WT_{16.0, 20.0, 3.0};
+  void SetUp() override {
+    SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+    Frame({Seen(p_WT_, 1)});
+    Load("<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\" timeout_s=\"8\"/>");
+  }
+  /// A frame at t facing yaw_rad, with the balloon in it or not, then a tick.
+  NodeStatus FrameAndTick(double t, bool balloon_there, double yaw_rad = 0.0) {
+    SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), yaw_rad, t);
+    if (balloon_there) {
+      Frame({Seen(p_WT_, 1)});
+    } else {
+      Frame({});
+    }
+    return Tick(t);
+  }
+};
+
+TEST_F(ConfirmPoppedTest, SucceedsWhenTheSpotIsInViewWithNoBalloonForFrames) {
+  // tick  t    frame           looked  seen  ConfirmPopped
+  //  0    0.0  (none new)      0       0     RUNNING
+  //  1-4  0.k  empty           k       0     RUNNING
+  //  5    0.5  empty           5       0     SUCCESS
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  for (int k = 1; k <= 4; ++k) {
+    EXPECT_EQ(FrameAndTick(0.1 * k, false), NodeStatus::kRunning) << "frame " << k;
+  }
+  EXPECT_EQ(FrameAndTick(0.5, false), NodeStatus::kSuccess);
+}
+
+TEST_F(ConfirmPoppedTest, FailsWhenSeenInMoreThanMaxSeenFrames) {
+  // Seen in frames 1, 2 (at most 2 allowed), then 3: FAILURE on the third.
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.1, true), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.2, true), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.3, true), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "a balloon is still there (seen in 3 of 3 frames)");
+}
+
+TEST_F(ConfirmPoppedTest, TwoSightingsOfFiveStillConfirm) {
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.1, true), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.2, false), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.3, true), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.4, false), NodeStatus::kRunning);
+  EXPECT_EQ(FrameAndTick(0.5, false), NodeStatus::kSuccess);
+}
+
+TEST_F(ConfirmPoppedTest, FramesWithTheSpotOutOfViewDoNotCount) {
+  // Facing away (yaw pi), the spot is behind the camera: no frame counts, and it turns
+  // toward the spot until the timeout.
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  for (int k = 1; k <= 6; ++k) {
+    EXPECT_EQ(FrameAndTick(0.1 * k, false, std::numbers::pi), NodeStatus::kRunning);
+  }
+  EXPECT_NE(context().TakeCommand().yaw_rate_rad_s, 0.0);
+  EXPECT_EQ(Tick(8.0), NodeStatus::kFailure);
+}
+
+TEST_F(LeafTest, LeafWithoutAMissionFailsSayingItNeedsOne) {
+  for (const char* body : {"<TakeOff/>", "<GeofenceOK/>", "<SelectTarget target=\"{t}\"/>"}) {
+    Load(body, /*provide_context=*/false);
+    EXPECT_EQ(Tick(0.0), NodeStatus::kFailure) << body;
+    ASSERT_TRUE(tree_->last_error().has_value()) << body;
+    EXPECT_NE(tree_->last_error()->message.find("needs a mission"), std::string::npos)
+        << tree_->last_error()->message;
+  }
+}
+
+}  // namespace
+}  // namespace talon::nodes::test
