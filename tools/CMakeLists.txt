@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 # The mission wiring: SimPlatform, the run loop, scoring, the node catalogue. A library so
 # that the scenario tests fly missions exactly as `talon run` does.
 add_library(talon_mission_tools
+  mission/expectation_check.cpp
   mission/mission_run.cpp
   mission/mission_scorer.cpp
   mission/mission_setup_from_scenario.cpp
