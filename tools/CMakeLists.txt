@@ -28,6 +28,7 @@ add_executable(talon
   talon/plan_verb.cpp
   talon/detect_verb.cpp
   talon/snapshot_verb.cpp
+  talon/test_verb.cpp
   talon/trace_verb.cpp
   talon/view_verb.cpp)
 target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11

@@ -11,6 +11,7 @@
 #include "plan_verb.hpp"
 #include "run_verb.hpp"
 #include "snapshot_verb.hpp"
+#include "test_verb.hpp"
 #include "trace_verb.hpp"
 #include "verb_failed.hpp"
 #include "view_verb.hpp"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   talon::tools::AddPlanVerb(app);
   talon::tools::AddRunVerb(app);
   talon::tools::AddSnapshotVerb(app);
+  talon::tools::AddTestVerb(app);
   talon::tools::AddTraceVerb(app);
   talon::tools::AddViewVerb(app);
   try {
