@@ -13,3 +13,11 @@ target_compile_definitions(viewer_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TALON_VIEWER_FIXTURES="${PROJECT_SOURCE_DIR}/tests/viewer/fixtures")
 add_dependencies(viewer_tests talon)
+
+# `talon test` on the short fixture scenarios under data/test_verb/.
+talon_add_test(NAME test_verb_tests SOURCES test_verb_test.cpp)
+target_compile_definitions(test_verb_tests PRIVATE
+  TALON_EXECUTABLE="$<TARGET_FILE:talon>"
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
+add_dependencies(test_verb_tests talon)
