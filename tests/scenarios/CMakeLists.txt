@@ -1,0 +1,10 @@
+# One CTest test per scenario here: `talon test` flies the default tree on it and checks its
+# <expect> elements. From the source dir, where the default trees/mbzirc_single.xml resolves.
+file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.xml)
+foreach(scenario_file ${scenario_files})
+  get_filename_component(scenario ${scenario_file} NAME_WE)
+  add_test(NAME Scenario.${scenario}
+           COMMAND talon test tests/scenarios/${scenario}.xml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Scenario.${scenario} PROPERTIES TIMEOUT 300 LABELS scenario)
+endforeach()
