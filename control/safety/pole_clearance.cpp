@@ -9,7 +9,8 @@ namespace talon::control {
 
 PoleClearance::PoleClearance(const Params& params) : params_(params) {
   TALON_CONTROL_REQUIRE(params.clearance_m > 0.0 && params.overfly_margin_m >= 0.0 &&
-                            params.lookahead_s > 0.0 && params.escape_speed_m_s > 0.0,
+                            params.lookahead_s > 0.0 && params.escape_speed_m_s > 0.0 &&
+                            params.climb_speed_m_s > 0.0,
                         "pole clearance parameters must be positive");
 }
 
@@ -45,6 +46,11 @@ PoleClearance::Result PoleClearance::Filter(const UavState& state, const Velocit
     if (distance_m < params_.clearance_m) v -= params_.escape_speed_m_s * toward;
     result.command.v_WB.head<2>() = v;
     result.acted = true;
+  }
+  const double asked_m_s = command.v_WB.head<2>().norm();
+  if (result.acted && asked_m_s > 0.3 &&
+      result.command.v_WB.head<2>().dot(command.v_WB.head<2>()) < 0.5 * asked_m_s * asked_m_s) {
+    result.command.v_WB.z() = std::max(result.command.v_WB.z(), params_.climb_speed_m_s);
   }
   return result;
 }

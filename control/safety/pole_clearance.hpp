@@ -19,7 +19,9 @@ struct PoleObstacle {
 /// vehicle, continuing at the commanded velocity for lookahead_s, would come closer than
 /// clearance_m, the part of the command toward the pole is removed (the command slides round
 /// it) and, head on, a sideways step is added so it does not stall. Inside the clearance the
-/// command also pushes straight out at escape_speed_m_s.
+/// command also pushes straight out at escape_speed_m_s. Poles close together can cancel the
+/// whole command (a dead end between them); when the filter takes away most of it, the
+/// command climbs at climb_speed_m_s, since above the poles' tops no pole counts.
 class PoleClearance {
  public:
   struct Params {
@@ -27,6 +29,7 @@ class PoleClearance {
     double overfly_margin_m = 0.8;
     double lookahead_s = 1.5;
     double escape_speed_m_s = 0.5;
+    double climb_speed_m_s = 0.8;
   };
   struct Result {
     VelocityCommand command;

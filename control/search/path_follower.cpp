@@ -10,6 +10,10 @@
 namespace talon::control {
 namespace {
 
+// Holding the path's height: gain and rate limit of the proportional term.
+constexpr double kHeightGain_1_s = 0.8;
+constexpr double kMaxHeightRate_m_s = 1.0;
+
 // Below this horizontal speed the heading of the command is noise; hold the last one.
 constexpr double kMinSpeedForHeading_m_s = 0.1;
 // A part of a segment shorter than this is as good as flown.
@@ -188,9 +192,14 @@ PathFollower::Output PathFollower::Step(const UavState& state, double dt_s) {
   const double speed =
       std::min(params_.speed_max_m_s,
                std::sqrt(v_exit * v_exit + 2.0 * params_.accel_max_m_s2 * distance_m));
-  const Eigen::Vector3d v_desired = distance_m > 1e-9
-                                        ? Eigen::Vector3d(to_target * (speed / distance_m))
-                                        : Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_desired = distance_m > 1e-9
+                                  ? Eigen::Vector3d(to_target * (speed / distance_m))
+                                  : Eigen::Vector3d::Zero();
+  // Heading for a point far along a lane, the line of sight barely climbs: hold the path's
+  // height with its own proportional term instead, or a lost metre of height (a gust, a
+  // climb over an obstacle) would take the whole lane to win back.
+  v_desired.z() = std::clamp(kHeightGain_1_s * to_target.z(), -kMaxHeightRate_m_s,
+                             kMaxHeightRate_m_s);
   Eigen::Vector3d change = v_desired - v_WB_previous_;
   const double change_max = params_.accel_max_m_s2 * dt_s;
   if (change.norm() > change_max) change *= change_max / change.norm();

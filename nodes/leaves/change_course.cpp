@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "bt/core/port_info.hpp"
 #include "control/frames/attitude.hpp"
@@ -15,7 +16,10 @@ bt::PortList ChangeCourse::Ports() {
   return {bt::InputPort<int>("target", "the balloon to fly toward"),
           bt::InputPort<double>("range_m", "8.0", "succeed once it is in view within this range"),
           bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
-          bt::InputPort<double>("timeout_s", "30", "fail if it is not in view in range by then")};
+          bt::InputPort<double>("timeout_s", "30", "fail if it is not in view in range by then"),
+          bt::InputPort<bool>("from_downwind", "true",
+                              "come at it from downwind when the wind is known, so that its pole, "
+                              "freed by the pop, springs away from the vehicle")};
 }
 
 ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
@@ -23,7 +27,8 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
       target_(config, "target"),
       range_m_(config, "range_m"),
       speed_mps_(config, "speed_mps"),
-      timeout_s_(config, "timeout_s") {}
+      timeout_s_(config, "timeout_s"),
+      from_downwind_(config, "from_downwind") {}
 
 bt::NodeStatus ChangeCourse::OnStart() {
   give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
@@ -39,20 +44,40 @@ bt::NodeStatus ChangeCourse::OnRunning() {
     return bt::NodeStatus::kFailure;
   }
   const double range_m = RequirePositive(range_m_.Get(), "range_m");
-  if (target.in_view && target.range_m <= range_m) return bt::NodeStatus::kSuccess;
+  const control::UavState state = mission.state();
+  const Eigen::Vector3d to_target = target.p_W - state.p_WB;
+  const Eigen::Vector2d from_target_xy = -to_target.head<2>();
+  const double horizontal_m = from_target_xy.norm();
+  double standoff_m = std::min(0.7 * range_m, horizontal_m);
+  // Where to stand: downwind of the balloon when the wind is known, else on the line to it.
+  Eigen::Vector2d side_W = horizontal_m > 1e-6 ? Eigen::Vector2d(from_target_xy / horizontal_m)
+                                               : Eigen::Vector2d::UnitX();
+  bool on_the_right_side = true;
+  const auto downwind_W = mission.downwind_W();
+  // Downwind is no use when the spot lies by the nets: the fence would stop the vehicle short.
+  const bool downwind_spot_inside =
+      downwind_W && mission.geofence().params().area.SignedDistance_m(
+                        target.p_W.head<2>() + *downwind_W * 0.7 * range_m) >= 1.0;
+  if (downwind_W && from_downwind_.Get() && downwind_spot_inside) {
+    side_W = *downwind_W;
+    standoff_m = 0.7 * range_m;
+    // Within 45 degrees of straight downwind is good enough to approach from.
+    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(*downwind_W) >=
+                                                   std::cos(std::numbers::pi / 4.0) * horizontal_m;
+    if (!on_the_right_side) {
+      const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
+      on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;
+    }
+  }
+  if (target.in_view && target.range_m <= range_m && on_the_right_side) {
+    return bt::NodeStatus::kSuccess;
+  }
   if (now_s() >= give_up_s_) {
     SetFailureReason("the target was not in view within range by the timeout");
     return bt::NodeStatus::kFailure;
   }
-  const control::UavState state = mission.state();
-  const Eigen::Vector3d to_target = target.p_W - state.p_WB;
-  const Eigen::Vector2d to_target_xy = to_target.head<2>();
-  const double horizontal_m = to_target_xy.norm();
   Eigen::Vector3d p_W_goal = target.p_W;
-  if (horizontal_m > 1e-6) {
-    const double standoff_m = std::min(0.7 * range_m, horizontal_m);
-    p_W_goal.head<2>() -= to_target_xy * (standoff_m / horizontal_m);
-  }
+  p_W_goal.head<2>() += side_W * standoff_m;
   p_W_goal.z() = std::clamp(target.p_W.z(), 1.0, mission.geofence().params().z_max_m);
   control::VelocityCommand command;
   command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal,

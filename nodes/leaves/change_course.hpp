@@ -6,9 +6,10 @@
 namespace talon::nodes {
 
 /// Turns off the search toward the target's estimated position: flies to a point range_m *
-/// 0.7 short of it, at its height, facing it. SUCCESS as soon as the target is in view within
-/// range_m (at once if it already is); FAILURE when the target is believed popped, or when it
-/// is not in view by timeout_s.
+/// 0.7 from it, at its height, facing it; the point lies downwind of the balloon when the
+/// vehicle's hover tilt tells the wind (from_downwind), else on the line to it. SUCCESS once
+/// the target is in view within range_m from that side (at once if it already is); FAILURE
+/// when the target is believed popped, or not so by timeout_s.
 class ChangeCourse : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =
@@ -25,6 +26,7 @@ class ChangeCourse : public bt::StatefulActionNode {
   bt::Input<double> range_m_;
   bt::Input<double> speed_mps_;
   bt::Input<double> timeout_s_;
+  bt::Input<bool> from_downwind_;
   double give_up_s_ = 0.0;
 };
 

@@ -18,7 +18,9 @@ struct MissionParams {
   perception::BalloonPipelineParams perception;
   WorldModel::Params world_model;
   double fence_decel_m_s2 = 1.0;
-  double fence_reaction_s = 0.15;
+  /// The autopilot's velocity loop takes about half a second to follow a new command; the
+  /// fence must brake that much earlier than an instant vehicle would.
+  double fence_reaction_s = 0.6;
   /// A depth reading belongs to a balloon whose box holds its pixel within this many seconds.
   double range_pairing_s = 0.05;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.

@@ -28,7 +28,8 @@ VelocityCommand Velocity(double vx, double vy, double vz = 0.0, double yaw_rate 
 TEST(PoleClearance, HeadOnCommandLosesItsTowardPartAndStepsSideways) {
   // Given a pole 3 m ahead and a command of 2 m/s straight at it (reaching it within the
   // look-ahead), then the toward part is removed and a 0.5 m/s step to the left is added
-  // (exactly head on it steps left); vertical speed and yaw rate pass through.
+  // (exactly head on it steps left). Nothing of the command's way forward is left, so it
+  // climbs at climb_speed_m_s to go over the pole; the yaw rate passes through.
   const PoleClearance filter(PoleClearance::Params{});
   const std::vector<PoleObstacle> poles{{Eigen::Vector2d(3.0, 0.0), kPoleTop_m}};
   const PoleClearance::Result result =
@@ -36,8 +37,21 @@ TEST(PoleClearance, HeadOnCommandLosesItsTowardPartAndStepsSideways) {
   EXPECT_TRUE(result.acted);
   EXPECT_NEAR(result.command.v_WB.x(), 0.0, 1e-12);
   EXPECT_NEAR(result.command.v_WB.y(), 0.5, 1e-12);
-  EXPECT_DOUBLE_EQ(result.command.v_WB.z(), 0.3);
+  EXPECT_DOUBLE_EQ(result.command.v_WB.z(), PoleClearance::Params{}.climb_speed_m_s);
   EXPECT_DOUBLE_EQ(result.command.yaw_rate_rad_s, 0.1);
+}
+
+TEST(PoleClearance, APairOfPolesBlockingTheWayMakesItClimbOverThem) {
+  // Two poles 2.8 m apart, 2 m ahead either side of the track: a gap narrower than twice
+  // the clearance. Their toward parts cancel the command's way forward, so it climbs.
+  const PoleClearance filter(PoleClearance::Params{});
+  const std::vector<PoleObstacle> poles{{Eigen::Vector2d(2.0, 1.4), kPoleTop_m},
+                                        {Eigen::Vector2d(2.0, -1.4), kPoleTop_m}};
+  const PoleClearance::Result result =
+      filter.Filter(At({0.0, 0.0, 2.0}), Velocity(2.0, 0.0, 0.0, 0.0), poles);
+  EXPECT_TRUE(result.acted);
+  EXPECT_LT(result.command.v_WB.x(), 1.0);
+  EXPECT_DOUBLE_EQ(result.command.v_WB.z(), PoleClearance::Params{}.climb_speed_m_s);
 }
 
 TEST(PoleClearance, HeadOnStepGoesToTheSideTheCommandLeansTo) {

@@ -7,5 +7,6 @@ talon_add_test(NAME nodes_tests
     platform_boundary_test.cpp
     range_fusion_test.cpp
     world_model_test.cpp
+    hover_wind_estimate_test.cpp
   LIBS talon_nodes)
 target_compile_definitions(nodes_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
