@@ -10,7 +10,7 @@ namespace talon::sim {
 /// run's summary. Absent attributes assert nothing.
 struct ExpectationSpec {
   int line = 0;                       ///< Where it was written, for messages.
-  std::optional<std::string> result;  ///< success, timeout, crash or tree_failure.
+  std::optional<std::string> result;  ///< success, timeout, crash, tree_failure, incomplete.
   std::optional<int> balloons_popped_min;
   std::optional<double> all_popped_by_s;
   std::optional<int> max_attempts;

@@ -133,8 +133,8 @@ void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& 
   expect.line = element.GetLineNum();
   const auto given = [&](const char* name) { return element.Attribute(name) != nullptr; };
   if (given("result")) {
-    expect.result =
-        xml.Choice(element, "result", "success", {"success", "timeout", "crash", "tree_failure"});
+    expect.result = xml.Choice(element, "result", "success",
+                               {"success", "timeout", "crash", "tree_failure", "incomplete"});
   }
   const auto count = [&](const char* name, std::optional<int>& out) {
     if (given(name)) out = xml.Integer(element, name, 0, 0, 1000000);

@@ -76,6 +76,12 @@ nlohmann::json WorldRecord(const sim::World& world,
                       std::round(command.v_WB.y() * 100.0) / 100.0,
                       std::round(command.v_WB.z() * 100.0) / 100.0,
                       std::round(command.yaw_rate_rad_s * 1000.0) / 1000.0};
+    uavs[k]["tilt"] = {std::round(mission.wind().mean_tilt_W().x() * 1000.0) / 1000.0,
+                       std::round(mission.wind().mean_tilt_W().y() * 1000.0) / 1000.0};
+    if (const auto downwind_W = mission.downwind_W()) {
+      uavs[k]["downwind"] = {std::round(downwind_W->x() * 100.0) / 100.0,
+                             std::round(downwind_W->y() * 100.0) / 100.0};
+    }
     if (!runtimes[k]->last_fence_reason().empty()) {
       uavs[k]["fence"] = runtimes[k]->last_fence_reason();
     }
