@@ -38,6 +38,8 @@ const std::string& TreeNode::registration_id() const {
 NodeStatus TreeNode::ExecuteTick() {
   if (context_->records_ticked()) context_->MarkTicked(config_->uid);
   NodeStatus result = NodeStatus::kIdle;
+  // A reason belongs to the tick that gave it: a later failure must not inherit it.
+  failure_reason_.clear();
   try {
     result = conditions_ == nullptr ? Tick() : TickWithConditions();
     if (result == NodeStatus::kIdle) {
