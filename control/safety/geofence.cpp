@@ -147,7 +147,9 @@ Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& 
   if (!result.reason.empty()) {
     result.outside = true;
     result.acted = true;
-    result.command.v_WB = Reachable(v, v_return, budget);
+    // The target itself, not a step toward it: an autopilot that lags its commands would
+    // otherwise be told, tick after tick, to keep nearly the velocity that took it out.
+    result.command.v_WB = v_return;
     return result;
   }
 
@@ -157,9 +159,10 @@ Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& 
   result.acted = true;
   result.reason = LimitingWalls(p + v_next * dt_s, v_next);
 
-  const Eigen::Vector3d v_capped = Reachable(v, CapTowardWalls(p, command.v_WB), budget);
+  const Eigen::Vector3d v_capped_target = CapTowardWalls(p, command.v_WB);
+  const Eigen::Vector3d v_capped = Reachable(v, v_capped_target, budget);
   if (SafeAfterStep(p, v_capped, dt_s)) {
-    result.command.v_WB = v_capped;
+    result.command.v_WB = v_capped_target;
     return result;
   }
   // Braking straight, |v| less a * dt along v, is safe from any safe state; blend from it
@@ -171,7 +174,8 @@ Geofence::Result Geofence::Filter(const UavState& state, const VelocityCommand& 
   if (!SafeAfterStep(p, v_brake, dt_s)) {
     // Only from a state that was not safe, or within the margin of it (a jump in the
     // estimate, a gust): brake as hard as allowed.
-    result.command.v_WB = v_brake;
+    // Stop: the autopilot brakes at its own limit, at least decel_max.
+    result.command.v_WB = Eigen::Vector3d::Zero();
     result.reason += "; cannot stop inside, braking";
     return result;
   }

@@ -21,7 +21,10 @@ namespace talon::control {
 /// at up to a, is safe where it takes the vehicle. Otherwise it first removes the excess
 /// speed toward each wall (keeping speed along walls), and if that is still unsafe, blends
 /// toward braking straight (|v| reduced by a * dt), which is always safe from a safe state.
-/// A changed command is reachable in one period, so the vehicle's own limit cannot undo it.
+/// When the cap is enough, or braking straight is needed, the filter sends the target (the
+/// capped command, or zero) rather than one period's step toward it: a real autopilot lags its
+/// commands, and a step measured from its present velocity would keep telling it to fly on.
+/// The vehicle approaches the target at its own limit, at least decel_max.
 ///
 /// Guarantee (what geofence_test checks over many random states and commands): a vehicle
 /// whose velocity moves toward the filtered command by at most decel_max * dt per period

@@ -18,9 +18,16 @@ PoleClearance::Result PoleClearance::Filter(const UavState& state, const Velocit
                                             const std::vector<PoleObstacle>& poles) const {
   Result result{command, false};
   for (const PoleObstacle& pole : poles) {
-    if (state.p_WB.z() > pole.top_z_m + params_.overfly_margin_m) continue;
     const Eigen::Vector2d to_pole = pole.p_W - state.p_WB.head<2>();
     const double distance_m = to_pole.norm();
+    if (state.p_WB.z() > pole.top_z_m + params_.overfly_margin_m) {
+      // Over it: no sinking onto it until past.
+      if (distance_m < params_.clearance_m && result.command.v_WB.z() < 0.0) {
+        result.command.v_WB.z() = 0.0;
+        result.acted = true;
+      }
+      continue;
+    }
     if (distance_m < 1e-6) continue;
     const Eigen::Vector2d toward = to_pole / distance_m;
     Eigen::Vector2d v = result.command.v_WB.head<2>();

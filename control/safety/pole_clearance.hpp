@@ -26,7 +26,9 @@ class PoleClearance {
  public:
   struct Params {
     double clearance_m = 1.5;
-    double overfly_margin_m = 0.8;
+    /// Above the top by this much a pole is passed over (the body's half height, the height
+    /// estimate's error and the pole's sway); over it within the clearance, no descent.
+    double overfly_margin_m = 1.2;
     double lookahead_s = 1.5;
     double escape_speed_m_s = 0.5;
     double climb_speed_m_s = 0.8;

@@ -99,15 +99,33 @@ TEST(PoleClearance, PassingJustInsideTheClearanceActs) {
 }
 
 TEST(PoleClearance, AboveThePoleTopPlusMarginIsUnchanged) {
-  // Head on, but above top + margin = 3.3 m: the pole does not count. Just below it does.
+  // Head on, but above top + margin: the pole does not count. Just below it does.
   const PoleClearance filter(PoleClearance::Params{});
+  const double over_m = kPoleTop_m + PoleClearance::Params{}.overfly_margin_m;
   const std::vector<PoleObstacle> poles{{Eigen::Vector2d(3.0, 0.0), kPoleTop_m}};
   const VelocityCommand command = Velocity(2.0, 0.0);
-  const PoleClearance::Result above = filter.Filter(At({0.0, 0.0, 3.31}), command, poles);
+  const PoleClearance::Result above = filter.Filter(At({0.0, 0.0, over_m + 0.01}), command, poles);
   EXPECT_FALSE(above.acted);
   EXPECT_EQ(above.command.v_WB, command.v_WB);
-  const PoleClearance::Result below = filter.Filter(At({0.0, 0.0, 3.29}), command, poles);
+  const PoleClearance::Result below = filter.Filter(At({0.0, 0.0, over_m - 0.01}), command, poles);
   EXPECT_TRUE(below.acted);
+}
+
+TEST(PoleClearance, OverAPoleWithinTheClearanceItDoesNotSink) {
+  // Passing over the pole, 1 m from it horizontally, a command to descend keeps its
+  // horizontal part and loses its descent; once past the clearance it may descend again.
+  const PoleClearance filter(PoleClearance::Params{});
+  const double over_m = kPoleTop_m + PoleClearance::Params{}.overfly_margin_m + 0.1;
+  const std::vector<PoleObstacle> poles{{Eigen::Vector2d(1.0, 0.0), kPoleTop_m}};
+  const PoleClearance::Result over =
+      filter.Filter(At({0.0, 0.0, over_m}), Velocity(2.0, 0.0, -0.5, 0.0), poles);
+  EXPECT_TRUE(over.acted);
+  EXPECT_DOUBLE_EQ(over.command.v_WB.x(), 2.0);
+  EXPECT_DOUBLE_EQ(over.command.v_WB.z(), 0.0);
+  const PoleClearance::Result past =
+      filter.Filter(At({3.5, 0.0, over_m}), Velocity(2.0, 0.0, -0.5, 0.0), poles);
+  EXPECT_FALSE(past.acted);
+  EXPECT_DOUBLE_EQ(past.command.v_WB.z(), -0.5);
 }
 
 TEST(PoleClearance, InsideTheClearancePushesStraightOut) {
