@@ -11,6 +11,14 @@
 #include "nodes/leaves/mission_leaf.hpp"
 
 namespace talon::nodes {
+namespace {
+
+/// Seconds at the stand-off point without a sighting that make a belief a ghost, and the
+/// approaches it is then charged, so that BalloonInView and SelectTarget give up on it.
+constexpr double kGhostAfter_s = 4.0;
+constexpr int kGhostPenaltyAttempts = 3;
+
+}  // namespace
 
 bt::PortList ChangeCourse::Ports() {
   return {bt::InputPort<int>("target", "the balloon to fly toward"),
@@ -69,8 +77,20 @@ bt::NodeStatus ChangeCourse::OnRunning() {
       on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;
     }
   }
-  if (target.in_view && target.range_m <= range_m && on_the_right_side) {
+  // The side is a preference: past half the timeout (the spot downwind unreachable, the
+  // balloon hidden from there) any side will do.
+  const bool side_waived = now_s() >= give_up_s_ - 0.5 * timeout_s_.Get();
+  if (target.in_view && target.range_m <= range_m && (on_the_right_side || side_waived)) {
     return bt::NodeStatus::kSuccess;
+  }
+  // Standing where it should be seen, facing it, with nothing in view for a while: the
+  // belief is a ghost (a mislocated or false detection). Retrying would find nothing again.
+  const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
+  const bool at_stand = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;
+  if (at_stand && !target.in_view && now_s() - target.last_seen_s > kGhostAfter_s) {
+    TargetOf(mission, target_.Get()).attempts += kGhostPenaltyAttempts;
+    SetFailureReason("nothing in view at the balloon's believed spot");
+    return bt::NodeStatus::kFailure;
   }
   if (now_s() >= give_up_s_) {
     SetFailureReason("the target was not in view within range by the timeout");
