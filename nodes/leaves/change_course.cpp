@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "bt/core/port_info.hpp"
 #include "control/frames/attitude.hpp"
@@ -19,6 +20,25 @@ constexpr double kGhostAfter_s = 4.0;
 constexpr int kGhostPenaltyAttempts = 3;
 
 }  // namespace
+
+std::optional<Eigen::Vector2d> ChangeCourse::PreferredSide_W(const MissionContext& mission,
+                                                             const Eigen::Vector3d& p_WT,
+                                                             double range_m) const {
+  const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
+  if (!downwind_W || !from_downwind_.Get()) return std::nullopt;
+  // Downwind first: a pole freed by the pop springs upwind, away. Across the wind next (it
+  // swings along the wind's line, past the vehicle's side), the one nearer the vehicle
+  // first. A spot by the nets is no use: the fence would stop the vehicle short of it.
+  const Eigen::Vector2d across_W(-downwind_W->y(), downwind_W->x());
+  const Eigen::Vector2d to_vehicle_W = mission.pose().p_WB.head<2>() - p_WT.head<2>();
+  const Eigen::Vector2d near_across_W = to_vehicle_W.dot(across_W) >= 0.0 ? across_W : -across_W;
+  for (const Eigen::Vector2d& side_W :
+       {*downwind_W, near_across_W, Eigen::Vector2d(-near_across_W)}) {
+    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * 0.7 * range_m;
+    if (mission.geofence().params().area.SignedDistance_m(p_W_stand) >= 1.0) return side_W;
+  }
+  return std::nullopt;
+}
 
 bt::PortList ChangeCourse::Ports() {
   return {bt::InputPort<int>("target", "the balloon to fly toward"),
@@ -61,16 +81,11 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   Eigen::Vector2d side_W = horizontal_m > 1e-6 ? Eigen::Vector2d(from_target_xy / horizontal_m)
                                                : Eigen::Vector2d::UnitX();
   bool on_the_right_side = true;
-  const auto downwind_W = mission.downwind_W();
-  // Downwind is no use when the spot lies by the nets: the fence would stop the vehicle short.
-  const bool downwind_spot_inside =
-      downwind_W && mission.geofence().params().area.SignedDistance_m(
-                        target.p_W.head<2>() + *downwind_W * 0.7 * range_m) >= 1.0;
-  if (downwind_W && from_downwind_.Get() && downwind_spot_inside) {
-    side_W = *downwind_W;
+  if (const std::optional<Eigen::Vector2d> side = PreferredSide_W(mission, target.p_W, range_m)) {
+    side_W = *side;
     standoff_m = 0.7 * range_m;
-    // Within 45 degrees of straight downwind is good enough to approach from.
-    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(*downwind_W) >=
+    // Within 45 degrees of the side is good enough to approach from.
+    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(side_W) >=
                                                    std::cos(std::numbers::pi / 4.0) * horizontal_m;
     if (!on_the_right_side) {
       const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;

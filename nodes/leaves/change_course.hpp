@@ -1,13 +1,18 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
+
 #include "bt/core/ports.hpp"
 #include "bt/core/stateful_action_node.hpp"
+#include "nodes/mission/mission_context.hpp"
 
 namespace talon::nodes {
 
 /// Turns off the search toward the target's estimated position: flies to a point range_m *
 /// 0.7 from it, at its height, facing it; the point lies downwind of the balloon when the
-/// vehicle's hover tilt tells the wind (from_downwind), else on the line to it. SUCCESS once
+/// vehicle's hover tilt tells the wind (from_downwind), across the wind when downwind is by
+/// the nets, else on the line to it. SUCCESS once
 /// the target is in view within range_m from that side (at once if it already is); FAILURE
 /// when the target is believed popped, or not so by timeout_s.
 class ChangeCourse : public bt::StatefulActionNode {
@@ -21,6 +26,9 @@ class ChangeCourse : public bt::StatefulActionNode {
   bt::NodeStatus OnStart() override;
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
+  /// Which side of the balloon to come from, given the wind; nullopt: straight from here.
+  std::optional<Eigen::Vector2d> PreferredSide_W(const MissionContext& mission,
+                                                 const Eigen::Vector3d& p_WT, double range_m) const;
 
   bt::Input<int> target_;
   bt::Input<double> range_m_;

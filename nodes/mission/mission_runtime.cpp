@@ -11,6 +11,10 @@ namespace {
 /// Images more than this apart restart the tracker's motion model rather than predict
 /// across the gap (a camera dropout).
 constexpr double kMaxImageGap_s = 0.5;
+/// How far upwind of where its balloon was seen a pole may stand (a 3 m pole leaning 45
+/// degrees in a gust), and the spacing of the points that stand for that line.
+constexpr double kMaxPoleLean_m = 2.25;
+constexpr double kPoleLeanStep_m = 0.75;
 
 }  // namespace
 
@@ -93,12 +97,23 @@ void MissionRuntime::Tick() {
 std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   std::vector<control::PoleObstacle> poles;
   const std::optional<int> target = context_.current_target();
+  const std::optional<Eigen::Vector2d> downwind_W = context_.downwind_W();
   for (const BelievedBalloon& belief : context_.world_model().balloons()) {
     // The approach must come close to its own target's pole; at any other time it is an
     // obstacle like the rest (after a pop the pole stands, and springs back upright).
     if (target && belief.id == *target && context_.approaching()) continue;
     const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
-    poles.push_back({belief.p_W.head<2>(), belief.p_W.z() + balloon_radius_m});
+    const double top_z_m = belief.p_W.z() + balloon_radius_m;
+    poles.push_back({belief.p_W.head<2>(), top_z_m});
+    // A balloon is seen where the wind has blown it; its pole stands upwind of that, and
+    // once popped springs upright there. Cover the line upwind as far as a strong wind leans
+    // a pole.
+    if (belief.popped && downwind_W) {
+      for (double upwind_m = kPoleLeanStep_m; upwind_m <= kMaxPoleLean_m + 1e-9;
+           upwind_m += kPoleLeanStep_m) {
+        poles.push_back({belief.p_W.head<2>() - *downwind_W * upwind_m, top_z_m});
+      }
+    }
   }
   return poles;
 }

@@ -126,6 +126,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   std::size_t events_traced = 0;
   for (;;) {
     runtime.Update();
+    scorer.ScoreApproaches(world, runtime.context().approaches());
     const double t_s = world.time_s();
     if (trace && t_s + 1e-9 >= next_snapshot_s) {
       trace->WriteRecord(WorldRecord(world, runtimes));

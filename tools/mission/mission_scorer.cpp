@@ -22,6 +22,22 @@ void MissionScorer::Observe(const sim::World& world) {
   }
 }
 
+void MissionScorer::ScoreApproaches(const sim::World& world,
+                                    const std::vector<nodes::ApproachRecord>& approaches) {
+  for (; approaches_scored_ < approaches.size(); ++approaches_scored_) {
+    const nodes::ApproachRecord& approach = approaches[approaches_scored_];
+    bool at_a_balloon = false;
+    for (int k = 0; k < world.balloon_count(); ++k) {
+      const sim::Balloon& balloon = world.balloon(k);
+      if (!balloon.popped() &&
+          (balloon.p_WT() - approach.p_W_target).norm() <= kFalseApproachGate_m) {
+        at_a_balloon = true;
+      }
+    }
+    if (!at_a_balloon) ++false_approaches_;
+  }
+}
+
 int MissionScorer::balloons_popped(const sim::World& world) const {
   return static_cast<int>(std::count_if(
       world.events().begin(), world.events().end(),
@@ -52,14 +68,7 @@ MissionSummary MissionScorer::Summarise(
     }
   }
   summary.attempts = static_cast<int>(approaches.size());
-  for (const nodes::ApproachRecord& approach : approaches) {
-    const bool at_a_balloon = std::any_of(
-        scenario_.balloons.begin(), scenario_.balloons.end(), [&](const sim::BalloonSpec& balloon) {
-          const Eigen::Vector3d p_WT(balloon.p_W_base.x(), balloon.p_W_base.y(), balloon.height_m);
-          return (p_WT - approach.p_W_target).norm() <= kFalseApproachGate_m;
-        });
-    if (!at_a_balloon) ++summary.false_approaches;
-  }
+  summary.false_approaches = false_approaches_;
   summary.geofence_violations = violations_;
   summary.max_fence_excursion_m = max_excursion_m_;
   return summary;
