@@ -22,3 +22,8 @@ target_compile_definitions(test_verb_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
 add_dependencies(test_verb_tests talon)
+
+# SimPlatform on a real sim::World, from the talon run fixture scenario.
+talon_add_test(NAME sim_platform_tests SOURCES sim_platform_test.cpp LIBS talon_mission_tools)
+target_compile_definitions(sim_platform_tests PRIVATE
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

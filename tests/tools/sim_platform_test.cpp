@@ -1,0 +1,73 @@
+// SimPlatform: nodes::Platform on a simulated UAV. What the mission sees is the estimate and
+// the forward camera; what it sends reaches the autopilot.
+#include "tools/mission/sim_platform.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/scenario_loader.hpp"
+
+namespace talon::tools {
+namespace {
+
+sim::Scenario Fixture() {
+  return sim::LoadScenario(std::string(TALON_TOOLS_TEST_DATA) + "/run/one_balloon.xml");
+}
+
+TEST(SimPlatform, DescribesTheForwardCameraAndTheSpikeTipFromTheScenario) {
+  const sim::Scenario scenario = Fixture();
+  sim::World world(scenario);
+  const SimPlatform platform(world, 0);
+  const sim::UavSpec& uav = scenario.uavs[0];
+  EXPECT_EQ(platform.description().name, uav.name);
+  EXPECT_EQ(platform.description().forward_camera.width_px, uav.cameras[0].width_px);
+  EXPECT_TRUE(platform.description().p_BC.isApprox(uav.cameras[0].p_BC));
+  // Spike tip = base + length along body x: 0.75 + 1.0 m for the default airframe.
+  EXPECT_NEAR(platform.description().p_BS.x(),
+              uav.multirotor.spike_base_B.x() + uav.multirotor.spike_length_m, 1e-12);
+}
+
+TEST(SimPlatform, PoseIsTheEstimateNotTheTruth) {
+  const sim::Scenario scenario = Fixture();
+  sim::World world(scenario);
+  const SimPlatform platform(world, 0);
+  world.StepFor(1.0);
+  const nodes::PoseEstimate pose = platform.pose();
+  EXPECT_EQ(pose.p_WB, world.estimated_state(0).p_WB);
+  EXPECT_DOUBLE_EQ(pose.time_s, world.time_s());
+  // GNSS noise and bias: the estimate is off the truth (by decimetres), never equal to it.
+  EXPECT_GT((pose.p_WB - world.true_state(0).p_WB).norm(), 1e-4);
+}
+
+TEST(SimPlatform, ImagesAreTheForwardCameraWithTheirTimeAndRangesCarryNoTruth) {
+  const sim::Scenario scenario = Fixture();
+  sim::World world(scenario);
+  SimPlatform platform(world, 0);
+  world.StepFor(0.2);  // 30 Hz forward, 15 Hz manipulator: both have rendered by now
+  const std::vector<nodes::CameraImage> images = platform.TakeCameraImages();
+  ASSERT_FALSE(images.empty());
+  for (const nodes::CameraImage& image : images) {
+    EXPECT_EQ(image.image_bgr.cols, scenario.uavs[0].cameras[0].width_px);
+    EXPECT_EQ(image.image_bgr.rows, scenario.uavs[0].cameras[0].height_px);
+    EXPECT_LE(image.time_s, world.time_s());
+  }
+  EXPECT_TRUE(platform.TakeCameraImages().empty()) << "taken images are gone";
+  EXPECT_TRUE(platform.health().camera_ok);
+  EXPECT_TRUE(platform.health().flying_ok);
+}
+
+TEST(SimPlatform, AClimbCommandReachesTheAutopilot) {
+  const sim::Scenario scenario = Fixture();
+  sim::World world(scenario);
+  SimPlatform platform(world, 0);
+  const double z0_m = world.true_state(0).p_WB.z();
+  control::VelocityCommand climb;
+  climb.v_WB = Eigen::Vector3d(0.0, 0.0, 1.0);
+  platform.Send(climb);
+  world.StepFor(3.0);
+  // Accelerating at most 2 m/s^2 to 1 m/s, then holding it: at least a metre in 3 s.
+  EXPECT_GT(world.true_state(0).p_WB.z() - z0_m, 1.0);
+  EXPECT_LT(world.true_state(0).p_WB.z() - z0_m, 3.0);
+}
+
+}  // namespace
+}  // namespace talon::tools
