@@ -27,9 +27,9 @@ class WorldModel {
     /// Estimates further than this are ignored: a balloon of a few pixels gives a range
     /// too poor to fly to, and a distractor far off looks like one.
     double max_range_m = 14.0;
-    /// Two beliefs closer than this are one balloon seen by two tracks. Below the closest
-    /// spacing two real balloons can have and still be told apart in the image.
-    double merge_distance_m = 1.2;
+    /// Two beliefs closer than this are one balloon seen by two tracks (far sightings put
+    /// one balloon a metre or two apart). Below the spacing balloons stand at in the arena.
+    double merge_distance_m = 2.0;
   };
 
   WorldModel() : WorldModel(Params{}) {}

@@ -160,7 +160,8 @@ TEST(WorldModel, TwoBeliefsWithinMergeDistanceMergeKeepingTheOlderId) {
 
 TEST(WorldModel, TwoBeliefsBeyondMergeDistanceStayApart) {
   WorldModel model;
-  model.Update({At(kA, 1), At(kA + Eigen::Vector3d(0.0, 1.5, 0.0), 2)}, 0.0);
+  const double apart_m = WorldModel::Params{}.merge_distance_m + 0.3;
+  model.Update({At(kA, 1), At(kA + Eigen::Vector3d(0.0, apart_m, 0.0), 2)}, 0.0);
   EXPECT_EQ(model.balloons().size(), 2u);
 }
 
