@@ -5,8 +5,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "talon_runner.hpp"
+#include "tools/viewer/trace_columns.hpp"
 
 namespace {
 
@@ -42,6 +45,25 @@ TEST(TalonView, WritesOneSelfContainedPage) {
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
   EXPECT_EQ(html.find("@TALON_"), std::string::npos);
+  // The trace column-wise, and the modules in one scope with no import left to fetch.
+  EXPECT_NE(html.find(R"("encoding":"talon-columns")"), std::string::npos);
+  EXPECT_NE(html.find("export function decodeColumn"), std::string::npos);
+  EXPECT_EQ(html.find("import {"), std::string::npos);
+}
+
+// tests/viewer/trace_columns.test.mjs decodes fixtures/*.columns.json and compares them with
+// the fixtures' lines; this keeps those files what talon writes. After a change of the
+// encoding, write them again from the dump this prints.
+TEST(TalonView, EmbedsTheColumnsThePageIsTestedOn) {
+  for (const std::string name : {"two_uav_mission", "damaged"}) {
+    std::ifstream in(Fixture(name + ".jsonl"));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+      lines.push_back(line);
+    const nlohmann::json encoded = talon::viewer::EncodeTraceColumns(lines, name + ".jsonl");
+    EXPECT_EQ(encoded, nlohmann::json::parse(ReadAll(Fixture(name + ".columns.json"))))
+        << name << ": " << encoded.dump();
+  }
 }
 
 TEST(TalonView, EmbeddedDataCannotCloseItsScriptTag) {

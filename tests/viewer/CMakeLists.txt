@@ -7,7 +7,7 @@ if(NOT TALON_NODE)
   return()
 endif()
 
-add_test(NAME viewer_page_logic COMMAND ${TALON_NODE} --test trace_model.test.mjs
+add_test(NAME viewer_page_logic COMMAND ${TALON_NODE} --test trace_model.test.mjs trace_columns.test.mjs
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The pages the browser opens, written by the talon under test from the fixtures.

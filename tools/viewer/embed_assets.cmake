@@ -5,6 +5,7 @@
 set(assets
   "viewer.html;kViewerHtml"
   "viewer.css;kViewerCss"
+  "trace_columns.mjs;kTraceColumnsJs"
   "trace_model.mjs;kTraceModelJs"
   "view.mjs;kViewJs")
 

@@ -1,9 +1,12 @@
 #include "tools/viewer/html_page.hpp"
 
+#include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string_view>
 
+#include "tools/viewer/trace_columns.hpp"
 #include "tools/viewer/viewer_assets.hpp"
 
 namespace talon::viewer {
@@ -44,22 +47,20 @@ void AppendScriptSafe(std::string_view json, std::string& out) {
   }
 }
 
-// {"source": ..., "lines": [...]}: a line that is JSON goes in as it is, so the page parses a
-// long trace once; any other line goes in as a string, for the page to report.
-std::string EmbeddedTrace(const std::vector<std::string>& lines, const std::string& source) {
-  const auto as_string = [](const std::string& text) {
-    return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  };
-  std::string data = "{\"source\":";
-  AppendScriptSafe(as_string(source), data);
-  data += ",\"lines\":[";
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (i > 0) data += ",\n";
-    const bool is_json = lines[i].find_first_not_of(" \t\r") != std::string::npos &&
-                         nlohmann::json::accept(lines[i]);
-    AppendScriptSafe(is_json ? lines[i] : as_string(lines[i]), data);
+// The page's modules go into one inline module, where they share a scope: their imports of
+// one another (which the tests need) would be fetches, which the page must never make.
+void AppendModule(std::string_view module, std::string& out) {
+  std::size_t at = 0;
+  while (at < module.size()) {
+    std::size_t end = module.find('\n', at);
+    end = end == std::string_view::npos ? module.size() : end + 1;
+    const std::string_view line = module.substr(at, end - at);
+    if (!(line.starts_with("import ") && line.find(" from './") != std::string_view::npos)) {
+      out += line;
+    }
+    at = end;
   }
-  return data + "]}";
+  out += '\n';
 }
 
 // One pass over the template, so a value that happens to contain a marker stays as it is.
@@ -89,13 +90,16 @@ std::string FillTemplate(std::string_view page, const std::map<std::string, std:
 std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
                            const std::string& source_name) {
   std::string script;
-  script.reserve(kTraceModelJs.size() + kViewJs.size() + 1);
-  script += kTraceModelJs;
-  script += '\n';
-  script += kViewJs;
+  for (const std::string_view module : {kTraceColumnsJs, kTraceModelJs, kViewJs}) {
+    AppendModule(module, script);
+  }
+  std::string trace;
+  AppendScriptSafe(EncodeTraceColumns(trace_lines, source_name)
+                       .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                   trace);
   return FillTemplate(kViewerHtml, {{"@TALON_TITLE@", EscapeHtml(source_name)},
                                     {"@TALON_CSS@", std::string(kViewerCss)},
-                                    {"@TALON_TRACE@", EmbeddedTrace(trace_lines, source_name)},
+                                    {"@TALON_TRACE@", trace},
                                     {"@TALON_SCRIPT@", script}});
 }
 

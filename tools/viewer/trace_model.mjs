@@ -2,6 +2,8 @@
 // `talon view` inlines this module ahead of view.mjs; tests/viewer/*.test.mjs import it.
 // Format: bt/README.md, "The trace"; the mission's own records: tools/viewer/README.md.
 
+import { decodeColumn, lazyRecords } from './trace_columns.mjs';
+
 export const kTraceFormat = 'talon-trace';
 export const kKnownVersions = [1];
 export const kStatuses = ['IDLE', 'RUNNING', 'SUCCESS', 'FAILURE', 'SKIPPED'];
@@ -82,12 +84,8 @@ function setDepths(run, uid, depth) {
   }
 }
 
-/// Parses the lines of a trace file. Never throws: `fatal` says why nothing can be shown
-/// (not a trace, unknown version), `problems` lists damaged lines that were skipped.
-/// A line may come already parsed (an object): `talon view` embeds the lines that are JSON
-/// as JSON, so a long trace is parsed once, and the others as their text.
-export function parseTrace(lines) {
-  const model = {
+function emptyModel() {
+  return {
     runs: new Map(),
     world: [],
     events: [],
@@ -95,37 +93,83 @@ export function parseTrace(lines) {
     fatal: null,
     ignoredRecords: 0,
     arena: null,
+    sawHeader: false,
   };
-  let sawHeader = false;
-  lines.forEach((text, index) => {
-    if (model.fatal || (typeof text === 'string' && text.trim() === '')) return;
-    const line = index + 1;
-    let record = text;
-    try {
-      if (typeof text === 'string') record = JSON.parse(text);
-    } catch (error) {
-      if (!sawHeader) {
-        model.fatal = `line ${line}: not a ${kTraceFormat} trace (the line is not JSON)`;
-      } else {
-        fail(model.problems, line, `not JSON (${error.message})`);
-      }
-      return;
+}
+
+// One line of the file: its text, or the record when it came already parsed.
+function addLine(model, text, line) {
+  if (model.fatal || (typeof text === 'string' && text.trim() === '')) return;
+  let record = text;
+  try {
+    if (typeof text === 'string') record = JSON.parse(text);
+  } catch (error) {
+    if (!model.sawHeader) {
+      model.fatal = `line ${line}: not a ${kTraceFormat} trace (the line is not JSON)`;
+    } else {
+      fail(model.problems, line, `not JSON (${error.message})`);
     }
-    if (record === null || typeof record !== 'object' || Array.isArray(record)) {
-      fail(model.problems, line, 'not a JSON object');
-      return;
-    }
-    if (!sawHeader && record.type !== 'header') {
-      model.fatal = `line ${line}: not a ${kTraceFormat} trace (it must start with a header ` +
-          `record, this line has type ${JSON.stringify(record.type)})`;
-      return;
-    }
-    addRecord(model, record, line);
-    if (record.type === 'header') sawHeader = true;
-  });
-  if (!model.fatal && !sawHeader) model.fatal = 'the trace is empty';
+    return;
+  }
+  if (record === null || typeof record !== 'object' || Array.isArray(record)) {
+    fail(model.problems, line, 'not a JSON object');
+    return;
+  }
+  if (!model.sawHeader && record.type !== 'header') {
+    model.fatal = `line ${line}: not a ${kTraceFormat} trace (it must start with a header ` +
+        `record, this line has type ${JSON.stringify(record.type)})`;
+    return;
+  }
+  addRecord(model, record, line);
+  if (record.type === 'header') model.sawHeader = true;
+}
+
+function finish(model) {
+  if (!model.fatal && !model.sawHeader) model.fatal = 'the trace is empty';
   if (!model.fatal) model.world.sort((a, b) => a.t - b.t);
   return model;
+}
+
+/// Parses the lines of a trace file. Never throws: `fatal` says why nothing can be shown
+/// (not a trace, unknown version), `problems` lists damaged lines that were skipped.
+/// A line may come already parsed (an object).
+export function parseTrace(lines) {
+  const model = emptyModel();
+  lines.forEach((text, index) => addLine(model, text, index + 1));
+  return finish(model);
+}
+
+/// The model of the trace `talon view` embeds column-wise (trace_columns.hpp): the same as
+/// parseTrace gives for the file's lines. The lines the page must check come as they were;
+/// the ticks and world records that passed those checks come as columns, and a UAV's ticks
+/// are decoded when first asked for, so opening a trace of several UAVs decodes one.
+export function parseEmbedded(data) {
+  const model = emptyModel();
+  const strings = data.strings ?? [];
+  for (const [line, text] of data.raw ?? []) addLine(model, text, line);
+  if (model.fatal) return finish(model);
+  for (const { uav, ticks } of data.runs ?? []) {
+    const run = model.runs.get(uav);
+    if (!run) continue;
+    Object.defineProperty(run, 'ticks', {
+      configurable: true,
+      get() {
+        const decoded = decodeRecords(ticks, strings);
+        for (const tick of decoded) tick.bb ??= {};
+        Object.defineProperty(run, 'ticks', { value: decoded, writable: true });
+        return decoded;
+      },
+    });
+  }
+  // A loop, not push(...): a long mission has more snapshots than a call takes arguments.
+  // Snapshots are decoded field by field as the map reads them (lazyRecords).
+  if (data.world) for (const world of lazyRecords(data.world, strings)) model.world.push(world);
+  return finish(model);
+}
+
+// A column of records: an object column, which says how many rows it has.
+function decodeRecords(column, strings) {
+  return decodeColumn(column, column.n ?? 0, strings);
 }
 
 function addRecord(model, record, line) {

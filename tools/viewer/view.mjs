@@ -1,6 +1,7 @@
 // The trace viewer's DOM: reads the embedded trace, draws the tree, the map, the panels and
-// keeps them on the selected tick. `talon view` inlines trace_model.mjs ahead of this file in
-// one module, so its functions (parseTrace, statusAt, ...) are in scope here.
+// keeps them on the selected tick. `talon view` inlines trace_columns.mjs and trace_model.mjs
+// ahead of this file in one module, so their functions (parseEmbedded, statusAt, ...) are in
+// scope here.
 
 const kSvg = 'http://www.w3.org/2000/svg';
 const kRowHeight_px = 22;
@@ -44,7 +45,9 @@ function start() {
     showMessage(`The embedded trace data is damaged: ${error.message}`);
     return;
   }
-  const model = parseTrace(Array.isArray(data.lines) ? data.lines : []);
+  // Column-wise from `talon view`; a page of older talons embedded the lines as they were.
+  const model = data.encoding === 'talon-columns' ? parseEmbedded(data)
+      : parseTrace(Array.isArray(data.lines) ? data.lines : []);
   document.title = `Talon trace: ${data.source ?? ''}`;
   if (model.fatal) {
     showMessage(`Cannot show this trace (${data.source ?? 'embedded data'}): ${model.fatal}`);
@@ -81,14 +84,15 @@ function chooseRun(uav) {
   state.log = [];
   drawTree();
   selectTick(tickIndexAtTime(state.run, previous_t));
-  // The log and the statistics read every tick: after the first paint, so the tree shows first.
-  setTimeout(() => {
+  // The log and the statistics read every tick: after the first paint, so the tree shows first
+  // (a timeout alone runs before the frame is drawn; one set from the frame runs after it).
+  requestAnimationFrame(() => setTimeout(() => {
     state.stats = nodeStatistics(state.run);
     rebuildLog();
     drawStatistics();
     drawLog();
     drawNodeDetails();
-  }, 0);
+  }, 0));
 }
 
 function rebuildLog() {
