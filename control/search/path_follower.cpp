@@ -98,7 +98,7 @@ void PathFollower::UpdateProgress(const Eigen::Vector3d& p_WB) {
   const double length_m = path_.SegmentLength_m(segment_);
   const Eigen::Vector3d along = (path_.p_W[k + 1] - a) / length_m;
   const double t_m = std::clamp((p_WB - a).dot(along), 0.0, length_m);
-  const double cross_m = (p_WB - (a + t_m * along)).norm();
+  const double cross_m = (p_WB - (a + t_m * along)).head<2>().norm();
   if (cross_m <= params_.on_path_tolerance_m) flown_m_[k] = std::max(flown_m_[k], t_m);
 }
 
@@ -159,13 +159,18 @@ PathFollower::Output PathFollower::Step(const UavState& state, double dt_s) {
   Output out;
   const double yaw_WB_rad = Attitude::YawOf(state.R_WB);
   if (!finished_) {
-    if (rejoining_ && (p_W_rejoin_ - state.p_WB).norm() <= params_.waypoint_tolerance_m) {
+    // Arrival and progress are horizontal: height is held on its own, and a vehicle kept
+    // above its path (climbing over a pole) must still be able to reach the next waypoint.
+    if (rejoining_ &&
+        (p_W_rejoin_ - state.p_WB).head<2>().norm() <= params_.waypoint_tolerance_m) {
       rejoining_ = false;
     }
     if (!rejoining_) {
       UpdateProgress(state.p_WB);
       const Eigen::Vector3d& end = path_.p_W[static_cast<size_t>(segment_) + 1];
-      if ((end - state.p_WB).norm() <= params_.waypoint_tolerance_m) AdvanceFrom(state.p_WB);
+      if ((end - state.p_WB).head<2>().norm() <= params_.waypoint_tolerance_m) {
+        AdvanceFrom(state.p_WB);
+      }
     }
   }
   out.flown_fraction = FlownFraction();
@@ -188,16 +193,15 @@ PathFollower::Output PathFollower::Step(const UavState& state, double dt_s) {
   out.p_W_target = rejoining_ ? p_W_rejoin_ : path_.p_W[k + 1];
   const double v_exit = rejoining_ ? 0.0 : waypoint_speed_m_s_[k + 1];
   const Eigen::Vector3d to_target = out.p_W_target - state.p_WB;
-  const double distance_m = to_target.norm();
+  const double distance_m = to_target.head<2>().norm();
   const double speed =
       std::min(params_.speed_max_m_s,
                std::sqrt(v_exit * v_exit + 2.0 * params_.accel_max_m_s2 * distance_m));
-  Eigen::Vector3d v_desired = distance_m > 1e-9
-                                  ? Eigen::Vector3d(to_target * (speed / distance_m))
-                                  : Eigen::Vector3d::Zero();
-  // Heading for a point far along a lane, the line of sight barely climbs: hold the path's
-  // height with its own proportional term instead, or a lost metre of height (a gust, a
-  // climb over an obstacle) would take the whole lane to win back.
+  Eigen::Vector3d v_desired = Eigen::Vector3d::Zero();
+  if (distance_m > 1e-9) v_desired.head<2>() = to_target.head<2>() * (speed / distance_m);
+  // The path's height has its own proportional term: heading for a point far along a lane the
+  // line of sight barely climbs, and a lost metre of height (a gust, a climb over a pole)
+  // would take the whole lane to win back.
   v_desired.z() = std::clamp(kHeightGain_1_s * to_target.z(), -kMaxHeightRate_m_s,
                              kMaxHeightRate_m_s);
   Eigen::Vector3d change = v_desired - v_WB_previous_;
