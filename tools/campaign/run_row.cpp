@@ -1,0 +1,84 @@
+#include "tools/campaign/run_row.hpp"
+
+#include "tools/campaign/campaign_error.hpp"
+
+namespace talon::tools {
+namespace {
+
+using nlohmann::json;
+
+template <typename T>
+T Required(const json& object, const char* name) {
+  const auto it = object.find(name);
+  if (it == object.end()) throw CampaignError(std::string("no \"") + name + "\" field");
+  try {
+    return it->get<T>();
+  } catch (const json::exception&) {
+    throw CampaignError(std::string("field \"") + name + "\" has the wrong type: " + it->dump());
+  }
+}
+
+template <typename T>
+T Optional(const json& object, const char* name, T fallback) {
+  return object.contains(name) ? Required<T>(object, name) : fallback;
+}
+
+}  // namespace
+
+json RunRow::ToJson() const {
+  json row = summary.ToJson();
+  row["key"] = key;
+  row["tree"] = tree;
+  row["scenario"] = scenario;
+  row["seed"] = seed;
+  row["talon_version"] = talon_version;
+  return row;
+}
+
+json OutcomeJson(const RunRow& row) {
+  json outcome = row.ToJson();
+  outcome.erase("wall_time_s");
+  outcome.erase("real_time_factor");
+  return outcome;
+}
+
+bool RunRow::SameOutcome(const RunRow& other) const {
+  return OutcomeJson(*this) == OutcomeJson(other);
+}
+
+RunRow RunRowFromJson(const json& object) {
+  if (!object.is_object()) throw CampaignError("not a JSON object");
+  RunRow row;
+  row.key = Required<std::string>(object, "key");
+  row.tree = Required<std::string>(object, "tree");
+  row.scenario = Required<std::string>(object, "scenario");
+  row.seed = Required<std::uint64_t>(object, "seed");
+  row.talon_version = Required<std::string>(object, "talon_version");
+  MissionSummary& s = row.summary;
+  s.result = Required<std::string>(object, "result");
+  s.tree = row.tree;
+  s.scenario = row.scenario;
+  s.seed = row.seed;
+  s.balloons_total = Required<int>(object, "balloons_total");
+  s.balloons_popped = Required<int>(object, "balloons_popped");
+  s.mission_time_s = Required<double>(object, "mission_time_s");
+  s.last_pop_time_s = Required<double>(object, "last_pop_time_s");
+  s.pop_times_s = Optional<std::vector<double>>(object, "pop_times_s", {});
+  s.tree_status = Optional<std::string>(object, "tree_status", "");
+  s.failed_node = Optional<std::string>(object, "failed_node", "");
+  s.failure_message = Optional<std::string>(object, "failure_message", "");
+  s.attempts = Required<int>(object, "attempts");
+  s.false_approaches = Required<int>(object, "false_approaches");
+  s.balloons_believed_popped = Optional<int>(object, "balloons_believed_popped", 0);
+  s.geofence_interventions = Required<std::int64_t>(object, "geofence_interventions");
+  s.geofence_violations = Required<int>(object, "geofence_violations");
+  s.max_fence_excursion_m = Optional<double>(object, "max_fence_excursion_m", 0.0);
+  s.crashes = Required<int>(object, "crashes");
+  s.ticks = Optional<std::int64_t>(object, "ticks", 0);
+  s.frames = Optional<std::int64_t>(object, "frames", 0);
+  s.wall_time_s = Optional<double>(object, "wall_time_s", 0.0);
+  s.real_time_factor = Optional<double>(object, "real_time_factor", 0.0);
+  return row;
+}
+
+}  // namespace talon::tools
