@@ -18,10 +18,12 @@ target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim nlohmann_
                                           PRIVATE opencv_videoio)
 
 add_subdirectory(viewer)
+add_subdirectory(campaign)
 
 # The `talon` command: main.cpp wires the verbs; each verb is a thin file over a library.
 add_executable(talon
   talon/main.cpp
+  talon/campaign_verb.cpp
   talon/check_verb.cpp
   talon/dry_run_verb.cpp
   talon/nodes_verb.cpp
@@ -34,4 +36,4 @@ add_executable(talon
   talon/view_verb.cpp)
 target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
                                     nlohmann_json::nlohmann_json opencv_imgcodecs)
-target_link_libraries(talon PRIVATE talon_viewer Threads::Threads)
+target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools Threads::Threads)

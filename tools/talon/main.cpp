@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bt/core/errors.hpp"
+#include "campaign_verb.hpp"
 #include "check_verb.hpp"
 #include "detect_verb.hpp"
 #include "dry_run_verb.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"talon: behaviour-tree missions for UAV interception"};
   app.set_version_flag("--version", std::string("talon ") + TALON_VERSION);
   app.require_subcommand(1);
+  talon::tools::AddCampaignVerb(app);
   talon::tools::AddCheckVerb(app);
   talon::tools::AddDetectVerb(app);
   talon::tools::AddDryRunVerb(app);
