@@ -27,3 +27,12 @@ add_dependencies(test_verb_tests talon)
 talon_add_test(NAME sim_platform_tests SOURCES sim_platform_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(sim_platform_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Campaigns (tools/campaign/): the statistics, keys, rows and merging without flying, and
+# one `talon campaign` of two short missions (resume, shard and merge).
+talon_add_test(NAME campaign_tests SOURCES campaign_test.cpp LIBS talon_campaign_tools)
+target_compile_definitions(campaign_tests PRIVATE
+  TALON_EXECUTABLE="$<TARGET_FILE:talon>"
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
+add_dependencies(campaign_tests talon)

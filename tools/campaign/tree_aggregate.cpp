@@ -69,15 +69,16 @@ nlohmann::json TreeAggregate::ToJson() const {
 
 std::string TreeAggregate::OneLine() const {
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%s: %d/%d success %.1f %% (95 %% CI %.1f-%.1f %%), mission time median %s, "
-                "p90 %s, attempts median %.1f, %d false approaches, %lld geofence "
-                "interventions, %d geofence violations, %d crashes",
-                std::filesystem::path(tree).filename().c_str(), successes, runs,
-                100.0 * success_rate, 100.0 * success_wilson95.low, 100.0 * success_wilson95.high,
-                Seconds(mission_time_median_s).c_str(), Seconds(mission_time_p90_s).c_str(),
-                attempts_median.value_or(0.0), false_approaches,
-                static_cast<long long>(geofence_interventions), geofence_violations, crashes);
+  std::snprintf(
+      line, sizeof line,
+      "%s: %d/%d success %.1f %% (95 %% CI %.1f-%.1f %%), mission time (last pop) median %s, "
+      "p90 %s, attempts median %.1f, %d false approaches, %lld geofence "
+      "interventions, %d geofence violations, %d crashes",
+      std::filesystem::path(tree).filename().c_str(), successes, runs, 100.0 * success_rate,
+      100.0 * success_wilson95.low, 100.0 * success_wilson95.high,
+      Seconds(mission_time_median_s).c_str(), Seconds(mission_time_p90_s).c_str(),
+      attempts_median.value_or(0.0), false_approaches,
+      static_cast<long long>(geofence_interventions), geofence_violations, crashes);
   return line;
 }
 

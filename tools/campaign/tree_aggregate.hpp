@@ -29,7 +29,7 @@ struct TreeAggregate {
   int crashes = 0;
 
   nlohmann::json ToJson() const;
-  /// "mbzirc_single.xml: 18/20 success 90.0 % (95 % CI 69.9-97.2 %), mission time median
+  /// "mbzirc_single.xml: 18/20 success 90.0 % (95 % CI 69.9-97.2 %), mission time (last pop) median
   /// 231.4 s, p90 250.1 s, attempts median 6, 0 false approaches, ...".
   std::string OneLine() const;
 };
