@@ -285,7 +285,7 @@ TEST(TalonCampaign, BadInputExitsTwoWithTheReason) {
       << damaged.output;
 }
 
-TEST(TalonCampaign, FliesResumesAndShardsMergeToTheSameAggregate) {
+TEST(TalonCampaign, FliesSkipsWhatIsDoneResumesAndShardsMergeToTheSameAggregate) {
   // Given a campaign of two seeds of the one-balloon fixture, two missions at once.
   const fs::path whole = FreshDir("cli_whole");
   const CommandResult first = Talon(CampaignArgs(whole, "-j 2"));
@@ -307,6 +307,18 @@ TEST(TalonCampaign, FliesResumesAndShardsMergeToTheSameAggregate) {
   EXPECT_TRUE(Contains(again.output, "flying 0 on")) << again.output;
   EXPECT_FALSE(Contains(again.output, "[1/")) << again.output;
   EXPECT_EQ(ReadRunRows((whole / kRunsJsonl).string()).size(), 2u);
+
+  // When a campaign was interrupted after its first run, the rerun flies only the second.
+  const std::string aggregate_text = ReadText(whole / kAggregateJson);
+  const std::string runs_text = ReadText(whole / kRunsJsonl);
+  std::ofstream(whole / kRunsJsonl, std::ios::trunc)
+      << runs_text.substr(0, runs_text.find('\n') + 1);
+  const CommandResult resumed = Talon(CampaignArgs(whole, "-j 2"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_TRUE(Contains(resumed.output, "1 already in")) << resumed.output;
+  EXPECT_TRUE(Contains(resumed.output, "flying 1 on")) << resumed.output;
+  EXPECT_EQ(ReadRunRows((whole / kRunsJsonl).string()).size(), 2u);
+  EXPECT_EQ(ReadText(whole / kAggregateJson), aggregate_text);
 
   // When the seeds are split into two shards and merged, the merge equals the whole.
   const fs::path one = FreshDir("cli_shard1");
