@@ -16,7 +16,7 @@ bt::PortList ApproachWhileInFrame::Ports() {
                                 "losing the target closer than this ends the approach"),
           bt::InputPort<double>("pass_range_m", "1.5",
                                 "camera-to-balloon range at which the spike has reached it"),
-          bt::InputPort<double>("aim_above_m", "0.2",
+          bt::InputPort<double>("aim_above_m", "0.12",
                                 "aim the spike this far above the balloon's centre, so the body "
                                 "passes over the pole's top"),
           bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost"),

@@ -29,7 +29,7 @@ class WorldModel {
     double max_range_m = 14.0;
     /// Two beliefs closer than this are one balloon seen by two tracks (far sightings put
     /// one balloon a metre or two apart). Below the spacing balloons stand at in the arena.
-    double merge_distance_m = 2.0;
+    double merge_distance_m = 1.5;
   };
 
   WorldModel() : WorldModel(Params{}) {}
