@@ -22,11 +22,6 @@ control::UavState MissionContext::state() const {
   return state;
 }
 
-double MissionContext::yaw_rad() const {
-  const Eigen::Vector3d forward_W = pose_.q_WB.normalized() * Eigen::Vector3d::UnitX();
-  return std::atan2(forward_W.y(), forward_W.x());
-}
-
 void MissionContext::Command(const control::VelocityCommand& command) {
   command_ = command;
 }

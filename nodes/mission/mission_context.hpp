@@ -46,7 +46,6 @@ class MissionContext {
   const PoseEstimate& pose() const { return pose_; }
   /// The pose as guidance takes it.
   control::UavState state() const;
-  double yaw_rad() const;
   const PlatformHealth& health() const { return health_; }
 
   /// Which way the wind blows, when the vehicle's hover tilt has told.

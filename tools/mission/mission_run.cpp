@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "bt/core/errors.hpp"
+#include "bt/core/node_status.hpp"
 #include "bt/trace/trace_writer.hpp"
 #include "bt/xml/tree_loader.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
@@ -39,22 +40,6 @@ bt::Tree LoadMissionTree(const bt::NodeFactory& factory, const std::string& path
     throw MissionSetupError(std::string(error.what()) + "\n(run `talon check " + path +
                             "` for every problem of the file)");
   }
-}
-
-std::string_view StatusName(bt::NodeStatus status) {
-  switch (status) {
-    case bt::NodeStatus::kSuccess:
-      return "SUCCESS";
-    case bt::NodeStatus::kFailure:
-      return "FAILURE";
-    case bt::NodeStatus::kRunning:
-      return "RUNNING";
-    case bt::NodeStatus::kSkipped:
-      return "SKIPPED";
-    case bt::NodeStatus::kIdle:
-      break;
-  }
-  return "IDLE";
 }
 
 }  // namespace
@@ -150,7 +135,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
 
   MissionSummary summary = scorer.Summarise(world, runtime.context().approaches());
   summary.tree = request.tree_path;
-  summary.tree_status = std::string(StatusName(runtime.status()));
+  summary.tree_status = std::string(bt::ToString(runtime.status()));
   if (tree.last_error()) {
     summary.failed_node = tree.last_error()->path;
     summary.failure_message = tree.last_error()->message;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "control/frames/attitude.hpp"
+
 namespace talon::tools {
 namespace {
 
@@ -12,8 +14,9 @@ nlohmann::json Point(const Eigen::Vector3d& p) {
 }
 
 double YawOf(const Eigen::Quaterniond& q_WB) {
-  const Eigen::Vector3d forward_W = q_WB.normalized() * Eigen::Vector3d::UnitX();
-  return std::round(std::atan2(forward_W.y(), forward_W.x()) * 1000.0) / 1000.0;
+  const double yaw_rad =
+      control::Attitude::YawOf(control::Rotation<control::World, control::Body>(q_WB));
+  return std::round(yaw_rad * 1000.0) / 1000.0;
 }
 
 std::string ColourText(const sim::Colour& colour) {

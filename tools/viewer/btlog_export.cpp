@@ -5,34 +5,13 @@
 #include <map>
 #include <set>
 
+#include "bt/xml/palette_writer.hpp"
+
 namespace talon::viewer {
 namespace {
 
-std::string EscapeXml(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        escaped += "&amp;";
-        break;
-      case '<':
-        escaped += "&lt;";
-        break;
-      case '>':
-        escaped += "&gt;";
-        break;
-      case '"':
-        escaped += "&quot;";
-        break;
-      default:
-        escaped += c;
-    }
-  }
-  return escaped;
-}
-
 std::string Attribute(const std::string& name, const std::string& value) {
-  return " " + name + "=\"" + EscapeXml(value) + "\"";
+  return " " + name + "=\"" + bt::EscapeXml(value) + "\"";
 }
 
 std::string PortAttributes(const TraceNode& node) {

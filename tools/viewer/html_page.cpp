@@ -6,34 +6,12 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "bt/xml/palette_writer.hpp"
 #include "tools/viewer/trace_columns.hpp"
 #include "tools/viewer/viewer_assets.hpp"
 
 namespace talon::viewer {
 namespace {
-
-std::string EscapeHtml(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        escaped += "&amp;";
-        break;
-      case '<':
-        escaped += "&lt;";
-        break;
-      case '>':
-        escaped += "&gt;";
-        break;
-      case '"':
-        escaped += "&quot;";
-        break;
-      default:
-        escaped += c;
-    }
-  }
-  return escaped;
-}
 
 // JSON inside <script> ends at the first "</script": a '<' can only stand inside a JSON
 // string, where "\u003c" means the same, so none is left for the HTML parser to see.
@@ -97,7 +75,7 @@ std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
   AppendScriptSafe(EncodeTraceColumns(trace_lines, source_name)
                        .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
                    trace);
-  return FillTemplate(kViewerHtml, {{"@TALON_TITLE@", EscapeHtml(source_name)},
+  return FillTemplate(kViewerHtml, {{"@TALON_TITLE@", bt::EscapeXml(source_name)},
                                     {"@TALON_CSS@", std::string(kViewerCss)},
                                     {"@TALON_TRACE@", trace},
                                     {"@TALON_SCRIPT@", script}});
