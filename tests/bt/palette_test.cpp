@@ -43,7 +43,9 @@ class PaletteTest : public ::testing::Test {
   void SetUp() override {
     factory_.Register<PopBalloon>("PopBalloon");
     factory_.Register<BalloonInView>("BalloonInView");
-    path_ = std::filesystem::path(::testing::TempDir()) / "talon_palette_test.xml";
+    // CTest runs each case in its own process, in parallel: one file per case.
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    path_ = std::filesystem::path(::testing::TempDir()) / ("talon_palette_" + name + ".xml");
     std::ofstream(path_) << WritePalette(factory_, /*include_builtins=*/false);
   }
 
