@@ -1,5 +1,5 @@
 # talon_control: frames, the pixel-direction guidance law, search patterns, path following,
-# revisit and the geofence. Depends on Eigen only (DESIGN.md: the one-way flow).
+# revisit, the geofence, and the team's partition, separation and task manager. Depends on Eigen only (DESIGN.md: the one-way flow).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(talon_control
@@ -20,6 +20,10 @@ add_library(talon_control
   search/plan_svg.cpp
   search/search_camera.cpp
   search/search_plan.cpp
+  team/arena_partition.cpp
+  team/coverage_grid.cpp
+  team/separation_filter.cpp
+  team/task_manager.cpp
 )
 target_include_directories(talon_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(talon_control PUBLIC Eigen3::Eigen)

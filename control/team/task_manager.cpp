@@ -1,0 +1,165 @@
+#include "control/team/task_manager.hpp"
+
+#include <cmath>
+
+#include "control/common/require.hpp"
+#include "control/team/arena_partition.hpp"
+
+namespace talon::control {
+namespace {
+
+std::vector<ConvexPolygon> FirstPartition(const ConvexPolygon& area,
+                                          const Eigen::Vector2d& lane_direction_W,
+                                          const std::vector<Eigen::Vector2d>& starts_W) {
+  const int count = static_cast<int>(starts_W.size());
+  const std::vector<Eigen::Vector2d> sites_W = StripSites(area, lane_direction_W, count);
+  const std::vector<ConvexPolygon> cells = EqualAreaCells(area, sites_W);
+  const std::vector<int> site_of_uav = AssignSites(starts_W, sites_W);
+  std::vector<ConvexPolygon> by_uav;
+  by_uav.reserve(cells.size());
+  for (int k = 0; k < count; ++k)
+    by_uav.push_back(cells[site_of_uav[k]]);
+  return by_uav;
+}
+
+}  // namespace
+
+TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
+                         const std::vector<Eigen::Vector2d>& starts_W, const Params& params)
+    : params_(params),
+      search_area_(search_area),
+      coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
+  TALON_CONTROL_REQUIRE(!starts_W.empty(), "a team needs at least one UAV");
+  TALON_CONTROL_REQUIRE(params.silence_timeout_s > 0.0, "silence_timeout_s must be positive");
+  TALON_CONTROL_REQUIRE(params.claim_radius_m > 0.0 && params.popped_radius_m > 0.0,
+                        "claim and popped radii must be positive");
+  initial_cells_ = FirstPartition(search_area, lane_direction_W, starts_W);
+  for (std::size_t k = 0; k < starts_W.size(); ++k) {
+    Member member{.p_W = starts_W[k], .own_cell = initial_cells_[k], .queue = {}, .claim = {}};
+    member.queue.push_back(NewAssignment(initial_cells_[k]));
+    members_.push_back(std::move(member));
+  }
+}
+
+Assignment TaskManager::NewAssignment(const ConvexPolygon& area) {
+  return Assignment{next_assignment_id_++, area};
+}
+
+bool TaskManager::alive(int uav_id) const {
+  return uav_id >= 0 && uav_id < static_cast<int>(members_.size()) && members_[uav_id].alive;
+}
+
+bool TaskManager::NearPopped(const Eigen::Vector3d& p_W) const {
+  for (const Eigen::Vector3d& popped : popped_W_) {
+    if ((popped - p_W).norm() <= params_.popped_radius_m) return true;
+  }
+  return false;
+}
+
+void TaskManager::Receive(const UavReport& report) {
+  if (report.uav_id < 0 || report.uav_id >= static_cast<int>(members_.size())) return;
+  Member& member = members_[report.uav_id];
+  if (!member.alive || (member.heard && report.time_s < member.last_report_s)) return;
+  member.heard = true;
+  member.last_report_s = report.time_s;
+  member.p_W = report.p_W.head<2>();
+  for (const Eigen::Vector3d& popped : report.popped_W) {
+    if (!NearPopped(popped)) popped_W_.push_back(popped);
+  }
+  if (!report.healthy) {
+    Fail(report.uav_id);
+    return;
+  }
+  if (report.searching) coverage_.MarkSeenFrom(member.p_W);
+  if (!member.queue.empty() && report.area_done_id == member.queue.front().id) {
+    member.queue.pop_front();
+    if (member.queue.empty()) member.queue.push_back(NewAssignment(member.own_cell));
+  }
+  if (!report.claim) {
+    member.claim.reset();
+  } else if (member.claim && member.claim->seq == report.claim->seq) {
+    // The same claim, its balloon seen better as the UAV closes in.
+    if (member.claim->granted) member.claim->p_W_target = report.claim->p_W_target;
+  } else {
+    Decide(member, report.uav_id, *report.claim);
+  }
+}
+
+void TaskManager::Decide(Member& member, int uav_id, const ClaimRequest& request) {
+  bool taken = NearPopped(request.p_W_target);
+  for (std::size_t other = 0; other < members_.size() && !taken; ++other) {
+    const Member& holder = members_[other];
+    if (static_cast<int>(other) == uav_id || !holder.alive || !holder.claim ||
+        !holder.claim->granted) {
+      continue;
+    }
+    taken = (holder.claim->p_W_target - request.p_W_target).norm() <= params_.claim_radius_m;
+  }
+  member.claim = ClaimDecision{uav_id, request.seq, !taken, request.p_W_target};
+  ++(taken ? counters_.claims_refused : counters_.claims_granted);
+}
+
+void TaskManager::Update(double time_s) {
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    const Member& member = members_[k];
+    // Silence counts from the start too: a UAV never heard from has failed as surely.
+    if (member.alive && time_s - member.last_report_s > params_.silence_timeout_s) {
+      Fail(static_cast<int>(k));
+    }
+  }
+}
+
+void TaskManager::Fail(int uav_id) {
+  Member& failed = members_[uav_id];
+  failed.alive = false;
+  failed.claim.reset();
+  ++counters_.failures_detected;
+  std::vector<int> heirs;
+  std::vector<Eigen::Vector2d> heirs_W;
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    if (members_[k].alive) {
+      heirs.push_back(static_cast<int>(k));
+      heirs_W.push_back(members_[k].p_W);
+    }
+  }
+  std::vector<ConvexPolygon> left;
+  for (std::size_t q = 0; q < failed.queue.size(); ++q) {
+    const ConvexPolygon& area = failed.queue[q].area;
+    // The area it was sweeping is partly done; what waited in its queue is not.
+    if (q > 0) {
+      left.push_back(area);
+    } else if (auto hull = coverage_.UncoveredHull(area, params_.min_handover_area_m2)) {
+      left.push_back(*hull);
+    }
+  }
+  failed.queue.clear();
+  if (heirs.empty()) return;
+  for (const ConvexPolygon& area : left) {
+    const std::vector<std::optional<ConvexPolygon>> pieces = VoronoiCells(area, heirs_W);
+    for (std::size_t h = 0; h < heirs.size(); ++h) {
+      if (!pieces[h] || pieces[h]->Area_m2() < params_.min_handover_area_m2) continue;
+      Member& heir = members_[heirs[h]];
+      // After the area it is sweeping: a half-swept pattern abandoned is swept twice.
+      heir.queue.insert(heir.queue.begin() + (heir.queue.empty() ? 0 : 1),
+                        NewAssignment(*pieces[h]));
+      ++counters_.handovers;
+    }
+  }
+}
+
+TeamState TaskManager::State(double time_s) const {
+  TeamState state;
+  state.time_s = time_s;
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    const Member& member = members_[k];
+    MemberStatus status{.uav_id = static_cast<int>(k), .alive = member.alive, .assignment = {}};
+    if (member.alive && !member.queue.empty()) status.assignment = member.queue.front();
+    state.members.push_back(std::move(status));
+    if (member.alive && member.claim) state.claims.push_back(*member.claim);
+  }
+  state.popped_W = popped_W_;
+  state.claim_radius_m = params_.claim_radius_m;
+  return state;
+}
+
+}  // namespace talon::control

@@ -1,0 +1,93 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "control/geometry/convex_polygon.hpp"
+#include "control/team/coverage_grid.hpp"
+#include "control/team/team_messages.hpp"
+
+namespace talon::control {
+
+/// The team's task manager: it partitions the search area among the UAVs, grants and refuses
+/// claims on balloons, keeps the shared list of balloons popped, and hands a failed UAV's
+/// unsearched area and its claim to the others. It hears the UAVs only through their reports
+/// (Receive) and speaks only through the state it broadcasts (State), so it runs the same
+/// whether the messages cross a simulated bus or a radio.
+///
+/// Partition: Voronoi cells of strip sites across the lanes (StripSites, EqualAreaCells),
+/// each UAV taking the cell nearest its start (AssignSites), so every UAV sweeps whole lanes.
+/// A UAV that has swept its queue sweeps its own cell again.
+/// Claims: one per UAV; a claim within claim_radius_m of another live UAV's granted claim,
+/// or within popped_radius_m of a balloon popped, is refused. Decisions are made in the order
+/// reports arrive, so of two UAVs claiming one balloon at once the first heard wins.
+/// Failure: a UAV that reports itself unhealthy, or is silent for silence_timeout_s, is
+/// failed for good; its claim lapses and the uncovered hull of its current area, plus its
+/// queued areas, are split by Voronoi among the live UAVs' positions and queued for them.
+class TaskManager {
+ public:
+  struct Params {
+    double silence_timeout_s = 2.0;
+    /// Two UAVs' estimates of one balloon seen from 10 m differ by metres: wider than that,
+    /// narrower than balloons stand apart.
+    double claim_radius_m = 5.0;
+    double popped_radius_m = 1.5;
+    double coverage_cell_m = 2.0;
+    double coverage_reach_m = 5.0;       ///< Half the lane spacing.
+    double min_handover_area_m2 = 30.0;  ///< Less than this left unsearched is not handed over.
+  };
+
+  struct Counters {
+    int claims_granted = 0;
+    int claims_refused = 0;
+    int handovers = 0;  ///< Areas handed from a failed UAV to another.
+    int failures_detected = 0;
+  };
+
+  /// One member per start position (UAV ids are their indices). Throws std::invalid_argument
+  /// when there is no UAV or a parameter is not positive.
+  TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
+              const std::vector<Eigen::Vector2d>& starts_W, const Params& params);
+
+  /// A report as it arrives. Reports older than the member's latest are ignored (a radio may
+  /// reorder); reports of failed members too.
+  void Receive(const UavReport& report);
+  /// Detects silent members and hands their work over. Call at the manager's rate.
+  void Update(double time_s);
+  TeamState State(double time_s) const;
+
+  /// The cells of the first partition, by UAV (for `talon plan` and the trace).
+  const std::vector<ConvexPolygon>& initial_cells() const { return initial_cells_; }
+  const Counters& counters() const { return counters_; }
+  const CoverageGrid& coverage() const { return coverage_; }
+  bool alive(int uav_id) const;
+
+ private:
+  struct Member {
+    bool alive = true;
+    bool heard = false;
+    double last_report_s = 0.0;
+    Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+    ConvexPolygon own_cell;
+    std::deque<Assignment> queue;
+    std::optional<ClaimDecision> claim;
+  };
+
+  void Fail(int uav_id);
+  void Decide(Member& member, int uav_id, const ClaimRequest& request);
+  Assignment NewAssignment(const ConvexPolygon& area);
+  bool NearPopped(const Eigen::Vector3d& p_W) const;
+
+  Params params_;
+  ConvexPolygon search_area_;
+  CoverageGrid coverage_;
+  std::vector<ConvexPolygon> initial_cells_;
+  std::vector<Member> members_;
+  std::vector<Eigen::Vector3d> popped_W_;
+  Counters counters_;
+  int next_assignment_id_ = 1;
+};
+
+}  // namespace talon::control

@@ -1,0 +1,195 @@
+#include "control/team/task_manager.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace talon::control {
+namespace {
+
+// The MBZIRC search volume: the 100 x 40 m arena less 5 m, three UAVs starting side by side
+// in the take-off zone near x = 7.
+const ConvexPolygon kSearchArea = ConvexPolygon::Box({5, 5}, {95, 35});
+const std::vector<Eigen::Vector2d> kStarts = {{7, 16}, {7, 20}, {7, 24}};
+
+UavReport Report(int uav, double t_s, Eigen::Vector2d p_W) {
+  UavReport report;
+  report.uav_id = uav;
+  report.time_s = t_s;
+  report.p_W = {p_W.x(), p_W.y(), 4.0};
+  return report;
+}
+
+const MemberStatus& StatusOf(const TeamState& state, int uav) {
+  return state.members.at(uav);
+}
+
+std::optional<ClaimDecision> ClaimOf(const TeamState& state, int uav) {
+  for (const ClaimDecision& claim : state.claims) {
+    if (claim.uav_id == uav) return claim;
+  }
+  return std::nullopt;
+}
+
+TEST(TaskManagerTest, ThreeUavsGetThreeStripsAlongTheLanesNearestFirst) {
+  const TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  const TeamState state = manager.State(0.0);
+  ASSERT_EQ(state.members.size(), 3u);
+  // Strips 90 x 10 m: y in [5, 15], [15, 25], [25, 35]; the UAV starting lowest takes the lowest.
+  for (int k = 0; k < 3; ++k) {
+    const ConvexPolygon& area = StatusOf(state, k).assignment->area;
+    EXPECT_NEAR(area.Area_m2(), 900.0, 1.0) << k;
+    EXPECT_NEAR(area.Centroid_W().y(), 10.0 + 10.0 * k, 0.1) << k;
+    EXPECT_NEAR(area.Centroid_W().x(), 50.0, 0.1) << k;
+  }
+}
+
+TEST(TaskManagerTest, OfTwoClaimsOnOneBalloonTheFirstHeardWins) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport first = Report(0, 10.0, {30, 12});
+  first.claim = ClaimRequest{1, {40, 15, 3}};
+  UavReport second = Report(1, 10.0, {30, 20});
+  second.claim = ClaimRequest{1, {40.8, 15.5, 3.2}};  // the same balloon, seen from elsewhere
+  manager.Receive(first);
+  manager.Receive(second);
+  const TeamState state = manager.State(10.1);
+  ASSERT_TRUE(ClaimOf(state, 0).has_value());
+  EXPECT_TRUE(ClaimOf(state, 0)->granted);
+  ASSERT_TRUE(ClaimOf(state, 1).has_value());
+  EXPECT_FALSE(ClaimOf(state, 1)->granted);
+  EXPECT_EQ(manager.counters().claims_granted, 1);
+  EXPECT_EQ(manager.counters().claims_refused, 1);
+}
+
+TEST(TaskManagerTest, ClaimsOnDifferentBalloonsAreBothGranted) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport first = Report(0, 10.0, {30, 12});
+  first.claim = ClaimRequest{1, {40, 10, 3}};
+  UavReport second = Report(1, 10.0, {30, 20});
+  second.claim = ClaimRequest{1, {40, 20, 3}};  // 10 m away: another balloon
+  manager.Receive(first);
+  manager.Receive(second);
+  const TeamState state = manager.State(10.1);
+  EXPECT_TRUE(ClaimOf(state, 0)->granted);
+  EXPECT_TRUE(ClaimOf(state, 1)->granted);
+}
+
+TEST(TaskManagerTest, AReleasedClaimFreesTheBalloonAndAPopKeepsItTaken) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport holder = Report(0, 10.0, {30, 12});
+  holder.claim = ClaimRequest{1, {40, 15, 3}};
+  manager.Receive(holder);
+  manager.Receive(Report(0, 10.2, {30, 12}));  // no claim: released
+  UavReport other = Report(1, 10.3, {30, 20});
+  other.claim = ClaimRequest{4, {40, 15, 3}};
+  manager.Receive(other);
+  EXPECT_TRUE(ClaimOf(manager.State(10.4), 1)->granted);
+
+  UavReport popper = Report(1, 11.0, {38, 15});
+  popper.popped_W = {{40, 15, 3}};
+  manager.Receive(popper);  // popped, and the claim released with it
+  UavReport late = Report(2, 11.5, {30, 30});
+  late.claim = ClaimRequest{1, {40.5, 15, 3}};
+  manager.Receive(late);
+  EXPECT_FALSE(ClaimOf(manager.State(11.6), 2)->granted);
+  EXPECT_EQ(manager.State(11.6).popped_W.size(), 1u);
+}
+
+TEST(TaskManagerTest, PopsReportedTwiceAreOneBalloon) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport a = Report(0, 5.0, {30, 12});
+  a.popped_W = {{40, 15, 3}};
+  UavReport b = Report(1, 5.0, {30, 20});
+  b.popped_W = {{40.6, 15.3, 3.1}, {60, 30, 3}};
+  manager.Receive(a);
+  manager.Receive(b);
+  EXPECT_EQ(manager.State(5.1).popped_W.size(), 2u);
+}
+
+TEST(TaskManagerTest, ASweptAreaIsFollowedByTheSameCellAgain) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  const Assignment first = *StatusOf(manager.State(0), 0).assignment;
+  UavReport done = Report(0, 60.0, {90, 10});
+  done.area_done_id = first.id;
+  manager.Receive(done);
+  const Assignment next = *StatusOf(manager.State(60.1), 0).assignment;
+  EXPECT_NE(next.id, first.id);
+  EXPECT_NEAR(next.area.Area_m2(), first.area.Area_m2(), 1e-9);
+}
+
+TEST(TaskManagerTest, ASilentUavFailsAndItsUnsweptAreaAndClaimGoToTheOthers) {
+  TaskManager::Params params;
+  params.silence_timeout_s = 2.0;
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, params);
+  // UAV 1 sweeps the western half of its strip (y 15..25) and claims a balloon, then falls
+  // silent; the others keep reporting.
+  for (double x = 5.0; x <= 50.0; x += 0.5) {
+    UavReport report = Report(1, x / 2.0, {x, 20});
+    report.searching = true;
+    report.claim = ClaimRequest{1, {52, 20, 3}};
+    manager.Receive(report);
+  }
+  EXPECT_TRUE(ClaimOf(manager.State(25.0), 1)->granted);
+  for (double t = 25.0; t <= 28.0; t += 0.2) {
+    manager.Receive(Report(0, t, {20, 10}));
+    manager.Receive(Report(2, t, {80, 30}));
+    manager.Update(t);
+  }
+  EXPECT_FALSE(manager.alive(1));
+  const TeamState state = manager.State(28.0);
+  EXPECT_FALSE(StatusOf(state, 1).alive);
+  EXPECT_FALSE(ClaimOf(state, 1).has_value());
+  EXPECT_EQ(manager.counters().failures_detected, 1);
+  EXPECT_GE(manager.counters().handovers, 1);
+
+  // The unswept east of strip 1 (x beyond 55, swept to x = 50 seen 5 m ahead) is now queued:
+  // UAV 2, at x = 80, inherits its eastern part after its own strip.
+  UavReport done = Report(2, 28.2, {80, 30});
+  done.area_done_id = StatusOf(state, 2).assignment->id;
+  manager.Receive(done);
+  const Assignment inherited = *StatusOf(manager.State(28.3), 2).assignment;
+  EXPECT_GT(inherited.area.Centroid_W().x(), 55.0);
+  EXPECT_NEAR(inherited.area.Centroid_W().y(), 20.0, 0.5);
+  EXPECT_FALSE(inherited.area.Contains({30.0, 20.0}));
+
+  // A failed UAV stays failed: its late reports are ignored.
+  manager.Receive(Report(1, 29.0, {50, 20}));
+  EXPECT_FALSE(manager.alive(1));
+}
+
+TEST(TaskManagerTest, AUavReportingItselfUnhealthyFailsAtOnce) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  manager.Receive(Report(1, 3.0, {30, 20}));
+  manager.Receive(Report(2, 3.0, {70, 30}));
+  UavReport report = Report(0, 3.0, {7, 16});
+  report.healthy = false;
+  manager.Receive(report);
+  EXPECT_FALSE(manager.alive(0));
+  EXPECT_TRUE(manager.alive(1));
+  // Nothing of its strip was swept: the whole strip is handed over, split between the two
+  // where it crosses their bisector (x = 53.75 at y = 10): west to UAV 1, east to UAV 2.
+  EXPECT_EQ(manager.counters().handovers, 2);
+  UavReport done1 = Report(1, 3.2, {30, 20});
+  done1.area_done_id = StatusOf(manager.State(3.1), 1).assignment->id;
+  manager.Receive(done1);
+  const Assignment west = *StatusOf(manager.State(3.3), 1).assignment;
+  EXPECT_LT(west.area.Centroid_W().x(), 50.0);
+  EXPECT_NEAR(west.area.Centroid_W().y(), 10.0, 0.1);
+}
+
+TEST(TaskManagerTest, OlderReportsThanTheLatestAreIgnored) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport newer = Report(0, 10.0, {30, 12});
+  newer.claim = ClaimRequest{2, {40, 10, 3}};
+  UavReport older = Report(0, 9.8, {29, 12});
+  manager.Receive(newer);
+  manager.Receive(older);  // would release the claim if it counted
+  EXPECT_TRUE(ClaimOf(manager.State(10.1), 0).has_value());
+}
+
+TEST(TaskManagerTest, NeedsAUav) {
+  EXPECT_THROW(TaskManager(kSearchArea, Eigen::Vector2d::UnitX(), {}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace talon::control
