@@ -8,6 +8,7 @@
 #include "sim/balloon_spec.hpp"
 #include "sim/distractor_spec.hpp"
 #include "sim/expectation_spec.hpp"
+#include "sim/comms_spec.hpp"
 #include "sim/fault_spec.hpp"
 #include "sim/uav_spec.hpp"
 #include "sim/wind_params.hpp"
@@ -32,6 +33,8 @@ struct Scenario {
   std::vector<UavSpec> uavs = {UavSpec{}};
   std::vector<DistractorSpec> distractors;
   FaultSpec faults;
+  /// The radio between the UAVs and their task manager (used when several UAVs fly).
+  CommsSpec comms;
   /// What `talon test` asserts about a mission flown here; empty for a plain scenario.
   std::vector<ExpectationSpec> expectations;
 };

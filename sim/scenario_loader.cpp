@@ -53,6 +53,13 @@ void ReadWind(const XmlReader& xml, const XMLElement& e, WindParams& wind) {
   wind.air_density_kgpm3 = xml.Number(e, "air_density_kgpm3", wind.air_density_kgpm3, 0.5, 2.0);
 }
 
+void ReadComms(const XmlReader& xml, const XMLElement& e, CommsSpec& comms) {
+  xml.CheckAttributes(e, {"latency_ms", "jitter_ms", "loss"});
+  comms.latency_s = 1e-3 * xml.Number(e, "latency_ms", 1e3 * comms.latency_s, 0.0, 10000.0);
+  comms.jitter_s = 1e-3 * xml.Number(e, "jitter_ms", 1e3 * comms.jitter_s, 0.0, 10000.0);
+  comms.loss = xml.Number(e, "loss", comms.loss, 0.0, 1.0);
+}
+
 // Attributes a <balloon> shares with the <balloons> defaults it inherits from.
 BalloonSpec ReadBalloonLook(const XmlReader& xml, const XMLElement& e, BalloonSpec spec) {
   spec.diameter_m = xml.Number(e, "diameter_m", spec.diameter_m, 0.05, 2.0);
@@ -174,7 +181,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
                         "expected the root element <scenario>");
   }
   xml.CheckAttributes(*root, {"name", "seed", "step_ms", "time_limit_s"});
-  xml.CheckChildren(*root, {"arena", "wind", "balloons", "uav", "distractor", "faults", "expect"});
+  xml.CheckChildren(
+      *root, {"arena", "wind", "balloons", "uav", "distractor", "faults", "comms", "expect"});
   Scenario scenario;
   scenario.source_path = source_name;
   scenario.name = xml.Text(*root, "name", "unnamed");
@@ -195,6 +203,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
   }
   if (const XMLElement* e = root->FirstChildElement("faults"))
     detail::ReadFaults(xml, *e, scenario);
+  if (const XMLElement* e = root->FirstChildElement("comms")) ReadComms(xml, *e, scenario.comms);
   for (const XMLElement* e = root->FirstChildElement("expect"); e != nullptr;
        e = e->NextSiblingElement("expect")) {
     ReadExpectation(xml, *e, scenario);

@@ -4,6 +4,7 @@ talon_add_test(NAME sim_tests
     balloon_test.cpp
     camera_renderer_test.cpp
     determinism_test.cpp
+    message_bus_test.cpp
     multirotor_test.cpp
     scenario_loader_test.cpp
     state_estimator_test.cpp

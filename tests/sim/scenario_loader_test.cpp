@@ -133,3 +133,23 @@ TEST(ScenarioLoader, MissingFileIsAScenarioError) {
 
 }  // namespace
 }  // namespace talon::sim
+
+namespace talon::sim {
+namespace {
+
+TEST(ScenarioLoader, CommsReadInSiUnits) {
+  const Scenario scenario = ParseScenario(
+      "<scenario><uav/><comms latency_ms=\"120\" jitter_ms=\"30\" loss=\"0.1\"/></scenario>",
+      "test.xml");
+  EXPECT_DOUBLE_EQ(scenario.comms.latency_s, 0.12);
+  EXPECT_DOUBLE_EQ(scenario.comms.jitter_s, 0.03);
+  EXPECT_DOUBLE_EQ(scenario.comms.loss, 0.1);
+}
+
+TEST(ScenarioLoader, CommsLossAboveOneIsRefused) {
+  EXPECT_THROW(ParseScenario("<scenario><uav/><comms loss=\"1.5\"/></scenario>", "test.xml"),
+               ScenarioError);
+}
+
+}  // namespace
+}  // namespace talon::sim
