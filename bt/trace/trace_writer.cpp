@@ -57,11 +57,11 @@ nlohmann::json TraceWriter::Header(const Tree& tree, const nlohmann::json& run) 
           {"run", run}};
 }
 
-TraceWriter::TraceWriter(std::ostream& out, Tree& tree, nlohmann::json run)
-    : out_(out), tree_(tree) {
+TraceWriter::TraceWriter(std::ostream& out, Tree& tree, nlohmann::json run, nlohmann::json stamp)
+    : out_(out), tree_(tree), stamp_(std::move(stamp)) {
   tree_.root_blackboard().SetWriteLog(&write_log_);
   tree_.AddObserver(*this);
-  WriteRecord(Header(tree_, run));
+  WriteOwn(Header(tree_, run));
 }
 
 TraceWriter::~TraceWriter() {
@@ -75,6 +75,14 @@ void TraceWriter::WriteRecord(const nlohmann::json& record) {
   out_ << record.dump() << '\n';
 }
 
+void TraceWriter::WriteOwn(nlohmann::json record) {
+  if (stamp_.is_object()) {
+    for (const auto& [key, value] : stamp_.items())
+      record[key] = value;
+  }
+  WriteRecord(record);
+}
+
 void TraceWriter::OnStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus next,
                                  double) {
   nlohmann::json change = {node.uid(), ToString(previous), ToString(next)};
@@ -85,12 +93,12 @@ void TraceWriter::OnStatusChange(const TreeNode& node, NodeStatus previous, Node
 }
 
 void TraceWriter::OnError(const TickError& error, double time_s) {
-  WriteRecord({{"type", "error"},
-               {"tick", tree_.tick_count()},
-               {"t", time_s},
-               {"uid", error.uid},
-               {"path", error.path},
-               {"message", error.message}});
+  WriteOwn({{"type", "error"},
+            {"tick", tree_.tick_count()},
+            {"t", time_s},
+            {"uid", error.uid},
+            {"path", error.path},
+            {"message", error.message}});
 }
 
 void TraceWriter::OnTickEnd(std::int64_t tick, double time_s, NodeStatus root_status) {
@@ -98,13 +106,13 @@ void TraceWriter::OnTickEnd(std::int64_t tick, double time_s, NodeStatus root_st
   for (const Entry* entry : write_log_.Drain()) {
     blackboard[QualifiedKey(*entry)] = ValueToJson(entry->value());
   }
-  WriteRecord({{"type", "tick"},
-               {"tick", tick},
-               {"t", time_s},
-               {"root", ToString(root_status)},
-               {"ticked", tree_.ticked_uids()},
-               {"changes", std::move(changes_)},
-               {"bb", std::move(blackboard)}});
+  WriteOwn({{"type", "tick"},
+            {"tick", tick},
+            {"t", time_s},
+            {"root", ToString(root_status)},
+            {"ticked", tree_.ticked_uids()},
+            {"changes", std::move(changes_)},
+            {"bb", std::move(blackboard)}});
   changes_ = nlohmann::json::array();
 }
 

@@ -18,12 +18,16 @@ class TraceWriter : public TreeObserver {
   static constexpr std::string_view kFormat = "talon-trace";
   static constexpr int kVersion = 1;
 
-  /// `run`: extra fields for the header (the scenario, the seed, ...). Writes the header.
-  TraceWriter(std::ostream& out, Tree& tree, nlohmann::json run = nlohmann::json::object());
+  /// `run`: extra fields for the header (the scenario, the seed, ...). `stamp`: fields added
+  /// to every line this writer writes itself (header, ticks, errors), so that the trees of
+  /// several vehicles can share one trace ({"uav": 2}). Writes the header.
+  TraceWriter(std::ostream& out, Tree& tree, nlohmann::json run = nlohmann::json::object(),
+              nlohmann::json stamp = nlohmann::json::object());
   ~TraceWriter() override;
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
+  /// Writes a caller's record as it is (no stamp).
   void WriteRecord(const nlohmann::json& record);
 
   void OnStatusChange(const TreeNode& node, NodeStatus previous, NodeStatus next,
@@ -36,8 +40,11 @@ class TraceWriter : public TreeObserver {
   static nlohmann::json Header(const Tree& tree, const nlohmann::json& run);
 
  private:
+  void WriteOwn(nlohmann::json record);
+
   std::ostream& out_;
   Tree& tree_;
+  nlohmann::json stamp_;
   WriteLog write_log_;
   nlohmann::json changes_ = nlohmann::json::array();
 };

@@ -16,10 +16,7 @@ BalloonInView::BalloonInView(std::string name, const bt::NodeConfig& config)
       max_attempts_(config, "max_attempts") {}
 
 bool BalloonInView::Check() {
-  return MissionOf(*this)
-      .world_model()
-      .NearestInView(min_consecutive_.Get(), max_attempts_.Get())
-      .has_value();
+  return MissionOf(*this).EngageableInView(min_consecutive_.Get(), max_attempts_.Get()).has_value();
 }
 
 }  // namespace talon::nodes

@@ -1,6 +1,7 @@
 #include "nodes/leaves/polygon_text.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -51,6 +52,16 @@ control::ConvexPolygon ParsePolygonText(std::string_view text) {
   } catch (const std::invalid_argument& error) {
     throw bt::RuntimeError(std::string("search area: ") + error.what());
   }
+}
+
+std::string FormatPolygonText(const control::ConvexPolygon& polygon) {
+  std::string text;
+  char corner[64];
+  for (const Eigen::Vector2d& p_W : polygon.corners_W()) {
+    std::snprintf(corner, sizeof corner, "%s%.2f,%.2f", text.empty() ? "" : "; ", p_W.x(), p_W.y());
+    text += corner;
+  }
+  return text;
 }
 
 }  // namespace talon::nodes

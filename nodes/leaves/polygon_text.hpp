@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "control/geometry/convex_polygon.hpp"
@@ -10,5 +11,8 @@ namespace talon::nodes {
 /// clockwise or clockwise ("0,0; 50,0; 50,40; 0,40"). Throws bt::RuntimeError saying what
 /// is wrong (a bad number, fewer than three vertices, not convex).
 control::ConvexPolygon ParsePolygonText(std::string_view text);
+
+/// The text ParsePolygonText reads back: "x,y; x,y; ..." with centimetres kept.
+std::string FormatPolygonText(const control::ConvexPolygon& polygon);
 
 }  // namespace talon::nodes

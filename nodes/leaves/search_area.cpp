@@ -82,6 +82,7 @@ bt::NodeStatus SearchArea::OnRunning() {
   const control::PathFollower::Output out = follower_->Step(mission.state(), dt_s);
   if (out.finished) return bt::NodeStatus::kSuccess;
   mission.Command(out.command);
+  mission.SetSearching(true);
   return bt::NodeStatus::kRunning;
 }
 

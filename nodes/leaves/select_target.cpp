@@ -20,7 +20,7 @@ SelectTarget::SelectTarget(std::string name, const bt::NodeConfig& config)
 bt::NodeStatus SelectTarget::OnTick() {
   MissionContext& mission = MissionOf(*this);
   const std::optional<int> nearest =
-      mission.world_model().NearestInView(min_consecutive_.Get(), max_attempts_.Get());
+      mission.EngageableInView(min_consecutive_.Get(), max_attempts_.Get());
   if (!nearest) {
     SetFailureReason("no balloon worth engaging in view");
     return bt::NodeStatus::kFailure;

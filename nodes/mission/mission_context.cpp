@@ -53,4 +53,11 @@ control::VelocityCommand MissionContext::TakeCommand() {
   return command;
 }
 
+std::optional<int> MissionContext::EngageableInView(int min_consecutive, int max_attempts) const {
+  if (team_ == nullptr) return world_model_.NearestInView(min_consecutive, max_attempts);
+  return world_model_.NearestInView(
+      min_consecutive, max_attempts,
+      [this](const BelievedBalloon& belief) { return !team_->ClaimedByOther(belief.p_W); });
+}
+
 }  // namespace talon::nodes

@@ -12,6 +12,7 @@
 #include "nodes/mission/hover_wind_estimate.hpp"
 #include "nodes/mission/mission_setup.hpp"
 #include "nodes/platform/platform.hpp"
+#include "nodes/team/team_member.hpp"
 #include "nodes/world_model/world_model.hpp"
 #include "perception/camera/pinhole_camera.hpp"
 #include "perception/localisation/balloon_estimate.hpp"
@@ -75,9 +76,20 @@ class MissionContext {
   bool approaching() const { return approaching_; }
   void RecordApproach(int target_id, const Eigen::Vector3d& p_W_target);
   const std::vector<ApproachRecord>& approaches() const { return approaches_; }
+  /// A search leaf flying its pattern this tick says so: what the UAV passes over is searched
+  /// (the team's coverage). Reset before every tick, like approaching.
+  void SetSearching(bool searching) { searching_ = searching; }
+  bool searching() const { return searching_; }
   /// The search area a search leaf is flying, for the trace.
   void SetSearchArea(const control::ConvexPolygon& area) { search_area_ = area; }
   const std::optional<control::ConvexPolygon>& search_area() const { return search_area_; }
+
+  /// The UAV's side of its team, or nullptr when it flies alone.
+  TeamMember* team() const { return team_; }
+  void set_team(TeamMember* team) { team_ = team; }
+  /// The nearest balloon in view worth engaging (WorldModel::NearestInView), leaving out
+  /// those another UAV of the team has claimed.
+  std::optional<int> EngageableInView(int min_consecutive, int max_attempts) const;
 
   /// For MissionRuntime: what came in this cycle, and the command the leaves asked for.
   void SetVehicle(const PoseEstimate& pose, const PlatformHealth& health);
@@ -104,6 +116,8 @@ class MissionContext {
   std::optional<control::VelocityCommand> command_;
   std::optional<int> current_target_;
   bool approaching_ = false;
+  bool searching_ = false;
+  TeamMember* team_ = nullptr;
   std::vector<ApproachRecord> approaches_;
   std::optional<control::ConvexPolygon> search_area_;
 };

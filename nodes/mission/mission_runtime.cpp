@@ -30,17 +30,23 @@ control::Geofence::Params MissionRuntime::FenceFor(const MissionSetup& setup,
 }
 
 MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const MissionSetup& setup,
-                               const MissionParams& params)
+                               const MissionParams& params, std::optional<TeamMembership> team)
     : platform_(platform),
       tree_(tree),
       params_(params),
       context_(setup, platform.description(), FenceFor(setup, params)),
       pipeline_(platform.description().forward_camera, params.perception),
-      pole_clearance_(params.poles) {
+      pole_clearance_(params.poles),
+      separation_(params.separation) {
   if (!(params.tick_period_s > 0.0) || !std::isfinite(params.tick_period_s)) {
     throw std::invalid_argument("MissionParams: tick_period_s must be positive");
   }
   context_.set_tick_period_s(params.tick_period_s);
+  if (team) {
+    if (team->link == nullptr) throw std::invalid_argument("MissionRuntime: a team needs a link");
+    team_.emplace(team->uav_id, *team->link, params.team);
+    context_.set_team(&*team_);
+  }
   tree_.Provide(&context_);
   next_tick_s_ = platform_.time_s();
 }
@@ -48,6 +54,7 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
 bt::NodeStatus MissionRuntime::Update() {
   context_.SetVehicle(platform_.pose(), platform_.health());
   ProcessImages();
+  if (team_) TakeInTeam();
   if (platform_.time_s() + 1e-9 >= next_tick_s_) {
     Tick();
     next_tick_s_ += params_.tick_period_s;
@@ -75,7 +82,9 @@ void MissionRuntime::ProcessImages() {
 void MissionRuntime::Tick() {
   control::VelocityCommand command;
   if (!finished_) {
-    context_.SetApproaching(false);  // the approach leaf sets it on each tick it flies
+    // The approach and search leaves set these on each tick they fly.
+    context_.SetApproaching(false);
+    context_.SetSearching(false);
     status_ = tree_.TickOnce(platform_.time_s());
     ++counters_.ticks;
     finished_ = status_ == bt::NodeStatus::kSuccess || status_ == bt::NodeStatus::kFailure;
@@ -86,12 +95,51 @@ void MissionRuntime::Tick() {
       pole_clearance_.Filter(context_.state(), command, poles);
   if (clear.acted) ++counters_.pole_interventions;
   command = clear.command;
+  if (team_) {
+    const control::SeparationFilter::Result apart = separation_.Filter(
+        context_.state(), platform_.time_s(), command, team_->Neighbours(platform_.time_s()));
+    if (apart.acted) ++counters_.separation_interventions;
+    command = apart.command;
+  }
   const control::Geofence::Result filtered =
       context_.geofence().Filter(context_.state(), command, params_.tick_period_s);
   if (filtered.acted) ++counters_.geofence_interventions;
   last_fence_reason_ = filtered.reason;
   last_command_ = filtered.command;
   platform_.Send(last_command_);
+  if (team_) ReportToTeam();
+}
+
+void MissionRuntime::TakeInTeam() {
+  team_->Receive();
+  for (const Eigen::Vector3d& p_W : team_->TeamPopped_W()) {
+    context_.world_model().MarkPoppedElsewhere(p_W);
+  }
+}
+
+void MissionRuntime::ReportToTeam() {
+  // A claim is for the target the leaves work on; once they have moved on (back to the
+  // search, another balloon, home) it lapses even if no ReleaseTarget ran.
+  if (const std::optional<int> claimed = team_->claimed_target()) {
+    const BelievedBalloon* belief = context_.world_model().Find(*claimed);
+    const std::optional<int> target = context_.current_target();
+    const bool same_target =
+        target && (*target == *claimed || context_.world_model().Find(*target) == belief);
+    if (!same_target || belief == nullptr || belief->popped) {
+      team_->Release();
+    } else {
+      team_->UpdateClaimedPosition(belief->p_W);
+    }
+  }
+  control::UavReport report;
+  report.p_W = context_.pose().p_WB;
+  report.v_W = context_.pose().v_WB;
+  report.healthy = context_.health().flying_ok;
+  report.searching = context_.searching();
+  for (const BelievedBalloon& belief : context_.world_model().balloons()) {
+    if (belief.popped) report.popped_W.push_back(belief.p_W);
+  }
+  team_->ReportIfDue(platform_.time_s(), std::move(report));
 }
 
 std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {

@@ -5,8 +5,11 @@
 #include "bt/core/node_status.hpp"
 #include "bt/core/tree.hpp"
 #include "control/safety/pole_clearance.hpp"
+#include "control/team/separation_filter.hpp"
 #include "nodes/mission/mission_context.hpp"
 #include "nodes/platform/platform.hpp"
+#include "nodes/team/team_link.hpp"
+#include "nodes/team/team_member.hpp"
 #include "perception/pipeline/balloon_pipeline.hpp"
 
 namespace talon::nodes {
@@ -25,6 +28,15 @@ struct MissionParams {
   double range_pairing_s = 0.05;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
   control::PoleClearance::Params poles = {.clearance_m = 2.0};
+  /// In a team: distance kept from the other UAVs, and how they report.
+  control::SeparationFilter::Params separation;
+  TeamMember::Params team;
+};
+
+/// A UAV flying in a team: its number (the task manager's member id) and its radio.
+struct TeamMembership {
+  int uav_id = 0;
+  TeamLink* link = nullptr;
 };
 
 /// Counts the loop keeps for the summary.
@@ -33,19 +45,23 @@ struct MissionCounters {
   std::int64_t frames = 0;
   std::int64_t geofence_interventions = 0;  ///< Ticks on which the fence changed the command.
   std::int64_t ranges_fused = 0;
-  std::int64_t pole_interventions = 0;  ///< Ticks on which a pole's clearance changed it.
+  std::int64_t pole_interventions = 0;        ///< Ticks on which a pole's clearance changed it.
+  std::int64_t separation_interventions = 0;  ///< Ticks on which another UAV's nearness did.
 };
 
 /// The loop of one UAV's mission, as DESIGN.md describes it: pull what is new from the
 /// Platform, run perception once per image and update the world model, tick the tree at a
 /// fixed mission rate, pass the leaves' command through the safety filters (clearance from
-/// known poles, then the geofence, which has the last word) and send it. Leaves
-/// therefore never run perception or safety themselves.
+/// known poles, separation from the other UAVs of a team, then the geofence, which has the
+/// last word) and send it. Leaves therefore never run perception or safety themselves. In a
+/// team it also takes in the task manager's messages (balloons popped by others become
+/// beliefs popped) and reports the UAV's state at the team's report rate.
 class MissionRuntime {
  public:
   /// Lends the tree its MissionContext. Throws std::invalid_argument on bad parameters.
   MissionRuntime(Platform& platform, bt::Tree& tree, const MissionSetup& setup,
-                 const MissionParams& params = {});
+                 const MissionParams& params = {},
+                 std::optional<TeamMembership> team = std::nullopt);
   MissionRuntime(const MissionRuntime&) = delete;
   MissionRuntime& operator=(const MissionRuntime&) = delete;
 
@@ -62,6 +78,7 @@ class MissionRuntime {
   /// The command sent on the latest tick, after the geofence.
   const control::VelocityCommand& last_command() const { return last_command_; }
   const std::string& last_fence_reason() const { return last_fence_reason_; }
+  const TeamMember* team() const { return team_ ? &*team_ : nullptr; }
 
   /// The fence the runtime enforces for a setup: the arena less fence_margin_m, from just
   /// below the ground (take-off and landing cross any floor) to 2 m under the nets' top.
@@ -71,6 +88,8 @@ class MissionRuntime {
   void ProcessImages();
   void Tick();
   std::vector<control::PoleObstacle> KnownPoles() const;
+  void TakeInTeam();
+  void ReportToTeam();
 
   Platform& platform_;
   bt::Tree& tree_;
@@ -78,6 +97,8 @@ class MissionRuntime {
   MissionContext context_;
   perception::BalloonPipeline pipeline_;
   control::PoleClearance pole_clearance_;
+  control::SeparationFilter separation_;
+  std::optional<TeamMember> team_;
   MissionCounters counters_;
   control::VelocityCommand last_command_;
   std::string last_fence_reason_;

@@ -154,17 +154,42 @@ BelievedBalloon* WorldModel::Find(int id) {
   return const_cast<BelievedBalloon*>(std::as_const(*this).Find(id));
 }
 
+void WorldModel::MarkPoppedElsewhere(const Eigen::Vector3d& p_W) {
+  if (!p_W.allFinite()) return;
+  BelievedBalloon* nearest = nullptr;
+  double nearest_m = params_.team_popped_gate_m;
+  for (BelievedBalloon& belief : balloons_) {
+    const double distance_m = (belief.p_W - p_W).norm();
+    if (distance_m <= nearest_m) {
+      nearest = &belief;
+      nearest_m = distance_m;
+    }
+  }
+  if (nearest != nullptr) {
+    nearest->popped = true;
+    return;
+  }
+  BelievedBalloon remains;
+  remains.id = next_id_++;
+  remains.p_W = p_W;
+  remains.sigma_m = params_.sigma_floor_m;
+  remains.popped = true;
+  balloons_.push_back(remains);
+}
+
 int WorldModel::RemainingCount() const {
   return static_cast<int>(std::count_if(balloons_.begin(), balloons_.end(),
                                         [](const BelievedBalloon& b) { return !b.popped; }));
 }
 
-std::optional<int> WorldModel::NearestInView(int min_consecutive, int max_attempts) const {
+std::optional<int> WorldModel::NearestInView(
+    int min_consecutive, int max_attempts,
+    const std::function<bool(const BelievedBalloon&)>& eligible) const {
   std::optional<int> nearest;
   double nearest_m = std::numeric_limits<double>::infinity();
   for (const BelievedBalloon& belief : balloons_) {
     if (!belief.in_view || belief.popped || belief.attempts >= max_attempts ||
-        belief.consecutive_frames < min_consecutive) {
+        belief.consecutive_frames < min_consecutive || (eligible && !eligible(belief))) {
       continue;
     }
     if (belief.range_m < nearest_m) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -30,6 +31,9 @@ class WorldModel {
     /// Two beliefs closer than this are one balloon seen by two tracks (far sightings put
     /// one balloon a metre or two apart). Below the spacing balloons stand at in the arena.
     double merge_distance_m = 1.5;
+    /// A balloon a teammate popped is the belief within this of where it says: wider than
+    /// the merge distance, as two UAVs' estimates of one balloon differ more than one's.
+    double team_popped_gate_m = 2.5;
   };
 
   WorldModel() : WorldModel(Params{}) {}
@@ -38,6 +42,11 @@ class WorldModel {
   /// Fuses one frame's estimates (p_WT already in world), taken at time_s. Unconfirmed
   /// estimates only refresh a belief that already holds their track.
   void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
+
+  /// Another UAV popped the balloon at p_W: the nearest belief within team_popped_gate_m is
+  /// believed popped, or, when this UAV never saw it, a popped belief is added there (so it
+  /// counts among the balloons down and its remains are not chased). Idempotent.
+  void MarkPoppedElsewhere(const Eigen::Vector3d& p_W);
 
   const std::vector<BelievedBalloon>& balloons() const { return balloons_; }
   /// The belief with that id; an id merged into another (MergeDuplicates) finds the one
@@ -48,7 +57,10 @@ class WorldModel {
   int RemainingCount() const;
   /// The nearest in-view belief not popped, with fewer than max_attempts approaches and at
   /// least min_consecutive frames in a row; nullopt when none.
-  std::optional<int> NearestInView(int min_consecutive, int max_attempts) const;
+  /// eligible, when given, rules out more (another UAV's claim).
+  std::optional<int> NearestInView(
+      int min_consecutive, int max_attempts,
+      const std::function<bool(const BelievedBalloon&)>& eligible = {}) const;
   const Params& params() const { return params_; }
 
  private:

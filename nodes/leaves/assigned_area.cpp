@@ -1,0 +1,45 @@
+#include "nodes/leaves/assigned_area.hpp"
+
+#include "bt/core/port_info.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+#include "nodes/leaves/polygon_text.hpp"
+
+namespace talon::nodes {
+
+bt::PortList AssignedArea::Ports() {
+  return {bt::OutputPort<std::string>("area", "the area, as polygon text for SearchArea"),
+          bt::OutputPort<int>("area_id", "its id, for AreaSearched"),
+          bt::InputPort<double>("timeout_s", "10", "fail if the task manager gives none by then")};
+}
+
+AssignedArea::AssignedArea(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      area_(config, "area"),
+      area_id_(config, "area_id"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus AssignedArea::OnStart() {
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  return OnRunning();
+}
+
+bt::NodeStatus AssignedArea::OnRunning() {
+  const TeamMember* team = MissionOf(*this).team();
+  if (team == nullptr) {
+    SetFailureReason("this UAV flies alone: no task manager assigns areas");
+    return bt::NodeStatus::kFailure;
+  }
+  if (const std::optional<control::Assignment> assignment = team->assignment()) {
+    area_.Set(FormatPolygonText(assignment->area));
+    area_id_.Set(assignment->id);
+    return bt::NodeStatus::kSuccess;
+  }
+  if (now_s() >= give_up_s_) {
+    SetFailureReason(team->heard_manager() ? "the task manager has no area for this UAV"
+                                           : "no word from the task manager");
+    return bt::NodeStatus::kFailure;
+  }
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,60 @@
+#include "nodes/leaves/claim_target.hpp"
+
+#include "bt/core/port_info.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+
+bt::PortList ClaimTarget::Ports() {
+  return {
+      bt::InputPort<int>("target", "the balloon to claim"),
+      bt::InputPort<double>("timeout_s", "3", "fail if the task manager has not answered by then")};
+}
+
+ClaimTarget::ClaimTarget(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      target_(config, "target"),
+      timeout_s_(config, "timeout_s") {}
+
+bt::NodeStatus ClaimTarget::OnStart() {
+  MissionContext& mission = MissionOf(*this);
+  TeamMember* team = mission.team();
+  if (team == nullptr) {
+    SetFailureReason("this UAV flies alone: there is no task manager to claim from");
+    return bt::NodeStatus::kFailure;
+  }
+  const int target_id = target_.Get();
+  const BelievedBalloon& target = TargetOf(mission, target_id);
+  mission.SetCurrentTarget(target_id);
+  if (team->claimed_target() != target_id ||
+      team->claim_status() == TeamMember::ClaimStatus::kRefused) {
+    team->Claim(target_id, target.p_W);
+  }
+  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  return OnRunning();
+}
+
+bt::NodeStatus ClaimTarget::OnRunning() {
+  TeamMember& team = *MissionOf(*this).team();
+  switch (team.claim_status()) {
+    case TeamMember::ClaimStatus::kGranted:
+      return bt::NodeStatus::kSuccess;
+    case TeamMember::ClaimStatus::kRefused:
+      team.Release();
+      SetFailureReason("refused: another UAV holds it, or it is popped");
+      return bt::NodeStatus::kFailure;
+    case TeamMember::ClaimStatus::kNone:
+      SetFailureReason("the claim was released while waiting for the answer");
+      return bt::NodeStatus::kFailure;
+    case TeamMember::ClaimStatus::kPending:
+      break;
+  }
+  if (now_s() >= give_up_s_) {
+    team.Release();
+    SetFailureReason("the task manager did not answer in time");
+    return bt::NodeStatus::kFailure;
+  }
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "bt/core/ports.hpp"
+#include "bt/core/stateful_action_node.hpp"
+
+namespace talon::nodes {
+
+/// Asks the task manager for the target before turning to it, so that two UAVs never chase
+/// one balloon. RUNNING while the answer is on its way (the UAV holds still); SUCCESS when
+/// granted; FAILURE when refused (another UAV holds it, or it is popped: the selection then
+/// leaves it out) or unanswered by timeout_s. The claim is held until ReleaseTarget, the
+/// target is popped, or the leaves move on to something else.
+class ClaimTarget : public bt::StatefulActionNode {
+ public:
+  static constexpr std::string_view kDescription =
+      "Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.";
+  static bt::PortList Ports();
+  ClaimTarget(std::string name, const bt::NodeConfig& config);
+
+ private:
+  bt::NodeStatus OnStart() override;
+  bt::NodeStatus OnRunning() override;
+  void OnHalted() override {}
+
+  bt::Input<int> target_;
+  bt::Input<double> timeout_s_;
+  double give_up_s_ = 0.0;
+};
+
+}  // namespace talon::nodes

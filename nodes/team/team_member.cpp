@@ -1,0 +1,100 @@
+#include "nodes/team/team_member.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace talon::nodes {
+
+TeamMember::TeamMember(int uav_id, TeamLink& link, const Params& params)
+    : uav_id_(uav_id), link_(link), params_(params) {
+  if (!(params.report_period_s > 0.0) || !std::isfinite(params.report_period_s)) {
+    throw std::invalid_argument("TeamMember: report_period_s must be positive");
+  }
+}
+
+void TeamMember::Receive() {
+  for (control::TeamMessage& message : link_.Receive()) {
+    if (auto* state = std::get_if<control::TeamState>(&message)) {
+      if (!state_ || state->time_s >= state_->time_s) state_ = std::move(*state);
+    } else if (auto* report = std::get_if<control::UavReport>(&message)) {
+      if (report->uav_id == uav_id_) continue;
+      auto [it, inserted] = peers_.try_emplace(report->uav_id, *report);
+      if (!inserted && report->time_s >= it->second.time_s) it->second = std::move(*report);
+    }
+  }
+}
+
+void TeamMember::ReportIfDue(double time_s, control::UavReport report) {
+  if (time_s + 1e-9 < next_report_s_) return;
+  next_report_s_ = (next_report_s_ < 0.0 ? time_s : next_report_s_) + params_.report_period_s;
+  report.uav_id = uav_id_;
+  report.time_s = time_s;
+  report.area_done_id = area_done_id_;
+  if (claim_) report.claim = control::ClaimRequest{claim_->seq, claim_->p_W_target};
+  link_.Send(report);
+}
+
+std::optional<control::Assignment> TeamMember::assignment() const {
+  if (!state_) return std::nullopt;
+  for (const control::MemberStatus& member : state_->members) {
+    if (member.uav_id != uav_id_ || !member.assignment) continue;
+    if (member.assignment->id == area_done_id_) return std::nullopt;
+    return member.assignment;
+  }
+  return std::nullopt;
+}
+
+void TeamMember::Claim(int target_id, const Eigen::Vector3d& p_W_target) {
+  claim_ = OwnClaim{target_id, next_claim_seq_++, p_W_target};
+}
+
+void TeamMember::UpdateClaimedPosition(const Eigen::Vector3d& p_W_target) {
+  if (claim_) claim_->p_W_target = p_W_target;
+}
+
+void TeamMember::Release() {
+  claim_.reset();
+}
+
+TeamMember::ClaimStatus TeamMember::claim_status() const {
+  if (!claim_) return ClaimStatus::kNone;
+  if (state_) {
+    for (const control::ClaimDecision& decision : state_->claims) {
+      if (decision.uav_id == uav_id_ && decision.seq == claim_->seq) {
+        return decision.granted ? ClaimStatus::kGranted : ClaimStatus::kRefused;
+      }
+    }
+  }
+  return ClaimStatus::kPending;
+}
+
+std::optional<int> TeamMember::claimed_target() const {
+  if (!claim_) return std::nullopt;
+  return claim_->target_id;
+}
+
+bool TeamMember::ClaimedByOther(const Eigen::Vector3d& p_W) const {
+  if (!state_) return false;
+  for (const control::ClaimDecision& decision : state_->claims) {
+    if (decision.uav_id != uav_id_ && decision.granted &&
+        (decision.p_W_target - p_W).norm() <= state_->claim_radius_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Eigen::Vector3d> TeamMember::TeamPopped_W() const {
+  return state_ ? state_->popped_W : std::vector<Eigen::Vector3d>{};
+}
+
+std::vector<control::Neighbour> TeamMember::Neighbours(double time_s) const {
+  std::vector<control::Neighbour> neighbours;
+  for (const auto& [id, report] : peers_) {
+    if (!report.healthy || time_s - report.time_s > params_.neighbour_timeout_s) continue;
+    neighbours.push_back({id, report.p_W, report.v_W, report.time_s});
+  }
+  return neighbours;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "control/team/separation_filter.hpp"
+#include "control/team/team_messages.hpp"
+#include "nodes/team/team_link.hpp"
+
+namespace talon::nodes {
+
+/// A UAV's side of the team: what it last heard from the task manager and the other UAVs,
+/// the claim it holds or asks for, and the areas it has swept. The mission runtime owns one
+/// per UAV flying in a team and lends it to the leaves through MissionContext::team().
+class TeamMember {
+ public:
+  struct Params {
+    double report_period_s = 0.2;
+    /// A UAV not heard from for this long is no neighbour (it fell, or its radio died).
+    double neighbour_timeout_s = 2.0;
+  };
+  enum class ClaimStatus { kNone, kPending, kGranted, kRefused };
+
+  /// Throws std::invalid_argument on a non-positive report period.
+  TeamMember(int uav_id, TeamLink& link, const Params& params);
+
+  int uav_id() const { return uav_id_; }
+
+  /// Takes in every message that has arrived: the manager's latest state, the others' reports.
+  void Receive();
+  /// Sends report (the vehicle's fields filled by the caller) with this member's claim and
+  /// swept area added, when a report is due at time_s.
+  void ReportIfDue(double time_s, control::UavReport report);
+
+  /// The area to search now: the manager's latest assignment, unless this UAV has already
+  /// swept it (the manager's next one is on its way). nullopt before the manager is heard.
+  std::optional<control::Assignment> assignment() const;
+  void MarkAreaSwept(int assignment_id) { area_done_id_ = assignment_id; }
+
+  /// Asks for the balloon believed at p_W_target; any earlier claim is replaced.
+  void Claim(int target_id, const Eigen::Vector3d& p_W_target);
+  /// The balloon moved in this UAV's belief: the claim follows it.
+  void UpdateClaimedPosition(const Eigen::Vector3d& p_W_target);
+  void Release();
+  ClaimStatus claim_status() const;
+  std::optional<int> claimed_target() const;
+
+  /// True when another live UAV holds a granted claim within the manager's claim radius of p_W.
+  bool ClaimedByOther(const Eigen::Vector3d& p_W) const;
+  /// Every balloon the team believes popped, as the manager last said.
+  std::vector<Eigen::Vector3d> TeamPopped_W() const;
+  /// The other UAVs flying, from their latest reports, for separation.
+  std::vector<control::Neighbour> Neighbours(double time_s) const;
+  bool heard_manager() const { return state_.has_value(); }
+
+ private:
+  struct OwnClaim {
+    int target_id = 0;
+    int seq = 0;
+    Eigen::Vector3d p_W_target = Eigen::Vector3d::Zero();
+  };
+
+  int uav_id_;
+  TeamLink& link_;
+  Params params_;
+  std::optional<control::TeamState> state_;
+  std::map<int, control::UavReport> peers_;
+  std::optional<OwnClaim> claim_;
+  int next_claim_seq_ = 1;
+  int area_done_id_ = -1;
+  double next_report_s_ = -1.0;
+};
+
+}  // namespace talon::nodes
