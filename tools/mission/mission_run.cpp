@@ -17,10 +17,14 @@
 #include "tools/mission/mission_setup_from_scenario.hpp"
 #include "tools/mission/node_catalogue.hpp"
 #include "tools/mission/sim_platform.hpp"
+#include "tools/mission/sim_team.hpp"
 #include "tools/mission/world_record.hpp"
 
 namespace talon::tools {
 namespace {
+
+/// The task manager speaks five times a second, as the UAVs report.
+constexpr double kTaskManagerPeriod_s = 0.2;
 
 std::unique_ptr<std::ofstream> OpenOutput(const std::string& path, const char* what) {
   if (path.empty()) return nullptr;
@@ -54,13 +58,37 @@ MissionSummary RunMission(const MissionRunRequest& request) {
   return RunMission(request, scenario);
 }
 
+namespace {
+
+/// The team's task manager over the search area every UAV would sweep alone, split among
+/// them from where they stand.
+control::TaskManager MakeTaskManager(const sim::Scenario& scenario,
+                                     const nodes::MissionSetup& setup) {
+  const control::ConvexPolygon search_area = setup.arena.Inset(setup.search_margin_m);
+  std::vector<Eigen::Vector2d> starts_W;
+  for (const sim::UavSpec& uav : scenario.uavs)
+    starts_W.push_back(uav.p_WB.head<2>());
+  return control::TaskManager(search_area, search_area.LongestEdgeDirection_W(), starts_W, {});
+}
+
+std::string ResultOf(const MissionSummary& summary, bool tree_failed, bool all_finished) {
+  if (summary.crashes > 0) return "crash";
+  if (tree_failed) return "tree_failure";
+  if (summary.balloons_popped == summary.balloons_total) return "success";
+  return all_finished ? "incomplete" : "timeout";
+}
+
+}  // namespace
+
 MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario& scenario) {
-  if (scenario.uavs.size() != 1) {
-    throw MissionSetupError("this mission flies one UAV; the scenario has " +
-                            std::to_string(scenario.uavs.size()));
-  }
+  const int uav_count = static_cast<int>(scenario.uavs.size());
+  if (uav_count < 1) throw MissionSetupError("the scenario has no UAV to fly");
+  const bool team = uav_count > 1;
   const bt::NodeFactory factory = MakeNodeFactory();
-  bt::Tree tree = LoadMissionTree(factory, request.tree_path);
+  // One tree per UAV, each with its own blackboard, as each would run on its own computer.
+  std::vector<bt::Tree> trees;
+  for (int k = 0; k < uav_count; ++k)
+    trees.push_back(LoadMissionTree(factory, request.tree_path));
   const auto trace_out = OpenOutput(request.trace_path, "trace");
   const auto summary_out = OpenOutput(request.summary_path, "summary");
 
@@ -73,90 +101,145 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   } catch (const std::invalid_argument& error) {
     throw MissionSetupError(std::string("balloon colour: ") + error.what());
   }
-  const nodes::MissionSetup setup = MissionSetupFor(scenario, 0);
+  std::vector<nodes::MissionSetup> setups;
+  for (int k = 0; k < uav_count; ++k)
+    setups.push_back(MissionSetupFor(scenario, k));
 
   const auto wall_start = std::chrono::steady_clock::now();
   sim::World world(scenario);
-  SimPlatform platform(world, 0);
+  std::vector<std::unique_ptr<SimPlatform>> platforms;
+  for (int k = 0; k < uav_count; ++k)
+    platforms.push_back(std::make_unique<SimPlatform>(world, k));
   cv::VideoWriter video;
   if (!request.video_path.empty()) {
-    const perception::CameraIntrinsics& camera = platform.description().forward_camera;
+    const perception::CameraIntrinsics& camera = platforms[0]->description().forward_camera;
     video.open(request.video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
                scenario.uavs[0].cameras[0].rate_hz, cv::Size(camera.width_px, camera.height_px));
     if (!video.isOpened()) {
       throw MissionSetupError("cannot write the video to '" + request.video_path +
                               "' (an .mp4 path in a writable folder?)");
     }
-    platform.OnImage([&video](const nodes::CameraImage& image) { video.write(image.image_bgr); });
+    platforms[0]->OnImage(
+        [&video](const nodes::CameraImage& image) { video.write(image.image_bgr); });
   }
-  nodes::MissionRuntime runtime(platform, tree, setup, params);
-  MissionScorer scorer(scenario, nodes::MissionRuntime::FenceFor(setup, params));
 
-  std::unique_ptr<bt::TraceWriter> trace;
+  std::optional<TeamBus> bus;
+  std::optional<SimTaskManager> task_manager;
+  std::vector<std::unique_ptr<SimTeamLink>> links;
+  if (team) {
+    // The radio draws its losses from a stream of its own, so the UAVs' noise is unchanged.
+    bus.emplace(uav_count + 1, scenario.comms, scenario.seed ^ 0x7465616d72616469ULL);
+    task_manager.emplace(*bus, MakeTaskManager(scenario, setups[0]), kTaskManagerPeriod_s);
+    for (int k = 0; k < uav_count; ++k)
+      links.push_back(std::make_unique<SimTeamLink>(*bus, world, k));
+  }
+  std::vector<std::unique_ptr<nodes::MissionRuntime>> runtimes;
+  std::vector<const nodes::MissionRuntime*> runtime_views;
+  for (int k = 0; k < uav_count; ++k) {
+    std::optional<nodes::TeamMembership> membership;
+    if (team) membership = nodes::TeamMembership{k, links[k].get()};
+    runtimes.push_back(std::make_unique<nodes::MissionRuntime>(*platforms[k], trees[k], setups[k],
+                                                               params, membership));
+    runtime_views.push_back(runtimes.back().get());
+  }
+  MissionScorer scorer(scenario, nodes::MissionRuntime::FenceFor(setups[0], params));
+
+  std::vector<std::unique_ptr<bt::TraceWriter>> traces;
   if (trace_out) {
     nlohmann::json polygon = nlohmann::json::array();
-    for (const Eigen::Vector2d& corner : setup.arena.corners_W()) {
+    for (const Eigen::Vector2d& corner : setups[0].arena.corners_W()) {
       polygon.push_back({corner.x(), corner.y()});
     }
-    const nlohmann::json run = {{"scenario", scenario.name},
-                                {"scenario_file", scenario.source_path},
-                                {"seed", scenario.seed},
-                                {"uav", 0},
-                                {"arena", {{"polygon", polygon}}}};
-    trace = std::make_unique<bt::TraceWriter>(*trace_out, tree, run);
+    for (int k = 0; k < uav_count; ++k) {
+      const nlohmann::json run = {{"scenario", scenario.name},
+                                  {"scenario_file", scenario.source_path},
+                                  {"seed", scenario.seed},
+                                  {"uav", k},
+                                  {"arena", {{"polygon", polygon}}}};
+      nlohmann::json stamp = team ? nlohmann::json{{"uav", k}} : nlohmann::json::object();
+      traces.push_back(std::make_unique<bt::TraceWriter>(*trace_out, trees[k], run, stamp));
+    }
   }
-  const std::vector<const nodes::MissionRuntime*> runtimes = {&runtime};
+  // The UAVs whose missions count: a UAV the scenario fails drops out of the team's end.
+  const auto all_finished = [&] {
+    for (int k = 0; k < uav_count; ++k) {
+      if (!runtimes[k]->finished() && !scorer.failed(world, k)) return false;
+    }
+    return true;
+  };
   double next_snapshot_s = 0.0;
   double next_progress_s = 0.0;
   std::size_t events_traced = 0;
   for (;;) {
-    runtime.Update();
-    scorer.ScoreApproaches(world, runtime.context().approaches());
+    for (int k = 0; k < uav_count; ++k) {
+      runtimes[k]->Update();
+      scorer.ScoreApproaches(world, k, runtimes[k]->context().approaches());
+    }
+    if (team) {
+      task_manager->Update(world.time_s());
+      scorer.ScoreClaims(world, runtime_views);
+    }
     const double t_s = world.time_s();
-    if (trace && t_s + 1e-9 >= next_snapshot_s) {
-      trace->WriteRecord(WorldRecord(world, runtimes));
+    if (!traces.empty() && t_s + 1e-9 >= next_snapshot_s) {
+      traces[0]->WriteRecord(WorldRecord(world, runtime_views));
       next_snapshot_s += request.snapshot_period_s;
     }
     for (; events_traced < world.events().size(); ++events_traced) {
-      if (trace) trace->WriteRecord(EventRecord(world.events()[events_traced]));
+      if (!traces.empty()) traces[0]->WriteRecord(EventRecord(world.events()[events_traced]));
     }
     if (request.on_progress && t_s >= next_progress_s) {
       request.on_progress(t_s, scorer.balloons_popped(world), scenario.balloons.size());
       next_progress_s += 1.0;
     }
-    if (runtime.finished() || world.TimeLimitReached() || scorer.crashed(world)) break;
+    if (all_finished() || world.TimeLimitReached() || scorer.crashed(world)) break;
     if (request.realtime) {
       std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t_s));
     }
     world.Step();
     scorer.Observe(world);
   }
-  if (trace) trace->WriteRecord(WorldRecord(world, runtimes));
+  if (!traces.empty()) traces[0]->WriteRecord(WorldRecord(world, runtime_views));
 
-  MissionSummary summary = scorer.Summarise(world, runtime.context().approaches());
+  MissionSummary summary = scorer.Summarise(world);
   summary.tree = request.tree_path;
-  summary.tree_status = std::string(bt::ToString(runtime.status()));
-  if (tree.last_error()) {
-    summary.failed_node = tree.last_error()->path;
-    summary.failure_message = tree.last_error()->message;
+  bool tree_failed = false;
+  for (int k = 0; k < uav_count; ++k) {
+    const nodes::MissionRuntime& runtime = *runtimes[k];
+    UavSummary& uav = summary.uavs[k];
+    uav.tree_status = std::string(bt::ToString(runtime.status()));
+    uav.geofence_interventions = runtime.counters().geofence_interventions;
+    uav.separation_interventions = runtime.counters().separation_interventions;
+    summary.geofence_interventions += uav.geofence_interventions;
+    summary.ticks += runtime.counters().ticks;
+    summary.frames += runtime.counters().frames;
+    if (uav.failed) continue;
+    int believed = 0;
+    for (const nodes::BelievedBalloon& belief : runtime.context().world_model().balloons()) {
+      believed += belief.popped ? 1 : 0;
+    }
+    summary.balloons_believed_popped = std::max(summary.balloons_believed_popped, believed);
+    if (runtime.status() == bt::NodeStatus::kFailure && !tree_failed) {
+      tree_failed = true;
+      summary.tree_status = uav.tree_status;
+    }
   }
-  for (const nodes::BelievedBalloon& belief : runtime.context().world_model().balloons()) {
-    summary.balloons_believed_popped += belief.popped ? 1 : 0;
+  if (!tree_failed) summary.tree_status = summary.uavs[0].tree_status;
+  for (int k = 0; k < uav_count; ++k) {
+    if (const std::optional<bt::TickError>& error = trees[k].last_error()) {
+      summary.failed_node = (team ? scenario.uavs[k].name + ": " : "") + error->path;
+      summary.failure_message = error->message;
+      break;
+    }
   }
-  summary.geofence_interventions = runtime.counters().geofence_interventions;
-  summary.ticks = runtime.counters().ticks;
-  summary.frames = runtime.counters().frames;
-  if (summary.crashes > 0) {
-    summary.result = "crash";
-  } else if (runtime.status() == bt::NodeStatus::kFailure) {
-    summary.result = "tree_failure";
-  } else if (summary.balloons_popped == summary.balloons_total) {
-    summary.result = "success";
-  } else if (runtime.finished()) {
-    summary.result = "incomplete";
-  } else {
-    summary.result = "timeout";
+  if (team) {
+    const control::TaskManager::Counters& counters = task_manager->manager().counters();
+    summary.handovers = counters.handovers;
+    summary.claims_granted = counters.claims_granted;
+    summary.claims_refused = counters.claims_refused;
+    summary.messages_sent = bus->sent();
+    summary.messages_lost = bus->lost();
   }
+  summary.result = ResultOf(summary, tree_failed, all_finished());
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.real_time_factor =

@@ -4,6 +4,18 @@
 
 namespace talon::tools {
 
+nlohmann::json UavSummary::ToJson() const {
+  return {{"uav", uav},
+          {"name", name},
+          {"failed", failed},
+          {"balloons_popped", balloons_popped},
+          {"attempts", attempts},
+          {"false_approaches", false_approaches},
+          {"geofence_interventions", geofence_interventions},
+          {"separation_interventions", separation_interventions},
+          {"tree_status", tree_status}};
+}
+
 nlohmann::json MissionSummary::ToJson() const {
   nlohmann::json json = {
       {"result", result},
@@ -30,6 +42,21 @@ nlohmann::json MissionSummary::ToJson() const {
   };
   if (!failed_node.empty()) json["failed_node"] = failed_node;
   if (!failure_message.empty()) json["failure_message"] = failure_message;
+  if (uav_count > 1) {
+    json["uav_count"] = uav_count;
+    json["uav_failures"] = uav_failures;
+    json["min_separation_m"] = min_separation_m;
+    json["claim_conflicts"] = claim_conflicts;
+    json["handovers"] = handovers;
+    json["claims_granted"] = claims_granted;
+    json["claims_refused"] = claims_refused;
+    json["messages_sent"] = messages_sent;
+    json["messages_lost"] = messages_lost;
+    nlohmann::json per_uav = nlohmann::json::array();
+    for (const UavSummary& uav : uavs)
+      per_uav.push_back(uav.ToJson());
+    json["uavs"] = std::move(per_uav);
+  }
   return json;
 }
 
@@ -41,6 +68,12 @@ std::string MissionSummary::OneLine() const {
                 result.c_str(), balloons_popped, balloons_total, mission_time_s, last_pop_time_s,
                 attempts, false_approaches, crashes, geofence_violations, real_time_factor);
   std::string text = line;
+  if (uav_count > 1) {
+    std::snprintf(line, sizeof line,
+                  "; %d UAVs (%d failed), min separation %.1f m, %d claim conflicts, %d handovers",
+                  uav_count, uav_failures, min_separation_m, claim_conflicts, handovers);
+    text += line;
+  }
   if (!failed_node.empty()) text += "; failed at " + failed_node + ": " + failure_message;
   return text;
 }

@@ -6,6 +6,21 @@
 
 namespace talon::tools {
 
+/// One UAV's share of a team mission.
+struct UavSummary {
+  int uav = 0;
+  std::string name;
+  bool failed = false;  ///< The scenario failed it.
+  int balloons_popped = 0;
+  int attempts = 0;
+  int false_approaches = 0;
+  std::int64_t geofence_interventions = 0;
+  std::int64_t separation_interventions = 0;
+  std::string tree_status;
+
+  nlohmann::json ToJson() const;
+};
+
 /// The outcome of one simulated mission, as `talon run --summary` writes it and `talon test`
 /// checks it. Counts come from the simulator's truth (pops, crashes, where the UAV really
 /// was) and from the mission loop (approaches, geofence interventions).
@@ -35,6 +50,18 @@ struct MissionSummary {
   std::int64_t frames = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
+
+  /// With several UAVs (written to JSON only then): per UAV, and the team's figures.
+  int uav_count = 1;
+  std::vector<UavSummary> uavs;
+  int uav_failures = 0;            ///< UAVs the scenario failed.
+  double min_separation_m = -1.0;  ///< Least distance between two UAVs not failed.
+  int claim_conflicts = 0;         ///< Episodes of two UAVs approaching one balloon at once.
+  int handovers = 0;               ///< Areas handed from a failed UAV to another.
+  int claims_granted = 0;
+  int claims_refused = 0;
+  std::int64_t messages_sent = 0;
+  std::int64_t messages_lost = 0;
 
   nlohmann::json ToJson() const;
   /// "success: 5/5 balloons in 281.3 s (last pop 244.0 s), 6 attempts, 0 false approaches,
