@@ -73,7 +73,7 @@ void TaskManager::Receive(const UavReport& report) {
   if (report.searching) coverage_.MarkSeenFrom(member.p_W);
   if (!member.queue.empty() && report.area_done_id == member.queue.front().id) {
     member.queue.pop_front();
-    if (member.queue.empty()) member.queue.push_back(NewAssignment(member.own_cell));
+    if (member.queue.empty()) member.queue.push_back(NextForIdle(report.uav_id));
   }
   if (!report.claim) {
     member.claim.reset();
@@ -83,6 +83,39 @@ void TaskManager::Receive(const UavReport& report) {
   } else {
     Decide(member, report.uav_id, *report.claim);
   }
+}
+
+Assignment TaskManager::NextForIdle(int uav_id) {
+  Member& idle = members_[uav_id];
+  // Whole areas waiting in someone's queue (handed over, not started) go first: taking one
+  // costs its owner nothing.
+  for (Member& other : members_) {
+    if (&other == &idle || !other.alive || other.queue.size() < 2) continue;
+    Assignment waiting = std::move(other.queue.back());
+    other.queue.pop_back();
+    ++counters_.helps;
+    return waiting;
+  }
+  std::optional<ConvexPolygon> best;
+  const Member* owner = nullptr;
+  for (const Member& other : members_) {
+    if (&other == &idle || !other.alive || other.queue.empty()) continue;
+    std::optional<ConvexPolygon> rest =
+        coverage_.UncoveredHull(other.queue.front().area, params_.min_handover_area_m2);
+    if (rest && (!best || rest->Area_m2() > best->Area_m2())) {
+      best = std::move(rest);
+      owner = &other;
+    }
+  }
+  if (best) {
+    const std::vector<std::optional<ConvexPolygon>> halves =
+        VoronoiCells(*best, {owner->p_W, idle.p_W});
+    if (halves[1] && halves[1]->Area_m2() >= params_.min_handover_area_m2) {
+      ++counters_.helps;
+      return NewAssignment(*halves[1]);
+    }
+  }
+  return NewAssignment(idle.own_cell);
 }
 
 void TaskManager::Decide(Member& member, int uav_id, const ClaimRequest& request) {

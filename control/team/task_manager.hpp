@@ -19,7 +19,10 @@ namespace talon::control {
 ///
 /// Partition: Voronoi cells of strip sites across the lanes (StripSites, EqualAreaCells),
 /// each UAV taking the cell nearest its start (AssignSites), so every UAV sweeps whole lanes.
-/// A UAV that has swept its queue sweeps its own cell again.
+/// A UAV that has swept its queue helps the UAV with the most left to search: it takes an
+/// area waiting in that UAV's queue, or else the part of the unswept rest of its current area
+/// nearer to the helper (a Voronoi split of the two), which the owner sweeps too but reaches
+/// later. With nothing left unswept anywhere, it sweeps its own cell again.
 /// Claims: one per UAV; a claim within claim_radius_m of another live UAV's granted claim,
 /// or within popped_radius_m of a balloon popped, is refused. Decisions are made in the order
 /// reports arrive, so of two UAVs claiming one balloon at once the first heard wins.
@@ -30,9 +33,10 @@ class TaskManager {
  public:
   struct Params {
     double silence_timeout_s = 2.0;
-    /// Two UAVs' estimates of one balloon seen from 10 m differ by metres: wider than that,
-    /// narrower than balloons stand apart.
-    double claim_radius_m = 5.0;
+    /// Two UAVs' estimates of one balloon seen from 10 m or more differ by up to 5 m or so
+    /// (5.3 m seen in a sweep): wider than that. Balloons closer than this to a held one wait
+    /// until it is popped or released, which also keeps two UAVs out of each other's way.
+    double claim_radius_m = 8.0;
     double popped_radius_m = 1.5;
     double coverage_cell_m = 2.0;
     double coverage_reach_m = 5.0;       ///< Half the lane spacing.
@@ -44,6 +48,7 @@ class TaskManager {
     int claims_refused = 0;
     int handovers = 0;  ///< Areas handed from a failed UAV to another.
     int failures_detected = 0;
+    int helps = 0;  ///< Areas given to a UAV done with its own, out of another's.
   };
 
   /// One member per start position (UAV ids are their indices). Throws std::invalid_argument
@@ -78,6 +83,8 @@ class TaskManager {
   void Fail(int uav_id);
   void Decide(Member& member, int uav_id, const ClaimRequest& request);
   Assignment NewAssignment(const ConvexPolygon& area);
+  /// What a UAV that has swept its queue does next.
+  Assignment NextForIdle(int uav_id);
   bool NearPopped(const Eigen::Vector3d& p_W) const;
 
   Params params_;

@@ -60,7 +60,7 @@ struct TeamState {
   std::vector<ClaimDecision> claims;
   std::vector<Eigen::Vector3d> popped_W;  ///< Every balloon some UAV believes popped.
   /// Beliefs closer than this to a claim are the claimed balloon: UAVs keep off them.
-  double claim_radius_m = 5.0;
+  double claim_radius_m = 8.0;
 };
 
 using TeamMessage = std::variant<UavReport, TeamState>;

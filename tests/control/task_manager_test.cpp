@@ -106,8 +106,40 @@ TEST(TaskManagerTest, PopsReportedTwiceAreOneBalloon) {
   EXPECT_EQ(manager.State(5.1).popped_W.size(), 2u);
 }
 
-TEST(TaskManagerTest, ASweptAreaIsFollowedByTheSameCellAgain) {
+TEST(TaskManagerTest, AUavDoneHelpsTheOneWithMostLeftFromTheFarSide) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  // UAV 1 has swept its strip (y 15..25) up to x = 40; UAV 2 all of its own (y 25..35).
+  for (double x = 5.0; x <= 40.0; x += 0.5) {
+    UavReport report = Report(1, x / 2.0, {x, 20});
+    report.searching = true;
+    manager.Receive(report);
+  }
+  for (double x = 5.0; x <= 95.0; x += 0.5) {
+    UavReport report = Report(2, x / 2.0, {x, 30});
+    report.searching = true;
+    manager.Receive(report);
+  }
+  // UAV 0 is done at the east end of its strip: it gets the east part of what UAV 1 has left
+  // (x from 45 to 95), split at the bisector of the two UAVs (x = 65 for UAVs at x = 40 and 90).
+  UavReport done = Report(0, 50.0, {90, 20});
+  done.area_done_id = StatusOf(manager.State(0), 0).assignment->id;
+  manager.Receive(done);
+  const Assignment help = *StatusOf(manager.State(50.1), 0).assignment;
+  EXPECT_EQ(manager.counters().helps, 1);
+  EXPECT_NEAR(help.area.ExtentAlong(Eigen::Vector2d::UnitX())[0], 65.0, 1e-6);
+  EXPECT_NEAR(help.area.ExtentAlong(Eigen::Vector2d::UnitX())[1], 95.0, 1e-6);
+  EXPECT_NEAR(help.area.Centroid_W().y(), 20.0, 0.5);
+}
+
+TEST(TaskManagerTest, ASweptAreaIsFollowedByTheSameCellAgainWhenAllIsSwept) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  for (int k = 1; k < 3; ++k) {
+    for (double x = 5.0; x <= 95.0; x += 0.5) {
+      UavReport report = Report(k, x / 2.0, {x, 10.0 + 10.0 * k});
+      report.searching = true;
+      manager.Receive(report);
+    }
+  }
   const Assignment first = *StatusOf(manager.State(0), 0).assignment;
   UavReport done = Report(0, 60.0, {90, 10});
   done.area_done_id = first.id;
