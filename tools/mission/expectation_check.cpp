@@ -63,6 +63,18 @@ std::vector<std::string> FailedChecks(const MissionSummary& summary,
     failed.push_back("expected the mission to end by " + Limit(*expect.max_mission_time_s) +
                      " s: it ended at " + Seconds(summary.mission_time_s));
   }
+  if (expect.min_separation_m && summary.min_separation_m < *expect.min_separation_m) {
+    char text[96];
+    std::snprintf(text, sizeof text, "expected UAVs at least %s m apart, got %.2f m",
+                  Limit(*expect.min_separation_m).c_str(), summary.min_separation_m);
+    failed.push_back(text);
+  }
+  at_most(expect.max_claim_conflicts, summary.claim_conflicts, "claim conflict", "claim conflicts");
+  if (expect.min_handovers && summary.handovers < *expect.min_handovers) {
+    failed.push_back("expected at least " +
+                     Count(*expect.min_handovers, "hand-over", "hand-overs") + ", got " +
+                     std::to_string(summary.handovers));
+  }
   return failed;
 }
 

@@ -60,17 +60,6 @@ MissionSummary RunMission(const MissionRunRequest& request) {
 
 namespace {
 
-/// The team's task manager over the search area every UAV would sweep alone, split among
-/// them from where they stand.
-control::TaskManager MakeTaskManager(const sim::Scenario& scenario,
-                                     const nodes::MissionSetup& setup) {
-  const control::ConvexPolygon search_area = setup.arena.Inset(setup.search_margin_m);
-  std::vector<Eigen::Vector2d> starts_W;
-  for (const sim::UavSpec& uav : scenario.uavs)
-    starts_W.push_back(uav.p_WB.head<2>());
-  return control::TaskManager(search_area, search_area.LongestEdgeDirection_W(), starts_W, {});
-}
-
 std::string ResultOf(const MissionSummary& summary, bool tree_failed, bool all_finished) {
   if (summary.crashes > 0) return "crash";
   if (tree_failed) return "tree_failure";
@@ -129,7 +118,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   if (team) {
     // The radio draws its losses from a stream of its own, so the UAVs' noise is unchanged.
     bus.emplace(uav_count + 1, scenario.comms, scenario.seed ^ 0x7465616d72616469ULL);
-    task_manager.emplace(*bus, MakeTaskManager(scenario, setups[0]), kTaskManagerPeriod_s);
+    task_manager.emplace(*bus, TaskManagerFor(scenario, setups[0]), kTaskManagerPeriod_s);
     for (int k = 0; k < uav_count; ++k)
       links.push_back(std::make_unique<SimTeamLink>(*bus, world, k));
   }
@@ -163,7 +152,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   // The UAVs whose missions count: a UAV the scenario fails drops out of the team's end.
   const auto all_finished = [&] {
     for (int k = 0; k < uav_count; ++k) {
-      if (!runtimes[k]->finished() && !scorer.failed(world, k)) return false;
+      if (!runtimes[k]->finished() && !scorer.failed(k)) return false;
     }
     return true;
   };
@@ -234,6 +223,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   if (team) {
     const control::TaskManager::Counters& counters = task_manager->manager().counters();
     summary.handovers = counters.handovers;
+    summary.helps = counters.helps;
     summary.claims_granted = counters.claims_granted;
     summary.claims_refused = counters.claims_refused;
     summary.messages_sent = bus->sent();

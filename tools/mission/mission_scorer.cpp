@@ -10,15 +10,16 @@ MissionScorer::MissionScorer(const sim::Scenario& scenario, const control::Geofe
       fence_area_(fence.area),
       fence_z_max_m_(fence.z_max_m),
       outside_(scenario.uavs.size(), false),
+      failed_(scenario.uavs.size(), false),
       approaches_scored_(scenario.uavs.size(), 0),
       attempts_(scenario.uavs.size(), 0),
       false_approaches_(scenario.uavs.size(), 0) {}
 
-bool MissionScorer::failed(const sim::World& world, int uav_index) const {
-  return world.true_state(uav_index).motors_off;
-}
-
 void MissionScorer::Observe(const sim::World& world) {
+  for (; events_seen_ < world.events().size(); ++events_seen_) {
+    const sim::SimEvent& event = world.events()[events_seen_];
+    if (event.kind == sim::SimEvent::Kind::kUavFailure) failed_.at(event.uav_index) = true;
+  }
   for (int k = 0; k < world.uav_count(); ++k) {
     const Eigen::Vector3d& p_WB = world.true_state(k).p_WB;
     const double excursion_m =
@@ -29,9 +30,9 @@ void MissionScorer::Observe(const sim::World& world) {
     max_excursion_m_ = std::max(max_excursion_m_, excursion_m);
   }
   for (int a = 0; a < world.uav_count(); ++a) {
-    if (failed(world, a)) continue;
+    if (failed(a)) continue;
     for (int b = a + 1; b < world.uav_count(); ++b) {
-      if (failed(world, b)) continue;
+      if (failed(b)) continue;
       const double distance_m = (world.true_state(a).p_WB - world.true_state(b).p_WB).norm();
       if (min_separation_m_ < 0.0 || distance_m < min_separation_m_) min_separation_m_ = distance_m;
     }
@@ -61,7 +62,7 @@ void MissionScorer::ScoreClaims(const sim::World& world,
   std::map<int, int> approaching;  // real balloon index -> UAVs approaching it
   for (int k = 0; k < static_cast<int>(runtimes.size()); ++k) {
     const nodes::MissionContext& mission = runtimes[k]->context();
-    if (failed(world, k) || !mission.approaching() || !mission.current_target()) continue;
+    if (failed(k) || !mission.approaching() || !mission.current_target()) continue;
     const nodes::BelievedBalloon* target = mission.world_model().Find(*mission.current_target());
     if (target == nullptr) continue;
     int nearest = -1;
@@ -93,7 +94,7 @@ int MissionScorer::balloons_popped(const sim::World& world) const {
 
 bool MissionScorer::crashed(const sim::World& world) const {
   for (int k = 0; k < world.uav_count(); ++k) {
-    if (world.true_state(k).crashed && !failed(world, k)) return true;
+    if (world.true_state(k).crashed && !failed(k)) return true;
   }
   return false;
 }
@@ -110,7 +111,7 @@ MissionSummary MissionScorer::Summarise(const sim::World& world) const {
     UavSummary& uav = summary.uavs[k];
     uav.uav = k;
     uav.name = scenario_.uavs[k].name;
-    uav.failed = failed(world, k);
+    uav.failed = failed(k);
     uav.attempts = attempts_[k];
     uav.false_approaches = false_approaches_[k];
     summary.uav_failures += uav.failed ? 1 : 0;

@@ -39,8 +39,8 @@ class MissionScorer {
   int balloons_popped(const sim::World& world) const;
   /// A UAV crashed that was not failed on purpose.
   bool crashed(const sim::World& world) const;
-  /// The scenario failed this UAV (motors off) by now.
-  bool failed(const sim::World& world, int uav_index) const;
+  /// The scenario failed this UAV (its uav_failure fault) by now; a crash is no failure.
+  bool failed(int uav_index) const { return failed_.at(uav_index); }
   /// Every truth-based figure of the summary; the caller adds the mission loop's.
   MissionSummary Summarise(const sim::World& world) const;
 
@@ -49,6 +49,8 @@ class MissionScorer {
   control::ConvexPolygon fence_area_;
   double fence_z_max_m_;
   std::vector<bool> outside_;
+  std::vector<bool> failed_;
+  std::size_t events_seen_ = 0;
   int violations_ = 0;
   std::vector<std::size_t> approaches_scored_;
   std::vector<int> attempts_;

@@ -16,6 +16,15 @@ nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index
   return setup;
 }
 
+control::TaskManager TaskManagerFor(const sim::Scenario& scenario,
+                                    const nodes::MissionSetup& setup) {
+  const control::ConvexPolygon search_area = setup.arena.Inset(setup.search_margin_m);
+  std::vector<Eigen::Vector2d> starts_W;
+  for (const sim::UavSpec& uav : scenario.uavs)
+    starts_W.push_back(uav.p_WB.head<2>());
+  return control::TaskManager(search_area, search_area.LongestEdgeDirection_W(), starts_W, {});
+}
+
 std::string BalloonColourPreset(const sim::Scenario& scenario) {
   if (scenario.balloons.empty()) return "green";
   const sim::Colour& colour = scenario.balloons.front().colour;

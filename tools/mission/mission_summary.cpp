@@ -48,6 +48,7 @@ nlohmann::json MissionSummary::ToJson() const {
     json["min_separation_m"] = min_separation_m;
     json["claim_conflicts"] = claim_conflicts;
     json["handovers"] = handovers;
+    json["helps"] = helps;
     json["claims_granted"] = claims_granted;
     json["claims_refused"] = claims_refused;
     json["messages_sent"] = messages_sent;

@@ -58,6 +58,7 @@ struct MissionSummary {
   double min_separation_m = -1.0;  ///< Least distance between two UAVs not failed.
   int claim_conflicts = 0;         ///< Episodes of two UAVs approaching one balloon at once.
   int handovers = 0;               ///< Areas handed from a failed UAV to another.
+  int helps = 0;                   ///< Areas given to a UAV done with its own, out of another's.
   int claims_granted = 0;
   int claims_refused = 0;
   std::int64_t messages_sent = 0;
