@@ -18,6 +18,10 @@ struct ExpectationSpec {
   std::optional<int> max_geofence_violations;
   std::optional<int> max_crashes;
   std::optional<double> max_mission_time_s;
+  /// With several UAVs: the least distance between two, claim conflicts, hand-overs.
+  std::optional<double> min_separation_m;
+  std::optional<int> max_claim_conflicts;
+  std::optional<int> min_handovers;
 };
 
 }  // namespace talon::sim

@@ -133,9 +133,10 @@ void ReadBalloons(const XmlReader& xml, const XMLElement& e, std::uint64_t seed,
 }
 
 void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& scenario) {
-  xml.CheckAttributes(element, {"result", "balloons_popped_min", "all_popped_by_s", "max_attempts",
-                                "max_false_approaches", "max_geofence_violations", "max_crashes",
-                                "max_mission_time_s"});
+  xml.CheckAttributes(
+      element, {"result", "balloons_popped_min", "all_popped_by_s", "max_attempts",
+                "max_false_approaches", "max_geofence_violations", "max_crashes",
+                "max_mission_time_s", "min_separation_m", "max_claim_conflicts", "min_handovers"});
   ExpectationSpec expect;
   expect.line = element.GetLineNum();
   const auto given = [&](const char* name) { return element.Attribute(name) != nullptr; };
@@ -156,6 +157,17 @@ void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& 
   count("max_geofence_violations", expect.max_geofence_violations);
   count("max_crashes", expect.max_crashes);
   seconds("max_mission_time_s", expect.max_mission_time_s);
+  if (given("min_separation_m")) {
+    expect.min_separation_m = xml.Number(element, "min_separation_m", 0.0, 0.0, 1000.0);
+  }
+  count("max_claim_conflicts", expect.max_claim_conflicts);
+  count("min_handovers", expect.min_handovers);
+  if ((expect.min_separation_m || expect.max_claim_conflicts || expect.min_handovers) &&
+      scenario.uavs.size() < 2) {
+    xml.Fail(element,
+             "min_separation_m, max_claim_conflicts and min_handovers need a team: the "
+             "scenario has one UAV");
+  }
   if (expect.balloons_popped_min &&
       *expect.balloons_popped_min > static_cast<int>(scenario.balloons.size())) {
     xml.Fail(element, "balloons_popped_min is " + std::to_string(*expect.balloons_popped_min) +

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- MBZIRC 2020 Challenge 1 flown by a team: the default scenario (sim/scenarios/mbzirc2020.xml,
      the same balloons for the same seed) with three M600-class UAVs side by side in the
-     take-off zone, 4 m apart, and a radio to the task manager with 100 ms latency, 20 ms of
+     take-off zone, 4.5 m apart, and a radio to the task manager with 100 ms latency, 20 ms of
      jitter and 5 % of messages lost. Fly it with trees/mbzirc_team.xml.
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020_team" seed="2020" step_ms="2" time_limit_s="900">
@@ -12,7 +12,7 @@
         gust_length_m="30"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
             margin_m="8" min_separation_m="8"/>
-  <uav name="uav" count="3" spacing_m="4" x_m="7" y_m="16" z_m="0.3" yaw_deg="0">
+  <uav name="uav" count="3" spacing_m="4.5" x_m="7" y_m="15.5" z_m="0.3" yaw_deg="0">
     <camera name="forward" width_px="640" height_px="480" hfov_deg="90" rate_hz="30"
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
     <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"

@@ -8,3 +8,13 @@ foreach(scenario_file ${scenario_files})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(Scenario.${scenario} PROPERTIES TIMEOUT 300 LABELS scenario)
 endforeach()
+
+# Team scenarios (several UAVs): flown with the team tree.
+file(GLOB team_scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/team/*.xml)
+foreach(scenario_file ${team_scenario_files})
+  get_filename_component(scenario ${scenario_file} NAME_WE)
+  add_test(NAME Scenario.team.${scenario}
+           COMMAND talon test --tree trees/mbzirc_team.xml tests/scenarios/team/${scenario}.xml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Scenario.team.${scenario} PROPERTIES TIMEOUT 300 LABELS scenario)
+endforeach()
