@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "control/geometry/convex_polygon.hpp"
 #include "control/search/search_plan.hpp"
@@ -13,5 +14,11 @@ namespace talon::control {
 /// and end (red), and a caption with the plan's figures.
 std::string RenderPlanSvg(const ConvexPolygon& arena, const SearchPlan& plan,
                           double pixels_per_m = 8.0);
+
+/// The same for a team: plans[k] is UAV k's search of its own cell. Each cell is shaded in
+/// the UAV's colour under its band and path, with a caption line per UAV. Throws when plans
+/// is empty or a plan has no path.
+std::string RenderTeamPlanSvg(const ConvexPolygon& arena, const std::vector<SearchPlan>& plans,
+                              double pixels_per_m = 8.0);
 
 }  // namespace talon::control

@@ -131,4 +131,33 @@ TEST(TalonPlanScenario, WritesAnSvgOfThePlan) {
   EXPECT_TRUE(content.starts_with("<svg") || content.starts_with("<?xml")) << content.substr(0, 80);
 }
 
+TEST(TalonPlanScenario, ATeamScenarioDrawsEachUavsCellAndPath) {
+  // Given the three-UAV scenario, when planning with an SVG,
+  const std::string scenario =
+      (std::filesystem::path(DefaultScenario()).parent_path() / "mbzirc2020_team.xml").string();
+  const std::filesystem::path svg = TempDir("team") / "team.svg";
+  const CommandResult run = Talon("plan --scenario " + scenario + " --svg " + svg.string());
+
+  // then the 90 x 30 m search area is split into three 900 m^2 strips of one lane each,
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(Contains(run.output, "team              3 UAVs")) << run.output;
+  for (const char* line : {"uav1            cell 900 m^2 around (50.0, 10.0), 1 lanes",
+                           "uav2            cell 900 m^2 around (50.0, 20.0), 1 lanes",
+                           "uav3            cell 900 m^2 around (50.0, 30.0), 1 lanes"}) {
+    EXPECT_TRUE(Contains(run.output, line)) << line << "\n" << run.output;
+  }
+  // and the SVG shades three cells and draws three paths, one caption each.
+  std::ifstream file(svg);
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string body = text.str();
+  int cells = 0;
+  for (std::size_t at = body.find("fill-opacity=\"0.12\""); at != std::string::npos;
+       at = body.find("fill-opacity=\"0.12\"", at + 1)) {
+    ++cells;
+  }
+  EXPECT_EQ(cells, 3);
+  EXPECT_TRUE(Contains(body, "UAV 3: cell 900.00 m^2"));
+}
+
 }  // namespace

@@ -17,6 +17,7 @@
 #include "control/search/search_plan.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_loader.hpp"
+#include "tools/mission/mission_setup_from_scenario.hpp"
 
 namespace talon::tools {
 namespace {
@@ -165,6 +166,34 @@ void PrintPlan(const SearchPlan::Request& request, const SearchPlan& plan) {
               100.0 * plan.covered_fraction_search, 100.0 * plan.covered_fraction_arena);
 }
 
+// The team's plans: the task manager's first partition of the search area (as `talon run`
+// flies it), each UAV's cell swept from its take-off spot. Prints a line per UAV.
+std::vector<SearchPlan> PlanTeam(const sim::Scenario& scenario, const SearchPlan::Request& whole) {
+  nodes::MissionSetup setup = tools::MissionSetupFor(scenario, 0);
+  setup.arena = whole.arena;
+  setup.search_margin_m = whole.margin_m;
+  const control::TaskManager manager = tools::TaskManagerFor(scenario, setup);
+  std::vector<SearchPlan> plans;
+  std::printf(
+      "team              %zu UAVs, the search area split into Voronoi cells along the "
+      "lanes\n",
+      scenario.uavs.size());
+  for (std::size_t k = 0; k < scenario.uavs.size(); ++k) {
+    SearchPlan::Request request = whole;
+    request.arena = manager.initial_cells()[k];
+    request.margin_m = 0.0;
+    request.clearance_m = 0.0;
+    request.p_W_start = scenario.uavs[k].p_WB.head<2>();
+    plans.push_back(SearchPlan::Make(request));
+    const SearchPlan& plan = plans.back();
+    const Eigen::Vector2d centre = plan.search_area.Centroid_W();
+    std::printf("  %-15s cell %.0f m^2 around (%.1f, %.1f), %d lanes, path %.1f m, %.1f s\n",
+                scenario.uavs[k].name.c_str(), plan.search_area.Area_m2(), centre.x(), centre.y(),
+                plan.lane_count, plan.path_length_m, plan.expected_time_s);
+  }
+  return plans;
+}
+
 void RunPlan(const PlanOptions& options, const PlanOverrides& overrides) {
   // A bad scenario file throws sim::ScenarioError ("file:line: ..."); main reports it and
   // exits non-zero.
@@ -184,8 +213,13 @@ void RunPlan(const PlanOptions& options, const PlanOverrides& overrides) {
     }
     if (scenario) PrintScenario(*scenario);
     PrintPlan(request, plan);
-    if (svg.is_open()) {
+    if (scenario && scenario->uavs.size() > 1) {
+      const std::vector<SearchPlan> team = PlanTeam(*scenario, request);
+      if (svg.is_open()) svg << control::RenderTeamPlanSvg(request.arena, team);
+    } else if (svg.is_open()) {
       svg << control::RenderPlanSvg(request.arena, plan);
+    }
+    if (svg.is_open()) {
       if (!svg.flush())
         throw std::invalid_argument("--svg: cannot write '" + options.svg_path + "'");
       std::printf("svg               %s\n", options.svg_path.c_str());
@@ -201,7 +235,9 @@ void RunPlan(const PlanOptions& options, const PlanOverrides& overrides) {
 void AddPlanVerb(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* plan = app.add_subcommand(
-      "plan", "Plan one UAV's lawn-mower search: path length, lane spacing, time, coverage");
+      "plan",
+      "Plan the lawn-mower search: path length, lane spacing, time, coverage; for a scenario "
+      "with several UAVs also the partition into cells and each UAV's path");
   plan->add_option("--scenario", options->scenario_path,
                    "Scenario XML (sim/SCENARIO_FORMAT.md): arena, fence ceiling and the first "
                    "UAV's forward camera; options given explicitly override it");
