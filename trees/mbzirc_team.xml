@@ -18,9 +18,11 @@
         <ReactiveSequence name="hunt">
           <GeofenceOK name="inside_fence"/>
           <TimeRemaining name="time_left" min_remaining_s="45"/>
+          <!-- Here, not in each round: another UAV may pop the last balloon while this one
+               is still sweeping. -->
+          <BalloonsRemaining name="balloons_left"/>
           <KeepRunningUntilFailure name="round_loop">
             <Sequence name="round">
-              <BalloonsRemaining name="balloons_left"/>
               <ReactiveFallback name="engage_or_search">
                 <Sequence name="engage">
                   <BalloonInView name="sighted" min_consecutive="3"/>

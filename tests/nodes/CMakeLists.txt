@@ -6,6 +6,7 @@ talon_add_test(NAME nodes_tests
     leaves_test.cpp
     platform_boundary_test.cpp
     range_fusion_test.cpp
+    team_test.cpp
     world_model_test.cpp
     hover_wind_estimate_test.cpp
   LIBS talon_nodes)

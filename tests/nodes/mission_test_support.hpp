@@ -64,15 +64,17 @@ inline perception::BalloonEstimate EstimateSeenFrom(const Eigen::Isometry3d& X_W
 class MissionHarness {
  public:
   explicit MissionHarness(const std::string& body, const MissionSetup& setup = {},
-                          const MissionParams& params = {})
+                          const MissionParams& params = {},
+                          std::optional<TeamMembership> team = std::nullopt)
       : tree_(bt::TreeLoader(WithMissionNodes(factory_)).LoadText(MainTree(body))),
         setup_(setup),
-        params_(params) {}
+        params_(params),
+        team_(team) {}
 
   FakePlatform& platform() { return platform_; }
   bt::Tree& tree() { return tree_; }
   MissionRuntime& runtime() {
-    if (!runtime_) runtime_.emplace(platform_, tree_, setup_, params_);
+    if (!runtime_) runtime_.emplace(platform_, tree_, setup_, params_, team_);
     return *runtime_;
   }
 
@@ -95,6 +97,7 @@ class MissionHarness {
   bt::Tree tree_;
   MissionSetup setup_;
   MissionParams params_;
+  std::optional<TeamMembership> team_;
   std::optional<MissionRuntime> runtime_;
 };
 

@@ -227,6 +227,30 @@ TEST(WorldModel, ConsecutiveFramesResetOnAFrameThatMisses) {
   EXPECT_EQ(model.Find(1)->sightings, 3);
 }
 
+TEST(WorldModel, ABalloonPoppedElsewhereMarksTheBeliefNearItOnce) {
+  WorldModel model;
+  model.Update({At(kA, 1)}, 0.0);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  // A teammate's estimate 2 m off (within the 2.5 m team gate) is this balloon.
+  model.MarkPoppedElsewhere(kA + Eigen::Vector3d(2.0, 0.0, 0.0));
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_TRUE(model.balloons()[0].popped);
+  EXPECT_EQ(model.RemainingCount(), 0);
+  model.MarkPoppedElsewhere(kA + Eigen::Vector3d(2.0, 0.0, 0.0));  // told again
+  EXPECT_EQ(model.balloons().size(), 1u);
+}
+
+TEST(WorldModel, ABalloonPoppedElsewhereNeverSeenHereBecomesAPoppedBelief) {
+  WorldModel model;
+  model.MarkPoppedElsewhere(kA);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_TRUE(model.balloons()[0].popped);
+  // Its remains seen later join the popped belief instead of becoming a balloon to chase.
+  model.Update({At(kA + Eigen::Vector3d(0.3, 0.0, 0.0), 5)}, 1.0);
+  EXPECT_EQ(model.balloons().size(), 1u);
+  EXPECT_EQ(model.NearestInView(1, 6), std::nullopt);
+}
+
 TEST(WorldModel, RejectsBadParams) {
   WorldModel::Params params;
   params.gate_m = 0.0;

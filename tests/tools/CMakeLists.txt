@@ -36,3 +36,7 @@ target_compile_definitions(campaign_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
 add_dependencies(campaign_tests talon)
+
+# A team of three flown through RunMission: claims, per-UAV figures, the shared trace.
+talon_add_test(NAME team_run_tests SOURCES team_run_test.cpp LIBS talon_mission_tools)
+target_compile_definitions(team_run_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,274 @@
+// The UAV's side of a team: TeamMember, the team leaves, and what the runtime does with the
+// team's messages (popped balloons, separation, reports).
+#include <gtest/gtest.h>
+
+#include "nodes/team/team_member.hpp"
+#include "tests/nodes/fake_team_link.hpp"
+#include "tests/nodes/mission_test_support.hpp"
+
+namespace talon::nodes::test {
+namespace {
+
+using bt::NodeStatus;
+
+const control::ConvexPolygon kStrip = control::ConvexPolygon::Box({5, 5}, {95, 15});
+
+/// The manager's state with UAV 0 assigned kStrip (id 7) and these claim decisions.
+control::TeamState StateWith(double time_s, std::vector<control::ClaimDecision> claims = {},
+                             std::vector<Eigen::Vector3d> popped_W = {}) {
+  control::TeamState state;
+  state.time_s = time_s;
+  control::MemberStatus own;
+  own.uav_id = 0;
+  own.assignment = control::Assignment{7, kStrip};
+  control::MemberStatus other;
+  other.uav_id = 1;
+  state.members = {own, other};
+  state.claims = std::move(claims);
+  state.popped_W = std::move(popped_W);
+  return state;
+}
+
+control::UavReport ReportOf(int uav, double time_s, Eigen::Vector3d p_W = Eigen::Vector3d::Zero(),
+                            Eigen::Vector3d v_W = Eigen::Vector3d::Zero(), bool healthy = true) {
+  control::UavReport report;
+  report.uav_id = uav;
+  report.time_s = time_s;
+  report.p_W = p_W;
+  report.v_W = v_W;
+  report.healthy = healthy;
+  return report;
+}
+
+TEST(TeamMemberTest, ReportsAtItsPeriodWithItsClaimAndSweptArea) {
+  FakeTeamLink link;
+  TeamMember::Params params;
+  params.report_period_s = 0.2;
+  TeamMember member(0, link, params);
+  member.ReportIfDue(0.0, {});
+  member.ReportIfDue(0.1, {});  // not due
+  member.Claim(3, {40, 10, 3});
+  member.MarkAreaSwept(7);
+  member.ReportIfDue(0.2, {});
+  ASSERT_EQ(link.sent().size(), 2u);
+  EXPECT_FALSE(link.sent()[0].claim.has_value());
+  ASSERT_TRUE(link.sent()[1].claim.has_value());
+  EXPECT_EQ(link.sent()[1].claim->seq, 1);
+  EXPECT_EQ(link.sent()[1].area_done_id, 7);
+  EXPECT_DOUBLE_EQ(link.sent()[1].time_s, 0.2);
+}
+
+TEST(TeamMemberTest, ASweptAssignmentIsHiddenUntilTheNextArrives) {
+  FakeTeamLink link;
+  TeamMember member(0, link, {});
+  EXPECT_FALSE(member.assignment().has_value());  // the manager not heard yet
+  link.Deliver(StateWith(1.0));
+  member.Receive();
+  ASSERT_TRUE(member.assignment().has_value());
+  EXPECT_EQ(member.assignment()->id, 7);
+  member.MarkAreaSwept(7);
+  EXPECT_FALSE(member.assignment().has_value());
+}
+
+TEST(TeamMemberTest, ClaimStatusFollowsTheDecisionOnItsOwnSeq) {
+  FakeTeamLink link;
+  TeamMember member(0, link, {});
+  member.Claim(3, {40, 10, 3});
+  EXPECT_EQ(member.claim_status(), TeamMember::ClaimStatus::kPending);
+  // A decision on an older claim of this UAV does not answer this one.
+  link.Deliver(StateWith(1.0, {{0, 0, true, {40, 10, 3}}}));
+  member.Receive();
+  EXPECT_EQ(member.claim_status(), TeamMember::ClaimStatus::kPending);
+  link.Deliver(StateWith(1.2, {{0, 1, false, {40, 10, 3}}}));
+  member.Receive();
+  EXPECT_EQ(member.claim_status(), TeamMember::ClaimStatus::kRefused);
+  member.Release();
+  EXPECT_EQ(member.claim_status(), TeamMember::ClaimStatus::kNone);
+}
+
+TEST(TeamMemberTest, AnOlderStateArrivingLateIsIgnored) {
+  FakeTeamLink link;
+  TeamMember member(0, link, {});
+  member.Claim(3, {40, 10, 3});
+  link.Deliver(StateWith(2.0, {{0, 1, true, {40, 10, 3}}}));
+  link.Deliver(StateWith(1.8));
+  member.Receive();
+  EXPECT_EQ(member.claim_status(), TeamMember::ClaimStatus::kGranted);
+}
+
+TEST(TeamMemberTest, OthersClaimsWithinTheManagersRadiusAreTheirs) {
+  FakeTeamLink link;
+  TeamMember member(0, link, {});
+  control::TeamState state =
+      StateWith(1.0, {{1, 4, true, {40, 10, 3}}, {1, 5, false, {70, 10, 3}}});
+  state.claim_radius_m = 8.0;
+  link.Deliver(state);
+  member.Receive();
+  EXPECT_TRUE(member.ClaimedByOther({46, 12, 3}));   // 6.3 m from UAV 1's claim
+  EXPECT_FALSE(member.ClaimedByOther({50, 10, 3}));  // 10 m
+  EXPECT_FALSE(member.ClaimedByOther({70, 10, 3}));  // a refused claim holds nothing
+}
+
+TEST(TeamMemberTest, NeighboursAreTheOthersRecentHealthyReports) {
+  FakeTeamLink link;
+  TeamMember::Params params;
+  params.neighbour_timeout_s = 2.0;
+  TeamMember member(0, link, params);
+  link.Deliver(ReportOf(0, 1.0));                                             // its own echo
+  link.Deliver(ReportOf(1, 1.0, {10, 20, 4}));                                // fresh
+  link.Deliver(ReportOf(2, -5.0));                                            // stale
+  link.Deliver(ReportOf(3, 1.0, Eigen::Vector3d::Zero(), {0, 0, 0}, false));  // sick
+  member.Receive();
+  const std::vector<control::Neighbour> neighbours = member.Neighbours(1.5);
+  ASSERT_EQ(neighbours.size(), 1u);
+  EXPECT_EQ(neighbours[0].id, 1);
+  EXPECT_EQ(neighbours[0].p_W, Eigen::Vector3d(10, 20, 4));
+}
+
+TEST(TeamMemberTest, RejectsANonPositiveReportPeriod) {
+  FakeTeamLink link;
+  TeamMember::Params params;
+  params.report_period_s = 0.0;
+  EXPECT_THROW(TeamMember(0, link, params), std::invalid_argument);
+}
+
+// ----------------------------------------------------------------- leaves, closed loop ----
+
+TEST(AssignedAreaLeaf, WaitsForTheManagerThenWritesTheAreaAndAreaSearchedReportsIt) {
+  FakeTeamLink link;
+  MissionHarness mission(
+      "<Sequence><AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"5\"/>"
+      "<AreaSearched area_id=\"{id}\"/></Sequence>",
+      {}, {}, TeamMembership{0, &link});
+  mission.platform().SetPose({7, 20, 4});
+  EXPECT_EQ(mission.runtime().Update(), NodeStatus::kRunning);
+  link.Deliver(StateWith(0.05));
+  mission.platform().Fly(0.05);
+  EXPECT_EQ(mission.runtime().Update(), NodeStatus::kSuccess);
+  EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
+            "5.00,5.00; 95.00,5.00; 95.00,15.00; 5.00,15.00");
+  // The next report, 0.2 s after the first, says so.
+  for (int k = 0; k < 4; ++k) {
+    mission.platform().Fly(0.05);
+    mission.runtime().Update();
+  }
+  ASSERT_EQ(link.sent().size(), 2u);
+  EXPECT_EQ(link.sent().front().area_done_id, -1);
+  EXPECT_EQ(link.sent().back().area_done_id, 7);
+}
+
+TEST(AssignedAreaLeaf, FailsAloneAndWhenTheManagerIsSilent) {
+  MissionHarness alone("<AssignedArea area=\"{area}\" area_id=\"{id}\"/>");
+  EXPECT_EQ(alone.RunFor(1.0), NodeStatus::kFailure);
+  FakeTeamLink link;
+  MissionHarness silent("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"1\"/>", {}, {},
+                        TeamMembership{0, &link});
+  EXPECT_EQ(silent.RunFor(3.0), NodeStatus::kFailure);
+  EXPECT_LT(silent.platform().time_s(), 1.2);
+}
+
+TEST(ReleaseTargetLeaf, SucceedsAloneAndInATeam) {
+  MissionHarness alone("<ReleaseTarget/>");
+  EXPECT_EQ(alone.RunFor(0.1), NodeStatus::kSuccess);
+}
+
+// ------------------------------------------------------- leaves, context by hand ----
+
+class TeamLeafTest : public MissionContextTest {
+ protected:
+  TeamLeafTest() : member_(0, link_, {}) { context().set_team(&member_); }
+
+  FakeTeamLink link_;
+  TeamMember member_;
+};
+
+TEST_F(TeamLeafTest, ABalloonAnotherUavHoldsIsNotWorthEngaging) {
+  Load("<BalloonInView min_consecutive=\"1\"/>");
+  Frame({Seen({18.0, 20.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  link_.Deliver(StateWith(0.1, {{1, 2, true, {18.5, 20.0, 3.0}}}));
+  member_.Receive();
+  Frame({Seen({18.0, 20.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+}
+
+TEST_F(TeamLeafTest, ClaimTargetSucceedsOnTheGrantAndFailsOnARefusal) {
+  Load("<ClaimTarget target=\"1\" timeout_s=\"3\"/>");
+  Frame({Seen({18.0, 20.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  ASSERT_EQ(member_.claimed_target(), 1);
+  EXPECT_EQ(member_.claim_status(), TeamMember::ClaimStatus::kPending);
+  link_.Deliver(StateWith(0.3, {{0, 1, true, {18.0, 20.0, 3.0}}}));
+  member_.Receive();
+  EXPECT_EQ(Tick(0.3), NodeStatus::kSuccess);
+
+  Load("<ClaimTarget target=\"1\" timeout_s=\"3\"/>");
+  member_.Release();
+  EXPECT_EQ(Tick(1.0), NodeStatus::kRunning);  // a new claim: seq 2
+  link_.Deliver(StateWith(1.3, {{0, 2, false, {18.0, 20.0, 3.0}}}));
+  member_.Receive();
+  EXPECT_EQ(Tick(1.3), NodeStatus::kFailure);
+  EXPECT_EQ(member_.claim_status(), TeamMember::ClaimStatus::kNone);  // given up
+}
+
+TEST_F(TeamLeafTest, ClaimTargetGivesUpWhenTheManagerDoesNotAnswer) {
+  Load("<ClaimTarget target=\"1\" timeout_s=\"1\"/>");
+  Frame({Seen({18.0, 20.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(0.5), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kFailure);
+  EXPECT_FALSE(member_.claimed_target().has_value());
+}
+
+TEST_F(TeamLeafTest, ReleaseTargetDropsTheClaim) {
+  member_.Claim(4, {30, 10, 3});
+  Load("<ReleaseTarget/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_FALSE(member_.claimed_target().has_value());
+}
+
+// ------------------------------------------------------------------ the runtime ----
+
+TEST(TeamRuntime, BalloonsPoppedByOthersCountAsPoppedHere) {
+  FakeTeamLink link;
+  MissionSetup setup;
+  setup.balloons_expected = 2;
+  MissionHarness mission("<BalloonsRemaining/>", setup, {}, TeamMembership{0, &link});
+  EXPECT_EQ(mission.runtime().Update(), NodeStatus::kSuccess);
+  link.Deliver(StateWith(0.1, {}, {{40, 10, 3}, {60, 30, 3}}));
+  mission.platform().Fly(0.05);
+  mission.runtime().Update();
+  // The tree finished on the first tick; the runtime still takes the state in.
+  int popped = 0;
+  for (const BelievedBalloon& belief : mission.runtime().context().world_model().balloons()) {
+    popped += belief.popped ? 1 : 0;
+  }
+  EXPECT_EQ(popped, 2);
+}
+
+MissionSetup EastHome() {
+  MissionSetup setup;
+  setup.p_W_home = {60, 20, 0};
+  return setup;
+}
+
+TEST(TeamRuntime, ReportsItsStateAndKeepsApartFromANeighbourClosingIn) {
+  FakeTeamLink link;
+  // The tree asks to fly east at 2 m/s; a neighbour 6 m east flies west at 2 m/s.
+  MissionHarness mission(
+      "<KeepRunningUntilFailure><ReturnHome speed_mps=\"2\" timeout_s=\"100\"/>"
+      "</KeepRunningUntilFailure>",
+      EastHome(), {}, TeamMembership{0, &link});
+  mission.platform().SetPose({30, 20, 4});
+  link.Deliver(ReportOf(1, 0.0, {36, 20, 4}, {-2, 0, 0}));
+  mission.runtime().Update();
+  ASSERT_FALSE(mission.platform().commands().empty());
+  EXPECT_LT(mission.platform().commands().back().v_WB.x(), 0.5);
+  EXPECT_EQ(mission.runtime().counters().separation_interventions, 1);
+  ASSERT_EQ(link.sent().size(), 1u);
+  EXPECT_EQ(link.sent()[0].p_W, Eigen::Vector3d(30, 20, 4));
+  EXPECT_TRUE(link.sent()[0].healthy);
+}
+
+}  // namespace
+}  // namespace talon::nodes::test

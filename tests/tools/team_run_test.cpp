@@ -1,0 +1,72 @@
+// Flies a team mission through RunMission (tools/mission) and checks what only a team has:
+// claims refused when two UAVs see one balloon at once, no two UAVs approaching one balloon,
+// per-UAV figures in the summary, one trace with a tree per UAV.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "tools/mission/mission_run.hpp"
+
+namespace talon::tools {
+namespace {
+
+const std::string kSource = TALON_SOURCE_DIR;
+
+TEST(TeamRun, TwoUavsSeeingOneBalloonLeaveItToOneAndTheSummaryHasTheTeamFigures) {
+  // The balloon on the border between two strips is in view of two UAVs at once: the first
+  // to claim it takes it; the other sees the claim in the manager's state and leaves it (or,
+  // had both claimed within a message's latency, would have been refused).
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "talon_team_run_test";
+  std::filesystem::create_directories(dir);
+  MissionRunRequest request;
+  request.tree_path = kSource + "/trees/mbzirc_team.xml";
+  request.scenario_path = kSource + "/tests/scenarios/team/team_same_balloon.xml";
+  request.trace_path = (dir / "trace.jsonl").string();
+  request.summary_path = (dir / "summary.json").string();
+  const MissionSummary summary = RunMission(request);
+
+  EXPECT_EQ(summary.result, "success") << summary.OneLine();
+  EXPECT_EQ(summary.uav_count, 3);
+  EXPECT_EQ(summary.claim_conflicts, 0);
+  EXPECT_EQ(summary.attempts, summary.balloons_total) << "one approach per balloon, no second UAV";
+  EXPECT_GE(summary.min_separation_m, 3.0);
+  int popped_by_uavs = 0;
+  for (const UavSummary& uav : summary.uavs)
+    popped_by_uavs += uav.balloons_popped;
+  EXPECT_EQ(popped_by_uavs, summary.balloons_popped);
+  EXPECT_GT(summary.messages_sent, 0);
+
+  std::ifstream summary_file(request.summary_path);
+  const nlohmann::json json = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(json.at("uavs").size(), 3u);
+  EXPECT_TRUE(json.contains("min_separation_m"));
+  EXPECT_TRUE(json.contains("claim_conflicts"));
+  EXPECT_TRUE(json.contains("handovers"));
+
+  // One header and ticks per UAV, each stamped with its uav.
+  std::set<int> headers;
+  std::set<int> ticking;
+  std::ifstream trace(request.trace_path);
+  for (std::string line; std::getline(trace, line);) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    const std::string type = record.at("type");
+    if (type == "header") headers.insert(record.at("uav").get<int>());
+    if (type == "tick") ticking.insert(record.at("uav").get<int>());
+  }
+  EXPECT_EQ(headers, (std::set<int>{0, 1, 2}));
+  EXPECT_EQ(ticking, (std::set<int>{0, 1, 2}));
+}
+
+TEST(TeamRun, AOneUavSummaryCarriesNoTeamFields) {
+  MissionSummary summary;
+  const nlohmann::json json = summary.ToJson();
+  EXPECT_FALSE(json.contains("uavs"));
+  EXPECT_FALSE(json.contains("min_separation_m"));
+}
+
+}  // namespace
+}  // namespace talon::tools
