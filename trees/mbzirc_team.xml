@@ -73,122 +73,122 @@
     <SubTree ID="Intercept">
       <input_port name="target" type="int">balloon to intercept</input_port>
     </SubTree>
-      <Action ID="AlignToTarget">
-        <input_port name="target" type="int">the balloon to face</input_port>
-        <input_port name="tolerance_deg" type="double" default="5.0">bearing error to accept</input_port>
-        <input_port name="timeout_s" type="double" default="10">fail if not aligned by then</input_port>
-        <description>Yaw toward the target until the bearing error is under tolerance_deg.</description>
-      </Action>
-      <Action ID="ApproachWhileInFrame">
-        <input_port name="target" type="int">the balloon to intercept</input_port>
-        <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
-        <input_port name="terminal_speed_mps" type="double" default="0.8">speed over the last metres</input_port>
-        <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
-        <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
-        <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
-        <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
-        <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
-        <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
-      </Action>
-      <Action ID="AreaSearched">
-        <input_port name="area_id" type="int">the id AssignedArea wrote</input_port>
-        <description>Tell the task manager the assigned area has been swept.</description>
-      </Action>
-      <Action ID="AssignedArea">
-        <output_port name="area" type="string">the area, as polygon text for SearchArea</output_port>
-        <output_port name="area_id" type="int">its id, for AreaSearched</output_port>
-        <input_port name="timeout_s" type="double" default="10">fail if the task manager gives none by then</input_port>
-        <description>Write the area the task manager has given this UAV to search.</description>
-      </Action>
-      <Condition ID="BalloonInView">
-        <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
-        <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
-        <description>A confirmed balloon, not believed popped, is in view.</description>
-      </Condition>
-      <Condition ID="BalloonsRemaining">
-        <description>Fewer balloons believed popped than the arena holds.</description>
-      </Condition>
-      <Action ID="ChangeCourse">
-        <input_port name="target" type="int">the balloon to fly toward</input_port>
-        <input_port name="range_m" type="double" default="8.0">succeed once it is in view within this range</input_port>
-        <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
-        <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
-        <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
-        <description>Fly toward the target until it is in view within range_m.</description>
-      </Action>
-      <Action ID="ClaimTarget">
-        <input_port name="target" type="int">the balloon to claim</input_port>
-        <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then</input_port>
-        <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
-      </Action>
-      <Action ID="ConfirmPopped">
-        <input_port name="target" type="int">the balloon to look for</input_port>
-        <input_port name="frames" type="int" default="15">frames with the spot in view to decide</input_port>
-        <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
-        <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
-        <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
-        <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
-      </Action>
-      <Condition ID="GeofenceOK">
-        <description>The vehicle is inside the geofence.</description>
-      </Condition>
-      <Action ID="Land">
-        <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
-        <input_port name="touchdown_height_m" type="double" default="1.5">highest the estimate may read on the ground (GNSS error)</input_port>
-        <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
-        <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
-        <description>Descend in place; SUCCESS once settled on the ground.</description>
-      </Action>
-      <Action ID="MarkPopped">
-        <input_port name="target" type="int">the balloon to mark as popped</input_port>
-        <description>Mark the target as believed popped.</description>
-      </Action>
-      <Action ID="ReleaseTarget">
-        <description>Give up the claim on the target so another UAV may take it.</description>
-      </Action>
-      <Action ID="ReturnHome">
-        <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
-        <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
-        <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
-        <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
-        <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
-      </Action>
-      <Action ID="Revisit">
-        <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
-        <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
-        <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
-        <input_port name="height_above_m" type="double" default="0.5">look from this much above the balloon, clear of its pole</input_port>
-        <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
-        <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
-      </Action>
-      <Action ID="SearchArea">
-        <input_port name="altitude_m" type="double" default="4.0">search altitude</input_port>
-        <input_port name="speed_mps" type="double" default="2.0">search speed</input_port>
-        <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
-        <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
-        <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
-      </Action>
-      <Action ID="SelectRouteTarget">
-        <output_port name="target" type="int">the balloon to fly to next (its world-model id)</output_port>
-        <input_port name="max_attempts" type="int" default="6">balloons approached this often are skipped</input_port>
-        <description>Write the nearest believed balloon not popped to target: the next stop of the route.</description>
-      </Action>
-      <Action ID="SelectTarget">
-        <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
-        <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
-        <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
-        <description>Write the nearest balloon in view, not believed popped, to target.</description>
-      </Action>
-      <Action ID="TakeOff">
-        <input_port name="altitude_m" type="double" default="4.0">climb to this height above the ground</input_port>
-        <input_port name="climb_speed_mps" type="double" default="1.0">vertical speed</input_port>
-        <input_port name="tolerance_m" type="double" default="0.2">succeed this close to the altitude</input_port>
-        <input_port name="timeout_s" type="double" default="30">fail if not there by then</input_port>
-        <description>Climb straight up to altitude_m; SUCCESS within tolerance_m of it.</description>
-      </Action>
-      <Condition ID="TimeRemaining">
-        <input_port name="min_remaining_s" type="double" default="30">mission time that must remain</input_port>
-        <description>At least min_remaining_s of mission time is left.</description>
-      </Condition>
-    </TreeNodesModel>
+    <Action ID="AlignToTarget">
+      <input_port name="target" type="int">the balloon to face</input_port>
+      <input_port name="tolerance_deg" type="double" default="5.0">bearing error to accept</input_port>
+      <input_port name="timeout_s" type="double" default="10">fail if not aligned by then</input_port>
+      <description>Yaw toward the target until the bearing error is under tolerance_deg.</description>
+    </Action>
+    <Action ID="ApproachWhileInFrame">
+      <input_port name="target" type="int">the balloon to intercept</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
+      <input_port name="terminal_speed_mps" type="double" default="0.8">speed over the last metres</input_port>
+      <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
+      <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
+      <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
+      <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
+      <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
+      <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
+    </Action>
+    <Action ID="AreaSearched">
+      <input_port name="area_id" type="int">the id AssignedArea wrote</input_port>
+      <description>Tell the task manager the assigned area has been swept.</description>
+    </Action>
+    <Action ID="AssignedArea">
+      <output_port name="area" type="string">the area, as polygon text for SearchArea</output_port>
+      <output_port name="area_id" type="int">its id, for AreaSearched</output_port>
+      <input_port name="timeout_s" type="double" default="10">fail if the task manager gives none by then</input_port>
+      <description>Write the area the task manager has given this UAV to search.</description>
+    </Action>
+    <Condition ID="BalloonInView">
+      <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <description>A confirmed balloon, not believed popped, is in view.</description>
+    </Condition>
+    <Condition ID="BalloonsRemaining">
+      <description>Fewer balloons believed popped than the arena holds.</description>
+    </Condition>
+    <Action ID="ChangeCourse">
+      <input_port name="target" type="int">the balloon to fly toward</input_port>
+      <input_port name="range_m" type="double" default="8.0">succeed once it is in view within this range</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
+      <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
+      <description>Fly toward the target until it is in view within range_m.</description>
+    </Action>
+    <Action ID="ClaimTarget">
+      <input_port name="target" type="int">the balloon to claim</input_port>
+      <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then</input_port>
+      <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
+    </Action>
+    <Action ID="ConfirmPopped">
+      <input_port name="target" type="int">the balloon to look for</input_port>
+      <input_port name="frames" type="int" default="15">frames with the spot in view to decide</input_port>
+      <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
+      <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
+      <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
+      <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
+    </Action>
+    <Condition ID="GeofenceOK">
+      <description>The vehicle is inside the geofence.</description>
+    </Condition>
+    <Action ID="Land">
+      <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
+      <input_port name="touchdown_height_m" type="double" default="1.5">highest the estimate may read on the ground (GNSS error)</input_port>
+      <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
+      <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
+      <description>Descend in place; SUCCESS once settled on the ground.</description>
+    </Action>
+    <Action ID="MarkPopped">
+      <input_port name="target" type="int">the balloon to mark as popped</input_port>
+      <description>Mark the target as believed popped.</description>
+    </Action>
+    <Action ID="ReleaseTarget">
+      <description>Give up the claim on the target so another UAV may take it.</description>
+    </Action>
+    <Action ID="ReturnHome">
+      <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
+      <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
+      <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
+    </Action>
+    <Action ID="Revisit">
+      <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
+      <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="height_above_m" type="double" default="0.5">look from this much above the balloon, clear of its pole</input_port>
+      <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
+      <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
+    </Action>
+    <Action ID="SearchArea">
+      <input_port name="altitude_m" type="double" default="4.0">search altitude</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">search speed</input_port>
+      <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
+      <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
+      <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
+    </Action>
+    <Action ID="SelectRouteTarget">
+      <output_port name="target" type="int">the balloon to fly to next (its world-model id)</output_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are skipped</input_port>
+      <description>Write the nearest believed balloon not popped to target: the next stop of the route.</description>
+    </Action>
+    <Action ID="SelectTarget">
+      <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
+      <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <description>Write the nearest balloon in view, not believed popped, to target.</description>
+    </Action>
+    <Action ID="TakeOff">
+      <input_port name="altitude_m" type="double" default="4.0">climb to this height above the ground</input_port>
+      <input_port name="climb_speed_mps" type="double" default="1.0">vertical speed</input_port>
+      <input_port name="tolerance_m" type="double" default="0.2">succeed this close to the altitude</input_port>
+      <input_port name="timeout_s" type="double" default="30">fail if not there by then</input_port>
+      <description>Climb straight up to altitude_m; SUCCESS within tolerance_m of it.</description>
+    </Action>
+    <Condition ID="TimeRemaining">
+      <input_port name="min_remaining_s" type="double" default="30">mission time that must remain</input_port>
+      <description>At least min_remaining_s of mission time is left.</description>
+    </Condition>
+  </TreeNodesModel>
 </root>

@@ -74,12 +74,23 @@
     <Action ID="ApproachWhileInFrame">
       <input_port name="target" type="int">the balloon to intercept</input_port>
       <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
-      <input_port name="terminal_speed_mps" type="double" default="1.0">speed over the last metres</input_port>
-      <input_port name="close_range_m" type="double" default="3.0">losing the target closer than this ends the approach</input_port>
+      <input_port name="terminal_speed_mps" type="double" default="0.8">speed over the last metres</input_port>
+      <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
+      <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
       <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
       <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
+    </Action>
+    <Action ID="AreaSearched">
+      <input_port name="area_id" type="int">the id AssignedArea wrote</input_port>
+      <description>Tell the task manager the assigned area has been swept.</description>
+    </Action>
+    <Action ID="AssignedArea">
+      <output_port name="area" type="string">the area, as polygon text for SearchArea</output_port>
+      <output_port name="area_id" type="int">its id, for AreaSearched</output_port>
+      <input_port name="timeout_s" type="double" default="10">fail if the task manager gives none by then</input_port>
+      <description>Write the area the task manager has given this UAV to search.</description>
     </Action>
     <Condition ID="BalloonInView">
       <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
@@ -94,7 +105,13 @@
       <input_port name="range_m" type="double" default="8.0">succeed once it is in view within this range</input_port>
       <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
       <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
+      <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
       <description>Fly toward the target until it is in view within range_m.</description>
+    </Action>
+    <Action ID="ClaimTarget">
+      <input_port name="target" type="int">the balloon to claim</input_port>
+      <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then</input_port>
+      <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
     </Action>
     <Action ID="ConfirmPopped">
       <input_port name="target" type="int">the balloon to look for</input_port>
@@ -109,7 +126,7 @@
     </Condition>
     <Action ID="Land">
       <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
-      <input_port name="touchdown_height_m" type="double" default="0.5">body height above the ground when standing on it</input_port>
+      <input_port name="touchdown_height_m" type="double" default="1.5">highest the estimate may read on the ground (GNSS error)</input_port>
       <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
       <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
       <description>Descend in place; SUCCESS once settled on the ground.</description>
@@ -117,6 +134,9 @@
     <Action ID="MarkPopped">
       <input_port name="target" type="int">the balloon to mark as popped</input_port>
       <description>Mark the target as believed popped.</description>
+    </Action>
+    <Action ID="ReleaseTarget">
+      <description>Give up the claim on the target so another UAV may take it.</description>
     </Action>
     <Action ID="ReturnHome">
       <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
@@ -129,6 +149,7 @@
       <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
       <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
       <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="height_above_m" type="double" default="0.5">look from this much above the balloon, clear of its pole</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
       <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
     </Action>
