@@ -37,7 +37,8 @@ class TaskManager {
     /// (5.3 m seen in a sweep): wider than that. Balloons closer than this to a held one wait
     /// until it is popped or released, which also keeps two UAVs out of each other's way.
     double claim_radius_m = 8.0;
-    double popped_radius_m = 1.5;
+    /// Pops reported this close are one balloon (as WorldModel's team_popped_gate_m).
+    double popped_radius_m = 2.5;
     double coverage_cell_m = 2.0;
     double coverage_reach_m = 5.0;       ///< Half the lane spacing.
     double min_handover_area_m2 = 30.0;  ///< Less than this left unsearched is not handed over.

@@ -137,7 +137,7 @@ void MissionRuntime::ReportToTeam() {
   report.healthy = context_.health().flying_ok;
   report.searching = context_.searching();
   for (const BelievedBalloon& belief : context_.world_model().balloons()) {
-    if (belief.popped) report.popped_W.push_back(belief.p_W);
+    if (belief.popped && !belief.popped_elsewhere) report.popped_W.push_back(belief.p_W);
   }
   team_->ReportIfDue(platform_.time_s(), std::move(report));
 }

@@ -23,6 +23,9 @@ struct BelievedBalloon {
   double range_m = 0.0;
   int attempts = 0;     ///< Approaches flown at it.
   bool popped = false;  ///< Believed popped (MarkPopped), so never chased again.
+  /// Believed popped because the team said so, not from this UAV's own attempt: it is not
+  /// reported back (the report's estimate would differ and count the balloon twice).
+  bool popped_elsewhere = false;
 };
 
 }  // namespace talon::nodes

@@ -166,6 +166,7 @@ void WorldModel::MarkPoppedElsewhere(const Eigen::Vector3d& p_W) {
     }
   }
   if (nearest != nullptr) {
+    if (!nearest->popped) nearest->popped_elsewhere = true;
     nearest->popped = true;
     return;
   }
@@ -174,6 +175,7 @@ void WorldModel::MarkPoppedElsewhere(const Eigen::Vector3d& p_W) {
   remains.p_W = p_W;
   remains.sigma_m = params_.sigma_floor_m;
   remains.popped = true;
+  remains.popped_elsewhere = true;
   balloons_.push_back(remains);
 }
 

@@ -244,6 +244,13 @@ TEST(TeamRuntime, BalloonsPoppedByOthersCountAsPoppedHere) {
     popped += belief.popped ? 1 : 0;
   }
   EXPECT_EQ(popped, 2);
+  // Its reports do not send them back: only its own pops are its to report.
+  for (int k = 0; k < 5; ++k) {
+    mission.platform().Fly(0.05);
+    mission.runtime().Update();
+  }
+  ASSERT_GE(link.sent().size(), 2u);
+  EXPECT_TRUE(link.sent().back().popped_W.empty());
 }
 
 MissionSetup EastHome() {

@@ -235,6 +235,7 @@ TEST(WorldModel, ABalloonPoppedElsewhereMarksTheBeliefNearItOnce) {
   model.MarkPoppedElsewhere(kA + Eigen::Vector3d(2.0, 0.0, 0.0));
   ASSERT_EQ(model.balloons().size(), 1u);
   EXPECT_TRUE(model.balloons()[0].popped);
+  EXPECT_TRUE(model.balloons()[0].popped_elsewhere);
   EXPECT_EQ(model.RemainingCount(), 0);
   model.MarkPoppedElsewhere(kA + Eigen::Vector3d(2.0, 0.0, 0.0));  // told again
   EXPECT_EQ(model.balloons().size(), 1u);
