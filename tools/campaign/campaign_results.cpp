@@ -8,6 +8,9 @@
 #include <utility>
 
 #include "tools/campaign/campaign_error.hpp"
+#include "tools/campaign/campaign_report.hpp"
+#include "tools/campaign/paired_comparison.hpp"
+#include "tools/campaign/run_cause.hpp"
 #include "tools/campaign/run_log.hpp"
 #include "tools/campaign/tree_aggregate.hpp"
 
@@ -48,7 +51,7 @@ std::string RunsCsv(const std::vector<RunRow>& rows) {
   std::ostringstream csv;
   csv << "key,tree,scenario,seed,talon_version,result,balloons_total,balloons_popped,"
          "mission_time_s,last_pop_time_s,attempts,false_approaches,geofence_interventions,"
-         "geofence_violations,crashes,failed_node,failure_message\n";
+         "geofence_violations,crashes,wind_mean_speed_mps,failed_node,failure_message,cause\n";
   for (const RunRow& row : SortedRows(rows)) {
     const MissionSummary& s = row.summary;
     csv << row.key << ',' << CsvField(row.tree) << ',' << CsvField(row.scenario) << ',' << row.seed
@@ -56,7 +59,9 @@ std::string RunsCsv(const std::vector<RunRow>& rows) {
         << s.balloons_total << ',' << s.balloons_popped << ',' << Number(s.mission_time_s) << ','
         << Number(s.last_pop_time_s) << ',' << s.attempts << ',' << s.false_approaches << ','
         << s.geofence_interventions << ',' << s.geofence_violations << ',' << s.crashes << ','
-        << CsvField(s.failed_node) << ',' << CsvField(s.failure_message) << '\n';
+        << (row.wind_mean_speed_mps ? Number(*row.wind_mean_speed_mps) : "") << ','
+        << CsvField(s.failed_node) << ',' << CsvField(s.failure_message) << ','
+        << CsvField(RunCause(row)) << '\n';
   }
   return csv.str();
 }
@@ -67,9 +72,14 @@ void WriteCampaignResults(const std::string& dir, const std::vector<RunRow>& row
   nlohmann::json trees = nlohmann::json::array();
   for (const TreeAggregate& aggregate : AggregateByTree(rows))
     trees.push_back(aggregate.ToJson());
-  const nlohmann::json aggregate = {{"talon_version", TALON_VERSION}, {"trees", trees}};
+  nlohmann::json comparisons = nlohmann::json::array();
+  for (const PairedComparison& comparison : CompareTrees(rows))
+    comparisons.push_back(comparison.ToJson());
+  const nlohmann::json aggregate = {
+      {"talon_version", TALON_VERSION}, {"trees", trees}, {"comparisons", comparisons}};
   WriteFileAtomically(fs::path(dir) / kAggregateJson, aggregate.dump(2) + "\n");
   WriteFileAtomically(fs::path(dir) / kRunsCsv, RunsCsv(rows));
+  WriteFileAtomically(fs::path(dir) / kReportHtml, MakeCampaignReport(rows, dir));
 }
 
 void WriteRunRows(const std::string& path, const std::vector<RunRow>& rows) {

@@ -12,10 +12,12 @@ inline constexpr const char* kRunsJsonl = "runs.jsonl";
 inline constexpr const char* kRunsCsv = "runs.csv";
 inline constexpr const char* kAggregateJson = "aggregate.json";
 
-/// Writes DIR/aggregate.json (talon version, then one object per tree, TreeAggregate::ToJson)
-/// and DIR/runs.csv (one row per run, sorted by tree then seed, without the wall-clock
-/// fields), each to a temporary file renamed into place. Both depend on the rows only, not
-/// on their order, so they are identical whatever -j or sharding was. Throws CampaignError.
+/// Writes DIR/aggregate.json (talon version, one object per tree, TreeAggregate::ToJson, and
+/// one per pair of trees, PairedComparison::ToJson), DIR/runs.csv (one row per run, sorted by
+/// tree then seed, without the wall-clock fields, with its cause) and DIR/report.html
+/// (MakeCampaignReport), each to a temporary file renamed into place. They depend on the rows
+/// (and kept traces) only, not on their order, so they are identical whatever -j or sharding
+/// was. Throws CampaignError.
 void WriteCampaignResults(const std::string& dir, const std::vector<RunRow>& rows);
 
 /// Rewrites a runs.jsonl file with `rows` sorted by tree then seed (temporary file, rename).

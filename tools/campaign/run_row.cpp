@@ -32,6 +32,7 @@ json RunRow::ToJson() const {
   row["scenario"] = scenario;
   row["seed"] = seed;
   row["talon_version"] = talon_version;
+  if (wind_mean_speed_mps) row["wind_mean_speed_mps"] = *wind_mean_speed_mps;
   return row;
 }
 
@@ -54,6 +55,9 @@ RunRow RunRowFromJson(const json& object) {
   row.scenario = Required<std::string>(object, "scenario");
   row.seed = Required<std::uint64_t>(object, "seed");
   row.talon_version = Required<std::string>(object, "talon_version");
+  if (object.contains("wind_mean_speed_mps")) {
+    row.wind_mean_speed_mps = Required<double>(object, "wind_mean_speed_mps");
+  }
   MissionSummary& s = row.summary;
   s.result = Required<std::string>(object, "result");
   s.tree = row.tree;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "tools/mission/mission_summary.hpp"
@@ -9,14 +10,17 @@
 namespace talon::tools {
 
 /// One finished campaign run: a line of runs.jsonl. The JSON object holds `key`, `tree`,
-/// `scenario`, `seed`, `talon_version` and every field of the mission summary
-/// (MissionSummary::ToJson) beside them.
+/// `scenario`, `seed`, `talon_version`, `wind_mean_speed_mps` and every field of the mission
+/// summary (MissionSummary::ToJson) beside them.
 struct RunRow {
   std::string key;       ///< RunKey of the tree's and scenario's bytes, seed, version.
   std::string tree;      ///< The tree file as given on the command line.
   std::string scenario;  ///< The scenario file as given on the command line.
   std::uint64_t seed = 0;
   std::string talon_version;  ///< TALON_VERSION of the build that flew it.
+  /// The mean wind of the scenario as loaded for this seed (sim::Scenario::wind), what the
+  /// report plots success against. None in rows written before it was recorded.
+  std::optional<double> wind_mean_speed_mps;
   MissionSummary summary;
 
   nlohmann::json ToJson() const;
