@@ -1,6 +1,7 @@
 // Campaigns (tools/campaign/): seed ranges, shards, run keys, the statistics against
 // hand-computed values, runs.jsonl rows and merging, without flying; then one `talon
-// campaign` of two short missions that is rerun, sharded and merged.
+// campaign` of two short missions that is rerun, sharded and merged, and the command line's
+// bad input (exit 2).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include "talon_runner.hpp"
 #include "tools/campaign/campaign_error.hpp"
+#include "tools/campaign/campaign_report.hpp"
 #include "tools/campaign/campaign_results.hpp"
 #include "tools/campaign/campaign_statistics.hpp"
 #include "tools/campaign/run_key.hpp"
@@ -290,8 +292,17 @@ TEST(TalonCampaign, FliesSkipsWhatIsDoneResumesAndShardsMergeToTheSameAggregate)
   const fs::path whole = FreshDir("cli_whole");
   const CommandResult first = Talon(CampaignArgs(whole, "-j 2"));
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  EXPECT_TRUE(Contains(first.output, "flying 2 on 2 threads")) << first.output;
+  EXPECT_TRUE(Contains(first.output, "flying 2 in 2 worker processes")) << first.output;
+  // Not a terminal: a plain progress line per run, with the rate and what is left.
+  EXPECT_TRUE(Contains(first.output, "[1/2] mbzirc_single.xml seed ")) << first.output;
+  EXPECT_TRUE(Contains(first.output, ": success ")) << first.output;
+  EXPECT_TRUE(Contains(first.output, "; 50 %, ")) << first.output;
+  EXPECT_TRUE(Contains(first.output, " runs/min, ETA ")) << first.output;
   EXPECT_TRUE(Contains(first.output, "[2/2] mbzirc_single.xml seed ")) << first.output;
+  EXPECT_TRUE(Contains(first.output, "; 100 %, ")) << first.output;
+  EXPECT_TRUE(Contains(first.output, "the missions' own wall times sum to")) << first.output;
+  EXPECT_TRUE(fs::is_regular_file(whole / kReportHtml));
+  EXPECT_FALSE(fs::exists(whole / "traces")) << "no failed run, no kept trace";
   EXPECT_TRUE(Contains(first.output, "mbzirc_single.xml: ")) << first.output;
   const std::vector<RunRow> rows = ReadRunRows((whole / kRunsJsonl).string());
   ASSERT_EQ(rows.size(), 2u);
@@ -304,7 +315,7 @@ TEST(TalonCampaign, FliesSkipsWhatIsDoneResumesAndShardsMergeToTheSameAggregate)
   const CommandResult again = Talon(CampaignArgs(whole, "-j 2"));
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_TRUE(Contains(again.output, "2 already in")) << again.output;
-  EXPECT_TRUE(Contains(again.output, "flying 0 on")) << again.output;
+  EXPECT_TRUE(Contains(again.output, "flying 0 in")) << again.output;
   EXPECT_FALSE(Contains(again.output, "[1/")) << again.output;
   EXPECT_EQ(ReadRunRows((whole / kRunsJsonl).string()).size(), 2u);
 
@@ -316,7 +327,7 @@ TEST(TalonCampaign, FliesSkipsWhatIsDoneResumesAndShardsMergeToTheSameAggregate)
   const CommandResult resumed = Talon(CampaignArgs(whole, "-j 2"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_TRUE(Contains(resumed.output, "1 already in")) << resumed.output;
-  EXPECT_TRUE(Contains(resumed.output, "flying 1 on")) << resumed.output;
+  EXPECT_TRUE(Contains(resumed.output, "flying 1 in")) << resumed.output;
   EXPECT_EQ(ReadRunRows((whole / kRunsJsonl).string()).size(), 2u);
   EXPECT_EQ(ReadText(whole / kAggregateJson), aggregate_text);
 
@@ -333,6 +344,55 @@ TEST(TalonCampaign, FliesSkipsWhatIsDoneResumesAndShardsMergeToTheSameAggregate)
   EXPECT_TRUE(Contains(merge.output, "merged 2 runs from 2 folders")) << merge.output;
   EXPECT_EQ(ReadText(merged / kAggregateJson), ReadText(whole / kAggregateJson));
   EXPECT_EQ(ReadText(merged / kRunsCsv), ReadText(whole / kRunsCsv));
+  EXPECT_EQ(ReadText(merged / kReportHtml), ReadText(whole / kReportHtml));
+}
+
+TEST(TalonCampaign, UsageErrorsExitTwoWithCliElevensMessage) {
+  const CommandResult merge = Talon("campaign merge");
+  EXPECT_EQ(merge.exit_code, 2) << merge.output;
+  EXPECT_TRUE(Contains(merge.output, "required")) << merge.output;
+
+  const CommandResult unknown = Talon("campaign --tree " + Tree() + " --bogus");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_TRUE(Contains(unknown.output, "--bogus")) << unknown.output;
+
+  const CommandResult jobs = Talon(CampaignArgs(FreshDir("cli_jobs"), "-j 0"));
+  EXPECT_EQ(jobs.exit_code, 2) << jobs.output;
+
+  const CommandResult keep = Talon(CampaignArgs(FreshDir("cli_keep"), "--keep-traces some"));
+  EXPECT_EQ(keep.exit_code, 2) << keep.output;
+  EXPECT_TRUE(Contains(keep.output, "expected failed or all")) << keep.output;
+
+  const CommandResult missing = Talon("campaign --scenario " + Scenario() + " --seeds 1..2");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_TRUE(Contains(missing.output, "give at least one --tree FILE")) << missing.output;
+
+  const CommandResult help = Talon("campaign --help");
+  EXPECT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_TRUE(Contains(help.output, "--shard")) << help.output;
+  EXPECT_TRUE(Contains(help.output, "merge")) << help.output;
+  EXPECT_FALSE(Contains(help.output, "\n  worker")) << "the worker subcommand is internal";
+}
+
+TEST(TalonCampaign, TwoTreesWithOneFileNameAreRefused) {
+  const fs::path dir = FreshDir("cli_same_name");
+  fs::create_directories(dir / "copy");
+  fs::copy_file(Tree(), dir / "copy" / "mbzirc_single.xml");
+  const CommandResult same = Talon("campaign --tree " + Tree() + " --tree " +
+                                   (dir / "copy" / "mbzirc_single.xml").string() + " --scenario " +
+                                   Scenario() + " --seeds 1..2 --out " + (dir / "out").string());
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_TRUE(Contains(same.output, "have the same file name")) << same.output;
+}
+
+TEST(TalonCampaign, ATreeThatDoesNotLoadIsBadInputBeforeAnyFlight) {
+  const fs::path dir = FreshDir("cli_bad_tree");
+  const CommandResult bad =
+      Talon("campaign --tree " + std::string(TALON_TOOLS_TEST_DATA) + "/typo_tree.xml --scenario " +
+            Scenario() + " --seeds 1..2 --out " + (dir / "out").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(Contains(bad.output, "does not load")) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / kRunsJsonl));
 }
 
 }  // namespace

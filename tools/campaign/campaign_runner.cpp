@@ -1,28 +1,48 @@
 #include "tools/campaign/campaign_runner.hpp"
 
-#include <algorithm>
-#include <mutex>
+#include <filesystem>
+#include <map>
 #include <set>
-#include <thread>
 
+#include "sim/scenario_error.hpp"
+#include "sim/scenario_loader.hpp"
 #include "tools/campaign/campaign_error.hpp"
+#include "tools/campaign/campaign_worker.hpp"
+#include "tools/campaign/child_process.hpp"
 #include "tools/campaign/run_key.hpp"
-#include "tools/mission/mission_run.hpp"
 
 namespace talon::tools {
+
+namespace fs = std::filesystem;
 
 std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
                                      const std::string& scenario,
                                      const std::vector<std::uint64_t>& seeds) {
   const std::string scenario_bytes = ReadFileBytes(scenario, "scenario");
-  std::set<std::string> seen;
+  std::map<std::uint64_t, double> wind_by_seed_mps;
+  for (const std::uint64_t seed : seeds) {
+    try {
+      wind_by_seed_mps[seed] = sim::LoadScenario(scenario, seed).wind.mean_speed_mps;
+    } catch (const sim::ScenarioError& error) {
+      throw CampaignError(std::string(error.what()) + " (seed " + std::to_string(seed) + ")");
+    }
+  }
+  std::map<std::string, std::string> tree_by_name;
   std::vector<PlannedRun> plan;
   for (const std::string& tree : trees) {
-    if (!seen.insert(tree).second) throw CampaignError("tree '" + tree + "' is given twice");
+    const std::string name = fs::path(tree).filename().string();
+    const auto [seen, inserted] = tree_by_name.emplace(name, tree);
+    if (!inserted) {
+      throw CampaignError(seen->second == tree
+                              ? "tree '" + tree + "' is given twice"
+                              : "trees '" + seen->second + "' and '" + tree +
+                                    "' have the same file name; kept traces and the report name "
+                                    "a tree by its file name: copy one under another name");
+    }
     const std::string tree_bytes = ReadFileBytes(tree, "tree");
     for (const std::uint64_t seed : seeds) {
-      plan.push_back(
-          {tree, scenario, seed, RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION)});
+      plan.push_back({tree, scenario, seed, RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION),
+                      wind_by_seed_mps.at(seed)});
     }
   }
   return plan;
@@ -30,71 +50,112 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
 
 namespace {
 
-RunRow FlyOne(const PlannedRun& run) {
-  MissionRunRequest request;
-  request.tree_path = run.tree;
-  request.scenario_path = run.scenario;
-  request.seed = run.seed;
-  RunRow row;
-  row.key = run.key;
-  row.tree = run.tree;
-  row.scenario = run.scenario;
-  row.seed = run.seed;
-  row.talon_version = TALON_VERSION;
-  row.summary = RunMission(request);
-  return row;
+struct WorkInFlight {
+  const PlannedRun* run = nullptr;
+  WorkerRequest request;
+};
+
+fs::path WorkFolder(const std::string& dir) {
+  return fs::path(dir) / ".work";
+}
+
+WorkerRequest RequestFor(const PlannedRun& run, const std::string& dir) {
+  const fs::path work = WorkFolder(dir);
+  return {run.tree, run.scenario, run.seed, (work / (run.key + ".result.json")).string(),
+          (work / (run.key + ".trace.jsonl")).string()};
+}
+
+/// The row of a finished worker, or the outcome's error when it has none.
+RunOutcome Finish(const WorkInFlight& work, const WorkerExit& exit, CampaignRunResult& result) {
+  RunOutcome outcome;
+  outcome.run = work.run;
+  const WorkerReport report = ReadWorkerReport(work.request.result_path, exit);
+  std::error_code ignored;
+  fs::remove(work.request.result_path, ignored);
+  if (report.kind == WorkerReport::Kind::kSetupError) {
+    if (!result.setup_error) {
+      result.setup_error =
+          "cannot fly " + work.run->tree + " on " + work.run->scenario + ": " + report.message;
+    }
+    outcome.error = report.message;
+    return outcome;
+  }
+  if (report.kind == WorkerReport::Kind::kInterrupted) {
+    outcome.error = report.message;
+    return outcome;
+  }
+  nlohmann::json row = report.summary;
+  row["key"] = work.run->key;
+  row["tree"] = work.run->tree;
+  row["scenario"] = work.run->scenario;
+  row["seed"] = work.run->seed;
+  row["talon_version"] = TALON_VERSION;
+  row["wind_mean_speed_mps"] = work.run->wind_mean_speed_mps;
+  try {
+    outcome.row = RunRowFromJson(row);
+  } catch (const CampaignError& error) {
+    outcome.error = std::string("the worker's report is not a mission summary: ") + error.what();
+  }
+  return outcome;
 }
 
 }  // namespace
 
-CampaignRunResult RunCampaign(const std::vector<PlannedRun>& runs, int jobs, RunLog& log,
+CampaignRunResult RunCampaign(const std::vector<PlannedRun>& runs, const CampaignWorkers& workers,
+                              RunLog& log,
                               const std::function<void(const RunOutcome&)>& on_finished) {
   CampaignRunResult result;
-  std::mutex mutex;
+  if (runs.empty()) return result;
+  std::error_code error;
+  fs::remove_all(WorkFolder(workers.dir), error);  // Left by an interrupted campaign.
+  fs::create_directories(WorkFolder(workers.dir), error);
+  if (error) {
+    result.write_error =
+        "cannot create '" + WorkFolder(workers.dir).string() + "': " + error.message();
+    return result;
+  }
+  std::map<pid_t, WorkInFlight> in_flight;
   std::size_t next = 0;
   int finished = 0;
-  const auto work = [&] {
-    for (;;) {
-      std::size_t index = 0;
-      {
-        const std::lock_guard lock(mutex);
-        if (result.setup_error || result.write_error || next == runs.size()) return;
-        index = next++;
-      }
-      RunOutcome outcome;
-      outcome.run = &runs[index];
+  const int jobs = std::max(1, workers.jobs);
+  for (;;) {
+    while (!result.setup_error && !result.write_error && next < runs.size() &&
+           static_cast<int>(in_flight.size()) < jobs) {
+      WorkInFlight work{&runs[next], RequestFor(runs[next], workers.dir)};
+      std::vector<std::string> argv = workers.command;
+      for (std::string& argument : WorkerArguments(work.request))
+        argv.push_back(std::move(argument));
       try {
-        outcome.row = FlyOne(runs[index]);
-        log.Append(*outcome.row);
-      } catch (const MissionSetupError& error) {
-        const std::lock_guard lock(mutex);
-        if (!result.setup_error) {
-          result.setup_error = "cannot fly " + runs[index].tree + " on " + runs[index].scenario +
-                               ": " + error.what();
-        }
-        return;
-      } catch (const CampaignError& error) {
-        // The log cannot be written: nothing more could be kept, so stop.
-        const std::lock_guard lock(mutex);
-        if (!result.write_error) result.write_error = error.what();
-        return;
-      } catch (const std::exception& error) {
-        // A broken invariant in one mission loses that run only; the others still fly.
-        outcome.error = error.what();
+        in_flight.emplace(SpawnChild(argv), std::move(work));
+        ++next;
+      } catch (const CampaignError& spawn_error) {
+        result.write_error = spawn_error.what();
       }
-      const std::lock_guard lock(mutex);
-      outcome.finished = ++finished;
-      if (outcome.row) result.rows.push_back(*outcome.row);
-      if (!outcome.error.empty()) ++result.errors;
-      on_finished(outcome);
     }
-  };
-  const int thread_count = std::clamp<int>(jobs, 1, std::max<int>(1, runs.size()));
-  std::vector<std::thread> workers;
-  for (int i = 0; i < thread_count; ++i)
-    workers.emplace_back(work);
-  for (std::thread& worker : workers)
-    worker.join();
+    if (in_flight.empty()) break;
+    const EndedChild ended = WaitForAnyChild();
+    const auto found = in_flight.find(ended.pid);
+    if (found == in_flight.end()) continue;  // Not a worker of ours.
+    const WorkInFlight work = found->second;
+    in_flight.erase(found);
+    RunOutcome outcome = Finish(work, ended.exit, result);
+    outcome.finished = ++finished;
+    try {
+      if (outcome.row) {
+        KeepOrDropTrace(workers.dir, *outcome.row, work.request.trace_path, workers.keep_traces);
+        log.Append(*outcome.row);
+        result.rows.push_back(*outcome.row);
+      } else {
+        fs::remove(work.request.trace_path, error);
+        ++result.errors;
+      }
+    } catch (const CampaignError& write_error) {
+      // Nothing more could be kept: start no new worker, let those running finish.
+      if (!result.write_error) result.write_error = write_error.what();
+    }
+    on_finished(outcome);
+  }
+  fs::remove_all(WorkFolder(workers.dir), error);
   return result;
 }
 
