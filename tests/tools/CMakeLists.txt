@@ -30,11 +30,12 @@ target_compile_definitions(sim_platform_tests PRIVATE
 
 # Campaigns (tools/campaign/): the statistics, comparison, report, keys, rows and merging
 # without flying, and a few `talon campaign`s of two short missions each (resume, shard and
-# merge, a crashing worker).
+# merge, a crashing worker, GNU parallel).
 # Registered as talon_add_test does, but with the prefix "campaign/" so that `ctest -R campaign`
 # picks every one of them (their suites are SeedRange, PairedComparison, WorkerReport, ...).
 add_executable(campaign_tests campaign_test.cpp campaign_statistics_test.cpp
-                              campaign_report_test.cpp campaign_worker_test.cpp)
+                              campaign_report_test.cpp campaign_worker_test.cpp
+                              campaign_parallel_test.cpp)
 target_link_libraries(campaign_tests PRIVATE talon_campaign_tools GTest::gtest GTest::gtest_main)
 gtest_discover_tests(campaign_tests TEST_PREFIX "campaign/"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
