@@ -117,28 +117,27 @@ CampaignRunResult RunCampaign(const std::vector<PlannedRun>& runs, const Campaig
   std::map<pid_t, WorkInFlight> in_flight;
   std::size_t next = 0;
   int finished = 0;
-  const int jobs = std::max(1, workers.jobs);
-  for (;;) {
+  const auto refill = [&] {
     while (!result.setup_error && !result.write_error && next < runs.size() &&
-           static_cast<int>(in_flight.size()) < jobs) {
+           static_cast<int>(in_flight.size()) < std::max(1, workers.jobs)) {
       WorkInFlight work{&runs[next], RequestFor(runs[next], workers.dir)};
-      std::vector<std::string> argv = workers.command;
-      for (std::string& argument : WorkerArguments(work.request))
-        argv.push_back(std::move(argument));
       try {
-        in_flight.emplace(SpawnChild(argv), std::move(work));
+        const WorkerRequest request = work.request;
+        in_flight.emplace(ForkChild([request] { return RunWorker(request); }), std::move(work));
         ++next;
-      } catch (const CampaignError& spawn_error) {
-        result.write_error = spawn_error.what();
+      } catch (const CampaignError& fork_error) {
+        result.write_error = fork_error.what();
       }
     }
-    if (in_flight.empty()) break;
+  };
+  for (refill(); !in_flight.empty(); refill()) {
     const EndedChild ended = WaitForAnyChild();
     const auto found = in_flight.find(ended.pid);
     if (found == in_flight.end()) continue;  // Not a worker of ours.
     const WorkInFlight work = found->second;
     in_flight.erase(found);
     RunOutcome outcome = Finish(work, ended.exit, result);
+    refill();
     outcome.finished = ++finished;
     try {
       if (outcome.row) {

@@ -32,11 +32,8 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
                                      const std::string& scenario,
                                      const std::vector<std::uint64_t>& seeds);
 
-/// How to start workers and where their files go.
+/// How many workers at once and where their files go.
 struct CampaignWorkers {
-  /// The command that starts one worker, before its WorkerArguments: the `talon` verb uses
-  /// {"/proc/self/exe", "campaign", "worker"}, the running executable itself.
-  std::vector<std::string> command;
   int jobs = 1;     ///< Worker processes at once.
   std::string dir;  ///< The campaign folder: DIR/.work/ (reports, traces in flight), DIR/traces/.
   KeepTraces keep_traces = KeepTraces::kFailed;
@@ -61,10 +58,12 @@ struct CampaignRunResult {
 };
 
 /// Flies `runs` in worker processes, `workers.jobs` at once, each run in a child of its own
-/// (a crash costs one run: it becomes a kWorkerCrash row). Appends each finished run's row to
-/// `log` at once, keeps or drops its trace (KeepOrDropTrace), and calls `on_finished` after
-/// each, in the order they finish. Rows do not depend on the order: each is a function of its
-/// (tree, scenario, seed) alone, whatever `jobs` is.
+/// (ForkChild running RunWorker; a crash costs one run: it becomes a kWorkerCrash row). Appends
+/// each finished run's row to `log` at once, keeps or drops its trace (KeepOrDropTrace), and calls
+/// `on_finished` after each, in the order they finish. A finished worker's slot is refilled before
+/// that work (a kept trace's viewer page takes about a second), so no slot waits on it. The caller
+/// must have no other threads (ForkChild). Rows do not depend on the order: each is a function of
+/// its (tree, scenario, seed) alone, whatever `jobs` is.
 CampaignRunResult RunCampaign(const std::vector<PlannedRun>& runs, const CampaignWorkers& workers,
                               RunLog& log,
                               const std::function<void(const RunOutcome&)>& on_finished);

@@ -47,21 +47,9 @@ nlohmann::json WorkerFailure(const char* result, const std::string& message) {
 
 }  // namespace
 
-std::vector<std::string> WorkerArguments(const WorkerRequest& request) {
-  std::vector<std::string> arguments = {"--tree",     request.tree,
-                                        "--scenario", request.scenario,
-                                        "--seed",     std::to_string(request.seed),
-                                        "--result",   request.result_path};
-  if (!request.trace_path.empty()) {
-    arguments.push_back("--trace");
-    arguments.push_back(request.trace_path);
-  }
-  return arguments;
-}
-
 int RunWorker(const WorkerRequest& request) {
-  // A worker outlives a campaign killed from outside (GNU parallel's or Slurm's SIGTERM
-  // reaches the campaign only) unless the kernel ends it with its parent.
+  // A worker would outlive a campaign killed from outside (GNU parallel's SIGTERM reaches the
+  // campaign only) unless the kernel ends it with its parent.
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (const char* crash_seed = std::getenv("TALON_CAMPAIGN_TEST_CRASH_SEED")) {
     if (std::to_string(request.seed) == crash_seed) std::raise(SIGSEGV);

@@ -3,13 +3,12 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 namespace talon::tools {
 
-/// One mission for a worker process (`talon campaign worker`, hidden): the campaign flies
-/// every run in a child process of its own, so a mission that crashes (a broken invariant, a
-/// segfault) costs that run only, and each child reports through a file, not shared memory.
+/// One mission for a worker process: the campaign flies every run in a child process of its
+/// own (ForkChild), so a mission that crashes (a broken invariant, a segfault) costs that run
+/// only, and each child reports through a file, not shared memory.
 struct WorkerRequest {
   std::string tree;
   std::string scenario;
@@ -17,11 +16,6 @@ struct WorkerRequest {
   std::string result_path;  ///< The worker's report, JSON: {"summary": ...} or {"error": ...}.
   std::string trace_path;   ///< Where the worker writes the mission's trace; empty: none.
 };
-
-/// The worker's command-line arguments after the executable and `campaign worker`, what the
-/// hidden subcommand parses back (the option names are kWorker* below).
-std::vector<std::string> WorkerArguments(const WorkerRequest& request);
-inline constexpr const char* kWorkerSubcommand = "worker";
 
 /// The child's side: flies the request and writes its report (to a temporary file renamed
 /// into place, so a half-written report is never read). Returns the exit code: 0 flown,

@@ -1,34 +1,34 @@
 #include "tools/campaign/child_process.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 
 #include "tools/campaign/campaign_error.hpp"
 
-extern char** environ;
-
 namespace talon::tools {
 
-pid_t SpawnChild(const std::vector<std::string>& argv) {
-  std::vector<char*> pointers;
-  for (const std::string& argument : argv)
-    pointers.push_back(const_cast<char*>(argument.c_str()));
-  pointers.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int error =
-      posix_spawn(&pid, argv.at(0).c_str(), &actions, nullptr, pointers.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) {
-    throw CampaignError("cannot start a worker process '" + argv[0] + "': " + std::strerror(error));
+pid_t ForkChild(const std::function<int()>& body) {
+  // Whatever is buffered would otherwise be written twice, by the parent and the child.
+  std::cout.flush();
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw CampaignError(std::string("cannot start a worker: ") + std::strerror(errno));
+  if (pid > 0) return pid;
+  const int null = open("/dev/null", O_WRONLY);
+  if (null >= 0) dup2(null, STDOUT_FILENO);
+  int code = 3;
+  try {
+    code = body();
+  } catch (...) {
   }
-  return pid;
+  // _exit: no static destructors and no stdio flush of the parent's state in the child.
+  _exit(code);
 }
 
 EndedChild WaitForAnyChild() {

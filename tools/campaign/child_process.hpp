@@ -2,17 +2,19 @@
 
 #include <sys/types.h>
 
-#include <string>
-#include <vector>
+#include <functional>
 
 #include "tools/campaign/campaign_worker.hpp"
 
 namespace talon::tools {
 
-/// Starts `argv` (argv[0] the executable's path) as a child process with posix_spawn, its
-/// stdout discarded (a worker reports through its result file) and stderr shared with ours.
-/// Returns its pid; throws CampaignError saying why it could not start.
-pid_t SpawnChild(const std::vector<std::string>& argv);
+/// Runs `body` in a child process of its own (fork) and returns the child's pid at once; the
+/// child exits with body's return value (3 when it throws), its stdout discarded, its stderr
+/// ours. Fork, not exec: `talon` takes about 0.19 s to start (it loads some 250 shared
+/// libraries through OpenCV), 8 % of a short mission, while a fork of the small, single-
+/// threaded campaign costs milliseconds and shares the loaded code. The caller must have no
+/// other threads. Throws CampaignError when the child cannot be made.
+pid_t ForkChild(const std::function<int()>& body);
 
 /// Waits for one of our children to end and says which and how. Throws CampaignError when
 /// there is none to wait for.

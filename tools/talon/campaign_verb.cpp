@@ -19,7 +19,6 @@
 #include "tools/campaign/campaign_report.hpp"
 #include "tools/campaign/campaign_results.hpp"
 #include "tools/campaign/campaign_runner.hpp"
-#include "tools/campaign/campaign_worker.hpp"
 #include "tools/campaign/kept_traces.hpp"
 #include "tools/campaign/paired_comparison.hpp"
 #include "tools/campaign/progress_meter.hpp"
@@ -194,8 +193,6 @@ CampaignPlan Plan(const CampaignOptions& options, const std::string& runs_path) 
 CampaignRunResult Fly(const std::vector<PlannedRun>& todo, const CampaignOptions& options,
                       KeepTraces keep_traces, const std::string& runs_path) {
   CampaignWorkers workers;
-  // The running executable itself, whatever its path or a rebuild since.
-  workers.command = {"/proc/self/exe", "campaign", kWorkerSubcommand};
   workers.jobs = options.jobs;
   workers.dir = options.out_dir;
   workers.keep_traces = keep_traces;
@@ -272,11 +269,6 @@ void Merge(const MergeOptions& options) {
   PrintResults(rows, options.out_dir);
 }
 
-void Worker(const WorkerRequest& request) {
-  const int code = RunWorker(request);
-  if (code != 0) throw VerbFailed(code);
-}
-
 /// The campaign verbs' own command line, parsed apart from the rest of `talon` so that a
 /// usage error exits 2, like every other bad input of a campaign, with CLI11's message.
 struct CampaignCommandLine {
@@ -286,9 +278,7 @@ struct CampaignCommandLine {
       "talon campaign"};
   CampaignOptions campaign;
   MergeOptions merge;
-  WorkerRequest worker;
   CLI::App* merge_verb = nullptr;
-  CLI::App* worker_verb = nullptr;
 
   CampaignCommandLine() {
     app.add_option("--tree", campaign.trees, "mission tree XML; repeat to compare trees");
@@ -307,13 +297,6 @@ struct CampaignCommandLine {
         "merge", "Merge shard folders' runs.jsonl and traces into one folder, with its report");
     merge_verb->add_option("folders", merge.inputs, "campaign folders to merge")->required();
     merge_verb->add_option("--out", merge.out_dir, "the merged folder")->required();
-    worker_verb = app.add_subcommand(kWorkerSubcommand, "one run in a worker process (internal)");
-    worker_verb->group("");  // Hidden: the campaign starts it, not the user.
-    worker_verb->add_option("--tree", worker.tree)->required();
-    worker_verb->add_option("--scenario", worker.scenario)->required();
-    worker_verb->add_option("--seed", worker.seed)->required();
-    worker_verb->add_option("--result", worker.result_path)->required();
-    worker_verb->add_option("--trace", worker.trace_path);
   }
 
   void Run(std::vector<std::string> arguments) {
@@ -325,7 +308,6 @@ struct CampaignCommandLine {
       if (code == 0) return;
       throw VerbFailed(2);
     }
-    if (worker_verb->parsed()) return Worker(worker);
     if (merge_verb->parsed()) return Merge(merge);
     if (campaign.trees.empty()) BadInput("give at least one --tree FILE");
     if (campaign.scenario.empty()) BadInput("give --scenario FILE");
