@@ -36,9 +36,9 @@ TEST(TalonCampaign, ShardsRunByGnuParallelMergeToTheUnshardedResult) {
   const std::string campaign = std::string("campaign --tree ") + TALON_TREES_DIR +
                                "/mbzirc_single.xml --tree " + TALON_TREES_DIR +
                                "/sweep_then_intercept.xml --scenario " + TALON_TOOLS_TEST_DATA +
-                               "/run/one_balloon.xml --seeds 1..2";
+                               "/run/one_balloon.xml --seeds 1..2 --keep-traces all";
 
-  // Given the campaign run in one go, two workers at once.
+  // Given the campaign run in one go, two workers at once, keeping every trace.
   const CommandResult whole = Talon(campaign + " -j 2 --out " + (dir / "whole").string());
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   EXPECT_NE(whole.output.find("mbzirc_single.xml vs sweep_then_intercept.xml on 2 seeds"),
@@ -60,6 +60,13 @@ TEST(TalonCampaign, ShardsRunByGnuParallelMergeToTheUnshardedResult) {
     EXPECT_EQ(ReadText(dir / "merged" / file), ReadText(dir / "whole" / file)) << file;
   }
   EXPECT_NE(ReadText(dir / "merged" / kAggregateJson).find("\"mcnemar_exact_p\""),
+            std::string::npos);
+  // The shards' kept traces came along, so the merged report's links lead somewhere.
+  for (const char* trace : {"mbzirc_single-1.jsonl", "mbzirc_single-2.html",
+                            "sweep_then_intercept-1.html", "sweep_then_intercept-2.jsonl"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "merged" / "traces" / trace)) << trace;
+  }
+  EXPECT_NE(ReadText(dir / "merged" / kReportHtml).find("href=\"traces/mbzirc_single-2.html\""),
             std::string::npos);
 }
 
