@@ -187,9 +187,11 @@ std::string WindSection(const std::vector<RunRow>& rows) {
   html += "<p>Mean wind speed of the scenario as loaded for each seed, in bins of " +
           Fixed(kWindBin_mps) + " m/s; bars are Wilson 95 % intervals. Gusts come on top.";
   if (winds.size() == 1) {
-    html += " <b>The scenario's mean wind does not change with the seed (" + Fixed(*winds.begin()) +
-            " m/s for every run), so this is one point per tree, not a trend</b>: to see one, run "
-            "campaigns on scenarios of different wind and merge them.";
+    html +=
+        " <b>The scenario's mean wind does not change with the seed (" + Fixed(*winds.begin()) +
+        " m/s for every run), so this is one point per tree, not a trend</b>: for a trend, fly a "
+        "campaign on each of several scenarios that differ in wind (merge refuses one tree "
+        "and seed under two scenarios).";
   }
   html += "</p>\n" + RateAgainstWindSvg(names, series) +
           "\n<table>\n<tr><th class=\"l\">tree</th><th>wind, m/s</th><th>success</th>"
