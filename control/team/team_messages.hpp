@@ -29,9 +29,6 @@ struct UavReport {
   int area_done_id = -1;   ///< The latest assignment it has swept to the end, -1 for none.
   std::optional<ClaimRequest> claim;      ///< The claim it holds or asks for; none releases it.
   std::vector<Eigen::Vector3d> popped_W;  ///< Balloons it believes popped.
-  /// Which way the wind blows, when its own hover tilt has told it: the wind is one for the
-  /// arena, and a UAV that never hovers (sweeping without a stop) learns it from the others.
-  std::optional<Eigen::Vector2d> downwind_W;
 };
 
 /// An area to search: ids grow over the mission, so a UAV can tell a new one from one it swept.

@@ -53,12 +53,6 @@ control::VelocityCommand MissionContext::TakeCommand() {
   return command;
 }
 
-std::optional<Eigen::Vector2d> MissionContext::downwind_W() const {
-  if (std::optional<Eigen::Vector2d> own = wind_.downwind_W()) return own;
-  if (team_ != nullptr) return team_->TeamDownwind_W();
-  return std::nullopt;
-}
-
 std::optional<int> MissionContext::EngageableInView(int min_consecutive, int max_attempts) const {
   if (team_ == nullptr) return world_model_.NearestInView(min_consecutive, max_attempts);
   return world_model_.NearestInView(

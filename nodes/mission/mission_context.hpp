@@ -49,9 +49,8 @@ class MissionContext {
   control::UavState state() const;
   const PlatformHealth& health() const { return health_; }
 
-  /// Which way the wind blows, when the vehicle's hover tilt has told, else (in a team) when
-  /// another UAV's has.
-  std::optional<Eigen::Vector2d> downwind_W() const;
+  /// Which way the wind blows, when the vehicle's hover tilt has told.
+  std::optional<Eigen::Vector2d> downwind_W() const { return wind_.downwind_W(); }
   const HoverWindEstimate& wind() const { return wind_; }
 
   WorldModel& world_model() { return world_model_; }

@@ -136,7 +136,6 @@ void MissionRuntime::ReportToTeam() {
   report.v_W = context_.pose().v_WB;
   report.healthy = context_.health().flying_ok;
   report.searching = context_.searching();
-  report.downwind_W = context_.wind().downwind_W();
   for (const BelievedBalloon& belief : context_.world_model().balloons()) {
     if (belief.popped && !belief.popped_elsewhere) report.popped_W.push_back(belief.p_W);
   }

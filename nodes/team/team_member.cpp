@@ -88,17 +88,6 @@ std::vector<Eigen::Vector3d> TeamMember::TeamPopped_W() const {
   return state_ ? state_->popped_W : std::vector<Eigen::Vector3d>{};
 }
 
-std::optional<Eigen::Vector2d> TeamMember::TeamDownwind_W() const {
-  const control::UavReport* freshest = nullptr;
-  for (const auto& [id, report] : peers_) {
-    if (report.downwind_W && (freshest == nullptr || report.time_s > freshest->time_s)) {
-      freshest = &report;
-    }
-  }
-  if (freshest == nullptr) return std::nullopt;
-  return freshest->downwind_W;
-}
-
 std::vector<control::Neighbour> TeamMember::Neighbours(double time_s) const {
   std::vector<control::Neighbour> neighbours;
   for (const auto& [id, report] : peers_) {

@@ -52,8 +52,6 @@ class TeamMember {
   std::vector<Eigen::Vector3d> TeamPopped_W() const;
   /// The other UAVs flying, from their latest reports, for separation.
   std::vector<control::Neighbour> Neighbours(double time_s) const;
-  /// The wind direction from the latest report of another UAV that knows it.
-  std::optional<Eigen::Vector2d> TeamDownwind_W() const;
   bool heard_manager() const { return state_.has_value(); }
 
  private:

@@ -125,22 +125,6 @@ TEST(TeamMemberTest, NeighboursAreTheOthersRecentHealthyReports) {
   EXPECT_EQ(neighbours[0].p_W, Eigen::Vector3d(10, 20, 4));
 }
 
-TEST(TeamMemberTest, TheWindComesFromTheFreshestReportThatKnowsIt) {
-  FakeTeamLink link;
-  TeamMember member(0, link, {});
-  EXPECT_FALSE(member.TeamDownwind_W().has_value());
-  control::UavReport knows = ReportOf(1, 2.0);
-  knows.downwind_W = Eigen::Vector2d(0.5, 0.8);
-  control::UavReport older = ReportOf(2, 1.0);
-  older.downwind_W = Eigen::Vector2d(1.0, 0.0);
-  link.Deliver(knows);
-  link.Deliver(older);
-  link.Deliver(ReportOf(3, 3.0));  // fresher, but without a wind estimate
-  member.Receive();
-  ASSERT_TRUE(member.TeamDownwind_W().has_value());
-  EXPECT_EQ(*member.TeamDownwind_W(), Eigen::Vector2d(0.5, 0.8));
-}
-
 TEST(TeamMemberTest, RejectsANonPositiveReportPeriod) {
   FakeTeamLink link;
   TeamMember::Params params;
@@ -234,16 +218,6 @@ TEST_F(TeamLeafTest, ClaimTargetGivesUpWhenTheManagerDoesNotAnswer) {
   EXPECT_EQ(Tick(0.5), NodeStatus::kRunning);
   EXPECT_EQ(Tick(1.0), NodeStatus::kFailure);
   EXPECT_FALSE(member_.claimed_target().has_value());
-}
-
-TEST_F(TeamLeafTest, AUavThatNeverHoveredTakesTheWindFromTheTeam) {
-  EXPECT_FALSE(context().downwind_W().has_value());
-  control::UavReport report = ReportOf(1, 0.0);
-  report.downwind_W = Eigen::Vector2d(0.6, 0.8);
-  link_.Deliver(report);
-  member_.Receive();
-  ASSERT_TRUE(context().downwind_W().has_value());
-  EXPECT_EQ(*context().downwind_W(), Eigen::Vector2d(0.6, 0.8));
 }
 
 TEST_F(TeamLeafTest, ReleaseTargetDropsTheClaim) {
