@@ -6,9 +6,9 @@
 
 #include "sim/arena_spec.hpp"
 #include "sim/balloon_spec.hpp"
+#include "sim/comms_spec.hpp"
 #include "sim/distractor_spec.hpp"
 #include "sim/expectation_spec.hpp"
-#include "sim/comms_spec.hpp"
 #include "sim/fault_spec.hpp"
 #include "sim/uav_spec.hpp"
 #include "sim/wind_params.hpp"
