@@ -1,5 +1,6 @@
 #include "nodes/leaves/area_searched.hpp"
 
+#include "bt/core/errors.hpp"
 #include "bt/core/port_info.hpp"
 #include "nodes/leaves/mission_leaf.hpp"
 
@@ -15,8 +16,7 @@ AreaSearched::AreaSearched(std::string name, const bt::NodeConfig& config)
 bt::NodeStatus AreaSearched::OnTick() {
   TeamMember* team = MissionOf(*this).team();
   if (team == nullptr) {
-    SetFailureReason("this UAV flies alone: there is no task manager to tell");
-    return bt::NodeStatus::kFailure;
+    throw bt::RuntimeError("this UAV flies alone: there is no task manager to tell");
   }
   team->MarkAreaSwept(area_id_.Get());
   return bt::NodeStatus::kSuccess;

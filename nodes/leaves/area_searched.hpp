@@ -6,7 +6,8 @@
 namespace talon::nodes {
 
 /// Tells the task manager that this UAV has swept the area with that id to the end, so it
-/// hands out the next one. Put it after the SearchArea that flew the area.
+/// hands out the next one. Put it after the SearchArea that flew the area. A fault of the tree
+/// when the UAV flies alone.
 class AreaSearched : public bt::SyncActionNode {
  public:
   static constexpr std::string_view kDescription =

@@ -1,5 +1,6 @@
 #include "nodes/leaves/assigned_area.hpp"
 
+#include "bt/core/errors.hpp"
 #include "bt/core/port_info.hpp"
 #include "nodes/leaves/mission_leaf.hpp"
 #include "nodes/leaves/polygon_text.hpp"
@@ -26,8 +27,9 @@ bt::NodeStatus AssignedArea::OnStart() {
 bt::NodeStatus AssignedArea::OnRunning() {
   const TeamMember* team = MissionOf(*this).team();
   if (team == nullptr) {
-    SetFailureReason("this UAV flies alone: no task manager assigns areas");
-    return bt::NodeStatus::kFailure;
+    throw bt::RuntimeError(
+        "this UAV flies alone: no task manager assigns areas (a team tree needs a scenario with "
+        "several UAVs)");
   }
   if (const std::optional<control::Assignment> assignment = team->assignment()) {
     area_.Set(FormatPolygonText(assignment->area));

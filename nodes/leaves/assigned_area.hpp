@@ -8,7 +8,8 @@ namespace talon::nodes {
 /// Writes the area the task manager has given this UAV to search (its Voronoi cell, or an
 /// area handed over from a failed UAV) as polygon text for SearchArea's `area` port, with
 /// its id for AreaSearched. RUNNING until the manager has said (at the start, and between
-/// an area swept and the next); FAILURE when the UAV flies alone or nothing comes by timeout_s.
+/// an area swept and the next); FAILURE when nothing comes by timeout_s; a fault of the tree
+/// (bt::RuntimeError) when the UAV flies alone.
 class AssignedArea : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =

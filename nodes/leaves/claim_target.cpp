@@ -1,5 +1,6 @@
 #include "nodes/leaves/claim_target.hpp"
 
+#include "bt/core/errors.hpp"
 #include "bt/core/port_info.hpp"
 #include "nodes/leaves/mission_leaf.hpp"
 
@@ -20,8 +21,7 @@ bt::NodeStatus ClaimTarget::OnStart() {
   MissionContext& mission = MissionOf(*this);
   TeamMember* team = mission.team();
   if (team == nullptr) {
-    SetFailureReason("this UAV flies alone: there is no task manager to claim from");
-    return bt::NodeStatus::kFailure;
+    throw bt::RuntimeError("this UAV flies alone: there is no task manager to claim from");
   }
   const int target_id = target_.Get();
   const BelievedBalloon& target = TargetOf(mission, target_id);

@@ -9,7 +9,8 @@ namespace talon::nodes {
 /// one balloon. RUNNING while the answer is on its way (the UAV holds still); SUCCESS when
 /// granted; FAILURE when refused (another UAV holds it, or it is popped: the selection then
 /// leaves it out) or unanswered by timeout_s. The claim is held until ReleaseTarget, the
-/// target is popped, or the leaves move on to something else.
+/// target is popped, or the leaves move on to something else. A fault of the tree when the UAV
+/// flies alone.
 class ClaimTarget : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =

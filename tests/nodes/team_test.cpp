@@ -157,9 +157,12 @@ TEST(AssignedAreaLeaf, WaitsForTheManagerThenWritesTheAreaAndAreaSearchedReports
   EXPECT_EQ(link.sent().back().area_done_id, 7);
 }
 
-TEST(AssignedAreaLeaf, FailsAloneAndWhenTheManagerIsSilent) {
+TEST(AssignedAreaLeaf, IsAFaultAloneAndFailsWhenTheManagerIsSilent) {
+  // Alone, a team tree is a set-up mistake: a fault of the tree that says so.
   MissionHarness alone("<AssignedArea area=\"{area}\" area_id=\"{id}\"/>");
   EXPECT_EQ(alone.RunFor(1.0), NodeStatus::kFailure);
+  ASSERT_TRUE(alone.tree().last_error().has_value());
+  EXPECT_NE(alone.tree().last_error()->message.find("flies alone"), std::string::npos);
   FakeTeamLink link;
   MissionHarness silent("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"1\"/>", {}, {},
                         TeamMembership{0, &link});
