@@ -9,6 +9,7 @@
 #include <string>
 
 #include "talon_runner.hpp"
+#include "test_files.hpp"
 #include "tools/campaign/campaign_report.hpp"
 #include "tools/campaign/campaign_results.hpp"
 
@@ -17,14 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandResult;
+using test::ReadText;
 using test::Talon;
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST(TalonCampaign, ShardsRunByGnuParallelMergeToTheUnshardedResult) {
   if (std::system("command -v parallel >/dev/null 2>&1") != 0) {

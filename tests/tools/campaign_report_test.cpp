@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "test_files.hpp"
 #include "tools/campaign/kept_traces.hpp"
 
 namespace talon::tools {
@@ -38,8 +39,7 @@ RunRow Row(const std::string& tree, std::uint64_t seed, const std::string& resul
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("talon_campaign_report_test_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = test::FreshTestDir("talon_campaign_report_test_" + name);
   fs::create_directories(dir / kTracesFolder);
   return dir;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "talon_runner.hpp"
+#include "test_files.hpp"
 #include "tools/campaign/campaign_error.hpp"
 #include "tools/campaign/campaign_report.hpp"
 #include "tools/campaign/campaign_results.hpp"
@@ -28,6 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandResult;
+using test::ReadText;
 using test::Talon;
 
 bool Contains(const std::string& text, const std::string& part) {
@@ -44,17 +46,7 @@ std::string ErrorOf(const std::function<void()>& action) {
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("talon_campaign_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return test::FreshTestDir("talon_campaign_test_" + name);
 }
 
 RunRow Row(const std::string& tree, std::uint64_t seed, const std::string& result,

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "talon_runner.hpp"
+#include "test_files.hpp"
 #include "tools/campaign/campaign_results.hpp"
 #include "tools/campaign/run_cause.hpp"
 #include "tools/campaign/run_log.hpp"
@@ -22,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandResult;
+using test::ReadText;
 using test::Talon;
 
 bool Contains(const std::string& text, const std::string& part) {
@@ -29,17 +31,7 @@ bool Contains(const std::string& text, const std::string& part) {
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("talon_campaign_worker_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return test::FreshTestDir("talon_campaign_worker_test_" + name);
 }
 
 TEST(WorkerReport, ASummaryComesBackAsItWasWritten) {

@@ -1,0 +1,30 @@
+// Files for the tools tests: a fresh folder of a test's own, and a file read whole.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace talon::tools::test {
+
+/// An empty folder under GoogleTest's temporary directory; name it after the suite and the
+/// case, as CTest runs cases in parallel processes.
+inline std::filesystem::path FreshTestDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// The whole file, or "" when it cannot be read.
+inline std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace talon::tools::test
