@@ -1,9 +1,9 @@
 #include "tools/campaign/seed_range.hpp"
 
-#include <charconv>
 #include <string_view>
 
 #include "tools/campaign/campaign_error.hpp"
+#include "tools/campaign/whole_number.hpp"
 
 namespace talon::tools {
 namespace {
@@ -16,11 +16,11 @@ namespace {
 std::uint64_t ParseSeed(const std::string& text, std::string_view part) {
   if (part.empty()) BadRange(text, "a bound is missing");
   std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+  const std::errc error = ParseWholeNumber(part, value);
   if (error == std::errc::result_out_of_range) {
     BadRange(text, "'" + std::string(part) + "' is too large for a seed");
   }
-  if (error != std::errc() || end != part.data() + part.size()) {
+  if (error != std::errc()) {
     BadRange(text, "'" + std::string(part) + "' is not a whole number");
   }
   return value;

@@ -1,9 +1,9 @@
 #include "tools/campaign/shard.hpp"
 
-#include <charconv>
 #include <string_view>
 
 #include "tools/campaign/campaign_error.hpp"
+#include "tools/campaign/whole_number.hpp"
 
 namespace talon::tools {
 namespace {
@@ -15,8 +15,7 @@ namespace {
 
 int ParsePart(const std::string& text, std::string_view part) {
   int value = 0;
-  const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-  if (part.empty() || error != std::errc() || end != part.data() + part.size()) {
+  if (ParseWholeNumber(part, value) != std::errc()) {
     BadShard(text, "'" + std::string(part) + "' is not a whole number");
   }
   return value;
