@@ -25,9 +25,7 @@ TEST(TalonCampaign, ShardsRunByGnuParallelMergeToTheUnshardedResult) {
   if (std::system("command -v parallel >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel; tools/setup)";
   }
-  const fs::path dir = fs::path(::testing::TempDir()) / "talon_campaign_parallel_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::FreshTestDir("talon_campaign_parallel_test");
   const std::string campaign = std::string("campaign --tree ") + TALON_TREES_DIR +
                                "/mbzirc_single.xml --tree " + TALON_TREES_DIR +
                                "/sweep_then_intercept.xml --scenario " + TALON_TOOLS_TEST_DATA +
