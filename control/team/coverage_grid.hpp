@@ -24,7 +24,6 @@ class CoverageGrid {
   /// nullopt when they span less than min_area_m2. Convex, so a UAV can sweep it.
   std::optional<ConvexPolygon> UncoveredHull(const ConvexPolygon& region, double min_area_m2) const;
   double CoveredFraction(const ConvexPolygon& region) const;
-  double cell_m() const { return cell_m_; }
 
  private:
   Eigen::Vector2d Centre(int ix, int iy) const;

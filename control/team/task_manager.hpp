@@ -67,7 +67,6 @@ class TaskManager {
   /// The cells of the first partition, by UAV (for `talon plan` and the trace).
   const std::vector<ConvexPolygon>& initial_cells() const { return initial_cells_; }
   const Counters& counters() const { return counters_; }
-  const CoverageGrid& coverage() const { return coverage_; }
   bool alive(int uav_id) const;
 
  private:

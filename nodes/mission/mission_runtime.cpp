@@ -54,7 +54,6 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
 bt::NodeStatus MissionRuntime::Update() {
   context_.SetVehicle(platform_.pose(), platform_.health());
   ProcessImages();
-  if (team_) TakeInTeam();
   if (platform_.time_s() + 1e-9 >= next_tick_s_) {
     Tick();
     next_tick_s_ += params_.tick_period_s;
@@ -80,6 +79,9 @@ void MissionRuntime::ProcessImages() {
 }
 
 void MissionRuntime::Tick() {
+  // The team's messages matter only to the tick (the tree, separation, the report): taken in
+  // here, at the tree's rate, not at every platform update.
+  if (team_) TakeInTeam();
   control::VelocityCommand command;
   if (!finished_) {
     // The approach and search leaves set these on each tick they fly.
@@ -123,8 +125,8 @@ void MissionRuntime::ReportToTeam() {
   if (const std::optional<int> claimed = team_->claimed_target()) {
     const BelievedBalloon* belief = context_.world_model().Find(*claimed);
     const std::optional<int> target = context_.current_target();
-    const bool same_target =
-        target && (*target == *claimed || context_.world_model().Find(*target) == belief);
+    // Find follows merges, so a target merged into the claimed belief is still the same.
+    const bool same_target = target && context_.world_model().Find(*target) == belief;
     if (!same_target || belief == nullptr || belief->popped) {
       team_->Release();
     } else {

@@ -78,7 +78,6 @@ class MissionRuntime {
   /// The command sent on the latest tick, after the geofence.
   const control::VelocityCommand& last_command() const { return last_command_; }
   const std::string& last_fence_reason() const { return last_fence_reason_; }
-  const TeamMember* team() const { return team_ ? &*team_ : nullptr; }
 
   /// The fence the runtime enforces for a setup: the arena less fence_margin_m, from just
   /// below the ground (take-off and landing cross any floor) to 2 m under the nets' top.
