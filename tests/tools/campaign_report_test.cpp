@@ -16,11 +16,9 @@
 namespace talon::tools {
 namespace {
 
-namespace fs = std::filesystem;
+using talon::tools::test::Contains;
 
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+namespace fs = std::filesystem;
 
 RunRow Row(const std::string& tree, std::uint64_t seed, const std::string& result,
            double wind_mps) {

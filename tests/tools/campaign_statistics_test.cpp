@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "test_files.hpp"
 #include "tools/campaign/campaign_report.hpp"
 #include "tools/campaign/paired_comparison.hpp"
 #include "tools/campaign/progress_meter.hpp"
@@ -17,9 +18,7 @@
 namespace talon::tools {
 namespace {
 
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using talon::tools::test::Contains;
 
 RunRow Row(const std::string& tree, std::uint64_t seed, const std::string& result,
            double last_pop_time_s, int popped = 5) {

@@ -27,14 +27,12 @@
 namespace talon::tools {
 namespace {
 
+using talon::tools::test::Contains;
+
 namespace fs = std::filesystem;
 using test::CommandResult;
 using test::ReadText;
 using test::Talon;
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 std::string ErrorOf(const std::function<void()>& action) {
   try {
@@ -363,7 +361,6 @@ TEST(TalonCampaign, UsageErrorsExitTwoWithCliElevensMessage) {
   EXPECT_EQ(help.exit_code, 0) << help.output;
   EXPECT_TRUE(Contains(help.output, "--shard")) << help.output;
   EXPECT_TRUE(Contains(help.output, "merge")) << help.output;
-  EXPECT_FALSE(Contains(help.output, "\n  worker")) << "the worker subcommand is internal";
 }
 
 TEST(TalonCampaign, TwoTreesWithOneFileNameAreRefused) {

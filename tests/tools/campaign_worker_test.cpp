@@ -21,14 +21,12 @@
 namespace talon::tools {
 namespace {
 
+using talon::tools::test::Contains;
+
 namespace fs = std::filesystem;
 using test::CommandResult;
 using test::ReadText;
 using test::Talon;
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 fs::path FreshDir(const std::string& name) {
   return test::FreshTestDir("talon_campaign_worker_test_" + name);

@@ -10,8 +10,11 @@
 #include <string>
 
 #include "talon_runner.hpp"
+#include "test_files.hpp"
 
 namespace {
+
+using talon::tools::test::Contains;
 
 using talon::tools::test::CommandResult;
 using talon::tools::test::Talon;
@@ -31,10 +34,6 @@ std::filesystem::path TempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 TEST(TalonPlanScenario, PrintsPathLengthAndFullCoverageOfTheDefaultScenario) {

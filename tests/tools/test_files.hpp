@@ -1,4 +1,4 @@
-// Files for the tools tests: a fresh folder of a test's own, and a file read whole.
+// Helpers of the tools tests: a fresh folder of a test's own, a file read whole, a substring.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -25,6 +25,11 @@ inline std::string ReadText(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// True when part occurs in text (command output, a page, a file).
+inline bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 }  // namespace talon::tools::test

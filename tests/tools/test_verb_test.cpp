@@ -5,8 +5,11 @@
 #include <string>
 
 #include "talon_runner.hpp"
+#include "test_files.hpp"
 
 namespace {
+
+using talon::tools::test::Contains;
 
 using talon::tools::test::CommandResult;
 using talon::tools::test::Talon;
@@ -18,10 +21,6 @@ std::string Data(const std::string& name) {
 // The tests run in tests/tools, where the default tree path does not resolve.
 std::string WithTree(const std::string& arguments) {
   return "test " + arguments + " --tree " + std::string(TALON_TREES_DIR) + "/mbzirc_single.xml";
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 TEST(TalonTest, PassingScenarioExitsZeroWithItsPassLineAndTheTally) {
