@@ -11,8 +11,8 @@ namespace talon::nodes {
 
 /// Turns off the search toward the target's estimated position: flies to a point range_m *
 /// 0.7 from it, at its height, facing it; the point lies downwind of the balloon when the
-/// vehicle's hover tilt tells the wind (from_downwind), across the wind when downwind is by
-/// the nets, else on the line to it. SUCCESS once
+/// vehicle's tilt has told the wind (from_downwind; TiltWindEstimate), across the wind when
+/// downwind is by the nets, else on the line to it. SUCCESS once
 /// the target is in view within range_m from that side (at once if it already is); FAILURE
 /// when the target is believed popped, or not so by timeout_s.
 class ChangeCourse : public bt::StatefulActionNode {

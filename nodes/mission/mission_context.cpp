@@ -31,7 +31,7 @@ void MissionContext::RecordApproach(int target_id, const Eigen::Vector3d& p_W_ta
 }
 
 void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& health) {
-  if (pose.time_s > pose_.time_s) wind_.Update(pose, pose.time_s - pose_.time_s);
+  wind_.Update(pose);
   pose_ = pose;
   health_ = health;
 }

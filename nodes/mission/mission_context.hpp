@@ -9,8 +9,8 @@
 #include "control/common/velocity_command.hpp"
 #include "control/frames/rotation.hpp"
 #include "control/safety/geofence.hpp"
-#include "nodes/mission/hover_wind_estimate.hpp"
 #include "nodes/mission/mission_setup.hpp"
+#include "nodes/mission/tilt_wind_estimate.hpp"
 #include "nodes/platform/platform.hpp"
 #include "nodes/team/team_member.hpp"
 #include "nodes/world_model/world_model.hpp"
@@ -49,9 +49,9 @@ class MissionContext {
   control::UavState state() const;
   const PlatformHealth& health() const { return health_; }
 
-  /// Which way the wind blows, when the vehicle's hover tilt has told.
+  /// Which way the wind blows, once the vehicle's tilt in flight has told.
   std::optional<Eigen::Vector2d> downwind_W() const { return wind_.downwind_W(); }
-  const HoverWindEstimate& wind() const { return wind_; }
+  const TiltWindEstimate& wind() const { return wind_; }
 
   WorldModel& world_model() { return world_model_; }
   const WorldModel& world_model() const { return world_model_; }
@@ -106,7 +106,7 @@ class MissionContext {
   PoseEstimate pose_;
   PlatformHealth health_;
   WorldModel world_model_;
-  HoverWindEstimate wind_;
+  TiltWindEstimate wind_;
   std::vector<perception::BalloonEstimate> estimates_;
   double tick_period_s_ = 0.05;
   std::int64_t frame_count_ = 0;

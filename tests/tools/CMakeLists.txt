@@ -28,6 +28,12 @@ talon_add_test(NAME sim_platform_tests SOURCES sim_platform_test.cpp LIBS talon_
 target_compile_definitions(sim_platform_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# The mission's wind estimate on a simulated vehicle in a known wind.
+talon_add_test(NAME wind_estimate_flight_tests SOURCES wind_estimate_flight_test.cpp
+               LIBS talon_mission_tools)
+target_compile_definitions(wind_estimate_flight_tests PRIVATE
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
 # Campaigns (tools/campaign/): the statistics, comparison, report, keys, rows and merging
 # without flying, and a few `talon campaign`s of two short missions each (resume, shard and
 # merge, a crashing worker, GNU parallel).

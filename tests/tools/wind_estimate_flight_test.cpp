@@ -1,0 +1,104 @@
+// TiltWindEstimate on a simulated M600 in a known wind: what the mission estimates from the
+// estimated attitude (lean error and all) against the wind the scenario blows. The
+// simulator's drag is quadratic and the estimate's model linear, so the test asks for the
+// direction the mission uses, within the spread the gusts leave.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "nodes/mission/tilt_wind_estimate.hpp"
+#include "sim/scenario_loader.hpp"
+#include "tools/mission/sim_platform.hpp"
+
+namespace talon::tools {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+class WindFlight {
+ public:
+  WindFlight(double speed_mps, double direction_deg, double gust_std_mps) : scenario_(Load()) {
+    scenario_.wind.mean_speed_mps = speed_mps;
+    scenario_.wind.direction_rad = direction_deg * kDeg;
+    scenario_.wind.gust_std_mps = gust_std_mps;
+    scenario_.balloons.clear();  // nothing to fly into along the lanes
+    world_.emplace(scenario_);
+    platform_.emplace(*world_, 0);
+  }
+
+  /// Holds velocity v_W at 4 m for duration_s, feeding every pose to the estimate.
+  void Fly(const Eigen::Vector2d& v_W, double duration_s) {
+    const double end_s = world_->time_s() + duration_s;
+    while (world_->time_s() < end_s) {
+      const nodes::PoseEstimate pose = platform_->pose();
+      wind_.Update(pose);
+      control::VelocityCommand command;
+      command.v_WB = Eigen::Vector3d(v_W.x(), v_W.y(), std::clamp(4.0 - pose.p_WB.z(), -1.0, 1.0));
+      platform_->Send(command);
+      world_->StepFor(0.02);
+    }
+  }
+
+  double DirectionError_rad() const {
+    const auto downwind = wind_.downwind_W();
+    if (!downwind) return M_PI;
+    const Eigen::Vector2d truth(std::cos(scenario_.wind.direction_rad),
+                                std::sin(scenario_.wind.direction_rad));
+    return std::acos(std::clamp(downwind->dot(truth), -1.0, 1.0));
+  }
+  const nodes::TiltWindEstimate& wind() const { return wind_; }
+  const sim::MultirotorParams& airframe() const { return scenario_.uavs[0].multirotor; }
+
+ private:
+  static sim::Scenario Load() {
+    return sim::LoadScenario(std::string(TALON_TOOLS_TEST_DATA) + "/run/one_balloon.xml");
+  }
+  sim::Scenario scenario_;
+  std::optional<sim::World> world_;
+  std::optional<SimPlatform> platform_;
+  nodes::TiltWindEstimate wind_;
+};
+
+TEST(WindEstimateFlight, StandingThenClimbingTellsTheWindFromTheHoverTilt) {
+  WindFlight flight(3.0, 60.0, 0.0);
+  flight.Fly({0.0, 0.0}, 1.0);  // on the ground, motors idle: the lean error is measured
+  flight.Fly({0.0, 0.0}, 12.0);
+  EXPECT_LT(flight.DirectionError_rad(), 10 * kDeg);
+}
+
+TEST(WindEstimateFlight, OneLaneThenTheWayBackTellTheWindWithoutEverHovering) {
+  // A search lane across the wind's line and back, as a team UAV flies without stopping;
+  // take-off straight into the lane.
+  WindFlight flight(3.0, 200.0, 0.5);
+  flight.Fly({0.0, 0.0}, 1.0);
+  flight.Fly({2.0, 0.0}, 25.0);
+  EXPECT_LT(flight.DirectionError_rad(), 25 * kDeg) << "one lane: the prior's gain along it";
+  flight.Fly({-2.0, 0.0}, 25.0);
+  EXPECT_LT(flight.DirectionError_rad(), 15 * kDeg) << "both ways: the gain measured";
+  // The gain a straight line through the two lanes' drag has: the chord of the airframe's
+  // drag, D(u) = 0.5 rho Cd A |u| u + c u, between the airspeeds along x, over the weight.
+  const sim::MultirotorParams& airframe = flight.airframe();
+  const auto drag_N = [&](double airspeed_mps) {
+    return 0.5 * 1.225 * airframe.drag_coefficient * airframe.drag_area_m2.x() *
+               std::abs(airspeed_mps) * airspeed_mps +
+           airframe.rotor_drag_Ns_per_m * airspeed_mps;
+  };
+  const double w_x_mps = 3.0 * std::cos(200.0 * kDeg);
+  const double chord_k = (drag_N(2.0 - w_x_mps) - drag_N(-2.0 - w_x_mps)) / 4.0 /
+                         (airframe.mass_kg * 9.81);
+  EXPECT_NEAR(flight.wind().tilt_per_airspeed_rad_per_mps(), chord_k, 0.15 * chord_k);
+}
+
+TEST(WindEstimateFlight, CalmAirTellsNoDirection) {
+  WindFlight flight(0.0, 0.0, 0.0);
+  flight.Fly({0.0, 0.0}, 1.0);
+  flight.Fly({2.0, 0.0}, 20.0);
+  flight.Fly({-2.0, 0.0}, 20.0);
+  EXPECT_FALSE(flight.wind().downwind_W().has_value())
+      << "told wind toward " << flight.wind().wind_W_mps().transpose();
+}
+
+}  // namespace
+}  // namespace talon::tools
