@@ -49,11 +49,16 @@ bool TaskManager::alive(int uav_id) const {
   return uav_id >= 0 && uav_id < static_cast<int>(members_.size()) && members_[uav_id].alive;
 }
 
-bool TaskManager::NearPopped(const Eigen::Vector3d& p_W) const {
-  for (const Eigen::Vector3d& popped : popped_W_) {
-    if ((popped - p_W).norm() <= params_.popped_radius_m) return true;
+bool TaskManager::NearOneOf(const std::vector<Eigen::Vector3d>& balloons_W,
+                            const Eigen::Vector3d& p_W) const {
+  for (const Eigen::Vector3d& balloon_W : balloons_W) {
+    if ((balloon_W - p_W).norm() <= params_.popped_radius_m) return true;
   }
   return false;
+}
+
+bool TaskManager::NearPopped(const Eigen::Vector3d& p_W) const {
+  return NearOneOf(popped_W_, p_W);
 }
 
 void TaskManager::Receive(const UavReport& report) {
@@ -65,6 +70,9 @@ void TaskManager::Receive(const UavReport& report) {
   member.p_W = report.p_W.head<2>();
   for (const Eigen::Vector3d& popped : report.popped_W) {
     if (!NearPopped(popped)) popped_W_.push_back(popped);
+  }
+  for (const Eigen::Vector3d& sighted : report.sighted_W) {
+    if (!NearOneOf(sighted_W_, sighted)) sighted_W_.push_back(sighted);
   }
   if (!report.healthy) {
     Fail(report.uav_id);
@@ -191,6 +199,7 @@ TeamState TaskManager::State(double time_s) const {
     if (member.alive && member.claim) state.claims.push_back(*member.claim);
   }
   state.popped_W = popped_W_;
+  state.sighted_W = sighted_W_;
   state.claim_radius_m = params_.claim_radius_m;
   return state;
 }

@@ -85,6 +85,8 @@ class TaskManager {
   Assignment NewAssignment(const ConvexPolygon& area);
   /// What a UAV that has swept its queue does next.
   Assignment NextForIdle(int uav_id);
+  /// Within popped_radius_m of one of balloons_W: the same balloon.
+  bool NearOneOf(const std::vector<Eigen::Vector3d>& balloons_W, const Eigen::Vector3d& p_W) const;
   bool NearPopped(const Eigen::Vector3d& p_W) const;
 
   Params params_;
@@ -93,6 +95,7 @@ class TaskManager {
   std::vector<ConvexPolygon> initial_cells_;
   std::vector<Member> members_;
   std::vector<Eigen::Vector3d> popped_W_;
+  std::vector<Eigen::Vector3d> sighted_W_;
   Counters counters_;
   int next_assignment_id_ = 1;
 };

@@ -29,6 +29,9 @@ struct UavReport {
   int area_done_id = -1;   ///< The latest assignment it has swept to the end, -1 for none.
   std::optional<ClaimRequest> claim;      ///< The claim it holds or asks for; none releases it.
   std::vector<Eigen::Vector3d> popped_W;  ///< Balloons it believes popped.
+  /// Balloons it believes in and not popped. A pole stands at each, whether or not the
+  /// balloon has since been popped by a UAV that failed before it could say so.
+  std::vector<Eigen::Vector3d> sighted_W;
 };
 
 /// An area to search: ids grow over the mission, so a UAV can tell a new one from one it swept.
@@ -59,6 +62,8 @@ struct TeamState {
   /// every other UAV keeps off those balloons.
   std::vector<ClaimDecision> claims;
   std::vector<Eigen::Vector3d> popped_W;  ///< Every balloon some UAV believes popped.
+  /// Every balloon some UAV has reported seeing, popped or not: poles to keep clear of.
+  std::vector<Eigen::Vector3d> sighted_W;
   /// Beliefs closer than this to a claim are the claimed balloon: UAVs keep off them.
   double claim_radius_m = 8.0;
 };

@@ -138,9 +138,8 @@ void MissionRuntime::ReportToTeam() {
   report.v_W = context_.pose().v_WB;
   report.healthy = context_.health().flying_ok;
   report.searching = context_.searching();
-  for (const BelievedBalloon& belief : context_.world_model().balloons()) {
-    if (belief.popped && !belief.popped_elsewhere) report.popped_W.push_back(belief.p_W);
-  }
+  report.popped_W = context_.world_model().PoppedHere_W();
+  report.sighted_W = context_.world_model().Standing_W();
   team_->ReportIfDue(platform_.time_s(), std::move(report));
 }
 
@@ -148,22 +147,31 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   std::vector<control::PoleObstacle> poles;
   const std::optional<int> target = context_.current_target();
   const std::optional<Eigen::Vector2d> downwind_W = context_.downwind_W();
-  for (const BelievedBalloon& belief : context_.world_model().balloons()) {
-    // The approach must come close to its own target's pole; at any other time it is an
-    // obstacle like the rest (after a pop the pole stands, and springs back upright).
-    if (target && belief.id == *target && context_.approaching()) continue;
-    const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
-    const double top_z_m = belief.p_W.z() + balloon_radius_m;
-    poles.push_back({belief.p_W.head<2>(), top_z_m});
+  const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
+  const auto add_pole = [&](const Eigen::Vector3d& p_W_balloon, bool may_stand_bare) {
+    const double top_z_m = p_W_balloon.z() + balloon_radius_m;
+    poles.push_back({p_W_balloon.head<2>(), top_z_m});
     // A balloon is seen where the wind has blown it; its pole stands upwind of that, and
     // once popped springs upright there. Cover the line upwind as far as a strong wind leans
     // a pole.
-    if (belief.popped && downwind_W) {
-      for (double upwind_m = kPoleLeanStep_m; upwind_m <= kMaxPoleLean_m + 1e-9;
-           upwind_m += kPoleLeanStep_m) {
-        poles.push_back({belief.p_W.head<2>() - *downwind_W * upwind_m, top_z_m});
-      }
+    if (!may_stand_bare || !downwind_W) return;
+    for (double upwind_m = kPoleLeanStep_m; upwind_m <= kMaxPoleLean_m + 1e-9;
+         upwind_m += kPoleLeanStep_m) {
+      poles.push_back({p_W_balloon.head<2>() - *downwind_W * upwind_m, top_z_m});
     }
+  };
+  const WorldModel& world = context_.world_model();
+  for (const BelievedBalloon& belief : world.balloons()) {
+    // The approach must come close to its own target's pole; at any other time it is an
+    // obstacle like the rest (after a pop the pole stands, and springs back upright).
+    if (target && belief.id == *target && context_.approaching()) continue;
+    add_pole(belief.p_W, belief.popped);
+  }
+  if (!team_) return poles;
+  // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
+  // failed before it could confirm), so its pole may stand bare anywhere upwind of it.
+  for (const Eigen::Vector3d& p_W_sighted : team_->TeamSighted_W()) {
+    if (!world.Knows(p_W_sighted)) add_pole(p_W_sighted, true);
   }
   return poles;
 }

@@ -88,6 +88,10 @@ std::vector<Eigen::Vector3d> TeamMember::TeamPopped_W() const {
   return state_ ? state_->popped_W : std::vector<Eigen::Vector3d>{};
 }
 
+std::vector<Eigen::Vector3d> TeamMember::TeamSighted_W() const {
+  return state_ ? state_->sighted_W : std::vector<Eigen::Vector3d>{};
+}
+
 std::vector<control::Neighbour> TeamMember::Neighbours(double time_s) const {
   std::vector<control::Neighbour> neighbours;
   for (const auto& [id, report] : peers_) {

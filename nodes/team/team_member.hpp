@@ -50,6 +50,8 @@ class TeamMember {
   bool ClaimedByOther(const Eigen::Vector3d& p_W) const;
   /// Every balloon the team believes popped, as the manager last said.
   std::vector<Eigen::Vector3d> TeamPopped_W() const;
+  /// Every balloon the team has seen, popped or not, as the manager last said.
+  std::vector<Eigen::Vector3d> TeamSighted_W() const;
   /// The other UAVs flying, from their latest reports, for separation.
   std::vector<control::Neighbour> Neighbours(double time_s) const;
   bool heard_manager() const { return state_.has_value(); }

@@ -154,6 +154,28 @@ BelievedBalloon* WorldModel::Find(int id) {
   return const_cast<BelievedBalloon*>(std::as_const(*this).Find(id));
 }
 
+std::vector<Eigen::Vector3d> WorldModel::PoppedHere_W() const {
+  std::vector<Eigen::Vector3d> popped_W;
+  for (const BelievedBalloon& belief : balloons_) {
+    if (belief.popped && !belief.popped_elsewhere) popped_W.push_back(belief.p_W);
+  }
+  return popped_W;
+}
+
+std::vector<Eigen::Vector3d> WorldModel::Standing_W() const {
+  std::vector<Eigen::Vector3d> standing_W;
+  for (const BelievedBalloon& belief : balloons_) {
+    if (!belief.popped) standing_W.push_back(belief.p_W);
+  }
+  return standing_W;
+}
+
+bool WorldModel::Knows(const Eigen::Vector3d& p_W) const {
+  return std::any_of(balloons_.begin(), balloons_.end(), [&](const BelievedBalloon& belief) {
+    return (belief.p_W - p_W).norm() <= params_.team_popped_gate_m;
+  });
+}
+
 void WorldModel::MarkPoppedElsewhere(const Eigen::Vector3d& p_W) {
   if (!p_W.allFinite()) return;
   BelievedBalloon* nearest = nullptr;

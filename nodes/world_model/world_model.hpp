@@ -55,6 +55,12 @@ class WorldModel {
   BelievedBalloon* Find(int id);
   /// Beliefs not believed popped.
   int RemainingCount() const;
+  /// Where this UAV believes it popped balloons (not those the team told it of), and where
+  /// it believes balloons still stand: what it tells the team.
+  std::vector<Eigen::Vector3d> PoppedHere_W() const;
+  std::vector<Eigen::Vector3d> Standing_W() const;
+  /// A belief within team_popped_gate_m of p_W: a teammate's balloon there is one of these.
+  bool Knows(const Eigen::Vector3d& p_W) const;
   /// The nearest in-view belief not popped, with fewer than max_attempts approaches and at
   /// least min_consecutive frames in a row; nullopt when none.
   /// eligible, when given, rules out more (another UAV's claim).

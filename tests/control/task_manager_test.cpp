@@ -106,6 +106,20 @@ TEST(TaskManagerTest, PopsReportedTwiceAreOneBalloon) {
   EXPECT_EQ(manager.State(5.1).popped_W.size(), 2u);
 }
 
+TEST(TaskManagerTest, SightingsOfOneBalloonFromTwoUavsAreOneAndAreBroadcast) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport a = Report(0, 5.0, {30, 12});
+  a.sighted_W = {{40, 15, 3}};
+  UavReport b = Report(1, 5.0, {30, 20});
+  b.sighted_W = {{41.5, 16, 3.2}, {60, 30, 3}};
+  manager.Receive(a);
+  manager.Receive(b);
+  const TeamState state = manager.State(5.1);
+  ASSERT_EQ(state.sighted_W.size(), 2u);
+  EXPECT_EQ(state.sighted_W[0], Eigen::Vector3d(40, 15, 3)) << "the first report stands";
+  EXPECT_TRUE(state.popped_W.empty()) << "a sighting is not a pop";
+}
+
 TEST(TaskManagerTest, AUavDoneHelpsTheOneWithMostLeftFromTheFarSide) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
   // UAV 1 has swept its strip (y 15..25) up to x = 40; UAV 2 all of its own (y 25..35).

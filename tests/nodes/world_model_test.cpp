@@ -252,6 +252,21 @@ TEST(WorldModel, ABalloonPoppedElsewhereNeverSeenHereBecomesAPoppedBelief) {
   EXPECT_EQ(model.NearestInView(1, 6), std::nullopt);
 }
 
+TEST(WorldModel, WhatItTellsTheTeamIsItsOwnPopsAndTheBalloonsStillStanding) {
+  WorldModel model;
+  const Eigen::Vector3d kB = kA + Eigen::Vector3d(10.0, 0.0, 0.0);
+  const Eigen::Vector3d kC = kA + Eigen::Vector3d(0.0, 10.0, 0.0);
+  model.Update({At(kA, 1), At(kB, 2)}, 0.0);
+  model.Find(1)->popped = true;   // popped here
+  model.MarkPoppedElsewhere(kC);  // a teammate's pop, never seen here
+  ASSERT_EQ(model.PoppedHere_W().size(), 1u);
+  EXPECT_TRUE(model.PoppedHere_W()[0].isApprox(kA, 0.3));
+  ASSERT_EQ(model.Standing_W().size(), 1u);
+  EXPECT_TRUE(model.Standing_W()[0].isApprox(kB, 0.3));
+  EXPECT_TRUE(model.Knows(kC + Eigen::Vector3d(2.0, 0.0, 0.0)));  // inside the 2.5 m gate
+  EXPECT_FALSE(model.Knows(kC + Eigen::Vector3d(3.0, 0.0, 0.0)));
+}
+
 TEST(WorldModel, RejectsBadParams) {
   WorldModel::Params params;
   params.gate_m = 0.0;
