@@ -1,5 +1,6 @@
 #include "nodes/leaves/change_course.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,12 +19,29 @@ namespace {
 /// approaches it is then charged, so that BalloonInView and SelectTarget give up on it.
 constexpr double kGhostAfter_s = 4.0;
 constexpr int kGhostPenaltyAttempts = 3;
+/// An approach within this of the preferred side is from that side; the aim point turns
+/// toward the vehicle by a little less, so that reaching it counts. Downwind, 75 degrees
+/// keeps the vehicle out of the line upwind of the balloon that its freed pole sweeps,
+/// with 15 degrees to spare for the wind estimate's error; the body stands 1.75 m behind
+/// the spike's tip.
+constexpr double kOnSide_rad = 75.0 * std::numbers::pi / 180.0;
+constexpr double kAimTurn_rad = 70.0 * std::numbers::pi / 180.0;
+
+/// The direction turned toward toward_W by at most max_turn_rad.
+Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Vector2d& toward_W,
+                             double max_turn_rad) {
+  if (toward_W.norm() < 1e-6) return direction_W;
+  const double turn_rad = std::atan2(
+      direction_W.x() * toward_W.y() - direction_W.y() * toward_W.x(), direction_W.dot(toward_W));
+  const double clamped_rad = std::clamp(turn_rad, -max_turn_rad, max_turn_rad);
+  return Eigen::Rotation2Dd(clamped_rad) * direction_W;
+}
 
 }  // namespace
 
-std::optional<Eigen::Vector2d> ChangeCourse::PreferredSide_W(const MissionContext& mission,
-                                                             const Eigen::Vector3d& p_WT,
-                                                             double range_m) const {
+std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(const MissionContext& mission,
+                                                                      const Eigen::Vector3d& p_WT,
+                                                                      double range_m) const {
   const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
   if (!downwind_W || !from_downwind_.Get()) return std::nullopt;
   // Downwind first: a pole freed by the pop springs upwind, away. Across the wind next (it
@@ -32,10 +50,15 @@ std::optional<Eigen::Vector2d> ChangeCourse::PreferredSide_W(const MissionContex
   const Eigen::Vector2d across_W(-downwind_W->y(), downwind_W->x());
   const Eigen::Vector2d to_vehicle_W = mission.pose().p_WB.head<2>() - p_WT.head<2>();
   const Eigen::Vector2d near_across_W = to_vehicle_W.dot(across_W) >= 0.0 ? across_W : -across_W;
+  const auto inside_fence = [&](const Eigen::Vector2d& side_W) {
+    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * 0.7 * range_m;
+    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= 1.0;
+  };
   for (const Eigen::Vector2d& side_W :
        {*downwind_W, near_across_W, Eigen::Vector2d(-near_across_W)}) {
-    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * 0.7 * range_m;
-    if (mission.geofence().params().area.SignedDistance_m(p_W_stand) >= 1.0) return side_W;
+    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, kAimTurn_rad);
+    if (inside_fence(aim_W)) return ApproachSide{side_W, aim_W};
+    if (inside_fence(side_W)) return ApproachSide{side_W, side_W};
   }
   return std::nullopt;
 }
@@ -81,12 +104,11 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   Eigen::Vector2d side_W = horizontal_m > 1e-6 ? Eigen::Vector2d(from_target_xy / horizontal_m)
                                                : Eigen::Vector2d::UnitX();
   bool on_the_right_side = true;
-  if (const std::optional<Eigen::Vector2d> side = PreferredSide_W(mission, target.p_W, range_m)) {
-    side_W = *side;
+  if (const std::optional<ApproachSide> side = PreferredSide(mission, target.p_W, range_m)) {
+    side_W = side->aim_W;
     standoff_m = 0.7 * range_m;
-    // Within 45 degrees of the side is good enough to approach from.
-    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(side_W) >=
-                                                   std::cos(std::numbers::pi / 4.0) * horizontal_m;
+    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(side->preferred_W) >=
+                                                   std::cos(kOnSide_rad) * horizontal_m;
     if (!on_the_right_side) {
       const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
       on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;

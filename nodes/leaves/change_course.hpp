@@ -26,9 +26,16 @@ class ChangeCourse : public bt::StatefulActionNode {
   bt::NodeStatus OnStart() override;
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
-  /// Which side of the balloon to come from, given the wind; nullopt: straight from here.
-  std::optional<Eigen::Vector2d> PreferredSide_W(const MissionContext& mission,
-                                                 const Eigen::Vector3d& p_WT, double range_m) const;
+  /// The side of the balloon to come from, given the wind (within 45 degrees of it will
+  /// do), and the direction from the balloon to aim for: the side turned toward the vehicle
+  /// by up to 40 degrees, so that no detour is flown to reach its middle.
+  struct ApproachSide {
+    Eigen::Vector2d preferred_W;
+    Eigen::Vector2d aim_W;
+  };
+  /// nullopt: straight from here.
+  std::optional<ApproachSide> PreferredSide(const MissionContext& mission,
+                                            const Eigen::Vector3d& p_WT, double range_m) const;
 
   bt::Input<int> target_;
   bt::Input<double> range_m_;

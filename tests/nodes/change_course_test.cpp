@@ -1,0 +1,94 @@
+// ChangeCourse with the wind known: which side of the balloon it heads for. The wind comes
+// from the context's TiltWindEstimate, fed a vehicle that stood level and then hovered
+// leaning into a wind blowing toward +y.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "mission_test_support.hpp"
+
+namespace talon::nodes::test {
+namespace {
+
+using bt::NodeStatus;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+class ChangeCourseInWind : public MissionContextTest {
+ protected:
+  ChangeCourseInWind() {
+    // A new context whose first pose stands on the ground, so the lean error is measured.
+    pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, 0.0);
+    UseSetup(MissionSetup{});
+    double t = 0.0;
+    for (; t < 1.0; t += 0.02)
+      SetPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, t);
+    // Hovering at 4 m leaning 1.5 degrees toward -y (a turn about +x tips z toward -y):
+    // the wind blows toward +y.
+    for (; t < 12.0; t += 0.02) {
+      pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 4.0), 0.0, t);
+      pose_.q_WB = Eigen::AngleAxisd(1.5 * kDeg, Eigen::Vector3d::UnitX()) * pose_.q_WB;
+      context_->SetVehicle(pose_, PlatformHealth{});
+    }
+    now_s_ = t;
+  }
+
+  /// From p_WB, facing the balloon at p_WT and seeing it: the direction ChangeCourse flies.
+  Eigen::Vector2d HeadingFrom(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WT) {
+    const Eigen::Vector3d to_target = p_WT - p_WB;
+    SetPose(p_WB, std::atan2(to_target.y(), to_target.x()), now_s_);
+    Frame({Seen(p_WT, 1)});
+    Load("<ChangeCourse target=\"1\" range_m=\"8.0\"/>");
+    EXPECT_EQ(Tick(now_s_), NodeStatus::kRunning);
+    return context().TakeCommand().v_WB.head<2>().normalized();
+  }
+
+  static double DegreesBetween(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) / kDeg;
+  }
+
+  double now_s_ = 0.0;
+};
+
+TEST_F(ChangeCourseInWind, TheWindIsKnownFromTheHover) {
+  const auto downwind = context().downwind_W();
+  ASSERT_TRUE(downwind.has_value());
+  EXPECT_LT(DegreesBetween(*downwind, Eigen::Vector2d::UnitY()), 1.0);
+}
+
+TEST_F(ChangeCourseInWind,
+       ABalloonAcrossTheWindIsApproachedFromTheDownwindSideTurnedTowardTheVehicle) {
+  // The vehicle 10 m west of the balloon, 90 degrees off downwind (+y), outside the 75
+  // degrees that count as downwind. It aims for the stand-off point 5.6 m from the balloon,
+  // its direction downwind turned 70 degrees toward the vehicle: (-sin 70, cos 70), not the
+  // point straight downwind (a longer way round).
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d aim_W =
+      p_WT.head<2>() + 5.6 * Eigen::Vector2d(-std::sin(70 * kDeg), std::cos(70 * kDeg));
+  const Eigen::Vector2d heading = HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT);
+  EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
+}
+
+TEST_F(ChangeCourseInWind, ABalloonAlreadyFromTheDownwindSideIsFlownStraightAt) {
+  // The vehicle 12 m from the balloon, 60 degrees off downwind: inside the 70 degrees the aim
+  // may turn, so it lies on the line between them and the course is straight at the balloon.
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d from_target(-std::sin(60 * kDeg), std::cos(60 * kDeg));
+  const Eigen::Vector3d p_WB(p_WT.x() + 12.0 * from_target.x(), p_WT.y() + 12.0 * from_target.y(),
+                             4.0);
+  const Eigen::Vector2d heading = HeadingFrom(p_WB, p_WT);
+  EXPECT_LT(DegreesBetween(heading, -from_target), 1.0);
+}
+
+TEST_F(ChangeCourseInWind, WithFromDownwindOffTheCourseIsStraightEvenAcrossTheWind) {
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  SetPose(Eigen::Vector3d(20.0, 20.0, 4.0), 0.0, now_s_);
+  Frame({Seen(p_WT, 1)});
+  Load("<ChangeCourse target=\"1\" range_m=\"8.0\" from_downwind=\"false\"/>");
+  EXPECT_EQ(Tick(now_s_), NodeStatus::kRunning);
+  EXPECT_LT(DegreesBetween(context().TakeCommand().v_WB.head<2>(), Eigen::Vector2d::UnitX()), 1.0);
+}
+
+}  // namespace
+}  // namespace talon::nodes::test
