@@ -15,6 +15,10 @@ constexpr double kMaxImageGap_s = 0.5;
 /// degrees in a gust), and the spacing of the points that stand for that line.
 constexpr double kMaxPoleLean_m = 2.25;
 constexpr double kPoleLeanStep_m = 0.75;
+/// Two UAVs' estimates of one balloon differ by up to 5 m (seen from 10 m or more): a
+/// teammate's sighting that close to a belief here is that balloon, not another pole. A
+/// narrower gate put a second pole beside the UAV's own target and kept it from revisiting.
+constexpr double kSameBalloonAcrossUavs_m = 5.0;
 
 }  // namespace
 
@@ -169,9 +173,17 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   }
   if (!team_) return poles;
   // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
-  // failed before it could confirm), so its pole may stand bare anywhere upwind of it.
+  // failed before it could confirm), so its pole may stand bare anywhere upwind of it. Near
+  // this UAV's own target, what the others saw is that balloon, seen from elsewhere (their
+  // estimates differ by metres): a pole there would stand in the way of its approach and
+  // its look back.
+  const BelievedBalloon* target_belief = target ? world.Find(*target) : nullptr;
   for (const Eigen::Vector3d& p_W_sighted : team_->TeamSighted_W()) {
-    if (!world.Knows(p_W_sighted)) add_pole(p_W_sighted, true);
+    if (world.Knows(p_W_sighted, kSameBalloonAcrossUavs_m)) continue;
+    if (target_belief && (target_belief->p_W - p_W_sighted).norm() <= team_->claim_radius_m()) {
+      continue;
+    }
+    add_pole(p_W_sighted, true);
   }
   return poles;
 }

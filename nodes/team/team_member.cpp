@@ -92,6 +92,10 @@ std::vector<Eigen::Vector3d> TeamMember::TeamSighted_W() const {
   return state_ ? state_->sighted_W : std::vector<Eigen::Vector3d>{};
 }
 
+double TeamMember::claim_radius_m() const {
+  return state_ ? state_->claim_radius_m : control::TeamState{}.claim_radius_m;
+}
+
 std::vector<control::Neighbour> TeamMember::Neighbours(double time_s) const {
   std::vector<control::Neighbour> neighbours;
   for (const auto& [id, report] : peers_) {

@@ -52,6 +52,8 @@ class TeamMember {
   std::vector<Eigen::Vector3d> TeamPopped_W() const;
   /// Every balloon the team has seen, popped or not, as the manager last said.
   std::vector<Eigen::Vector3d> TeamSighted_W() const;
+  /// How far apart two UAVs' beliefs may be and still be one balloon, as the manager says.
+  double claim_radius_m() const;
   /// The other UAVs flying, from their latest reports, for separation.
   std::vector<control::Neighbour> Neighbours(double time_s) const;
   bool heard_manager() const { return state_.has_value(); }

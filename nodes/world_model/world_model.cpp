@@ -170,9 +170,9 @@ std::vector<Eigen::Vector3d> WorldModel::Standing_W() const {
   return standing_W;
 }
 
-bool WorldModel::Knows(const Eigen::Vector3d& p_W) const {
+bool WorldModel::Knows(const Eigen::Vector3d& p_W, double within_m) const {
   return std::any_of(balloons_.begin(), balloons_.end(), [&](const BelievedBalloon& belief) {
-    return (belief.p_W - p_W).norm() <= params_.team_popped_gate_m;
+    return (belief.p_W - p_W).norm() <= within_m;
   });
 }
 

@@ -59,8 +59,8 @@ class WorldModel {
   /// it believes balloons still stand: what it tells the team.
   std::vector<Eigen::Vector3d> PoppedHere_W() const;
   std::vector<Eigen::Vector3d> Standing_W() const;
-  /// A belief within team_popped_gate_m of p_W: a teammate's balloon there is one of these.
-  bool Knows(const Eigen::Vector3d& p_W) const;
+  /// A belief within within_m of p_W.
+  bool Knows(const Eigen::Vector3d& p_W, double within_m) const;
   /// The nearest in-view belief not popped, with fewer than max_attempts approaches and at
   /// least min_consecutive frames in a row; nullopt when none.
   /// eligible, when given, rules out more (another UAV's claim).

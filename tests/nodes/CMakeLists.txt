@@ -3,7 +3,7 @@
 # source directory).
 talon_add_test(NAME nodes_tests
   SOURCES
-    change_course_test.cpp
+    wind_side_test.cpp
     leaves_test.cpp
     platform_boundary_test.cpp
     range_fusion_test.cpp

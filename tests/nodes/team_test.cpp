@@ -260,21 +260,25 @@ TEST(TeamRuntime, ABalloonOnlyAnotherUavSawIsAPoleToKeepClearOf) {
   // Flying east at 4 m toward home; 2 m ahead is a balloon (centre 3.8 m) only UAV 1 has
   // reported: popped unseen or not, its pole stands there, and pole clearance turns the
   // vehicle off it. The same flight with no sighting goes straight.
-  const auto fly_east = [](bool sighted) {
+  const auto fly_east = [](std::vector<Eigen::Vector3d> sighted_W,
+                           std::vector<Eigen::Vector3d> popped_W = {}) {
     FakeTeamLink link;
     MissionSetup setup;
     setup.p_W_home = {60, 20, 0};
     MissionHarness mission("<ReturnHome speed_mps=\"2\" altitude_m=\"4\" timeout_s=\"100\"/>",
                            setup, {}, TeamMembership{0, &link});
     mission.platform().SetPose({30, 20, 4});
-    control::TeamState state = StateWith(0.0);
-    if (sighted) state.sighted_W = {{32, 20, 3.8}};
+    control::TeamState state = StateWith(0.0, {}, std::move(popped_W));
+    state.sighted_W = std::move(sighted_W);
     link.Deliver(state);
     mission.runtime().Update();
     return mission.runtime().counters().pole_interventions;
   };
-  EXPECT_EQ(fly_east(true), 1);
-  EXPECT_EQ(fly_east(false), 0);
+  EXPECT_EQ(fly_east({{32, 20, 3.8}}), 1);
+  EXPECT_EQ(fly_east({}), 0);
+  // Known here already (a popped balloon 4.4 m off, its top low enough to fly over): a
+  // teammate's estimate within 5 m of it is that balloon, not a second pole in the way.
+  EXPECT_EQ(fly_east({{32, 20, 3.8}}, {{36, 20, 2.0}}), 0);
 }
 
 MissionSetup EastHome() {

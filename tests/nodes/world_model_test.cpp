@@ -263,8 +263,8 @@ TEST(WorldModel, WhatItTellsTheTeamIsItsOwnPopsAndTheBalloonsStillStanding) {
   EXPECT_TRUE(model.PoppedHere_W()[0].isApprox(kA, 0.3));
   ASSERT_EQ(model.Standing_W().size(), 1u);
   EXPECT_TRUE(model.Standing_W()[0].isApprox(kB, 0.3));
-  EXPECT_TRUE(model.Knows(kC + Eigen::Vector3d(2.0, 0.0, 0.0)));  // inside the 2.5 m gate
-  EXPECT_FALSE(model.Knows(kC + Eigen::Vector3d(3.0, 0.0, 0.0)));
+  EXPECT_TRUE(model.Knows(kC + Eigen::Vector3d(2.0, 0.0, 0.0), 2.5));
+  EXPECT_FALSE(model.Knows(kC + Eigen::Vector3d(3.0, 0.0, 0.0), 2.5));
 }
 
 TEST(WorldModel, RejectsBadParams) {
