@@ -1,12 +1,22 @@
 #include "nodes/leaves/approach_while_in_frame.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <optional>
 
 #include "bt/core/port_info.hpp"
 #include "control/guidance/pixel_direction_guidance.hpp"
 #include "nodes/leaves/mission_leaf.hpp"
 
 namespace talon::nodes {
+namespace {
+
+/// Horizontal distance to the balloon inside which the side it is closed from is checked:
+/// the spike's tip is 1.75 m ahead of the body, so by then the pop is a second or two away.
+constexpr double kUpwindCheckRange_m = 4.0;
+
+}  // namespace
 
 bt::PortList ApproachWhileInFrame::Ports() {
   return {bt::InputPort<int>("target", "the balloon to intercept"),
@@ -20,6 +30,9 @@ bt::PortList ApproachWhileInFrame::Ports() {
                                 "aim the spike this far above the balloon's centre, so the body "
                                 "passes over the pole's top"),
           bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost"),
+          bt::InputPort<double>("max_off_downwind_deg", "100",
+                                "with the wind known, fail rather than close in from further "
+                                "round toward upwind than this (the freed pole springs upwind)"),
           bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer")};
 }
 
@@ -32,6 +45,7 @@ ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfi
       pass_range_m_(config, "pass_range_m"),
       aim_above_m_(config, "aim_above_m"),
       lost_timeout_s_(config, "lost_timeout_s"),
+      max_off_downwind_deg_(config, "max_off_downwind_deg"),
       timeout_s_(config, "timeout_s") {}
 
 void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
@@ -41,6 +55,18 @@ void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
   if (v_xy.norm() > 1e-3) command.v_WB.head<2>() = -0.5 * v_xy.normalized();
   command.v_WB.z() = 1.0;
   mission.Command(command);
+}
+
+bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
+                                          const BelievedBalloon& target) const {
+  const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
+  if (!downwind_W) return false;
+  // Only close in: further out the pixel law still has room to swing the vehicle back round.
+  const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();
+  const double horizontal_m = from_target_W.norm();
+  if (horizontal_m > kUpwindCheckRange_m || horizontal_m < 1e-6) return false;
+  const double max_off_rad = max_off_downwind_deg_.Get() * std::numbers::pi / 180.0;
+  return from_target_W.dot(*downwind_W) < std::cos(max_off_rad) * horizontal_m;
 }
 
 bt::NodeStatus ApproachWhileInFrame::OnStart() {
@@ -63,6 +89,10 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
   MissionContext& mission = MissionOf(*this);
   const BelievedBalloon& target = TargetOf(mission, target_.Get());
   const double close_range_m = RequirePositive(close_range_m_.Get(), "close_range_m");
+  if (target.in_view && UpwindOfTarget(mission, target)) {
+    SetFailureReason("came round upwind of the target, where its freed pole would spring");
+    return bt::NodeStatus::kFailure;
+  }
   if (target.in_view) {
     last_range_m_ = target.range_m;
     if (target.range_m <= pass_range_m_.Get()) {

@@ -19,13 +19,23 @@ namespace {
 /// approaches it is then charged, so that BalloonInView and SelectTarget give up on it.
 constexpr double kGhostAfter_s = 4.0;
 constexpr int kGhostPenaltyAttempts = 3;
-/// An approach within this of the preferred side is from that side; the aim point turns
-/// toward the vehicle by a little less, so that reaching it counts. Downwind, 75 degrees
-/// keeps the vehicle out of the line upwind of the balloon that its freed pole sweeps,
-/// with 15 degrees to spare for the wind estimate's error; the body stands 1.75 m behind
-/// the spike's tip.
-constexpr double kOnSide_rad = 75.0 * std::numbers::pi / 180.0;
-constexpr double kAimTurn_rad = 70.0 * std::numbers::pi / 180.0;
+/// How far from the preferred side an approach may start, and how far toward the vehicle
+/// the aim point turns from it, by the wind's estimated speed. The body stands 1.75 m
+/// behind the spike's tip: out of the line upwind of the balloon that its freed pole sweeps
+/// it is clear. In a moderate wind, starting within 75 degrees keeps it out with 15 to
+/// spare for the estimate's error and the approach's drift, and the aim turns 70 (reaching
+/// it counts). In a strong wind the balloon, blown about, drags the approach round by 60
+/// degrees or more: it starts within 45 degrees, aimed straight downwind (a 6 m/s gusty
+/// sweep crashed 2 and 5 times in 50 runs with the wide side and with the turned aim).
+struct ApproachCone {
+  double on_side_rad;
+  double aim_turn_rad;
+};
+constexpr ApproachCone kModerateWindCone{75.0 * std::numbers::pi / 180.0,
+                                         70.0 * std::numbers::pi / 180.0};
+constexpr ApproachCone kStrongWindCone{45.0 * std::numbers::pi / 180.0, 0.0};
+constexpr double kModerateWind_mps = 4.0;
+constexpr double kStrongWind_mps = 6.0;
 
 /// The direction turned toward toward_W by at most max_turn_rad.
 Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Vector2d& toward_W,
@@ -35,6 +45,17 @@ Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Ve
       direction_W.x() * toward_W.y() - direction_W.y() * toward_W.x(), direction_W.dot(toward_W));
   const double clamped_rad = std::clamp(turn_rad, -max_turn_rad, max_turn_rad);
   return Eigen::Rotation2Dd(clamped_rad) * direction_W;
+}
+
+ApproachCone ConeFor(const MissionContext& mission) {
+  const double wind_mps = mission.wind().wind_W_mps().norm();
+  const double strength =
+      std::clamp((wind_mps - kModerateWind_mps) / (kStrongWind_mps - kModerateWind_mps), 0.0, 1.0);
+  const auto between = [strength](double moderate, double strong) {
+    return moderate + strength * (strong - moderate);
+  };
+  return {between(kModerateWindCone.on_side_rad, kStrongWindCone.on_side_rad),
+          between(kModerateWindCone.aim_turn_rad, kStrongWindCone.aim_turn_rad)};
 }
 
 }  // namespace
@@ -56,7 +77,7 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(const Miss
   };
   for (const Eigen::Vector2d& side_W :
        {*downwind_W, near_across_W, Eigen::Vector2d(-near_across_W)}) {
-    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, kAimTurn_rad);
+    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, ConeFor(mission).aim_turn_rad);
     if (inside_fence(aim_W)) return ApproachSide{side_W, aim_W};
     if (inside_fence(side_W)) return ApproachSide{side_W, side_W};
   }
@@ -107,8 +128,9 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   if (const std::optional<ApproachSide> side = PreferredSide(mission, target.p_W, range_m)) {
     side_W = side->aim_W;
     standoff_m = 0.7 * range_m;
-    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(side->preferred_W) >=
-                                                   std::cos(kOnSide_rad) * horizontal_m;
+    on_the_right_side =
+        horizontal_m > 1e-6 && from_target_xy.dot(side->preferred_W) >=
+                                   std::cos(ConeFor(mission).on_side_rad) * horizontal_m;
     if (!on_the_right_side) {
       const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
       on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;

@@ -26,9 +26,10 @@ class ChangeCourse : public bt::StatefulActionNode {
   bt::NodeStatus OnStart() override;
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
-  /// The side of the balloon to come from, given the wind (within 45 degrees of it will
-  /// do), and the direction from the balloon to aim for: the side turned toward the vehicle
-  /// by up to 40 degrees, so that no detour is flown to reach its middle.
+  /// The side of the balloon to come from, given the wind (within 75 degrees of it will do
+  /// in a moderate wind, 45 in a strong one), and the direction from the balloon to aim
+  /// for: the side turned toward the vehicle by nearly as much, so that no detour is flown
+  /// to reach its middle.
   struct ApproachSide {
     Eigen::Vector2d preferred_W;
     Eigen::Vector2d aim_W;

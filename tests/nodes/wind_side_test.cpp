@@ -1,10 +1,12 @@
-// ChangeCourse with the wind known: which side of the balloon it heads for. The wind comes
-// from the context's TiltWindEstimate, fed a vehicle that stood level and then hovered
-// leaning into a wind blowing toward +y.
+// The leaves that mind which side of a balloon the vehicle comes from once the wind is known:
+// ChangeCourse heads for the downwind side, ApproachWhileInFrame gives up rather than close
+// in from upwind. The wind comes from the context's TiltWindEstimate, fed a vehicle that
+// stood level and then hovered leaning into a wind blowing toward +y.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "mission_test_support.hpp"
 
@@ -15,20 +17,22 @@ using bt::NodeStatus;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-class ChangeCourseInWind : public MissionContextTest {
+class InWind : public MissionContextTest {
  protected:
-  ChangeCourseInWind() {
+  /// lean_deg 1.5: b = sin(1.5 deg) = 0.026 over the prior's k of 0.008 rad per m/s, a
+  /// 3.3 m/s wind; 3.5 deg tells 7.6 m/s, a strong one.
+  explicit InWind(double lean_deg = 1.5) {
     // A new context whose first pose stands on the ground, so the lean error is measured.
     pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, 0.0);
     UseSetup(MissionSetup{});
     double t = 0.0;
     for (; t < 1.0; t += 0.02)
       SetPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, t);
-    // Hovering at 4 m leaning 1.5 degrees toward -y (a turn about +x tips z toward -y):
-    // the wind blows toward +y.
+    // Hovering at 4 m leaning toward -y (a turn about +x tips z toward -y): the wind blows
+    // toward +y.
     for (; t < 12.0; t += 0.02) {
       pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 4.0), 0.0, t);
-      pose_.q_WB = Eigen::AngleAxisd(1.5 * kDeg, Eigen::Vector3d::UnitX()) * pose_.q_WB;
+      pose_.q_WB = Eigen::AngleAxisd(lean_deg * kDeg, Eigen::Vector3d::UnitX()) * pose_.q_WB;
       context_->SetVehicle(pose_, PlatformHealth{});
     }
     now_s_ = t;
@@ -44,6 +48,26 @@ class ChangeCourseInWind : public MissionContextTest {
     return context().TakeCommand().v_WB.head<2>().normalized();
   }
 
+  /// From p_WB, facing the balloon at p_WT and seeing it: ApproachWhileInFrame's first tick.
+  NodeStatus ApproachTick(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WT,
+                          const std::string& extra_ports) {
+    const Eigen::Vector3d to_target = p_WT - p_WB;
+    SetPose(p_WB, std::atan2(to_target.y(), to_target.x()), now_s_);
+    Frame({Seen(p_WT, 1)});
+    Load("<ApproachWhileInFrame target=\"1\"" + extra_ports + "/>");
+    return Tick(now_s_);
+  }
+
+  /// From 3 m off the balloon at `off_deg` from downwind, facing and seeing it: what
+  /// ApproachWhileInFrame does on its first tick.
+  NodeStatus ApproachFrom(double off_deg, const std::string& extra_ports = "") {
+    const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+    const Eigen::Vector2d from_target(-std::sin(off_deg * kDeg), std::cos(off_deg * kDeg));
+    const Eigen::Vector3d p_WB(p_WT.x() + 3.0 * from_target.x(), p_WT.y() + 3.0 * from_target.y(),
+                               4.0);
+    return ApproachTick(p_WB, p_WT, extra_ports);
+  }
+
   static double DegreesBetween(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) / kDeg;
   }
@@ -51,14 +75,14 @@ class ChangeCourseInWind : public MissionContextTest {
   double now_s_ = 0.0;
 };
 
-TEST_F(ChangeCourseInWind, TheWindIsKnownFromTheHover) {
+TEST_F(InWind, TheWindIsKnownFromTheHover) {
   const auto downwind = context().downwind_W();
   ASSERT_TRUE(downwind.has_value());
   EXPECT_LT(DegreesBetween(*downwind, Eigen::Vector2d::UnitY()), 1.0);
 }
 
-TEST_F(ChangeCourseInWind,
-       ABalloonAcrossTheWindIsApproachedFromTheDownwindSideTurnedTowardTheVehicle) {
+TEST_F(InWind,
+       ChangeCourseABalloonAcrossTheWindIsApproachedFromTheDownwindSideTurnedTowardTheVehicle) {
   // The vehicle 10 m west of the balloon, 90 degrees off downwind (+y), outside the 75
   // degrees that count as downwind. It aims for the stand-off point 5.6 m from the balloon,
   // its direction downwind turned 70 degrees toward the vehicle: (-sin 70, cos 70), not the
@@ -70,7 +94,7 @@ TEST_F(ChangeCourseInWind,
   EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
 }
 
-TEST_F(ChangeCourseInWind, ABalloonAlreadyFromTheDownwindSideIsFlownStraightAt) {
+TEST_F(InWind, ChangeCourseABalloonAlreadyFromTheDownwindSideIsFlownStraightAt) {
   // The vehicle 12 m from the balloon, 60 degrees off downwind: inside the 70 degrees the aim
   // may turn, so it lies on the line between them and the course is straight at the balloon.
   const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
@@ -81,13 +105,43 @@ TEST_F(ChangeCourseInWind, ABalloonAlreadyFromTheDownwindSideIsFlownStraightAt) 
   EXPECT_LT(DegreesBetween(heading, -from_target), 1.0);
 }
 
-TEST_F(ChangeCourseInWind, WithFromDownwindOffTheCourseIsStraightEvenAcrossTheWind) {
+class InStrongWind : public InWind {
+ protected:
+  InStrongWind() : InWind(3.5) {}
+};
+
+TEST_F(InStrongWind, ChangeCourseTheSideNarrowsTo45DegreesAimedStraightDownwind) {
+  ASSERT_GT(context().wind().wind_W_mps().norm(), 6.0);
+  // As across the wind above, but the aim is the point straight downwind of the balloon.
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d aim_W = p_WT.head<2>() + 5.6 * Eigen::Vector2d::UnitY();
+  const Eigen::Vector2d heading = HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT);
+  EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
+  // 60 degrees off downwind, straight in in a moderate wind, is not on the side here: the
+  // course bends away from the straight line to the balloon.
+  const Eigen::Vector2d from_target(-std::sin(60 * kDeg), std::cos(60 * kDeg));
+  const Eigen::Vector3d p_WB(p_WT.x() + 12.0 * from_target.x(), p_WT.y() + 12.0 * from_target.y(),
+                             4.0);
+  EXPECT_GT(DegreesBetween(HeadingFrom(p_WB, p_WT), -from_target), 5.0);
+}
+
+TEST_F(InWind, ChangeCourseWithFromDownwindOffTheCourseIsStraightEvenAcrossTheWind) {
   const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
   SetPose(Eigen::Vector3d(20.0, 20.0, 4.0), 0.0, now_s_);
   Frame({Seen(p_WT, 1)});
   Load("<ChangeCourse target=\"1\" range_m=\"8.0\" from_downwind=\"false\"/>");
   EXPECT_EQ(Tick(now_s_), NodeStatus::kRunning);
   EXPECT_LT(DegreesBetween(context().TakeCommand().v_WB.head<2>(), Eigen::Vector2d::UnitX()), 1.0);
+}
+
+TEST_F(InWind, ApproachClosesInFromTheDownwindSideAndGivesUpFromUpwind) {
+  EXPECT_EQ(ApproachFrom(60.0), NodeStatus::kRunning);
+  EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "came round upwind of the target, where its freed pole would spring");
+  // The port widens it; 180 degrees switches it off.
+  EXPECT_EQ(ApproachFrom(120.0, " max_off_downwind_deg=\"130\""), NodeStatus::kRunning);
+  EXPECT_EQ(ApproachFrom(170.0, " max_off_downwind_deg=\"180\""), NodeStatus::kRunning);
 }
 
 }  // namespace
