@@ -26,7 +26,8 @@ constexpr int kGhostPenaltyAttempts = 3;
 /// spare for the estimate's error and the approach's drift, and the aim turns 70 (reaching
 /// it counts). In a strong wind the balloon, blown about, drags the approach round by 60
 /// degrees or more: it starts within 45 degrees, aimed straight downwind (a 6 m/s gusty
-/// sweep crashed 2 and 5 times in 50 runs with the wide side and with the turned aim).
+/// sweep crashed 2 times in 50 runs with the moderate cone throughout, 5 with the narrow
+/// side but the turned aim; ApproachWhileInFrame's upwind guard catches the rest).
 struct ApproachCone {
   double on_side_rad;
   double aim_turn_rad;
