@@ -79,7 +79,8 @@
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
       <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
       <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
-      <input_port name="max_off_downwind_deg" type="double" default="100">with the wind known, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
+      <input_port name="max_off_downwind_deg" type="double" default="100">in a strong wind, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
+      <input_port name="strong_wind_mps" type="double" default="4.5">estimated wind from which max_off_downwind_deg applies</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
       <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
     </Action>

@@ -31,8 +31,10 @@ bt::PortList ApproachWhileInFrame::Ports() {
                                 "passes over the pole's top"),
           bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost"),
           bt::InputPort<double>("max_off_downwind_deg", "100",
-                                "with the wind known, fail rather than close in from further "
-                                "round toward upwind than this (the freed pole springs upwind)"),
+                                "in a strong wind, fail rather than close in from further round "
+                                "toward upwind than this (the freed pole springs upwind)"),
+          bt::InputPort<double>("strong_wind_mps", "4.5",
+                                "estimated wind from which max_off_downwind_deg applies"),
           bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer")};
 }
 
@@ -46,6 +48,7 @@ ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfi
       aim_above_m_(config, "aim_above_m"),
       lost_timeout_s_(config, "lost_timeout_s"),
       max_off_downwind_deg_(config, "max_off_downwind_deg"),
+      strong_wind_mps_(config, "strong_wind_mps"),
       timeout_s_(config, "timeout_s") {}
 
 void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
@@ -59,8 +62,10 @@ void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
 
 bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
                                           const BelievedBalloon& target) const {
+  // In a moderate wind the pole leans little and the approach drifts little: there the
+  // guard would only cost retries, endless by the nets where downwind cannot be reached.
   const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
-  if (!downwind_W) return false;
+  if (!downwind_W || mission.wind().wind_W_mps().norm() < strong_wind_mps_.Get()) return false;
   // Only close in: further out the pixel law still has room to swing the vehicle back round.
   const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();
   const double horizontal_m = from_target_W.norm();

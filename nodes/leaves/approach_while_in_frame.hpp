@@ -25,7 +25,8 @@ class ApproachWhileInFrame : public bt::StatefulActionNode {
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
   void RetreatFromPole(MissionContext& mission) const;
-  /// Close to the target and further round from downwind than max_off_downwind_deg.
+  /// In a strong wind, close to the target and further round from downwind than
+  /// max_off_downwind_deg.
   bool UpwindOfTarget(const MissionContext& mission, const BelievedBalloon& target) const;
 
   bt::Input<int> target_;
@@ -36,6 +37,7 @@ class ApproachWhileInFrame : public bt::StatefulActionNode {
   bt::Input<double> aim_above_m_;
   bt::Input<double> lost_timeout_s_;
   bt::Input<double> max_off_downwind_deg_;
+  bt::Input<double> strong_wind_mps_;
   bt::Input<double> timeout_s_;
   double give_up_s_ = 0.0;
   double last_range_m_ = 0.0;

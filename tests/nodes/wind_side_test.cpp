@@ -134,14 +134,19 @@ TEST_F(InWind, ChangeCourseWithFromDownwindOffTheCourseIsStraightEvenAcrossTheWi
   EXPECT_LT(DegreesBetween(context().TakeCommand().v_WB.head<2>(), Eigen::Vector2d::UnitX()), 1.0);
 }
 
-TEST_F(InWind, ApproachClosesInFromTheDownwindSideAndGivesUpFromUpwind) {
+TEST_F(InStrongWind, ApproachClosesInFromTheDownwindSideAndGivesUpFromUpwind) {
   EXPECT_EQ(ApproachFrom(60.0), NodeStatus::kRunning);
   EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kFailure);
   EXPECT_EQ(tree_->root().failure_reason(),
             "came round upwind of the target, where its freed pole would spring");
-  // The port widens it; 180 degrees switches it off.
+  // The ports widen it, or raise the wind it takes.
   EXPECT_EQ(ApproachFrom(120.0, " max_off_downwind_deg=\"130\""), NodeStatus::kRunning);
-  EXPECT_EQ(ApproachFrom(170.0, " max_off_downwind_deg=\"180\""), NodeStatus::kRunning);
+  EXPECT_EQ(ApproachFrom(120.0, " strong_wind_mps=\"10\""), NodeStatus::kRunning);
+}
+
+TEST_F(InWind, ApproachInAModerateWindClosesInFromAnySide) {
+  // 3.3 m/s: the guard would only cost retries (by the nets, endless ones).
+  EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kRunning);
 }
 
 }  // namespace
