@@ -19,6 +19,7 @@ TiltWindEstimate::TiltWindEstimate(const Params& params) : params_(params) {
       Eigen::Vector3d(1.0 / k_variance, 1.0 / b_variance, 1.0 / b_variance).asDiagonal();
   prior_information_mean_ =
       prior_information_ * Eigen::Vector3d(params_.tilt_per_airspeed_rad_per_mps, 0.0, 0.0);
+  Solve();
 }
 
 void TiltWindEstimate::Update(const PoseEstimate& pose) {
@@ -33,6 +34,7 @@ void TiltWindEstimate::Update(const PoseEstimate& pose) {
     // is its error.
     ++level_samples_;
     level_error_W_ += (thrust_axis_W.head<2>() - level_error_W_) / level_samples_;
+    if (level_samples_ == params_.min_level_samples) Solve();  // the direction's spread shrinks
   }
   window_.push_back({pose.time_s, pose.v_WB, thrust_axis_W.head<2>() - level_error_W_, height_m});
   while (window_.size() > 2 &&
@@ -74,21 +76,18 @@ void TiltWindEstimate::TakeIn(const Sample& sample, const Eigen::Vector3d& a_W, 
   data_information_ += weight * H.transpose() * H;
   data_information_mean_ += weight * H.transpose() * drag_tilt;
   observed_s_ += dt_s;
+  Solve();
 }
 
-Eigen::Vector3d TiltWindEstimate::Solve(Eigen::Matrix3d* covariance) const {
+void TiltWindEstimate::Solve() {
   const Eigen::Matrix3d information = prior_information_ + data_information_;
   const Eigen::LDLT<Eigen::Matrix3d> factor = information.ldlt();
-  if (covariance) *covariance = factor.solve(Eigen::Matrix3d::Identity());
-  return factor.solve(prior_information_mean_ + data_information_mean_);
-}
-
-std::optional<Eigen::Vector2d> TiltWindEstimate::downwind_W() const {
-  Eigen::Matrix3d covariance;
-  const Eigen::Vector3d theta = Solve(&covariance);
-  const Eigen::Vector2d b = theta.tail<2>();
+  const Eigen::Matrix3d covariance = factor.solve(Eigen::Matrix3d::Identity());
+  theta_ = factor.solve(prior_information_mean_ + data_information_mean_);
+  downwind_W_.reset();
+  const Eigen::Vector2d b = theta_.tail<2>();
   const double b_norm = b.norm();
-  if (b_norm < params_.min_wind_tilt_rad) return std::nullopt;
+  if (b_norm < params_.min_wind_tilt_rad) return;
   // k > 0, so the wind blows along b; its direction is as uncertain as b across itself.
   const Eigen::Vector2d across = Eigen::Vector2d(-b.y(), b.x()) / b_norm;
   // The estimate's own lean error adds to b and no flight separates them: only standing
@@ -98,17 +97,11 @@ std::optional<Eigen::Vector2d> TiltWindEstimate::downwind_W() const {
                                         : params_.lean_error_std_rad;
   const double across_std = std::sqrt(across.dot(covariance.bottomRightCorner<2, 2>() * across) +
                                       lean_error_std_rad * lean_error_std_rad);
-  if (across_std / b_norm > params_.max_direction_std_rad) return std::nullopt;
-  return b / b_norm;
+  if (across_std / b_norm <= params_.max_direction_std_rad) downwind_W_ = b / b_norm;
 }
 
 Eigen::Vector2d TiltWindEstimate::wind_W_mps() const {
-  const Eigen::Vector3d theta = Solve();
-  return theta.tail<2>() / std::max(theta.x(), 1e-4);
-}
-
-double TiltWindEstimate::tilt_per_airspeed_rad_per_mps() const {
-  return Solve().x();
+  return theta_.tail<2>() / std::max(theta_.x(), 1e-4);
 }
 
 }  // namespace talon::nodes

@@ -65,11 +65,11 @@ class TiltWindEstimate {
   void Update(const PoseEstimate& pose);
   /// Unit vector the wind blows toward, in the world's horizontal plane; nullopt until the
   /// flight so far tells it.
-  std::optional<Eigen::Vector2d> downwind_W() const;
+  const std::optional<Eigen::Vector2d>& downwind_W() const { return downwind_W_; }
   /// Best estimate of the wind's horizontal velocity (b / k), told or not.
   Eigen::Vector2d wind_W_mps() const;
   /// Best estimate of k.
-  double tilt_per_airspeed_rad_per_mps() const;
+  double tilt_per_airspeed_rad_per_mps() const { return theta_.x(); }
   /// Steady airborne flight taken in so far.
   double observed_s() const { return observed_s_; }
 
@@ -81,8 +81,9 @@ class TiltWindEstimate {
     double height_m;  ///< Above the first pose (a window's lowest).
   };
   void TakeIn(const Sample& sample, const Eigen::Vector3d& a_W, double dt_s);
-  /// (k, b_x, b_y) and its covariance.
-  Eigen::Vector3d Solve(Eigen::Matrix3d* covariance = nullptr) const;
+  /// (k, b_x, b_y) and the direction told, from the information so far: once per pose taken
+  /// in, not at every question (leaves, the runtime and the trace ask several times a tick).
+  void Solve();
 
   Params params_;
   Eigen::Matrix3d prior_information_;
@@ -96,6 +97,8 @@ class TiltWindEstimate {
   bool has_flown_ = false;
   double last_taken_s_ = 0.0;
   double observed_s_ = 0.0;
+  Eigen::Vector3d theta_ = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector2d> downwind_W_;
 };
 
 }  // namespace talon::nodes
