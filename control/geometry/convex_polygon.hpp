@@ -22,6 +22,10 @@ class ConvexPolygon {
 
   /// The axis-aligned box [min_W, max_W]. Throws when it has no area.
   static ConvexPolygon Box(const Eigen::Vector2d& min_W, const Eigen::Vector2d& max_W);
+  /// The convex hull of points (Andrew's monotone chain), without collinear or repeated
+  /// points, or nullopt when the points span no area (fewer than three distinct, or all on
+  /// a line). Throws std::invalid_argument when a point is not finite.
+  static std::optional<ConvexPolygon> Hull(std::vector<Eigen::Vector2d> points_W);
 
   /// Corners, counter-clockwise.
   const std::vector<Eigen::Vector2d>& corners_W() const { return corners_W_; }

@@ -12,10 +12,6 @@
 namespace talon::control {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 // Sites closer than this (relative to the arena's size) are one point: no bisector exists.
 double CoincidentDistance_m(const ConvexPolygon& area) {
   const Eigen::Vector2d x = area.ExtentAlong(Eigen::Vector2d::UnitX());
@@ -295,45 +291,6 @@ std::vector<int> AssignSites(const std::vector<Eigen::Vector2d>& vehicles_W,
     site_done[static_cast<size_t>(site)] = true;
   }
   return assignment;
-}
-
-std::optional<ConvexPolygon> ConvexHull(std::vector<Eigen::Vector2d> points_W) {
-  for (size_t i = 0; i < points_W.size(); ++i) {
-    TALON_CONTROL_REQUIRE(points_W[i].allFinite(), "hull point " << i << " is not finite ("
-                                                                 << points_W[i].x() << ", "
-                                                                 << points_W[i].y() << ")");
-  }
-  const auto less = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  };
-  std::sort(points_W.begin(), points_W.end(), less);
-  points_W.erase(std::unique(points_W.begin(), points_W.end()), points_W.end());
-  if (points_W.size() < 3) return std::nullopt;
-  // Lower chain left to right, then upper chain right to left; popping on cross <= 0 keeps
-  // only strict left turns, so collinear points are dropped.
-  std::vector<Eigen::Vector2d> hull(2 * points_W.size());
-  size_t k = 0;
-  const auto build = [&](size_t floor, const Eigen::Vector2d& p) {
-    while (k >= floor + 2 && Cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0)
-      --k;
-    hull[k++] = p;
-  };
-  for (const auto& p : points_W)
-    build(0, p);
-  const size_t lower_size = k - 1;
-  for (size_t i = points_W.size() - 1; i-- > 0;)
-    build(lower_size, points_W[i]);
-  hull.resize(k - 1);  // The last point repeats the first.
-  if (hull.size() < 3) return std::nullopt;
-  double twice_area_m2 = 0.0;
-  double scale_m = 0.0;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    twice_area_m2 += Cross(hull[i], hull[(i + 1) % hull.size()]);
-    scale_m = std::max(scale_m, (hull[i] - hull[0]).norm());
-  }
-  // Nearly collinear points have a hull ConvexPolygon would reject as having no area.
-  if (twice_area_m2 <= 1e-9 * scale_m * scale_m) return std::nullopt;
-  return ConvexPolygon(std::move(hull));
 }
 
 }  // namespace talon::control

@@ -63,9 +63,4 @@ std::vector<Eigen::Vector2d> StripSites(const ConvexPolygon& area,
 std::vector<int> AssignSites(const std::vector<Eigen::Vector2d>& vehicles_W,
                              const std::vector<Eigen::Vector2d>& sites_W);
 
-/// The convex hull of points, counter-clockwise (Andrew's monotone chain), without collinear
-/// or repeated points, or nullopt when the points span no area (fewer than three distinct, or
-/// all on a line). Throws std::invalid_argument when a point is not finite.
-std::optional<ConvexPolygon> ConvexHull(std::vector<Eigen::Vector2d> points_W);
-
 }  // namespace talon::control

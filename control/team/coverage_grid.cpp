@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "control/common/require.hpp"
-#include "control/team/arena_partition.hpp"
 
 namespace talon::control {
 
@@ -65,7 +64,7 @@ std::optional<ConvexPolygon> CoverageGrid::UncoveredHull(const ConvexPolygon& re
       corners.push_back(centre + offset);
     }
   }
-  std::optional<ConvexPolygon> hull = ConvexHull(std::move(corners));
+  std::optional<ConvexPolygon> hull = ConvexPolygon::Hull(std::move(corners));
   if (!hull) return std::nullopt;
   // Whole cells stick out of the region at its edges; the region bounds what is searched.
   for (const HalfPlane& edge : region.EdgeHalfPlanes()) {

@@ -26,16 +26,14 @@ std::vector<ConvexPolygon> FirstPartition(const ConvexPolygon& area,
 
 TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
                          const std::vector<Eigen::Vector2d>& starts_W, const Params& params)
-    : params_(params),
-      search_area_(search_area),
-      coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
+    : params_(params), coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
   TALON_CONTROL_REQUIRE(!starts_W.empty(), "a team needs at least one UAV");
   TALON_CONTROL_REQUIRE(params.silence_timeout_s > 0.0, "silence_timeout_s must be positive");
   TALON_CONTROL_REQUIRE(params.claim_radius_m > 0.0 && params.popped_radius_m > 0.0,
                         "claim and popped radii must be positive");
   initial_cells_ = FirstPartition(search_area, lane_direction_W, starts_W);
   for (std::size_t k = 0; k < starts_W.size(); ++k) {
-    Member member{.p_W = starts_W[k], .own_cell = initial_cells_[k], .queue = {}, .claim = {}};
+    Member member{.p_W = starts_W[k], .queue = {}, .claim = {}};
     member.queue.push_back(NewAssignment(initial_cells_[k]));
     members_.push_back(std::move(member));
   }
@@ -123,7 +121,7 @@ Assignment TaskManager::NextForIdle(int uav_id) {
       return NewAssignment(*halves[1]);
     }
   }
-  return NewAssignment(idle.own_cell);
+  return NewAssignment(initial_cells_[uav_id]);
 }
 
 void TaskManager::Decide(Member& member, int uav_id, const ClaimRequest& request) {

@@ -75,7 +75,6 @@ class TaskManager {
     bool heard = false;
     double last_report_s = 0.0;
     Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
-    ConvexPolygon own_cell;
     std::deque<Assignment> queue;
     std::optional<ClaimDecision> claim;
   };
@@ -90,7 +89,6 @@ class TaskManager {
   bool NearPopped(const Eigen::Vector3d& p_W) const;
 
   Params params_;
-  ConvexPolygon search_area_;
   CoverageGrid coverage_;
   std::vector<ConvexPolygon> initial_cells_;
   std::vector<Member> members_;

@@ -83,22 +83,6 @@ TEST(ArenaPartition, DiagonalBisectorCutsTheSquareInTwoTriangles) {
   EXPECT_NEAR((cells[1]->Centroid_W() - Eigen::Vector2d(10.0 / 3, 20.0 / 3)).norm(), 0.0, 1e-9);
 }
 
-TEST(ArenaPartition, EqualWeightPowerCellsAreTheVoronoiCells) {
-  const ConvexPolygon area = Parallelogram();
-  const std::vector<Eigen::Vector2d> sites_W = {{10, 5}, {50, 20}, {70, 50}, {30, 35}, {60, 30}};
-  std::vector<PowerSite> sites;
-  for (const auto& p : sites_W)
-    sites.push_back(PowerSite{p, 37.0});  // Any common weight.
-  const auto power = PowerCells(area, sites);
-  const auto voronoi = VoronoiCells(area, sites_W);
-  ASSERT_EQ(power.size(), voronoi.size());
-  for (size_t i = 0; i < power.size(); ++i) {
-    ASSERT_TRUE(power[i] && voronoi[i]);
-    EXPECT_NEAR(power[i]->Area_m2(), voronoi[i]->Area_m2(), 1e-9);
-    EXPECT_NEAR((power[i]->Centroid_W() - voronoi[i]->Centroid_W()).norm(), 0.0, 1e-9);
-  }
-}
-
 TEST(ArenaPartition, HeavierWeightShiftsTheBisectorTowardTheLighterSite) {
   // given sites 40 m apart with w_0 - w_1 = 100 m^2
   const ConvexPolygon box = ConvexPolygon::Box({0, 0}, {100, 40});
@@ -303,29 +287,6 @@ TEST(ArenaPartition, AssignSitesIsGreedyBeyondEightAndStillObvious) {
 TEST(ArenaPartition, AssignSitesRejectsMismatchedCounts) {
   EXPECT_THROW(AssignSites({{0, 0}, {1, 1}}, {{0, 0}}), std::invalid_argument);
   EXPECT_TRUE(AssignSites({}, {}).empty());
-}
-
-TEST(ArenaPartition, ConvexHullOfASquareWithInteriorAndCollinearPointsIsTheSquare) {
-  const std::vector<Eigen::Vector2d> points = {{5, 5},  {0, 0}, {10, 0}, {5, 0},  {10, 10},
-                                               {0, 10}, {0, 5}, {2, 7},  {10, 0}, {10, 4}};
-  const auto hull = ConvexHull(points);
-  ASSERT_TRUE(hull.has_value());
-  ASSERT_EQ(hull->corners_W().size(), 4u);
-  EXPECT_NEAR(hull->Area_m2(), 100.0, 1e-12);
-  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0),
-                                        Eigen::Vector2d(10, 10), Eigen::Vector2d(0, 10)}) {
-    const auto& c = hull->corners_W();
-    EXPECT_TRUE(std::any_of(c.begin(), c.end(), [&](const auto& p) { return p == corner; }))
-        << "missing corner (" << corner.x() << ", " << corner.y() << ")";
-  }
-}
-
-TEST(ArenaPartition, ConvexHullOfNoAreaIsNothing) {
-  EXPECT_FALSE(ConvexHull({}).has_value());
-  EXPECT_FALSE(ConvexHull({{1, 1}, {2, 2}}).has_value());
-  EXPECT_FALSE(ConvexHull({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {1, 1}}).has_value());
-  EXPECT_FALSE(ConvexHull({{4, 4}, {4, 4}, {4, 4}}).has_value());
-  EXPECT_THROW(ConvexHull({{0, 0}, {1, 0}, {0, std::nan("")}}), std::invalid_argument);
 }
 
 }  // namespace

@@ -152,5 +152,28 @@ TEST(ConvexPolygon, LongestEdgeDirection) {
   EXPECT_NEAR(std::abs(box.LongestEdgeDirection_W().y()), 1.0, 1e-12);
 }
 
+TEST(ConvexPolygonTest, HullOfASquareWithInteriorAndCollinearPointsIsTheSquare) {
+  const std::vector<Eigen::Vector2d> points = {{5, 5},  {0, 0}, {10, 0}, {5, 0},  {10, 10},
+                                               {0, 10}, {0, 5}, {2, 7},  {10, 0}, {10, 4}};
+  const auto hull = ConvexPolygon::Hull(points);
+  ASSERT_TRUE(hull.has_value());
+  ASSERT_EQ(hull->corners_W().size(), 4u);
+  EXPECT_NEAR(hull->Area_m2(), 100.0, 1e-12);
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0),
+                                        Eigen::Vector2d(10, 10), Eigen::Vector2d(0, 10)}) {
+    const auto& c = hull->corners_W();
+    EXPECT_TRUE(std::any_of(c.begin(), c.end(), [&](const auto& p) { return p == corner; }))
+        << "missing corner (" << corner.x() << ", " << corner.y() << ")";
+  }
+}
+
+TEST(ConvexPolygonTest, HullOfNoAreaIsNothing) {
+  EXPECT_FALSE(ConvexPolygon::Hull({}).has_value());
+  EXPECT_FALSE(ConvexPolygon::Hull({{1, 1}, {2, 2}}).has_value());
+  EXPECT_FALSE(ConvexPolygon::Hull({{0, 0}, {1, 1}, {2, 2}, {3, 3}, {1, 1}}).has_value());
+  EXPECT_FALSE(ConvexPolygon::Hull({{4, 4}, {4, 4}, {4, 4}}).has_value());
+  EXPECT_THROW(ConvexPolygon::Hull({{0, 0}, {1, 0}, {0, std::nan("")}}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace talon::control
