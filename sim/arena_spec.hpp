@@ -13,6 +13,10 @@ struct ArenaSpec {
   /// Corner of the take-off zone nearest the world origin, and its size.
   Eigen::Vector2d takeoff_min_W = Eigen::Vector2d(2.0, 15.0);
   Eigen::Vector2d takeoff_size_m = Eigen::Vector2d(10.0, 10.0);
+  /// The nets are a square mesh of cords: the spacing of the cords' centre lines and the
+  /// cords' thickness. Cameras draw and the depth camera ray-casts this mesh.
+  double net_mesh_m = 0.25;
+  double net_cord_m = 0.012;
 
   /// Whether a point on the ground (x, y) lies inside the nets, at least margin_m from them.
   bool Contains(const Eigen::Vector2d& p_W, double margin_m = 0.0) const {

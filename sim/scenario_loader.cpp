@@ -21,11 +21,13 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kBig = 1e9;
 
 void ReadArena(const XmlReader& xml, const XMLElement& e, ArenaSpec& arena) {
-  xml.CheckAttributes(e, {"length_m", "width_m", "height_m"});
+  xml.CheckAttributes(e, {"length_m", "width_m", "height_m", "net_mesh_m", "net_cord_m"});
   xml.CheckChildren(e, {"takeoff_zone"});
   arena.length_m = xml.Number(e, "length_m", arena.length_m, 1.0, 10000.0);
   arena.width_m = xml.Number(e, "width_m", arena.width_m, 1.0, 10000.0);
   arena.height_m = xml.Number(e, "height_m", arena.height_m, 1.0, 1000.0);
+  arena.net_mesh_m = xml.Number(e, "net_mesh_m", arena.net_mesh_m, 0.02, 5.0);
+  arena.net_cord_m = xml.Number(e, "net_cord_m", arena.net_cord_m, 0.001, 0.5 * arena.net_mesh_m);
   if (const XMLElement* zone = e.FirstChildElement("takeoff_zone")) {
     xml.CheckAttributes(*zone, {"x_m", "y_m", "length_m", "width_m"});
     arena.takeoff_min_W = {xml.Number(*zone, "x_m", arena.takeoff_min_W.x(), -kBig, kBig),
