@@ -8,6 +8,7 @@
 #include "sim/balloon_spec.hpp"
 #include "sim/comms_spec.hpp"
 #include "sim/distractor_spec.hpp"
+#include "sim/drawn_value.hpp"
 #include "sim/expectation_spec.hpp"
 #include "sim/fault_spec.hpp"
 #include "sim/uav_spec.hpp"
@@ -37,6 +38,8 @@ struct Scenario {
   CommsSpec comms;
   /// What `talon test` asserts about a mission flown here; empty for a plain scenario.
   std::vector<ExpectationSpec> expectations;
+  /// The values the file gave as distributions, as drawn for this seed, in file order.
+  std::vector<DrawnValue> drawn;
 };
 
 }  // namespace talon::sim

@@ -85,26 +85,90 @@ void XmlReader::CheckChildren(const tinyxml2::XMLElement& element,
 
 double XmlReader::Number(const tinyxml2::XMLElement& element, const char* name, double fallback,
                          double min, double max) const {
-  const char* text = element.Attribute(name);
-  if (text == nullptr) return fallback;
-  double value = 0.0;
-  const std::string_view view(text);
-  const auto [end, error] = std::from_chars(view.data(), view.data() + view.size(), value);
-  if (error != std::errc() || end != view.data() + view.size() || !std::isfinite(value)) {
-    Fail(element, std::string("attribute ") + name + "=\"" + text + "\" on <" + element.Name() +
-                      "> is not a number");
+  if (element.Attribute(name) == nullptr) return fallback;
+  return Parse(element, name, min, max, /*allow_distribution=*/true);
+}
+
+double XmlReader::FixedNumber(const tinyxml2::XMLElement& element, const char* name,
+                              double fallback, double min, double max) const {
+  if (element.Attribute(name) == nullptr) return fallback;
+  return Parse(element, name, min, max, /*allow_distribution=*/false);
+}
+
+double XmlReader::Parse(const tinyxml2::XMLElement& element, const char* name, double min,
+                        double max, bool allow_distribution) const {
+  const std::string_view text(element.Attribute(name));
+  const bool distribution =
+      text.find("..") != std::string_view::npos || text.starts_with("normal(");
+  if (!distribution) return ParseOne(element, name, text, min, max);
+  if (!allow_distribution) {
+    Fail(element, std::string("attribute ") + name + "=\"" + std::string(text) + "\" on <" +
+                      element.Name() + "> must be one number, not a distribution");
   }
-  if (value < min || value > max) {
-    Fail(element, std::string("attribute ") + name + "=\"" + text + "\" on <" + element.Name() +
-                      "> is out of range; expected " + FormatNumber(min) + " to " +
-                      FormatNumber(max));
+  if (draws_ == nullptr) {
+    Fail(element, std::string("attribute ") + name + "=\"" + std::string(text) + "\" on <" +
+                      element.Name() + "> cannot be a distribution here; expected a number");
+  }
+  const double value = Draw(element, name, text, min, max);
+  if (drawn_ != nullptr) {
+    drawn_->push_back({element.Name(), name, std::string(text), value, element.GetLineNum()});
   }
   return value;
 }
 
+double XmlReader::ParseOne(const tinyxml2::XMLElement& element, const char* name,
+                           std::string_view text, double min, double max) const {
+  while (!text.empty() && text.front() == ' ')
+    text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ')
+    text.remove_suffix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const std::string quoted = std::string("attribute ") + name + "=\"" + element.Attribute(name) +
+                             "\" on <" + element.Name() + ">";
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    Fail(element, quoted + " is not a number; expected a number, \"A..B\" or \"normal(M, S)\"");
+  }
+  if (value < min || value > max) {
+    Fail(element,
+         quoted + " is out of range; expected " + FormatNumber(min) + " to " + FormatNumber(max));
+  }
+  return value;
+}
+
+double XmlReader::Draw(const tinyxml2::XMLElement& element, const char* name, std::string_view text,
+                       double min, double max) const {
+  const std::string quoted = std::string("attribute ") + name + "=\"" + std::string(text) +
+                             "\" on <" + element.Name() + ">";
+  if (text.starts_with("normal(")) {
+    const std::size_t comma = text.find(',');
+    if (!text.ends_with(")") || comma == std::string_view::npos) {
+      Fail(element, quoted + " is not a distribution; expected \"normal(M, S)\"");
+    }
+    const double mean = ParseOne(element, name, text.substr(7, comma - 7), min, max);
+    const double std_dev =
+        ParseOne(element, name, text.substr(comma + 1, text.size() - comma - 2), 0.0, 1e9);
+    std::normal_distribution<double> normal(mean, std_dev);
+    // A truncated Gaussian: the mean lies in range, so a draw lands there within a few tries.
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      const double value = normal(*draws_);
+      if (value >= min && value <= max) return value;
+    }
+    return mean;
+  }
+  const std::size_t dots = text.find("..");
+  const double low = ParseOne(element, name, text.substr(0, dots), min, max);
+  const double high = ParseOne(element, name, text.substr(dots + 2), min, max);
+  if (high < low) {
+    Fail(element, quoted + " is an empty range; expected \"A..B\" with A <= B");
+  }
+  return std::uniform_real_distribution<double>(low, high)(*draws_);
+}
+
 int XmlReader::Integer(const tinyxml2::XMLElement& element, const char* name, int fallback, int min,
                        int max) const {
-  const double value = Number(element, name, fallback, min, max);
+  if (element.Attribute(name) == nullptr) return fallback;
+  const double value = Parse(element, name, min, max, /*allow_distribution=*/false);
   if (value != std::floor(value)) {
     Fail(element,
          std::string("attribute ") + name + " on <" + element.Name() + "> must be a whole number");
