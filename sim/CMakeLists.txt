@@ -25,6 +25,7 @@ add_library(talon_sim
   state_estimator.cpp
   wind_field.cpp
   world.cpp
+  world_balloon_contacts.cpp
   world_events.cpp
   world_sensors.cpp
   xml_reader.cpp

@@ -25,6 +25,10 @@ struct BalloonSpec {
   double stiffness_Nm_per_rad = 16.0;
   double damping_Nms_per_rad = 0.3;
   double drag_coefficient = 0.47;
+  /// The spike's tip bursts the skin only when it closes on the balloon faster than this
+  /// (along the contact normal); slower, or with the shaft or airframe, it pushes the
+  /// balloon on its pole.
+  double pop_speed_m_s = 0.4;
 
   double radius_m() const { return 0.5 * diameter_m; }
   double pole_length_m() const { return height_m - radius_m(); }

@@ -26,7 +26,17 @@ struct FaultSpec {
     double noise_scale = 1.0;
   };
 
+  /// The first `count` times a UAV's tip meets a balloon fast enough to pop it, it glances
+  /// off instead (a miss), and stays blunt for blunt_s after each: the mission must see the
+  /// balloon still standing when it revisits, and retry.
+  struct SpikeMisses {
+    int uav_index = 0;
+    int count = 1;
+    double blunt_s = 2.0;
+  };
+
   std::vector<CameraDropout> camera_dropouts;
+  std::vector<SpikeMisses> spike_misses;
   std::vector<UavFailure> uav_failures;
   std::vector<GnssDegradation> gnss_degradations;
 };

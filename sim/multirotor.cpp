@@ -41,6 +41,10 @@ Multirotor::Multirotor(dWorldID world, const MultirotorParams& params, const Eig
   const Eigen::Vector3d centre_B =
       params.spike_base_B + Eigen::Vector3d(0.5 * params.spike_length_m, 0, 0);
   dGeomSetOffsetPosition(spike_, centre_B.x(), centre_B.y(), centre_B.z());
+  spike_tip_ = dCreateSphere(nullptr, params.spike_tip_radius_m);
+  dGeomSetBody(spike_tip_, body_);
+  const Eigen::Vector3d tip_B = p_B_spike_tip();
+  dGeomSetOffsetPosition(spike_tip_, tip_B.x(), tip_B.y(), tip_B.z());
 
   const double hover_speed_radps = std::sqrt(
       params.mass_kg * 9.81 / (params.rotor_count * params.thrust_coefficient_N_per_radps2));
@@ -53,8 +57,13 @@ Multirotor::Multirotor(dWorldID world, const MultirotorParams& params, const Eig
 }
 
 Multirotor::~Multirotor() {
+  dGeomDestroy(spike_tip_);
   dGeomDestroy(spike_);
   dGeomDestroy(box_);
+}
+
+Eigen::Vector3d Multirotor::p_B_spike_tip() const {
+  return params_.spike_base_B + Eigen::Vector3d(params_.spike_length_m, 0, 0);
 }
 
 void Multirotor::SetRotorSpeedCommands(const std::vector<double>& omega_radps) {

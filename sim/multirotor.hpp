@@ -47,6 +47,9 @@ class Multirotor {
   dBodyID body() const { return body_; }
   dGeomID collision_box() const { return box_; }
   dGeomID spike() const { return spike_; }
+  dGeomID spike_tip() const { return spike_tip_; }
+  /// The spike's far end, in the body frame.
+  Eigen::Vector3d p_B_spike_tip() const;
 
  private:
   MultirotorParams params_;
@@ -56,6 +59,7 @@ class Multirotor {
   dBodyID body_ = nullptr;
   dGeomID box_ = nullptr;
   dGeomID spike_ = nullptr;
+  dGeomID spike_tip_ = nullptr;
 };
 
 }  // namespace talon::sim

@@ -34,6 +34,8 @@ struct MultirotorParams {
   Eigen::Vector3d spike_base_B = Eigen::Vector3d(0.75, 0.0, 0.0);
   double spike_length_m = 1.0;
   double spike_radius_m = 0.015;
+  /// The sharp end: a sphere of this radius at the spike's far end. Only it pops a balloon.
+  double spike_tip_radius_m = 0.02;
   /// A touch-down faster than this is a crash rather than a landing.
   double max_landing_speed_mps = 2.5;
 

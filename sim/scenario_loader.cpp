@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -10,6 +12,7 @@
 #include "sim/scenario_error.hpp"
 #include "sim/scenario_placement.hpp"
 #include "sim/scenario_sections.hpp"
+#include "sim/seeding.hpp"
 #include "sim/xml_reader.hpp"
 
 namespace talon::sim {
@@ -70,6 +73,7 @@ BalloonSpec ReadBalloonLook(const XmlReader& xml, const XMLElement& e, BalloonSp
       xml.Number(e, "stiffness_Nm_per_rad", spec.stiffness_Nm_per_rad, 0.0, 1e6);
   spec.damping_Nms_per_rad =
       xml.Number(e, "damping_Nms_per_rad", spec.damping_Nms_per_rad, 0.0, 1e6);
+  spec.pop_speed_m_s = xml.Number(e, "pop_speed_m_s", spec.pop_speed_m_s, 0.0, 20.0);
   return spec;
 }
 
@@ -98,15 +102,15 @@ void CheckBalloon(const XmlReader& xml, const XMLElement& e, const BalloonSpec& 
 
 void ReadBalloons(const XmlReader& xml, const XMLElement& e, std::uint64_t seed,
                   Scenario& scenario) {
-  xml.CheckAttributes(e,
-                      {"count", "colour", "diameter_m", "min_height_m", "max_height_m", "margin_m",
-                       "min_separation_m", "stiffness_Nm_per_rad", "damping_Nms_per_rad"});
+  xml.CheckAttributes(
+      e, {"count", "colour", "diameter_m", "min_height_m", "max_height_m", "margin_m",
+          "min_separation_m", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "pop_speed_m_s"});
   xml.CheckChildren(e, {"balloon"});
   const BalloonSpec look = ReadBalloonLook(xml, e, BalloonSpec{});
   for (const XMLElement* b = e.FirstChildElement("balloon"); b != nullptr;
        b = b->NextSiblingElement("balloon")) {
     xml.CheckAttributes(*b, {"x_m", "y_m", "height_m", "colour", "diameter_m",
-                             "stiffness_Nm_per_rad", "damping_Nms_per_rad"});
+                             "stiffness_Nm_per_rad", "damping_Nms_per_rad", "pop_speed_m_s"});
     BalloonSpec spec = ReadBalloonLook(xml, *b, look);
     spec.id = static_cast<int>(scenario.balloons.size());
     spec.p_W_base = {xml.Number(*b, "x_m", 0.0, -kBig, kBig),
@@ -134,14 +138,63 @@ void ReadBalloons(const XmlReader& xml, const XMLElement& e, std::uint64_t seed,
   }
 }
 
+// "A..B" (inclusive) or "3,5,9": the seeds a scenario test flies.
+std::vector<std::uint64_t> ReadSeedSet(const XmlReader& xml, const XMLElement& element) {
+  const std::string text = xml.Text(element, "seeds", "");
+  const auto bad = [&] {
+    xml.Fail(element, "seeds=\"" + text +
+                          "\" is not a seed set; expected \"A..B\" (A <= B, at "
+                          "most 10000 seeds) or a comma-separated list such as \"3,5,9\"");
+  };
+  const auto whole = [&](std::string_view part) {
+    std::uint64_t value = 0;
+    while (!part.empty() && part.front() == ' ')
+      part.remove_prefix(1);
+    while (!part.empty() && part.back() == ' ')
+      part.remove_suffix(1);
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || error != std::errc() || end != part.data() + part.size()) bad();
+    return value;
+  };
+  std::vector<std::uint64_t> seeds;
+  if (const std::size_t dots = text.find(".."); dots != std::string::npos) {
+    const std::uint64_t first = whole(std::string_view(text).substr(0, dots));
+    const std::uint64_t last = whole(std::string_view(text).substr(dots + 2));
+    if (last < first || last - first >= 10000) bad();
+    for (std::uint64_t seed = first; seed <= last; ++seed)
+      seeds.push_back(seed);
+  } else {
+    std::string_view rest(text);
+    while (true) {
+      const std::size_t comma = rest.find(',');
+      seeds.push_back(whole(rest.substr(0, comma)));
+      if (comma == std::string_view::npos) break;
+      rest.remove_prefix(comma + 1);
+    }
+  }
+  std::sort(seeds.begin(), seeds.end());
+  if (std::adjacent_find(seeds.begin(), seeds.end()) != seeds.end()) bad();
+  return seeds;
+}
+
 void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& scenario) {
   xml.CheckAttributes(
-      element, {"result", "balloons_popped_min", "all_popped_by_s", "max_attempts",
-                "max_false_approaches", "max_geofence_violations", "max_crashes",
-                "max_mission_time_s", "min_separation_m", "max_claim_conflicts", "min_handovers"});
+      element, {"seeds", "min_success_rate", "result", "balloons_popped_min", "all_popped_by_s",
+                "min_attempts", "max_attempts", "min_spike_misses", "max_false_approaches",
+                "max_geofence_violations", "max_crashes", "max_mission_time_s", "min_separation_m",
+                "max_claim_conflicts", "min_handovers"});
   ExpectationSpec expect;
   expect.line = element.GetLineNum();
   const auto given = [&](const char* name) { return element.Attribute(name) != nullptr; };
+  if (given("seeds")) expect.seeds = ReadSeedSet(xml, element);
+  if (given("min_success_rate")) {
+    if (expect.seeds.size() < 5) {
+      xml.Fail(element,
+               "min_success_rate needs seeds=\"A..B\" with at least five seeds: a rate "
+               "over fewer says little");
+    }
+    expect.min_success_rate = xml.FixedNumber(element, "min_success_rate", 1.0, 0.01, 1.0);
+  }
   if (given("result")) {
     expect.result = xml.Choice(element, "result", "success",
                                {"success", "timeout", "crash", "tree_failure", "incomplete"});
@@ -150,17 +203,19 @@ void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& 
     if (given(name)) out = xml.Integer(element, name, 0, 0, 1000000);
   };
   const auto seconds = [&](const char* name, std::optional<double>& out) {
-    if (given(name)) out = xml.Number(element, name, 0.0, 0.0, 1e7);
+    if (given(name)) out = xml.FixedNumber(element, name, 0.0, 0.0, 1e7);
   };
   count("balloons_popped_min", expect.balloons_popped_min);
   seconds("all_popped_by_s", expect.all_popped_by_s);
+  count("min_attempts", expect.min_attempts);
   count("max_attempts", expect.max_attempts);
+  count("min_spike_misses", expect.min_spike_misses);
   count("max_false_approaches", expect.max_false_approaches);
   count("max_geofence_violations", expect.max_geofence_violations);
   count("max_crashes", expect.max_crashes);
   seconds("max_mission_time_s", expect.max_mission_time_s);
   if (given("min_separation_m")) {
-    expect.min_separation_m = xml.Number(element, "min_separation_m", 0.0, 0.0, 1000.0);
+    expect.min_separation_m = xml.FixedNumber(element, "min_separation_m", 0.0, 0.0, 1000.0);
   }
   count("max_claim_conflicts", expect.max_claim_conflicts);
   count("min_handovers", expect.min_handovers);
@@ -189,7 +244,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
                         std::string("not well-formed XML: ") + document.ErrorStr());
   }
   const XMLElement* root = document.RootElement();
-  const XmlReader xml(source_name);
+  XmlReader xml(source_name);
   if (root == nullptr || std::string_view(root->Name()) != "scenario") {
     throw ScenarioError(source_name, root ? root->GetLineNum() : 1,
                         "expected the root element <scenario>");
@@ -204,6 +259,10 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
   if (seed) scenario.seed = *seed;
   scenario.step_s = 1e-3 * xml.Number(*root, "step_ms", 2.0, 1.0, 4.0);
   scenario.time_limit_s = xml.Number(*root, "time_limit_s", 900.0, 0.001, 1e7);
+  // Distributions draw from a stream of their own, so adding one leaves the balloons'
+  // placement and every noise source of the run unchanged.
+  std::mt19937_64 draws = MakeNoiseSource(scenario.seed, "scenario/draws");
+  xml.SetDraws(&draws, &scenario.drawn);
   if (const XMLElement* e = root->FirstChildElement("arena")) ReadArena(xml, *e, scenario.arena);
   if (const XMLElement* e = root->FirstChildElement("wind")) ReadWind(xml, *e, scenario.wind);
   for (const XMLElement* e = root->FirstChildElement("balloons"); e != nullptr;

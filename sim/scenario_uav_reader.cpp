@@ -15,7 +15,7 @@ void ReadMultirotor(const XmlReader& xml, const XMLElement& e, MultirotorParams&
   xml.CheckAttributes(e, {"mass_kg", "ixx_kgm2", "iyy_kgm2", "izz_kgm2", "rotor_count",
                           "arm_length_m", "thrust_coefficient", "drag_torque_coefficient",
                           "max_rotor_speed_radps", "motor_time_constant_ms", "drag_coefficient",
-                          "spike_length_m", "spike_x_m", "spike_z_m"});
+                          "spike_length_m", "spike_x_m", "spike_z_m", "spike_tip_radius_m"});
   p.mass_kg = xml.Number(e, "mass_kg", p.mass_kg, 0.1, 100.0);
   p.inertia_kgm2 = {xml.Number(e, "ixx_kgm2", p.inertia_kgm2.x(), 1e-4, 100.0),
                     xml.Number(e, "iyy_kgm2", p.inertia_kgm2.y(), 1e-4, 100.0),
@@ -34,6 +34,7 @@ void ReadMultirotor(const XmlReader& xml, const XMLElement& e, MultirotorParams&
   p.spike_length_m = xml.Number(e, "spike_length_m", p.spike_length_m, 0.05, 5.0);
   p.spike_base_B.x() = xml.Number(e, "spike_x_m", p.spike_base_B.x(), -5.0, 5.0);
   p.spike_base_B.z() = xml.Number(e, "spike_z_m", p.spike_base_B.z(), -5.0, 5.0);
+  p.spike_tip_radius_m = xml.Number(e, "spike_tip_radius_m", p.spike_tip_radius_m, 0.002, 0.2);
   if (p.MaxTotalThrust_N() < 1.2 * p.mass_kg * 9.81) {
     xml.Fail(e, "the rotors cannot lift the vehicle: max thrust " +
                     std::to_string(p.MaxTotalThrust_N()) + " N; expected at least 1.2 x weight (" +
@@ -196,7 +197,7 @@ void ReadDistractor(const XmlReader& xml, const XMLElement& e, Scenario& scenari
 
 void ReadFaults(const XmlReader& xml, const XMLElement& e, Scenario& scenario) {
   xml.CheckAttributes(e, {});
-  xml.CheckChildren(e, {"camera_dropout", "uav_failure", "gnss_noise"});
+  xml.CheckChildren(e, {"camera_dropout", "uav_failure", "gnss_noise", "spike_miss"});
   std::vector<std::string> names;
   for (const UavSpec& uav : scenario.uavs)
     names.push_back(uav.name);
@@ -219,6 +220,10 @@ void ReadFaults(const XmlReader& xml, const XMLElement& e, Scenario& scenario) {
     } else if (kind == "uav_failure") {
       xml.CheckAttributes(*f, {"uav", "time_s"});
       scenario.faults.uav_failures.push_back({uav_index(*f), xml.Number(*f, "time_s", 0, 0, kBig)});
+    } else if (kind == "spike_miss") {
+      xml.CheckAttributes(*f, {"uav", "count", "blunt_s"});
+      scenario.faults.spike_misses.push_back({uav_index(*f), xml.Integer(*f, "count", 1, 1, 1000),
+                                              xml.FixedNumber(*f, "blunt_s", 2.0, 0.0, 60.0)});
     } else {
       xml.CheckAttributes(*f, {"uav", "start_s", "scale"});
       scenario.faults.gnss_degradations.push_back({uav_index(*f),

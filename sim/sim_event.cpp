@@ -12,6 +12,8 @@ std::string_view SimEvent::KindName(Kind kind) {
       return "net_contact";
     case Kind::kUavFailure:
       return "uav_failure";
+    case Kind::kSpikeMiss:
+      return "spike_miss";
   }
   return "unknown";
 }

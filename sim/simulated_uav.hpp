@@ -38,6 +38,10 @@ struct SimulatedUav {
   std::deque<CameraFrame> frames;
   std::vector<DepthReading> depth_readings;
   bool failed = false;
+  /// Tip touches still to glance off (the spike-miss fault), and until when it is blunt.
+  int spike_misses_left = 0;
+  double spike_blunt_until_s = -1.0;
+  double spike_blunt_s = 0.0;
   /// Whether the vehicle's box touched the ground in the last step.
   bool on_ground = false;
 };

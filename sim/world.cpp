@@ -79,6 +79,10 @@ World::World(const Scenario& scenario)
     uavs_.push_back(std::make_unique<SimulatedUav>(world_, scenario.uavs[i], static_cast<int>(i),
                                                    scenario.arena, scenario.seed));
   }
+  for (const FaultSpec::SpikeMisses& misses : scenario.faults.spike_misses) {
+    uav(misses.uav_index).spike_misses_left += misses.count;
+    uav(misses.uav_index).spike_blunt_s = misses.blunt_s;
+  }
   StageEstimate();
 }
 
@@ -110,6 +114,7 @@ void World::Step() {
   wind_.Step(scenario_.step_s);
   StageForces();
   StageGroundContacts();
+  StageBalloonContacts();
   StageIntegrate();
   StageEvents();
   StageEstimate();

@@ -28,8 +28,8 @@ struct SimulatedUav;
 /// UAVs in one ODE world, advanced by Step() at the scenario's fixed step with dWorldStep
 /// (never dWorldQuickStep: its randomised ordering breaks reproducibility). Each step runs
 /// named stages in a fixed order:
-///   faults -> control -> wind -> forces -> ground contacts -> integrate -> read state ->
-///   events -> estimate -> sensors.
+///   faults -> control -> wind -> forces -> ground contacts -> balloon contacts (pops) ->
+///   integrate -> read state -> events (crashes) -> estimate -> sensors.
 /// The same Scenario (and seed) gives the same run, bit for bit. Not thread-safe; several
 /// worlds may run on several threads, each with its own ODE state.
 class World {
@@ -86,6 +86,9 @@ class World {
   void StageControl();
   void StageForces();
   void StageGroundContacts();
+  void StageBalloonContacts();
+  /// Whether the vehicle's spike tip touches the balloon closing faster than its pop speed.
+  bool TipPops(const Multirotor& vehicle, const Balloon& balloon) const;
   void StageIntegrate();
   void StageEvents();
   void StageEstimate();

@@ -1,5 +1,6 @@
-// The "events" stage of World::Step: pops, crashes and net contacts, each found by a direct
-// dCollide between two geoms after a cheap distance test rules most pairs out.
+// The "events" stage of World::Step: crashes (poles, nets, other UAVs) and net contacts, each
+// found by a direct dCollide between two geoms after a cheap distance test rules most pairs
+// out. Pops happen earlier, in the balloon-contacts stage.
 #include <ode/ode.h>
 
 #include "sim/simulated_uav.hpp"
@@ -11,11 +12,6 @@ namespace {
 bool Touch(dGeomID a, dGeomID b) {
   dContactGeom contact;
   return dCollide(a, b, 1, &contact, sizeof(dContactGeom)) > 0;
-}
-
-Eigen::Vector3d GeomPosition(dGeomID geom) {
-  const dReal* p = dGeomGetPosition(geom);
-  return Eigen::Vector3d(p[0], p[1], p[2]);
 }
 
 }  // namespace
@@ -51,27 +47,15 @@ void World::DetectUavContacts(SimulatedUav& slot) {
   const MultirotorParams& params = vehicle.params();
   const Eigen::Vector3d p_WB = vehicle.state().p_WB;
   const double box_reach_m = 0.5 * params.collision_box_m.norm();
-  const Eigen::Vector3d p_W_spike = GeomPosition(vehicle.spike());
-  const double spike_reach_m = 0.5 * params.spike_length_m + params.spike_radius_m;
-
-  // The spike first: its tip leads the body, so a balloon it reaches is popped, not hit.
-  for (auto& balloon : balloons_) {
-    if (balloon->popped()) continue;
-    const double gap_m = (balloon->p_WT() - p_W_spike).norm() - balloon->spec().radius_m();
-    if (gap_m > spike_reach_m || !Touch(vehicle.spike(), balloon->sphere())) continue;
-    balloon->Pop();
-    events_.push_back({time_s(), SimEvent::Kind::kPop, SimEvent::Cause::kNone, slot.index,
-                       balloon->spec().id, -1});
-  }
   for (auto& balloon : balloons_) {
     const Eigen::Vector3d base_W = balloon->p_W_base();
     const double horizontal_m = (p_WB - base_W).head<2>().norm();
-    if (horizontal_m > box_reach_m + balloon->spec().height_m) continue;
-    if (!balloon->popped() && Touch(vehicle.collision_box(), balloon->sphere())) {
-      Crash(slot, SimEvent::Cause::kBalloon, balloon->spec().id, -1);
-      return;
+    if (horizontal_m > box_reach_m + vehicle.p_B_spike_tip().norm() + balloon->spec().height_m) {
+      continue;
     }
-    if (Touch(vehicle.collision_box(), balloon->pole())) {
+    // The airframe or the spike caught on a pole: rotors or spike tangle, the vehicle is lost.
+    if (Touch(vehicle.collision_box(), balloon->pole()) ||
+        Touch(vehicle.spike(), balloon->pole())) {
       Crash(slot, SimEvent::Cause::kPole, balloon->spec().id, -1);
       return;
     }

@@ -7,6 +7,8 @@ talon_add_test(NAME sim_tests
     message_bus_test.cpp
     multirotor_test.cpp
     scenario_loader_test.cpp
+    scenario_distributions_test.cpp
+    spike_pop_test.cpp
     state_estimator_test.cpp
     wind_field_test.cpp
     world_events_test.cpp
