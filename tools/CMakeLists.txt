@@ -8,6 +8,7 @@ add_library(talon_mission_tools
   mission/expectation_check.cpp
   mission/mission_run.cpp
   mission/mission_scorer.cpp
+  mission/mission_config.cpp
   mission/mission_setup_from_scenario.cpp
   mission/mission_summary.cpp
   mission/node_catalogue.cpp

@@ -16,9 +16,11 @@ namespace talon::tools {
 namespace fs = std::filesystem;
 
 std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
-                                     const std::string& scenario,
+                                     const std::string& scenario, const std::string& mission,
                                      const std::vector<std::uint64_t>& seeds) {
   const std::string scenario_bytes = ReadFileBytes(scenario, "scenario");
+  const std::string mission_bytes =
+      mission.empty() ? std::string() : ReadFileBytes(mission, "mission configuration");
   std::map<std::uint64_t, double> wind_by_seed_mps;
   for (const std::uint64_t seed : seeds) {
     try {
@@ -41,7 +43,8 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
     }
     const std::string tree_bytes = ReadFileBytes(tree, "tree");
     for (const std::uint64_t seed : seeds) {
-      plan.push_back({tree, scenario, seed, RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION),
+      plan.push_back({tree, scenario, mission, seed,
+                      RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION, mission_bytes),
                       wind_by_seed_mps.at(seed)});
     }
   }
@@ -61,7 +64,11 @@ fs::path WorkFolder(const std::string& dir) {
 
 WorkerRequest RequestFor(const PlannedRun& run, const std::string& dir) {
   const fs::path work = WorkFolder(dir);
-  return {run.tree, run.scenario, run.seed, (work / (run.key + ".result.json")).string(),
+  return {run.tree,
+          run.scenario,
+          run.mission,
+          run.seed,
+          (work / (run.key + ".result.json")).string(),
           (work / (run.key + ".trace.jsonl")).string()};
 }
 

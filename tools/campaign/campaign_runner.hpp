@@ -16,6 +16,8 @@ namespace talon::tools {
 struct PlannedRun {
   std::string tree;
   std::string scenario;
+  /// The mission configuration file (balloon colours and count); empty: the defaults.
+  std::string mission;
   std::uint64_t seed = 0;
   std::string key;
   /// The scenario's mean wind for this seed, as LoadScenario resolves it: recorded in the
@@ -29,7 +31,7 @@ struct PlannedRun {
 /// not load for a seed, or two trees have the same file name (given twice, or from two
 /// folders: kept traces and the report name a tree by its file name).
 std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
-                                     const std::string& scenario,
+                                     const std::string& scenario, const std::string& mission,
                                      const std::vector<std::uint64_t>& seeds);
 
 /// How many workers at once and where their files go.

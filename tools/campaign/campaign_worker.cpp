@@ -13,6 +13,7 @@
 #include "sim/scenario_error.hpp"
 #include "sim/scenario_loader.hpp"
 #include "tools/campaign/run_cause.hpp"
+#include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
 
 namespace talon::tools {
@@ -65,6 +66,13 @@ int RunWorker(const WorkerRequest& request) {
       scenario = sim::LoadScenario(request.scenario, request.seed);
     } catch (const sim::ScenarioError& error) {
       throw MissionSetupError(error.what());
+    }
+    if (!request.mission.empty()) {
+      try {
+        mission.mission = LoadMissionConfig(request.mission);
+      } catch (const std::invalid_argument& error) {
+        throw MissionSetupError(error.what());
+      }
     }
     const MissionSummary summary = RunMission(mission, scenario);
     WriteReport(request.result_path, {{"summary", summary.ToJson()}});

@@ -53,7 +53,16 @@ std::vector<std::string> FailedChecks(const MissionSummary& summary,
       failed.push_back(expected + ": last pop at " + Seconds(summary.last_pop_time_s));
     }
   }
+  const auto at_least = [&](const std::optional<int>& limit, int measured, const char* singular,
+                            const char* plural) {
+    if (limit && measured < *limit) {
+      failed.push_back("expected at least " + Count(*limit, singular, plural) + ", got " +
+                       std::to_string(measured));
+    }
+  };
+  at_least(expect.min_attempts, summary.attempts, "attempt", "attempts");
   at_most(expect.max_attempts, summary.attempts, "attempt", "attempts");
+  at_least(expect.min_spike_misses, summary.spike_misses, "spike miss", "spike misses");
   at_most(expect.max_false_approaches, summary.false_approaches, "false approach",
           "false approaches");
   at_most(expect.max_geofence_violations, summary.geofence_violations, "geofence violation",

@@ -82,9 +82,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   const auto summary_out = OpenOutput(request.summary_path, "summary");
 
   nodes::MissionParams params = request.params;
-  const std::vector<std::string> colours = request.balloon_colours.empty()
-                                               ? std::vector{BalloonColourPreset(scenario)}
-                                               : request.balloon_colours;
+  const std::vector<std::string>& colours = request.mission.balloon_colours;
   try {
     params.perception.detector = perception::ColourAndShapeDetectorParams::ForColours(colours);
   } catch (const std::invalid_argument& error) {
@@ -92,7 +90,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   }
   std::vector<nodes::MissionSetup> setups;
   for (int k = 0; k < uav_count; ++k)
-    setups.push_back(MissionSetupFor(scenario, k));
+    setups.push_back(MissionSetupFor(scenario, k, request.mission.balloon_count));
 
   const auto wall_start = std::chrono::steady_clock::now();
   sim::World world(scenario);
@@ -191,6 +189,15 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
 
   MissionSummary summary = scorer.Summarise(world);
   summary.tree = request.tree_path;
+  for (const sim::DrawnValue& draw : scenario.drawn) {
+    summary.scenario_draws.push_back({{"element", draw.element},
+                                      {"attribute", draw.attribute},
+                                      {"given", draw.given},
+                                      {"value", draw.value}});
+  }
+  summary.mission = {{"balloon_colours", request.mission.balloon_colours},
+                     {"balloon_count", request.mission.balloon_count},
+                     {"file", request.mission.source_path}};
   bool tree_failed = false;
   for (int k = 0; k < uav_count; ++k) {
     const nodes::MissionRuntime& runtime = *runtimes[k];

@@ -8,6 +8,7 @@
 
 #include "nodes/mission/mission_runtime.hpp"
 #include "sim/scenario.hpp"
+#include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_summary.hpp"
 
 namespace talon::tools {
@@ -29,8 +30,8 @@ struct MissionRunRequest {
   std::string video_path;          ///< Forward-camera video (MP4); empty: none.
   bool realtime = false;           ///< Pace the simulation to the wall clock.
   double snapshot_period_s = 0.2;  ///< World snapshots in the trace, in mission time.
-  /// Colour classes perception looks for; empty: the preset nearest the scenario's balloons.
-  std::vector<std::string> balloon_colours;
+  /// What the team is told: the balloons' colours and count (never read from the scenario).
+  MissionConfig mission;
   nodes::MissionParams params;
   /// Called about once per mission second (progress lines).
   std::function<void(double time_s, int popped, int total)> on_progress;

@@ -123,6 +123,8 @@ MissionSummary MissionScorer::Summarise(const sim::World& world) const {
       summary.pop_times_s.push_back(event.time_s);
       summary.last_pop_time_s = event.time_s;
       if (event.uav_index >= 0) ++summary.uavs[event.uav_index].balloons_popped;
+    } else if (event.kind == sim::SimEvent::Kind::kSpikeMiss) {
+      ++summary.spike_misses;
     } else if (event.kind == sim::SimEvent::Kind::kUavFailure) {
       failed_at_s[event.uav_index] = event.time_s;
     } else if (event.kind == sim::SimEvent::Kind::kCrash) {

@@ -4,7 +4,8 @@
 
 namespace talon::tools {
 
-nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index) {
+nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index,
+                                    int balloons_expected) {
   nodes::MissionSetup setup;
   setup.arena =
       control::ConvexPolygon::Box({0.0, 0.0}, {scenario.arena.length_m, scenario.arena.width_m});
@@ -12,7 +13,7 @@ nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index
   const sim::UavSpec& uav = scenario.uavs.at(uav_index);
   setup.p_W_home = Eigen::Vector3d(uav.p_WB.x(), uav.p_WB.y(), 0.0);
   setup.time_limit_s = scenario.time_limit_s;
-  setup.balloons_expected = static_cast<int>(scenario.balloons.size());
+  setup.balloons_expected = balloons_expected;
   return setup;
 }
 
@@ -23,13 +24,6 @@ control::TaskManager TaskManagerFor(const sim::Scenario& scenario,
   for (const sim::UavSpec& uav : scenario.uavs)
     starts_W.push_back(uav.p_WB.head<2>());
   return control::TaskManager(search_area, search_area.LongestEdgeDirection_W(), starts_W, {});
-}
-
-std::string BalloonColourPreset(const sim::Scenario& scenario) {
-  if (scenario.balloons.empty()) return "green";
-  const sim::Colour& colour = scenario.balloons.front().colour;
-  if (std::min({colour.r, colour.g, colour.b}) > 170) return "white";
-  return colour.r > colour.g ? "red" : "green";
 }
 
 }  // namespace talon::tools

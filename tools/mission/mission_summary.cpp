@@ -24,6 +24,7 @@ nlohmann::json MissionSummary::ToJson() const {
       {"seed", seed},
       {"balloons_total", balloons_total},
       {"balloons_popped", balloons_popped},
+      {"spike_misses", spike_misses},
       {"balloons_believed_popped", balloons_believed_popped},
       {"mission_time_s", mission_time_s},
       {"last_pop_time_s", last_pop_time_s},
@@ -40,6 +41,8 @@ nlohmann::json MissionSummary::ToJson() const {
       {"wall_time_s", wall_time_s},
       {"real_time_factor", real_time_factor},
   };
+  if (!scenario_draws.empty()) json["scenario_draws"] = scenario_draws;
+  if (!mission.empty()) json["mission"] = mission;
   if (!failed_node.empty()) json["failed_node"] = failed_node;
   if (!failure_message.empty()) json["failure_message"] = failure_message;
   if (uav_count > 1) {

@@ -33,6 +33,8 @@ struct MissionSummary {
   std::uint64_t seed = 0;
   int balloons_total = 0;
   int balloons_popped = 0;
+  /// Tip touches the spike-miss fault turned into misses.
+  int spike_misses = 0;
   double mission_time_s = 0.0;    ///< When the run ended: the tree finished, a crash, or the limit.
   double last_pop_time_s = -1.0;  ///< When the last balloon popped; -1 if none did.
   std::vector<double> pop_times_s;
@@ -50,6 +52,11 @@ struct MissionSummary {
   std::int64_t frames = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
+  /// The scenario's values drawn from distributions for this seed (JSON array of
+  /// {element, attribute, given, value}); empty when it gives none.
+  nlohmann::json scenario_draws = nlohmann::json::array();
+  /// What the mission was told: {balloon_colours, balloon_count, file}.
+  nlohmann::json mission = nlohmann::json::object();
 
   /// With several UAVs (written to JSON only then): per UAV, and the team's figures.
   int uav_count = 1;

@@ -27,6 +27,7 @@
 #include "tools/campaign/seed_range.hpp"
 #include "tools/campaign/shard.hpp"
 #include "tools/campaign/tree_aggregate.hpp"
+#include "tools/mission/mission_config.hpp"
 #include "tools/mission/node_catalogue.hpp"
 #include "tools/talon/verb_failed.hpp"
 
@@ -38,6 +39,7 @@ namespace fs = std::filesystem;
 struct CampaignOptions {
   std::vector<std::string> trees;
   std::string scenario;
+  std::string mission;
   std::string seeds;
   int jobs = 1;
   std::string out_dir = "out/campaign";
@@ -182,7 +184,15 @@ CampaignPlan Plan(const CampaignOptions& options, const std::string& runs_path) 
     const Shard shard = ParseShard(options.shard);
     plan.keep_traces = ParseKeepTraces(options.keep_traces);
     CheckTrees(options);
-    plan.runs = PlanCampaign(options.trees, options.scenario, shard.Share(range.Seeds()));
+    if (!options.mission.empty()) {
+      try {
+        LoadMissionConfig(options.mission);
+      } catch (const std::invalid_argument& error) {
+        throw CampaignError(error.what());
+      }
+    }
+    plan.runs =
+        PlanCampaign(options.trees, options.scenario, options.mission, shard.Share(range.Seeds()));
     plan.existing = ReadRunRows(runs_path);
   } catch (const CampaignError& error) {
     BadInput(error.what());
@@ -283,6 +293,8 @@ struct CampaignCommandLine {
   CampaignCommandLine() {
     app.add_option("--tree", campaign.trees, "mission tree XML; repeat to compare trees");
     app.add_option("--scenario", campaign.scenario, "scenario XML, flown once per seed");
+    app.add_option("--mission", campaign.mission,
+                   "mission configuration JSON: balloon colours and count (default: five green)");
     app.add_option("--seeds", campaign.seeds, "seed range A..B, inclusive (e.g. 1..200)");
     app.add_option("-j,--jobs", campaign.jobs, "missions flown at once, one worker process each")
         ->check(CLI::Range(1, 256));

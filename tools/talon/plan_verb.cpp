@@ -169,7 +169,8 @@ void PrintPlan(const SearchPlan::Request& request, const SearchPlan& plan) {
 // The team's plans: the task manager's first partition of the search area (as `talon run`
 // flies it), each UAV's cell swept from its take-off spot. Prints a line per UAV.
 std::vector<SearchPlan> PlanTeam(const sim::Scenario& scenario, const SearchPlan::Request& whole) {
-  nodes::MissionSetup setup = tools::MissionSetupFor(scenario, 0);
+  // The plan needs no balloons: the count only decides when a flown mission may go home.
+  nodes::MissionSetup setup = tools::MissionSetupFor(scenario, 0, /*balloons_expected=*/0);
   setup.arena = whole.arena;
   setup.search_margin_m = whole.margin_m;
   const control::TaskManager manager = tools::TaskManagerFor(scenario, setup);

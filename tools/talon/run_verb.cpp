@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
+#include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
 #include "tools/talon/verb_failed.hpp"
 
@@ -50,9 +52,28 @@ void AddRunVerb(CLI::App& app) {
   verb->add_option("--summary", options->summary_path, "write the mission summary (JSON)");
   verb->add_option("--video", options->video_path, "write the forward camera's video (MP4)");
   verb->add_flag("--realtime", options->realtime, "pace the simulation to the wall clock");
-  verb->add_option("--balloon-colour", options->balloon_colours,
-                   "colour classes to look for (red, green, white); default: the scenario's");
-  verb->callback([options] { Run(*options); });
+  auto mission_path = std::make_shared<std::string>();
+  auto colours = std::make_shared<std::vector<std::string>>();
+  verb->add_option("--mission", *mission_path,
+                   "mission configuration JSON: balloon colours and count (trees/missions/; "
+                   "default: five green balloons, as MBZIRC 2020)")
+      ->check(CLI::ExistingFile);
+  verb->add_option("--balloon-colour", *colours,
+                   "colour classes to look for (red, green, white); overrides --mission's");
+  verb->callback([options, mission_path, colours] {
+    try {
+      if (!mission_path->empty()) options->mission = LoadMissionConfig(*mission_path);
+      if (!colours->empty()) {
+        options->mission.balloon_colours = *colours;
+        ParseMissionConfig(nlohmann::json({{"balloon_colours", *colours}}).dump(),
+                           "--balloon-colour");
+      }
+    } catch (const std::invalid_argument& error) {
+      std::cerr << "talon run: " << error.what() << "\n";
+      throw VerbFailed(2);
+    }
+    Run(*options);
+  });
 }
 
 }  // namespace talon::tools

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace talon::tools {
+
+/// What the team is told before a trial, not what the simulator knows: the colours of the
+/// balloons to look for and how many there are. A JSON file the user edits
+/// (trees/missions/*.json), e.g.
+///   {"balloon_colours": ["green"], "balloon_count": 5}
+/// The defaults are MBZIRC 2020 Challenge 1 as competed: five green balloons.
+struct MissionConfig {
+  /// Perception colour presets (perception/detection/colour_class_spec.hpp: red, green, white).
+  std::vector<std::string> balloon_colours = {"green"};
+  int balloon_count = 5;
+  /// Where it was read from ("" for the defaults), for messages and campaign keys.
+  std::string source_path;
+};
+
+/// Reads a mission configuration. Throws std::invalid_argument with the file and what is
+/// wrong: unreadable, not JSON (with the line and column), an unknown key (naming the nearest
+/// known one), a colour that is not a preset, a count that is not a whole number in 0..100.
+MissionConfig LoadMissionConfig(const std::string& path);
+
+/// The same from text; `source_name` names it in messages.
+MissionConfig ParseMissionConfig(const std::string& text, const std::string& source_name);
+
+}  // namespace talon::tools
