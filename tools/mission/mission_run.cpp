@@ -60,6 +60,24 @@ MissionSummary RunMission(const MissionRunRequest& request) {
 
 namespace {
 
+/// What the scenario drew from its distributions for this seed, for the trace and summary.
+nlohmann::json DrawsJson(const sim::Scenario& scenario) {
+  nlohmann::json draws = nlohmann::json::array();
+  for (const sim::DrawnValue& draw : scenario.drawn) {
+    draws.push_back({{"element", draw.element},
+                     {"attribute", draw.attribute},
+                     {"given", draw.given},
+                     {"value", draw.value}});
+  }
+  return draws;
+}
+
+nlohmann::json MissionJson(const MissionConfig& mission) {
+  return {{"balloon_colours", mission.balloon_colours},
+          {"balloon_count", mission.balloon_count},
+          {"file", mission.source_path}};
+}
+
 std::string ResultOf(const MissionSummary& summary, bool tree_failed, bool all_finished) {
   if (summary.crashes > 0) return "crash";
   if (tree_failed) return "tree_failure";
@@ -141,6 +159,8 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
       const nlohmann::json run = {{"scenario", scenario.name},
                                   {"scenario_file", scenario.source_path},
                                   {"seed", scenario.seed},
+                                  {"scenario_draws", DrawsJson(scenario)},
+                                  {"mission", MissionJson(request.mission)},
                                   {"uav", k},
                                   {"arena", {{"polygon", polygon}}}};
       nlohmann::json stamp = team ? nlohmann::json{{"uav", k}} : nlohmann::json::object();
@@ -189,15 +209,8 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
 
   MissionSummary summary = scorer.Summarise(world);
   summary.tree = request.tree_path;
-  for (const sim::DrawnValue& draw : scenario.drawn) {
-    summary.scenario_draws.push_back({{"element", draw.element},
-                                      {"attribute", draw.attribute},
-                                      {"given", draw.given},
-                                      {"value", draw.value}});
-  }
-  summary.mission = {{"balloon_colours", request.mission.balloon_colours},
-                     {"balloon_count", request.mission.balloon_count},
-                     {"file", request.mission.source_path}};
+  summary.scenario_draws = DrawsJson(scenario);
+  summary.mission = MissionJson(request.mission);
   bool tree_failed = false;
   for (int k = 0; k < uav_count; ++k) {
     const nodes::MissionRuntime& runtime = *runtimes[k];
