@@ -13,9 +13,12 @@ add_library(talon_sim
   camera_renderer.cpp
   camera_renderer_objects.cpp
   camera_spec.cpp
+  gnss_receiver.cpp
   ground_truth_log.cpp
+  imu.cpp
   multirotor.cpp
   multirotor_params.cpp
+  navigation_filter.cpp
   scenario_loader.cpp
   scenario_placement.cpp
   scenario_uav_reader.cpp

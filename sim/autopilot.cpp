@@ -50,14 +50,14 @@ Autopilot::Autopilot(const MultirotorParams& vehicle, const AutopilotParams& par
   rotor_thrust_N_.setZero(vehicle.rotor_count);
 }
 
-void Autopilot::Reset(const MultirotorState& state) {
+void Autopilot::Reset(const EstimatedState& state) {
   v_ref_W_ = state.v_WB;
   a_ref_W_.setZero();
   integral_W_.setZero();
   yaw_ref_rad_ = state.Yaw_rad();
 }
 
-const std::vector<double>& Autopilot::Update(const MultirotorState& state,
+const std::vector<double>& Autopilot::Update(const EstimatedState& state,
                                              const VelocityCommand& command, double dt_s) {
   TALON_SIM_CHECK(dt_s > 0.0);
   TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_radps));
@@ -94,7 +94,7 @@ const std::vector<double>& Autopilot::Update(const MultirotorState& state,
   return rotor_command_radps_;
 }
 
-Eigen::Vector3d Autopilot::CommandedVelocity_W(const MultirotorState& state,
+Eigen::Vector3d Autopilot::CommandedVelocity_W(const EstimatedState& state,
                                                const VelocityCommand& command) const {
   Eigen::Vector3d v_W = command.v;
   if (command.frame == CommandFrame::kBody) {
@@ -111,7 +111,7 @@ void Autopilot::SlewReference(const Eigen::Vector3d& v_target_W, double dt_s) {
   v_ref_W_ += change;
 }
 
-Eigen::Vector3d Autopilot::DesiredAcceleration_W(const MultirotorState& state, double dt_s) {
+Eigen::Vector3d Autopilot::DesiredAcceleration_W(const EstimatedState& state, double dt_s) {
   const Eigen::Vector3d error_W = v_ref_W_ - state.v_WB;
   const Eigen::Vector3d unclamped = a_ref_W_ + params_.velocity_gain_per_s * error_W +
                                     params_.velocity_integral_gain_per_s2 * integral_W_;
@@ -131,7 +131,7 @@ Eigen::Vector3d Autopilot::LimitTilt(Eigen::Vector3d f_W) const {
   return f_W;
 }
 
-Eigen::Vector3d Autopilot::DesiredBodyRates_B(const MultirotorState& state,
+Eigen::Vector3d Autopilot::DesiredBodyRates_B(const EstimatedState& state,
                                               const Eigen::Vector3d& f_W,
                                               double yaw_rate_radps) const {
   // Desired attitude R_WD: z along the thrust, x as close to the yaw reference as it allows.

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "sim/autopilot_params.hpp"
+#include "sim/estimated_state.hpp"
 #include "sim/multirotor_params.hpp"
-#include "sim/multirotor_state.hpp"
 #include "sim/velocity_command.hpp"
 
 namespace talon::sim {
@@ -21,16 +21,18 @@ namespace talon::sim {
 ///   4. attitude loop (geometric error on SO(3)) -> desired body rates;
 ///   5. rate loop -> body torques; a mixer (pseudo-inverse of the rotor allocation) turns
 ///      collective thrust and torques into rotor speeds.
-/// The autopilot reads the true state: a flight controller's own attitude and velocity
-/// estimate is far better than the GNSS-grade estimate the mission sees.
+/// The autopilot flies on what the flight controller knows, never the truth: the navigation
+/// filter's velocity and attitude (NavigationFilter) and the gyro's rates, so an estimation
+/// error (a tilt from an accelerometer bias, a velocity error) moves the real vehicle.
 class Autopilot {
  public:
   Autopilot(const MultirotorParams& vehicle, const AutopilotParams& params);
 
-  /// Forgets the integrator and starts the references from the vehicle's present state.
-  void Reset(const MultirotorState& state);
-  /// One control step of dt_s; returns rotor speed commands (one per rotor).
-  const std::vector<double>& Update(const MultirotorState& state, const VelocityCommand& command,
+  /// Forgets the integrator and starts the references from the vehicle's estimated state.
+  void Reset(const EstimatedState& state);
+  /// One control step of dt_s on the estimate `state`; returns rotor speed commands (one per
+  /// rotor).
+  const std::vector<double>& Update(const EstimatedState& state, const VelocityCommand& command,
                                     double dt_s);
 
   /// The velocity reference the loops track now (the slewed command).
@@ -45,12 +47,12 @@ class Autopilot {
                                      bool horizontal);
 
  private:
-  Eigen::Vector3d CommandedVelocity_W(const MultirotorState& state,
+  Eigen::Vector3d CommandedVelocity_W(const EstimatedState& state,
                                       const VelocityCommand& command) const;
   void SlewReference(const Eigen::Vector3d& v_target_W, double dt_s);
-  Eigen::Vector3d DesiredAcceleration_W(const MultirotorState& state, double dt_s);
+  Eigen::Vector3d DesiredAcceleration_W(const EstimatedState& state, double dt_s);
   Eigen::Vector3d LimitTilt(Eigen::Vector3d f_W) const;
-  Eigen::Vector3d DesiredBodyRates_B(const MultirotorState& state, const Eigen::Vector3d& f_W,
+  Eigen::Vector3d DesiredBodyRates_B(const EstimatedState& state, const Eigen::Vector3d& f_W,
                                      double yaw_rate_radps) const;
   void Mix(double thrust_N, const Eigen::Vector3d& tau_B);
 

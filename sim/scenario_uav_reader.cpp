@@ -59,20 +59,57 @@ void ReadAutopilot(const XmlReader& xml, const XMLElement& e, AutopilotParams& p
 }
 
 void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p) {
-  xml.CheckAttributes(
-      e, {"rate_hz", "gnss_horizontal_noise_std_m", "gnss_vertical_noise_std_m", "gnss_bias_std_m",
-          "velocity_noise_std_mps", "yaw_bias_std_deg", "gnss_noise_scale"});
+  xml.CheckAttributes(e, {"rate_hz",
+                          "latency_ms",
+                          "gnss_rate_hz",
+                          "gnss_horizontal_noise_std_m",
+                          "gnss_vertical_noise_std_m",
+                          "gnss_bias_std_m",
+                          "gnss_bias_random_walk_m_sqrt_s",
+                          "velocity_noise_std_mps",
+                          "gnss_noise_scale",
+                          "accel_noise_std_m_s2",
+                          "accel_bias_std_m_s2",
+                          "gyro_noise_std_rad_s",
+                          "gyro_bias_std_rad_s",
+                          "imu_bias_correlation_s",
+                          "yaw_bias_std_deg",
+                          "compass_noise_std_deg",
+                          "tilt_gain_per_s",
+                          "yaw_gain_per_s",
+                          "accel_reference_time_constant_s",
+                          "filter_accel_noise_std_m_s2"});
   p.rate_hz = xml.Number(e, "rate_hz", p.rate_hz, 1.0, 1000.0);
-  p.gnss_horizontal_noise_std_m =
-      xml.Number(e, "gnss_horizontal_noise_std_m", p.gnss_horizontal_noise_std_m, 0.0, 100.0);
-  p.gnss_vertical_noise_std_m =
-      xml.Number(e, "gnss_vertical_noise_std_m", p.gnss_vertical_noise_std_m, 0.0, 100.0);
-  p.gnss_bias_std_m = xml.Number(e, "gnss_bias_std_m", p.gnss_bias_std_m, 0.0, 100.0);
-  p.velocity_noise_std_mps =
-      xml.Number(e, "velocity_noise_std_mps", p.velocity_noise_std_mps, 0.0, 10.0);
-  p.yaw_bias_std_rad =
-      kDeg * xml.Number(e, "yaw_bias_std_deg", p.yaw_bias_std_rad / kDeg, 0.0, 90.0);
+  p.latency_s = 1e-3 * xml.Number(e, "latency_ms", 1e3 * p.latency_s, 0.0, 500.0);
   p.gnss_noise_scale = xml.Number(e, "gnss_noise_scale", p.gnss_noise_scale, 0.0, 100.0);
+  GnssParams& g = p.gnss;
+  g.rate_hz = xml.Number(e, "gnss_rate_hz", g.rate_hz, 0.1, 100.0);
+  g.horizontal_noise_std_m =
+      xml.Number(e, "gnss_horizontal_noise_std_m", g.horizontal_noise_std_m, 0.0, 100.0);
+  g.vertical_noise_std_m =
+      xml.Number(e, "gnss_vertical_noise_std_m", g.vertical_noise_std_m, 0.0, 100.0);
+  g.bias_std_m = xml.Number(e, "gnss_bias_std_m", g.bias_std_m, 0.0, 100.0);
+  g.bias_random_walk_m_sqrt_s =
+      xml.Number(e, "gnss_bias_random_walk_m_sqrt_s", g.bias_random_walk_m_sqrt_s, 0.0, 10.0);
+  g.velocity_noise_std_m_s =
+      xml.Number(e, "velocity_noise_std_mps", g.velocity_noise_std_m_s, 0.0, 10.0);
+  ImuParams& i = p.imu;
+  i.accel_noise_std_m_s2 = xml.Number(e, "accel_noise_std_m_s2", i.accel_noise_std_m_s2, 0.0, 10.0);
+  i.accel_bias_std_m_s2 = xml.Number(e, "accel_bias_std_m_s2", i.accel_bias_std_m_s2, 0.0, 2.0);
+  i.gyro_noise_std_rad_s = xml.Number(e, "gyro_noise_std_rad_s", i.gyro_noise_std_rad_s, 0.0, 1.0);
+  i.gyro_bias_std_rad_s = xml.Number(e, "gyro_bias_std_rad_s", i.gyro_bias_std_rad_s, 0.0, 0.1);
+  i.bias_correlation_s = xml.Number(e, "imu_bias_correlation_s", i.bias_correlation_s, 1.0, 1e6);
+  i.compass_bias_std_rad =
+      kDeg * xml.Number(e, "yaw_bias_std_deg", i.compass_bias_std_rad / kDeg, 0.0, 90.0);
+  i.compass_noise_std_rad =
+      kDeg * xml.Number(e, "compass_noise_std_deg", i.compass_noise_std_rad / kDeg, 0.0, 90.0);
+  NavigationFilterParams& f = p.filter;
+  f.tilt_gain_per_s = xml.Number(e, "tilt_gain_per_s", f.tilt_gain_per_s, 0.0, 10.0);
+  f.yaw_gain_per_s = xml.Number(e, "yaw_gain_per_s", f.yaw_gain_per_s, 0.0, 10.0);
+  f.accel_reference_time_constant_s = xml.Number(e, "accel_reference_time_constant_s",
+                                                 f.accel_reference_time_constant_s, 0.01, 10.0);
+  f.accel_noise_std_m_s2 =
+      xml.Number(e, "filter_accel_noise_std_m_s2", f.accel_noise_std_m_s2, 1e-4, 10.0);
 }
 
 CameraSpec ReadCamera(const XmlReader& xml, const XMLElement& e) {

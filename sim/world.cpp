@@ -47,7 +47,6 @@ SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_inde
                 MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "imu"))),
       next_frame_(uav_spec.cameras.size(), 0),
       depth_noise(MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "depth"))) {
-  autopilot.Reset(multirotor->state());
   for (std::size_t c = 0; c < uav_spec.cameras.size(); ++c) {
     const std::string name = "camera/" + uav_spec.cameras[c].name;
     renderers.push_back(std::make_unique<CameraRenderer>(
@@ -80,6 +79,8 @@ World::World(const Scenario& scenario)
                                                    scenario.arena, scenario.seed));
   }
   StageEstimate();
+  for (auto& slot : uavs_)
+    slot->autopilot.Reset(slot->estimator.flight_estimate());
 }
 
 World::~World() {
@@ -139,6 +140,10 @@ const Multirotor& World::multirotor(int uav_index) const {
   return *uav(uav_index).multirotor;
 }
 
+const StateEstimator& World::navigation(int uav_index) const {
+  return uav(uav_index).estimator;
+}
+
 std::vector<CameraFrame> World::TakeCameraFrames(int uav_index) {
   std::deque<CameraFrame>& queue = uav(uav_index).frames;
   std::vector<CameraFrame> frames(std::make_move_iterator(queue.begin()),
@@ -180,11 +185,12 @@ void World::StageControl() {
     if (slot->on_ground && slot->command.v.z() < kTakeOffClimb_mps) {
       slot->multirotor->SetRotorSpeedCommands(
           std::vector<double>(slot->multirotor->params().rotor_count, 0.0));
-      slot->autopilot.Reset(slot->multirotor->state());
+      slot->autopilot.Reset(slot->estimator.flight_estimate());
       continue;
     }
+    // The loops close on the navigation filter's estimate: its errors move the vehicle.
     slot->multirotor->SetRotorSpeedCommands(
-        slot->autopilot.Update(slot->multirotor->state(), slot->command, scenario_.step_s));
+        slot->autopilot.Update(slot->estimator.flight_estimate(), slot->command, scenario_.step_s));
   }
 }
 

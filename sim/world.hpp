@@ -17,6 +17,7 @@
 #include "sim/scenario.hpp"
 #include "sim/scene_view.hpp"
 #include "sim/sim_event.hpp"
+#include "sim/state_estimator.hpp"
 #include "sim/velocity_command.hpp"
 #include "sim/wind_field.hpp"
 
@@ -56,7 +57,8 @@ class World {
   /// The command a UAV's autopilot follows from the next step on (held until replaced). On
   /// the ground the motors idle until the command climbs faster than 0.2 m/s.
   void SetCommand(int uav_index, const VelocityCommand& command);
-  /// The UAV's pose estimate (GNSS and IMU errors included), as of its last update.
+  /// The latest pose estimate the UAV's navigation has delivered: published at the
+  /// estimator's rate_hz, arriving latency_s after the instant it describes (its time_s).
   const EstimatedState& estimated_state(int uav_index) const;
   /// Camera frames rendered since the last call, oldest first (at most kMaxQueuedFrames per
   /// UAV are kept; older ones are dropped).
@@ -72,6 +74,8 @@ class World {
   GroundTruth ground_truth() const;
   const MultirotorState& true_state(int uav_index) const;
   const Multirotor& multirotor(int uav_index) const;
+  /// The UAV's sensors and navigation filter (flight_estimate() is what its autopilot uses).
+  const StateEstimator& navigation(int uav_index) const;
   const Balloon& balloon(int balloon_index) const { return *balloons_.at(balloon_index); }
   const WindField& wind() const { return wind_; }
   /// Renders a UAV's camera now, whatever its schedule (for `talon snapshot`).

@@ -59,13 +59,13 @@ SceneView World::MakeSceneView() const {
 CameraFrame World::Render(SimulatedUav& slot, int camera_index, const SceneView& scene) {
   const CameraSpec& spec = slot.spec.cameras[camera_index];
   const MultirotorState& truth = slot.multirotor->state();
-  const EstimatedState& estimate = slot.estimator.estimate();
   CameraFrame frame;
   frame.time_s = time_s();
   frame.uav_index = slot.index;
   frame.camera_index = camera_index;
   frame.camera_name = spec.name;
   frame.X_WC_true = spec.X_WC(slot.multirotor->X_WB());
+  const EstimatedState estimate = slot.estimator.EstimateAt(frame.time_s);
   frame.X_WC = spec.X_WC(Pose(estimate.q_WB, estimate.p_WB));
   // The camera turns with the body unless the gimbal holds it; its rate in C drives blur.
   const Eigen::Vector3d w_W = truth.q_WB * truth.w_WB_B;

@@ -17,10 +17,11 @@
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
     <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"
             x_m="0.75" y_m="0" z_m="0.06" stabilised="false"/>
-    <!-- GNSS with a barometer for height, as a competition M600 flies: decimetres of noise,
-         a bias of a few decimetres that drifts over minutes. -->
+    <!-- A competition M600: GNSS with decimetres of noise (barometer-grade in height), a
+         bias of a few decimetres that walks (0.6 m more over 15 minutes); the pose reaches
+         the mission 30 ms late, as DJI's OSDK delivers it. -->
     <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
-               gnss_bias_std_m="0.3"/>
+               gnss_bias_std_m="0.3" gnss_bias_random_walk_m_sqrt_s="0.02" latency_ms="30"/>
     <depth_sensor camera="forward" rate_hz="15" min_range_m="0.2" max_range_m="12"
                   noise_std_m="0.02" noise_per_m2="0.002"/>
   </uav>

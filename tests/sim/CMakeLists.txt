@@ -4,8 +4,11 @@ talon_add_test(NAME sim_tests
     balloon_test.cpp
     camera_renderer_test.cpp
     determinism_test.cpp
+    gnss_receiver_test.cpp
+    imu_test.cpp
     message_bus_test.cpp
     multirotor_test.cpp
+    navigation_filter_test.cpp
     scenario_loader_test.cpp
     state_estimator_test.cpp
     wind_field_test.cpp

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sim/imu_params.hpp"
 #include "sim/world.hpp"
 #include "test_scenarios.hpp"
 
@@ -62,12 +63,19 @@ StepResponse MeasureStep(const Eigen::Vector3d& v_target_W, int axis, CommandFra
   return response;
 }
 
+// The autopilot limits the tilt it believes: the true tilt may exceed the limit by the
+// estimate's tilt error, |b_a| / g for an accelerometer bias b_a (three sigma of it here).
+double TrueTiltLimit_rad(const AutopilotParams& limits) {
+  return limits.max_tilt_rad + 3.0 * ImuParams{}.accel_bias_std_m_s2 / 9.81;
+}
+
 TEST(Autopilot, HorizontalVelocityStepSettlesWithinStatedTimeAndLimits) {
   // given an M600 hovering in still air, when it is commanded 6 m/s east
   const AutopilotParams limits;
   const StepResponse r = MeasureStep({6, 0, 0}, 0, CommandFrame::kWorld, 0.0, 15.0);
-  // then it settles within the stated time, never tilting, speeding or accelerating past
-  // its limits (a 10 % margin on the acceleration, measured over 0.1 s)
+  // then it settles within the stated time, never tilting (but for the estimate's tilt
+  // error), speeding or accelerating past its limits (a 10 % margin on the acceleration,
+  // measured over 0.1 s)
   const double stated_s = Autopilot::StatedSettlingTime_s(limits, 6.0, true);
   RecordProperty("settling_time_s", std::to_string(r.settling_time_s));
   RecordProperty("stated_s", std::to_string(stated_s));
@@ -77,7 +85,7 @@ TEST(Autopilot, HorizontalVelocityStepSettlesWithinStatedTimeAndLimits) {
       r.settling_time_s, stated_s, r.max_tilt_rad * 180 / M_PI, r.max_accel_mps2);
   EXPECT_GT(r.settling_time_s, 6.0 / limits.max_horizontal_accel_mps2 - 0.5);
   EXPECT_LE(r.settling_time_s, stated_s);
-  EXPECT_LE(r.max_tilt_rad, limits.max_tilt_rad + 1e-3);
+  EXPECT_LE(r.max_tilt_rad, TrueTiltLimit_rad(limits));
   EXPECT_LE(r.max_speed_mps, 6.0 * 1.05);
   EXPECT_LE(r.max_accel_mps2, 1.1 * limits.max_horizontal_accel_mps2);
   EXPECT_LT(r.final_error_mps, 0.05);
@@ -98,7 +106,7 @@ TEST(Autopilot, ClampsCommandToSpeedLimit) {
   const AutopilotParams limits;
   const StepResponse r = MeasureStep({30, 0, 0}, 0, CommandFrame::kWorld, 0.0, 12.0);
   EXPECT_LE(r.max_speed_mps, limits.max_horizontal_speed_mps * 1.03);
-  EXPECT_LE(r.max_tilt_rad, limits.max_tilt_rad + 1e-3);
+  EXPECT_LE(r.max_tilt_rad, TrueTiltLimit_rad(limits));
 }
 
 TEST(Autopilot, BodyFrameCommandIsTurnedByTheHeading) {

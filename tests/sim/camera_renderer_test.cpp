@@ -163,7 +163,10 @@ TEST(WorldSensors, DepthSensorSeesBalloonsInViewAndRange) {
   ASSERT_FALSE(readings.empty());
   for (const DepthReading& r : readings) {
     EXPECT_EQ(r.truth_balloon_id, 0);
-    const double truth_m = (world.balloon(0).p_WT() - world.true_state(0).p_WB).norm() - 0.225;
+    // Range is from the camera (0.35 m ahead of the body), to the balloon's surface.
+    const Eigen::Vector3d p_WC =
+        scenario.uavs[0].cameras[0].X_WC(world.multirotor(0).X_WB()).translation();
+    const double truth_m = (world.balloon(0).p_WT() - p_WC).norm() - 0.225;
     EXPECT_NEAR(r.range_m, truth_m, 0.5);
     EXPECT_NEAR(r.pixel.x(), 319.5, 20.0);
   }

@@ -44,8 +44,11 @@ TEST(Multirotor, FallsFreelyWithMotorsOffAndNoDrag) {
 }
 
 TEST(Multirotor, HoverThrustEqualsWeight) {
-  // given an M600 hovering at 10 m in still air with a zero velocity command
-  World world(testing::HoveringUav({50, 20, 10}));
+  // given an M600 hovering at 10 m in still air with a zero velocity command, flying on
+  // error-free navigation (its errors would move it: see navigation_filter_test)
+  Scenario scenario = testing::HoveringUav({50, 20, 10});
+  scenario.uavs.front().estimator = testing::PerfectNavigation();
+  World world(scenario);
   // when it has settled
   world.StepFor(15.0);
   // then its rotors give exactly its weight, and it stays put

@@ -33,7 +33,9 @@ TEST(SimPlatform, PoseIsTheEstimateNotTheTruth) {
   world.StepFor(1.0);
   const nodes::PoseEstimate pose = platform.pose();
   EXPECT_EQ(pose.p_WB, world.estimated_state(0).p_WB);
-  EXPECT_DOUBLE_EQ(pose.time_s, world.time_s());
+  // Stamped with the instant it describes: the newest published, latency_s before now.
+  EXPECT_DOUBLE_EQ(pose.time_s, world.estimated_state(0).time_s);
+  EXPECT_LE(pose.time_s, world.time_s() - scenario.uavs[0].estimator.latency_s + 1e-9);
   // GNSS noise and bias: the estimate is off the truth (by decimetres), never equal to it.
   EXPECT_GT((pose.p_WB - world.true_state(0).p_WB).norm(), 1e-4);
 }

@@ -20,7 +20,8 @@ SimPlatform::SimPlatform(sim::World& world, int uav_index) : world_(world), uav_
 nodes::PoseEstimate SimPlatform::pose() const {
   const sim::EstimatedState& estimate = world_.estimated_state(uav_index_);
   nodes::PoseEstimate pose;
-  pose.time_s = world_.time_s();
+  // The instant the estimate describes, not when it arrived (latency_ms earlier).
+  pose.time_s = estimate.time_s;
   pose.p_WB = estimate.p_WB;
   pose.v_WB = estimate.v_WB;
   pose.q_WB = estimate.q_WB;
