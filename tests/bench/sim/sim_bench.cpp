@@ -4,9 +4,12 @@
 // one-core figure, unaffected by other processes sharing the machine.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 #include "sim/scenario_loader.hpp"
+#include "sim/seeding.hpp"
+#include "sim/state_estimator.hpp"
 #include "sim/world.hpp"
 
 namespace talon::sim {
@@ -92,6 +95,27 @@ void BM_RenderForwardFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(world.RenderCamera(0, 0));
 }
 BENCHMARK(BM_RenderForwardFrame)->Unit(benchmark::kMicrosecond);
+
+// The navigation (IMU and GNSS sampling, the filter, the history, publishing) of one UAV
+// over one simulated second at the default scenario's 2 ms step, on a steady climb: its cost
+// is the time per iteration.
+void BM_NavigationPerSimulatedSecond(benchmark::State& state) {
+  const Scenario scenario = LoadScenario(kDefault, 1);
+  StateEstimator estimator(scenario.uavs.front().estimator, MakeNoiseSource(1, "gnss"),
+                           MakeNoiseSource(1, "imu"));
+  MultirotorState truth;
+  truth.v_WB = Eigen::Vector3d(0.0, 0.0, 1.0);
+  const double step_s = scenario.step_s;
+  std::int64_t n = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < static_cast<int>(std::lround(1.0 / step_s)); ++k, ++n) {
+      truth.p_WB.z() = 1.0 + truth.v_WB.z() * static_cast<double>(n) * step_s;
+      estimator.Update(truth, static_cast<double>(n) * step_s);
+    }
+    benchmark::DoNotOptimize(estimator.estimate());
+  }
+}
+BENCHMARK(BM_NavigationPerSimulatedSecond)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace talon::sim
