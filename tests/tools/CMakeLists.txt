@@ -58,3 +58,9 @@ target_compile_definitions(team_run_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SO
 # What the team is told: balloon colours and count (tools/mission/mission_config.cpp).
 talon_add_test(NAME mission_config_tests SOURCES mission_config_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(mission_config_tests PRIVATE TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
+
+# Nothing crossing nodes::Platform is computed from truth: checks against the estimate and
+# counterfactual worlds that differ only in truth the vehicle cannot sense.
+talon_add_test(NAME platform_truth_tests SOURCES platform_truth_test.cpp LIBS talon_mission_tools)
+target_compile_definitions(platform_truth_tests PRIVATE
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
