@@ -22,6 +22,12 @@ void BalloonLocaliserParams::Validate() const {
   if (!(depth_sigma_floor_m > 0) || !(depth_sigma_per_m2 >= 0)) {
     fail("depth_sigma_floor_m must be positive and depth_sigma_per_m2 non-negative");
   }
+  if (!(depth_core_fraction > 0 && depth_core_fraction <= 1)) {
+    fail("depth_core_fraction must be in (0, 1]");
+  }
+  if (!(depth_min_valid_fraction >= 0 && depth_min_valid_fraction <= 1)) {
+    fail("depth_min_valid_fraction must be in [0, 1]");
+  }
   if (!(outline_sigma_px > 0)) fail("outline_sigma_px must be positive");
   if (!(region_growth >= 0 && region_growth <= 2)) fail("region_growth must be in [0, 2]");
   if (min_outline_points < 5) fail("min_outline_points must be at least 5");
@@ -110,27 +116,58 @@ std::optional<BalloonEstimate> BalloonLocaliser::LocaliseInBox(
   return estimate;
 }
 
-std::optional<DepthReading> BalloonLocaliser::SampleDepth(const cv::Mat& depth_image_m,
-                                                          const Eigen::Vector2d& pixel,
-                                                          int half_window_px) const {
-  if (depth_image_m.empty() || depth_image_m.type() != CV_32FC1) return std::nullopt;
-  const int u = static_cast<int>(std::lround(pixel.x()));
-  const int v = static_cast<int>(std::lround(pixel.y()));
+std::optional<DepthReading> BalloonLocaliser::SampleDepth(const RegisteredDepth& depth,
+                                                          const Eigen::Isometry3d& X_WC,
+                                                          const BalloonEstimate& estimate) const {
+  const cv::Mat& image = depth.depth_m;
+  const CameraIntrinsics& k = depth.intrinsics;
+  if (image.empty() || image.type() != CV_32FC1 || image.cols != k.width_px ||
+      image.rows != k.height_px || !(estimate.vision_range_m > 0)) {
+    return std::nullopt;
+  }
+  const double radius_m = 0.5 * params_.diameter_m;
+  const Eigen::Isometry3d X_DC = depth.X_WC.inverse() * X_WC;
+  const Eigen::Vector3d p_DT = X_DC * (estimate.vision_range_m * estimate.o_CT);
+  if (!(p_DT.z() > radius_m)) return std::nullopt;
+  // The depth image is an ideal pinhole: its pixels are its normalised coordinates scaled.
+  const double u_c = k.cx_px + k.fx_px * p_DT.x() / p_DT.z();
+  const double v_c = k.cy_px + k.fy_px * p_DT.y() / p_DT.z();
+  const double tan_a = std::tan(std::asin(std::min(1.0, radius_m / estimate.vision_range_m)));
+  const double r_u = params_.depth_core_fraction * k.fx_px * tan_a;
+  const double r_v = params_.depth_core_fraction * k.fy_px * tan_a;
   std::vector<float> values;
-  for (int row = v - half_window_px; row <= v + half_window_px; ++row) {
-    if (row < 0 || row >= depth_image_m.rows) continue;
-    for (int col = u - half_window_px; col <= u + half_window_px; ++col) {
-      if (col < 0 || col >= depth_image_m.cols) continue;
-      const float value = depth_image_m.at<float>(row, col);
-      if (std::isfinite(value) && value >= params_.min_depth_m && value <= params_.max_depth_m) {
-        values.push_back(value);
+  int pixels = 0;
+  const auto take = [&](int row, int col) {
+    if (row < 0 || row >= image.rows || col < 0 || col >= image.cols) return;
+    ++pixels;
+    const float value = image.at<float>(row, col);
+    if (std::isfinite(value) && value >= params_.min_depth_m && value <= params_.max_depth_m) {
+      values.push_back(value);
+    }
+  };
+  if (r_u < 0.5 || r_v < 0.5) {
+    // A core smaller than a pixel: the pixel it falls in.
+    take(static_cast<int>(std::lround(v_c)), static_cast<int>(std::lround(u_c)));
+  } else {
+    for (int row = static_cast<int>(std::ceil(v_c - r_v)); row <= v_c + r_v; ++row) {
+      for (int col = static_cast<int>(std::ceil(u_c - r_u)); col <= u_c + r_u; ++col) {
+        const double du = (col - u_c) / r_u;
+        const double dv = (row - v_c) / r_v;
+        if (du * du + dv * dv <= 1.0) take(row, col);
       }
     }
   }
-  if (values.empty()) return std::nullopt;
+  if (values.empty() || values.size() < params_.depth_min_valid_fraction * pixels) {
+    return std::nullopt;
+  }
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  // The surface at that depth on the centre ray in D is the centre's range less R there; the
+  // centre it implies, seen from C, has the range FuseDepth must recover: depth_C / o_z + R.
+  const Eigen::Vector3d o_DT = p_DT.normalized();
+  const Eigen::Vector3d p_DT_depth = o_DT * (values[values.size() / 2] / o_DT.z() + radius_m);
+  const double range_C_m = (X_DC.inverse() * p_DT_depth).norm();
   DepthReading reading;
-  reading.depth_m = values[values.size() / 2];
+  reading.depth_m = (range_C_m - radius_m) * estimate.o_CT.z();
   return reading;
 }
 

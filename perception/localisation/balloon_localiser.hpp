@@ -9,6 +9,7 @@
 #include "perception/camera/pinhole_camera.hpp"
 #include "perception/detection/colour_segmenter.hpp"
 #include "perception/localisation/balloon_estimate.hpp"
+#include "perception/localisation/registered_depth.hpp"
 
 namespace talon::perception {
 
@@ -24,12 +25,19 @@ struct DepthReading {
 /// Parameters of BalloonLocaliser.
 struct BalloonLocaliserParams {
   double diameter_m = 0.45;  ///< MBZIRC 2020 balloons are about 45 cm
-  /// Depth readings are trusted within this span only (RealSense D435: 0.2 to 12 m).
-  double min_depth_m = 0.2;
-  double max_depth_m = 12.0;
-  /// Depth noise model when a reading has no sigma: sigma = max(floor, k * depth^2).
+  /// Depth readings are trusted within this span only (RealSense D435: 0.28 to 10 m).
+  double min_depth_m = 0.28;
+  double max_depth_m = 10.0;
+  /// Depth noise model when a reading has no sigma: sigma = max(floor, k * depth^2); a D435
+  /// at 848 px across 87 degrees (fx 447 px), 50 mm baseline and 0.08 px subpixel error has
+  /// k = 0.08 / (447 * 0.05) = 0.0036 per metre.
   double depth_sigma_floor_m = 0.01;
-  double depth_sigma_per_m2 = 0.002;
+  double depth_sigma_per_m2 = 0.0036;
+  /// A balloon's depth is read inside its projected disc shrunk to this fraction of its
+  /// radius, so that rim pixels seeing the pole or the background do not count ...
+  double depth_core_fraction = 0.6;
+  /// ... and only when at least this fraction of that core holds valid depths.
+  double depth_min_valid_fraction = 0.25;
   /// Angular uncertainty floor of an outline point, in pixels (quantisation).
   double outline_sigma_px = 0.3;
   /// How much a box is grown on each side before it is segmented (fraction of its size).
@@ -63,11 +71,19 @@ class BalloonLocaliser {
                                                int class_id, const ColourSegmenter& segmenter,
                                                const std::optional<DepthReading>& depth = {}) const;
 
-  /// Median of the valid (finite, in range) depths of a CV_32FC1 depth image in a
-  /// (2 * half_window + 1)^2 window around the pixel; nullopt when there are none.
-  std::optional<DepthReading> SampleDepth(const cv::Mat& depth_image_m,
-                                          const Eigen::Vector2d& pixel,
-                                          int half_window_px = 2) const;
+  /// The depth of a balloon's near surface from a registered depth image. The estimate's
+  /// vision centre is moved into the depth exposure's camera frame D (X_DC = X_WD^-1 * X_WC,
+  /// both poses estimated) and projected through the depth intrinsics; the reading is the
+  /// median of the valid depths (finite, within [min_depth_m, max_depth_m]) at the pixels
+  /// inside the balloon's disc there shrunk to depth_core_fraction, its radius f * tan(a)
+  /// from the measured half angle a (so a wrong vision range does not resize it). It is
+  /// returned as FuseDepth takes it: the depth in C of the near surface on the estimate's
+  /// centre ray. nullopt when the image is empty, not CV_32FC1, not of the intrinsics' size,
+  /// the balloon is not in front of it, or fewer than depth_min_valid_fraction of the core's
+  /// pixels are valid.
+  std::optional<DepthReading> SampleDepth(const RegisteredDepth& depth,
+                                          const Eigen::Isometry3d& X_WC,
+                                          const BalloonEstimate& estimate) const;
 
   /// Fuses a depth reading into a vision-only estimate (as LocaliseOutline returns
   /// without depth): the reading becomes a range along the estimate's centre ray,

@@ -22,7 +22,7 @@ BalloonPipeline::BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipe
 
 const std::vector<BalloonEstimate>& BalloonPipeline::Process(const cv::Mat& image_bgr, double dt_s,
                                                              const Eigen::Isometry3d& X_WC,
-                                                             const cv::Mat& depth_image_m) {
+                                                             const RegisteredDepth* depth) {
   RequireBgrImage(image_bgr, "BalloonPipeline::Process");
   const auto& k = camera_.intrinsics();
   if (image_bgr.cols != k.width_px || image_bgr.rows != k.height_px) {
@@ -52,11 +52,9 @@ const std::vector<BalloonEstimate>& BalloonPipeline::Process(const cv::Mat& imag
       }
     }
     if (!estimate) continue;
-    if (!depth_image_m.empty()) {
-      const auto centre_px = camera_.ProjectToPixel(estimate->o_CT);
-      if (centre_px) {
-        const auto depth = localiser_.SampleDepth(depth_image_m, *centre_px);
-        if (depth) localiser_.FuseDepth(*depth, *estimate);
+    if (depth != nullptr) {
+      if (const auto reading = localiser_.SampleDepth(*depth, X_WC, *estimate)) {
+        localiser_.FuseDepth(*reading, *estimate);
       }
     }
     estimate->track_id = track.id;

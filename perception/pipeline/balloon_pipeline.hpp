@@ -40,11 +40,12 @@ class BalloonPipeline {
                   std::unique_ptr<Detector> detector);
 
   /// Processes one frame taken dt_s after the previous one, from camera pose X_WC, with an
-  /// optional registered depth image (CV_32FC1, metres; empty for none). The horizon
-  /// prior is taken from X_WC. Returns the balloons in view, nearest first.
+  /// optional registered depth image (null for none) whose balloon depths are fused with the
+  /// size-based ranges (BalloonLocaliser::SampleDepth, FuseDepth). The horizon prior is
+  /// taken from X_WC. Returns the balloons in view, nearest first.
   const std::vector<BalloonEstimate>& Process(const cv::Mat& image_bgr, double dt_s,
                                               const Eigen::Isometry3d& X_WC,
-                                              const cv::Mat& depth_image_m = cv::Mat());
+                                              const RegisteredDepth* depth = nullptr);
 
   const std::vector<Detection>& detections() const { return detections_; }
   const std::vector<BalloonEstimate>& estimates() const { return estimates_; }

@@ -164,15 +164,73 @@ TEST(BalloonLocaliser, FusesDepthInRangeAndIgnoresItOutside) {
   EXPECT_DOUBLE_EQ(ignored->range_m, ignored->vision_range_m);
 }
 
-TEST(BalloonLocaliser, SamplesDepthImageMedianOfValidPixels) {
+// A vision estimate of a balloon at p_CT whose size-based range is off by range_error.
+BalloonEstimate VisionEstimate(const Eigen::Vector3d& p_CT, double range_error) {
+  BalloonEstimate estimate;
+  estimate.o_CT = p_CT.normalized();
+  estimate.vision_range_m = p_CT.norm() * (1.0 + range_error);
+  estimate.range_m = estimate.vision_range_m;
+  estimate.p_CT = estimate.range_m * estimate.o_CT;
+  return estimate;
+}
+
+TEST(BalloonLocaliser, SamplesTheBalloonsCoreInADepthImageOfAnotherResolution) {
+  // A 640 x 480 colour camera and a 212 x 120 depth image of another field of view: the
+  // balloon lies at other pixels in each. Its rim reads the background (9 m), as a pole or
+  // the background may win there; only the core's median counts.
   const BalloonLocaliser localiser(Camera640(), {});
-  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(std::nanf("")));
-  depth(cv::Rect(98, 98, 5, 5)).setTo(4.0f);
-  depth.at<float>(100, 100) = 40.0f;  // out of range: ignored
-  const auto reading = localiser.SampleDepth(depth, {100, 100});
+  const Eigen::Vector3d p_CT = PointOffAxis(5.0, 25 * kDeg, 0.6);
+  RegisteredDepth depth;
+  depth.intrinsics = testing::D435Depth();
+  depth.depth_m = testing::SphereDepthImage(depth.intrinsics, p_CT, kRadius_m, 9.0, 0.7);
+  const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  depth.X_WC = X_WC;
+  // The vision range 8 % long: the same centre, a core sized by the angle that range implies.
+  const auto reading = localiser.SampleDepth(depth, X_WC, VisionEstimate(p_CT, 0.08));
   ASSERT_TRUE(reading.has_value());
-  EXPECT_FLOAT_EQ(static_cast<float>(reading->depth_m), 4.0f);
-  EXPECT_FALSE(localiser.SampleDepth(depth, {300, 300}).has_value());
+  // The near surface on the centre ray, (L - R) o_z; the core's median lies a little deeper
+  // (the surface recedes by R (1 - cos) across the core): within 2 cm.
+  const double truth_m = (p_CT.norm() - kRadius_m) * p_CT.normalized().z();
+  EXPECT_NEAR(reading->depth_m, truth_m, 0.02);
+}
+
+TEST(BalloonLocaliser, TakesTheCameraMotionBetweenTheTwoExposuresOut) {
+  // The depth image was exposed from a pose 0.4 m to the right and turned 4 degrees: the
+  // balloon sits elsewhere in it, and the reading comes back as the depth in C.
+  const BalloonLocaliser localiser(Camera640(), {});
+  const Eigen::Vector3d p_CT = PointOffAxis(6.0, 10 * kDeg, 2.0);
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.translation() = Eigen::Vector3d(10, 20, 3);
+  Eigen::Isometry3d X_CD = Eigen::Isometry3d::Identity();
+  X_CD.translation() = Eigen::Vector3d(0.4, 0.0, 0.1);
+  X_CD.linear() = Eigen::AngleAxisd(4 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  RegisteredDepth depth;
+  depth.intrinsics = testing::D435Depth();
+  depth.X_WC = X_WC * X_CD;
+  depth.depth_m =
+      testing::SphereDepthImage(depth.intrinsics, X_CD.inverse() * p_CT, kRadius_m, 9.0, 0.7);
+  const auto reading = localiser.SampleDepth(depth, X_WC, VisionEstimate(p_CT, -0.05));
+  ASSERT_TRUE(reading.has_value());
+  EXPECT_NEAR(reading->depth_m, (p_CT.norm() - kRadius_m) * p_CT.normalized().z(), 0.03);
+}
+
+TEST(BalloonLocaliser, NoDepthReadingWithoutValidPixelsInTheCore) {
+  const BalloonLocaliser localiser(Camera640(), {});
+  const Eigen::Vector3d p_CT(0.5, 0.2, 4.0);
+  RegisteredDepth depth;
+  depth.intrinsics = testing::D435Depth();
+  depth.depth_m = cv::Mat::zeros(120, 212, CV_32FC1);  // 0: invalid, RealSense's convention
+  EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0)).has_value());
+  // Beyond max_depth_m (10 m) is not trusted either: a balloon at 11 m gives no reading, one
+  // at 4 m before the same far background does.
+  const Eigen::Vector3d p_CT_far = p_CT * (11.0 / p_CT.norm());
+  depth.depth_m = testing::SphereDepthImage(depth.intrinsics, p_CT_far, kRadius_m, 20.0);
+  EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT_far, 0)).has_value());
+  depth.depth_m = testing::SphereDepthImage(depth.intrinsics, p_CT, kRadius_m, 20.0);
+  EXPECT_TRUE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0)).has_value());
+  // An image of another size than its intrinsics is refused.
+  depth.depth_m = cv::Mat(240, 320, CV_32FC1, cv::Scalar(4.0f));
+  EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0)).has_value());
 }
 
 TEST(BalloonLocaliser, OrdersByDepthAndMovesToWorld) {

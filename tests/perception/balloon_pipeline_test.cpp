@@ -90,23 +90,31 @@ TEST(BalloonPipeline, LocalisesTracksAndOrdersBalloonsInTheWorld) {
   }
 }
 
-TEST(BalloonPipeline, FusesARegisteredDepthImage) {
-  const CameraIntrinsics intrinsics = CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2);
+TEST(BalloonPipeline, FusesADepthImageOfItsOwnResolutionWithADistortedColourCamera) {
+  // The colour camera has barrel distortion; the depth image is an ideal 212 x 120 pinhole of
+  // 87 x 58 degrees registered to it. The balloon's colour pixels go through the colour
+  // model's undistortion, its depth through the depth intrinsics.
+  CameraIntrinsics intrinsics = CameraIntrinsics::FromHorizontalFov(640, 480, kPi / 2);
+  intrinsics.distortion.k1 = -0.12;
+  intrinsics.distortion.k2 = 0.02;
   const PinholeCamera camera(intrinsics);
   const Eigen::Isometry3d X_WC = LookingAlongX({0, 0, 3}, 0);
-  const Eigen::Vector3d p_CT(0.8, -0.2, 7.0);
+  const Eigen::Vector3d p_CT(2.2, -0.9, 6.0);
   SceneOptions options;
   const cv::Mat image = RenderScene(camera, {{p_CT, 0.225, kRedBgr}}, options);
-  // A depth image that sees the balloon's near surface on its centre ray.
-  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(std::nanf("")));
-  const cv::Rect2d box = testing::TrueSphereBox(camera, p_CT, 0.225);
-  const double surface_depth_m = (p_CT.norm() - 0.225) * p_CT.normalized().z();
-  depth(cv::Rect(box)).setTo(static_cast<float>(surface_depth_m));
+  RegisteredDepth depth;
+  depth.intrinsics = testing::D435Depth();
+  depth.depth_m = testing::SphereDepthImage(depth.intrinsics, p_CT, 0.225, 9.0, 0.7);
+  depth.X_WC = X_WC;
   BalloonPipeline pipeline(intrinsics, BalloonPipelineParams{});
-  const auto& estimates = pipeline.Process(image, 0.1, X_WC, depth);
+  const auto& estimates = pipeline.Process(image, 0.1, X_WC, &depth);
   ASSERT_EQ(estimates.size(), 1u);
   EXPECT_TRUE(estimates[0].depth_fused);
   EXPECT_LE(std::abs(estimates[0].range_m - p_CT.norm()), 0.05);
+  EXPECT_LT(estimates[0].range_sigma_m, 0.2);
+  // Without the depth image the same frame is localised from the balloon's size alone.
+  BalloonPipeline vision_only(intrinsics, BalloonPipelineParams{});
+  EXPECT_FALSE(vision_only.Process(image, 0.1, X_WC).at(0).depth_fused);
 }
 
 TEST(BalloonPipeline, RejectsImagesOfTheWrongSize) {

@@ -125,4 +125,28 @@ cv::Mat RenderScene(const PinholeCamera& camera, const std::vector<SceneBalloon>
   return image;
 }
 
+CameraIntrinsics D435Depth() {
+  CameraIntrinsics k = CameraIntrinsics::FromHorizontalFov(212, 120, 87.0 * std::numbers::pi / 180);
+  k.fy_px = 60.0 / std::tan(29.0 * std::numbers::pi / 180);
+  return k;
+}
+
+cv::Mat SphereDepthImage(const CameraIntrinsics& k, const Eigen::Vector3d& p_DT, double radius_m,
+                         double background_m, double rim_fraction) {
+  cv::Mat depth(k.height_px, k.width_px, CV_32FC1, cv::Scalar(background_m));
+  for (int v = 0; v < k.height_px; ++v) {
+    for (int u = 0; u < k.width_px; ++u) {
+      // The ray z * d, d = (x, y, 1), meets the sphere at the smaller root of
+      // |d|^2 z^2 - 2 (d . c) z + |c|^2 - r^2 = 0; it passes |c x d| / |d| from the centre.
+      const Eigen::Vector3d d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
+      if (p_DT.cross(d).norm() / d.norm() > rim_fraction * radius_m) continue;
+      const double b = d.dot(p_DT);
+      const double h = b * b - d.squaredNorm() * (p_DT.squaredNorm() - radius_m * radius_m);
+      if (h < 0) continue;
+      depth.at<float>(v, u) = static_cast<float>((b - std::sqrt(h)) / d.squaredNorm());
+    }
+  }
+  return depth;
+}
+
 }  // namespace talon::perception::testing

@@ -40,6 +40,16 @@ cv::Mat RenderScene(const PinholeCamera& camera, const std::vector<SceneBalloon>
 /// The exact pixel-edge bounding box of a sphere's silhouette (dense tangent-circle samples).
 cv::Rect2d TrueSphereBox(const PinholeCamera& camera, const Eigen::Vector3d& p_CT, double radius_m);
 
+/// A depth camera like a decimated RealSense D435: 212 x 120 px, 87 x 58 degrees, no distortion.
+CameraIntrinsics D435Depth();
+
+/// A depth image (CV_32FC1, z along the axis) of the ideal pinhole k seeing one sphere at
+/// p_DT (in the depth camera's frame) before a background at background_m. Pixels whose
+/// centre ray passes farther than rim_fraction * radius from the sphere's centre read the
+/// background instead, as the pole or the background may win at a real balloon's rim.
+cv::Mat SphereDepthImage(const CameraIntrinsics& k, const Eigen::Vector3d& p_DT, double radius_m,
+                         double background_m, double rim_fraction = 1.0);
+
 /// A point at `range_m` whose ray makes `off_axis_rad` with the optical axis, in the image
 /// direction `direction_rad` (0: right, pi/2: down).
 Eigen::Vector3d PointOffAxis(double range_m, double off_axis_rad, double direction_rad);
