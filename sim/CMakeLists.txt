@@ -13,6 +13,10 @@ add_library(talon_sim
   camera_renderer.cpp
   camera_renderer_objects.cpp
   camera_spec.cpp
+  depth_camera_spec.cpp
+  depth_ray_casts.cpp
+  depth_renderer.cpp
+  depth_renderer_objects.cpp
   ground_truth_log.cpp
   multirotor.cpp
   multirotor_params.cpp

@@ -97,30 +97,41 @@ CameraSpec ReadCamera(const XmlReader& xml, const XMLElement& e) {
   return c;
 }
 
-void ReadDepth(const XmlReader& xml, const XMLElement& e, const std::vector<CameraSpec>& cameras,
-               DepthSensorSpec& d) {
-  xml.CheckAttributes(e, {"enabled", "camera", "rate_hz", "min_range_m", "max_range_m",
-                          "noise_std_m", "noise_per_m2"});
+void ReadDepthCamera(const XmlReader& xml, const XMLElement& e,
+                     const std::vector<CameraSpec>& cameras, DepthCameraSpec& d) {
+  xml.CheckAttributes(
+      e, {"enabled", "camera", "width_px", "height_px", "hfov_deg", "vfov_deg", "decimation",
+          "rate_hz", "latency_ms", "min_depth_m", "max_depth_m", "baseline_m", "subpixel_px",
+          "edge_fraction", "edge_min_m", "invalid_fraction", "net_coverage_min"});
   d.enabled = xml.Boolean(e, "enabled", d.enabled);
   std::vector<std::string> names;
   for (const CameraSpec& c : cameras)
     names.push_back(c.name);
   d.camera = xml.Text(e, "camera", d.camera);
   if (d.enabled && std::find(names.begin(), names.end(), d.camera) == names.end()) {
-    xml.Fail(e, "depth_sensor camera=\"" + d.camera +
-                    "\" names no camera of this UAV; did you "
-                    "mean '" +
+    xml.Fail(e, "depth_camera camera=\"" + d.camera +
+                    "\" names no camera of this UAV; did you mean '" +
                     XmlReader::Nearest(d.camera, names) + "'?");
   }
+  d.width_px = xml.Integer(e, "width_px", d.width_px, 8, 4096);
+  d.height_px = xml.Integer(e, "height_px", d.height_px, 8, 4096);
+  d.hfov_rad = kDeg * xml.Number(e, "hfov_deg", d.hfov_rad / kDeg, 5.0, 170.0);
+  d.vfov_rad = kDeg * xml.Number(e, "vfov_deg", d.vfov_rad / kDeg, 5.0, 170.0);
+  d.decimation = xml.Integer(e, "decimation", d.decimation, 1, 16);
   d.rate_hz = xml.Number(e, "rate_hz", d.rate_hz, 0.1, 1000.0);
-  d.min_range_m = xml.Number(e, "min_range_m", d.min_range_m, 0.0, 1000.0);
-  d.max_range_m = xml.Number(e, "max_range_m", d.max_range_m, d.min_range_m, 1000.0);
-  d.noise_std_m = xml.Number(e, "noise_std_m", d.noise_std_m, 0.0, 10.0);
-  d.noise_per_m2 = xml.Number(e, "noise_per_m2", d.noise_per_m2, 0.0, 10.0);
+  d.latency_s = 1e-3 * xml.Number(e, "latency_ms", 1e3 * d.latency_s, 0.0, 1000.0);
+  d.min_depth_m = xml.Number(e, "min_depth_m", d.min_depth_m, 0.0, 100.0);
+  d.max_depth_m = xml.Number(e, "max_depth_m", d.max_depth_m, d.min_depth_m, 1000.0);
+  d.baseline_m = xml.Number(e, "baseline_m", d.baseline_m, 0.001, 10.0);
+  d.subpixel_px = xml.Number(e, "subpixel_px", d.subpixel_px, 0.0, 10.0);
+  d.edge_fraction = xml.Number(e, "edge_fraction", d.edge_fraction, 0.0, 10.0);
+  d.edge_min_m = xml.Number(e, "edge_min_m", d.edge_min_m, 0.0, 100.0);
+  d.invalid_fraction = xml.Number(e, "invalid_fraction", d.invalid_fraction, 0.0, 1.0);
+  d.net_coverage_min = xml.Number(e, "net_coverage_min", d.net_coverage_min, 0.0, 1.0);
 }
 
 UavSpec ReadUav(const XmlReader& xml, const XMLElement& e, const ArenaSpec& arena) {
-  xml.CheckChildren(e, {"multirotor", "autopilot", "estimator", "camera", "depth_sensor"});
+  xml.CheckChildren(e, {"multirotor", "autopilot", "estimator", "camera", "depth_camera"});
   UavSpec uav;
   uav.name = xml.Text(e, "name", "uav");
   uav.p_WB = {
@@ -141,8 +152,8 @@ UavSpec ReadUav(const XmlReader& xml, const XMLElement& e, const ArenaSpec& aren
     }
     uav.cameras.push_back(camera);
   }
-  if (const XMLElement* d = e.FirstChildElement("depth_sensor")) {
-    ReadDepth(xml, *d, uav.cameras, uav.depth);
+  if (const XMLElement* d = e.FirstChildElement("depth_camera")) {
+    ReadDepthCamera(xml, *d, uav.cameras, uav.depth);
   } else if (std::none_of(uav.cameras.begin(), uav.cameras.end(),
                           [&](const CameraSpec& c) { return c.name == uav.depth.camera; })) {
     uav.depth.enabled = false;

@@ -8,7 +8,8 @@
 #include "sim/autopilot.hpp"
 #include "sim/camera_frame.hpp"
 #include "sim/camera_renderer.hpp"
-#include "sim/depth_reading.hpp"
+#include "sim/depth_frame.hpp"
+#include "sim/depth_renderer.hpp"
 #include "sim/multirotor.hpp"
 #include "sim/state_estimator.hpp"
 #include "sim/uav_spec.hpp"
@@ -32,11 +33,13 @@ struct SimulatedUav {
   /// Index of the next frame due per camera: frame k is due at k / rate_hz.
   std::vector<std::int64_t> next_frame_;
   std::int64_t next_depth_ = 0;
-  /// Which camera the depth sensor looks through (-1: none).
+  /// The colour camera the depth camera is registered to (-1: no depth camera).
   int depth_camera_ = -1;
-  std::mt19937_64 depth_noise;
+  std::unique_ptr<DepthRenderer> depth_renderer;
   std::deque<CameraFrame> frames;
-  std::vector<DepthReading> depth_readings;
+  /// Depth frames exposed and not yet delivered (latency), and delivered ones not yet taken.
+  std::deque<DepthFrame> depth_in_flight;
+  std::deque<DepthFrame> depth_frames;
   bool failed = false;
   /// Whether the vehicle's box touched the ground in the last step.
   bool on_ground = false;

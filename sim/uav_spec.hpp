@@ -6,7 +6,7 @@
 
 #include "sim/autopilot_params.hpp"
 #include "sim/camera_spec.hpp"
-#include "sim/depth_sensor_spec.hpp"
+#include "sim/depth_camera_spec.hpp"
 #include "sim/estimator_params.hpp"
 #include "sim/multirotor_params.hpp"
 
@@ -22,7 +22,7 @@ struct UavSpec {
   AutopilotParams autopilot;
   EstimatorParams estimator;
   std::vector<CameraSpec> cameras = {CameraSpec::Forward(), CameraSpec::Manipulator()};
-  DepthSensorSpec depth;
+  DepthCameraSpec depth;
 };
 
 }  // namespace talon::sim

@@ -45,8 +45,7 @@ SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_inde
       autopilot(uav_spec.multirotor, uav_spec.autopilot),
       estimator(uav_spec.estimator, MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "gnss")),
                 MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "imu"))),
-      next_frame_(uav_spec.cameras.size(), 0),
-      depth_noise(MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "depth"))) {
+      next_frame_(uav_spec.cameras.size(), 0) {
   autopilot.Reset(multirotor->state());
   for (std::size_t c = 0; c < uav_spec.cameras.size(); ++c) {
     const std::string name = "camera/" + uav_spec.cameras[c].name;
@@ -56,6 +55,10 @@ SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_inde
     if (uav_spec.depth.enabled && uav_spec.cameras[c].name == uav_spec.depth.camera) {
       depth_camera_ = static_cast<int>(c);
     }
+  }
+  if (depth_camera_ >= 0) {
+    depth_renderer = std::make_unique<DepthRenderer>(
+        uav_spec.depth, arena, MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "depth")));
   }
 }
 
@@ -147,10 +150,12 @@ std::vector<CameraFrame> World::TakeCameraFrames(int uav_index) {
   return frames;
 }
 
-std::vector<DepthReading> World::TakeDepthReadings(int uav_index) {
-  std::vector<DepthReading> readings;
-  readings.swap(uav(uav_index).depth_readings);
-  return readings;
+std::vector<DepthFrame> World::TakeDepthFrames(int uav_index) {
+  std::deque<DepthFrame>& queue = uav(uav_index).depth_frames;
+  std::vector<DepthFrame> frames(std::make_move_iterator(queue.begin()),
+                                 std::make_move_iterator(queue.end()));
+  queue.clear();
+  return frames;
 }
 
 void World::StageFaults() {

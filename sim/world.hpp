@@ -10,7 +10,7 @@
 #include "sim/arena.hpp"
 #include "sim/balloon.hpp"
 #include "sim/camera_frame.hpp"
-#include "sim/depth_reading.hpp"
+#include "sim/depth_frame.hpp"
 #include "sim/estimated_state.hpp"
 #include "sim/ground_truth.hpp"
 #include "sim/multirotor.hpp"
@@ -61,10 +61,15 @@ class World {
   /// Camera frames rendered since the last call, oldest first (at most kMaxQueuedFrames per
   /// UAV are kept; older ones are dropped).
   std::vector<CameraFrame> TakeCameraFrames(int uav_index);
-  /// Depth readings since the last call, oldest first.
-  std::vector<DepthReading> TakeDepthReadings(int uav_index);
+  /// Depth frames delivered since the last call (each its latency after its exposure), oldest
+  /// first (at most kMaxQueuedFrames per UAV are kept; older ones are dropped).
+  std::vector<DepthFrame> TakeDepthFrames(int uav_index);
   /// The camera model a UAV's camera renders with (the intrinsics perception should use).
   const perception::PinholeCamera& camera_model(int uav_index, int camera_index) const;
+  /// Whether the UAV has a depth camera, and its model (an ideal pinhole registered to the
+  /// colour camera DepthCameraSpec::camera names); the model throws std::logic_error without.
+  bool has_depth_camera(int uav_index) const;
+  const perception::PinholeCamera& depth_camera_model(int uav_index) const;
   /// Every event so far (pops, crashes, net contacts, failures), in time order.
   const std::vector<SimEvent>& events() const { return events_; }
 
@@ -76,6 +81,8 @@ class World {
   const WindField& wind() const { return wind_; }
   /// Renders a UAV's camera now, whatever its schedule (for `talon snapshot`).
   CameraFrame RenderCamera(int uav_index, int camera_index);
+  /// Renders a UAV's depth camera now, whatever its schedule (benchmarks, tools).
+  DepthFrame RenderDepth(int uav_index);
   /// Physics-only runs (benchmarks, long batch runs) may switch the cameras and depth off.
   void SetSensorsEnabled(bool enabled) { sensors_enabled_ = enabled; }
 
@@ -94,7 +101,8 @@ class World {
   void Crash(SimulatedUav& uav, SimEvent::Cause cause, int balloon_id, int other_uav_index);
   SceneView MakeSceneView() const;
   CameraFrame Render(SimulatedUav& uav, int camera_index, const SceneView& scene);
-  void MeasureDepth(SimulatedUav& uav);
+  DepthFrame RenderDepthFrame(SimulatedUav& uav, const SceneView& scene);
+  void DeliverDepthFrames(SimulatedUav& uav);
   SimulatedUav& uav(int uav_index);
   const SimulatedUav& uav(int uav_index) const;
 

@@ -1,6 +1,8 @@
-// The "sensors" stage of World::Step: cameras and depth sensors at their own rates.
+// The "sensors" stage of World::Step: cameras and depth cameras at their own rates.
 #include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "sim/check.hpp"
 #include "sim/simulated_uav.hpp"
@@ -29,14 +31,6 @@ bool InDropout(const FaultSpec& faults, int uav_index, const std::string& camera
     }
   }
   return false;
-}
-
-// Distance along the unit ray o from the origin to the sphere (c, r), if it is hit.
-std::optional<double> RaySphere(const Eigen::Vector3d& o, const Eigen::Vector3d& c, double r) {
-  const double along = o.dot(c);
-  const double miss2 = c.squaredNorm() - along * along;
-  if (along <= 0.0 || miss2 > r * r) return std::nullopt;
-  return along - std::sqrt(r * r - miss2);
 }
 
 }  // namespace
@@ -101,41 +95,59 @@ void World::StageSensors() {
       slot->frames.push_back(Render(*slot, static_cast<int>(c), *scene));
       if (static_cast<int>(slot->frames.size()) > kMaxQueuedFrames) slot->frames.pop_front();
     }
-    if (slot->depth_camera_ >= 0 &&
+    if (slot->depth_renderer &&
         Due(slot->next_depth_, slot->spec.depth.rate_hz, t, scenario_.step_s)) {
       ++slot->next_depth_;
-      MeasureDepth(*slot);
+      if (!scene) scene = MakeSceneView();
+      slot->depth_in_flight.push_back(RenderDepthFrame(*slot, *scene));
+    }
+    DeliverDepthFrames(*slot);
+  }
+}
+
+DepthFrame World::RenderDepthFrame(SimulatedUav& slot, const SceneView& scene) {
+  // Registered to the colour camera: its optical centre and axes at the exposure.
+  const CameraSpec& colour = slot.spec.cameras[slot.depth_camera_];
+  const EstimatedState& estimate = slot.estimator.estimate();
+  DepthFrame frame;
+  frame.time_s = time_s();
+  frame.uav_index = slot.index;
+  frame.X_WC_true = colour.X_WC(slot.multirotor->X_WB());
+  frame.X_WC = colour.X_WC(Pose(estimate.q_WB, estimate.p_WB));
+  slot.depth_renderer->Render(frame.X_WC_true, scene, slot.index, frame.depth_m);
+  return frame;
+}
+
+void World::DeliverDepthFrames(SimulatedUav& slot) {
+  const double t = time_s() + 0.5 * scenario_.step_s;
+  while (!slot.depth_in_flight.empty() &&
+         slot.depth_in_flight.front().time_s + slot.spec.depth.latency_s <= t) {
+    slot.depth_frames.push_back(std::move(slot.depth_in_flight.front()));
+    slot.depth_in_flight.pop_front();
+    if (static_cast<int>(slot.depth_frames.size()) > kMaxQueuedFrames) {
+      slot.depth_frames.pop_front();
     }
   }
 }
 
-void World::MeasureDepth(SimulatedUav& slot) {
-  const DepthSensorSpec& spec = slot.spec.depth;
-  const CameraRenderer& renderer = *slot.renderers[slot.depth_camera_];
-  const Eigen::Isometry3d X_CW = renderer.spec().X_WC(slot.multirotor->X_WB()).inverse();
-  std::normal_distribution<double> unit_normal(0.0, 1.0);
-  for (const auto& balloon : balloons_) {
-    if (balloon->popped()) continue;
-    const Eigen::Vector3d p_CT = X_CW * balloon->p_WT();
-    const double radius_m = balloon->spec().radius_m();
-    const double range_m = p_CT.norm() - radius_m;
-    if (range_m < spec.min_range_m || range_m > spec.max_range_m) continue;
-    const std::optional<Eigen::Vector2d> pixel = renderer.camera().ProjectToPixel(p_CT);
-    if (!pixel || !renderer.camera().IsInImage(*pixel)) continue;
-    // Another balloon in front of this one's centre hides it.
-    bool hidden = false;
-    for (const auto& other : balloons_) {
-      if (other.get() == balloon.get() || other->popped()) continue;
-      const std::optional<double> hit =
-          RaySphere(p_CT.normalized(), X_CW * other->p_WT(), other->spec().radius_m());
-      if (hit && *hit < range_m) hidden = true;
-    }
-    if (hidden) continue;
-    const double sigma_m = spec.noise_std_m + spec.noise_per_m2 * range_m * range_m;
-    slot.depth_readings.push_back({time_s(), slot.index, *pixel,
-                                   range_m + sigma_m * unit_normal(slot.depth_noise),
-                                   balloon->spec().id});
+bool World::has_depth_camera(int uav_index) const {
+  return uav(uav_index).depth_renderer != nullptr;
+}
+
+const perception::PinholeCamera& World::depth_camera_model(int uav_index) const {
+  const SimulatedUav& slot = uav(uav_index);
+  if (!slot.depth_renderer) {
+    throw std::logic_error("UAV " + std::to_string(uav_index) + " has no depth camera");
   }
+  return slot.depth_renderer->camera();
+}
+
+DepthFrame World::RenderDepth(int uav_index) {
+  SimulatedUav& slot = uav(uav_index);
+  if (!slot.depth_renderer) {
+    throw std::logic_error("UAV " + std::to_string(uav_index) + " has no depth camera");
+  }
+  return RenderDepthFrame(slot, MakeSceneView());
 }
 
 }  // namespace talon::sim

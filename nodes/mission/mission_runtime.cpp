@@ -3,8 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "nodes/mission/range_fusion.hpp"
-
 namespace talon::nodes {
 namespace {
 
@@ -19,6 +17,8 @@ constexpr double kPoleLeanStep_m = 0.75;
 /// teammate's sighting that close to a belief here is that balloon, not another pole. A
 /// narrower gate put a second pole beside the UAV's own target and kept it from revisiting.
 constexpr double kSameBalloonAcrossUavs_m = 5.0;
+/// Depth images kept for pairing: a few periods of a 15 Hz camera.
+constexpr std::size_t kKeptDepthImages = 4;
 
 }  // namespace
 
@@ -45,6 +45,9 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
   if (!(params.tick_period_s > 0.0) || !std::isfinite(params.tick_period_s)) {
     throw std::invalid_argument("MissionParams: tick_period_s must be positive");
   }
+  if (!(params.depth_pairing_s >= 0.0) || !std::isfinite(params.depth_pairing_s)) {
+    throw std::invalid_argument("MissionParams: depth_pairing_s must be finite and >= 0");
+  }
   context_.set_tick_period_s(params.tick_period_s);
   if (team) {
     if (team->link == nullptr) throw std::invalid_argument("MissionRuntime: a team needs a link");
@@ -66,20 +69,38 @@ bt::NodeStatus MissionRuntime::Update() {
 }
 
 void MissionRuntime::ProcessImages() {
-  std::vector<CameraImage> images = platform_.TakeCameraImages();
-  const std::vector<RangeReading> readings = platform_.TakeRangeReadings();
-  for (const CameraImage& image : images) {
+  for (DepthImage& depth : platform_.TakeDepthImages()) {
+    depth_images_.push_back(std::move(depth));
+    if (depth_images_.size() > kKeptDepthImages) depth_images_.pop_front();
+  }
+  for (const CameraImage& image : platform_.TakeCameraImages()) {
     double dt_s = last_image_s_ < 0.0 ? 0.0 : image.time_s - last_image_s_;
     if (dt_s > kMaxImageGap_s) dt_s = 0.0;
     last_image_s_ = image.time_s;
+    std::optional<perception::RegisteredDepth> registered;
+    if (const DepthImage* depth = NearestDepth(image.time_s)) {
+      registered = perception::RegisteredDepth{depth->depth_m, depth->intrinsics, depth->X_WC};
+    }
     std::vector<perception::BalloonEstimate> estimates =
-        pipeline_.Process(image.image_bgr, dt_s, image.X_WC);
-    counters_.ranges_fused +=
-        FuseRangeReadings(readings, image.time_s, params_.range_pairing_s,
-                          params_.perception.localiser, image.X_WC, estimates);
+        pipeline_.Process(image.image_bgr, dt_s, image.X_WC, registered ? &*registered : nullptr);
+    for (const perception::BalloonEstimate& estimate : estimates) {
+      if (estimate.depth_fused) ++counters_.depth_fused;
+    }
     context_.SetFrame(std::move(estimates), image.time_s, image.X_WC);
     ++counters_.frames;
   }
+}
+
+const DepthImage* MissionRuntime::NearestDepth(double time_s) const {
+  const DepthImage* best = nullptr;
+  for (const DepthImage& depth : depth_images_) {
+    const double gap_s = std::abs(depth.time_s - time_s);
+    if (gap_s <= params_.depth_pairing_s &&
+        (best == nullptr || gap_s < std::abs(best->time_s - time_s))) {
+      best = &depth;
+    }
+  }
+  return best;
 }
 
 void MissionRuntime::Tick() {

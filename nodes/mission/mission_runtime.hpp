@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <memory>
 
 #include "bt/core/node_status.hpp"
@@ -24,8 +25,11 @@ struct MissionParams {
   /// The autopilot's velocity loop takes about half a second to follow a new command; the
   /// fence must brake that much earlier than an instant vehicle would.
   double fence_reaction_s = 0.6;
-  /// A depth reading belongs to a balloon whose box holds its pixel within this many seconds.
-  double range_pairing_s = 0.05;
+  /// Each colour image is paired with the depth image nearest in exposure time, if no further
+  /// than this: the depth camera's period (15 Hz) plus its latency, so that the freshest depth
+  /// image pairs even when the simultaneous one is still in flight; the two images' estimated
+  /// poses take out the vehicle's motion between them.
+  double depth_pairing_s = 0.1;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
   control::PoleClearance::Params poles = {.clearance_m = 2.0};
   /// In a team: distance kept from the other UAVs, and how they report.
@@ -44,8 +48,8 @@ struct MissionCounters {
   std::int64_t ticks = 0;
   std::int64_t frames = 0;
   std::int64_t geofence_interventions = 0;  ///< Ticks on which the fence changed the command.
-  std::int64_t ranges_fused = 0;
-  std::int64_t pole_interventions = 0;        ///< Ticks on which a pole's clearance changed it.
+  std::int64_t depth_fused = 0;             ///< Balloon estimates whose range took a depth reading.
+  std::int64_t pole_interventions = 0;      ///< Ticks on which a pole's clearance changed it.
   std::int64_t separation_interventions = 0;  ///< Ticks on which another UAV's nearness did.
 };
 
@@ -85,6 +89,7 @@ class MissionRuntime {
 
  private:
   void ProcessImages();
+  const DepthImage* NearestDepth(double time_s) const;
   void Tick();
   std::vector<control::PoleObstacle> KnownPoles() const;
   void TakeInTeam();
@@ -103,6 +108,8 @@ class MissionRuntime {
   std::string last_fence_reason_;
   double next_tick_s_ = 0.0;
   double last_image_s_ = -1.0;
+  /// The latest depth images, oldest first, for pairing with colour images.
+  std::deque<DepthImage> depth_images_;
   bt::NodeStatus status_ = bt::NodeStatus::kIdle;
   bool finished_ = false;
 };

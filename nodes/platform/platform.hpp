@@ -30,11 +30,17 @@ struct CameraImage {
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
 };
 
-/// A range to something round the depth sensor sees, at a pixel of the forward camera.
-struct RangeReading {
+/// One image of the depth camera, registered to the forward camera as RealSense's "align
+/// depth to colour" delivers it: the same optical centre and axes, its own resolution and
+/// field of view, an ideal pinhole (no distortion). Depth is z along the optical axis in
+/// metres, CV_32FC1, 0 where the camera measured nothing.
+struct DepthImage {
+  /// Exposure time (the image arrives some latency later).
   double time_s = 0.0;
-  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
-  double range_m = 0.0;  ///< To the nearest surface.
+  cv::Mat depth_m;
+  /// Camera pose in the world at the exposure, from the vehicle's estimate (X_WB_est * X_BC).
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  perception::CameraIntrinsics intrinsics;
 };
 
 /// What the vehicle says about itself.
@@ -53,7 +59,7 @@ struct PlatformDescription {
 };
 
 /// The one interface through which a mission sees and moves its vehicle: its estimated
-/// state, mission time, camera images, depth readings and health, and velocity plus yaw-rate
+/// state, mission time, camera and depth images and health, and velocity plus yaw-rate
 /// commands, as DJI's onboard SDK offers them. It gives no ground truth, so a tree that flies
 /// the simulator flies a real UAV unchanged. The simulator's implementation is SimPlatform
 /// (tools/); a real one wraps the autopilot's SDK.
@@ -67,8 +73,8 @@ class Platform {
   virtual PoseEstimate pose() const = 0;
   /// Images since the last call, oldest first.
   virtual std::vector<CameraImage> TakeCameraImages() = 0;
-  /// Depth readings since the last call, oldest first.
-  virtual std::vector<RangeReading> TakeRangeReadings() = 0;
+  /// Depth images delivered since the last call, oldest first.
+  virtual std::vector<DepthImage> TakeDepthImages() = 0;
   virtual PlatformHealth health() const = 0;
   /// Velocity (world ENU) and yaw rate, held until the next command.
   virtual void Send(const control::VelocityCommand& command) = 0;

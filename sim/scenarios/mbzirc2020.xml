@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- MBZIRC 2020 Challenge 1: five green balloons on poles placed from the seed in a netted
      100 m x 40 m x 20 m arena, 3 m/s wind with gusts, one M600-class UAV in the take-off
-     zone with a forward camera on a gimbal, a manipulator camera and a depth sensor.
+     zone with a forward camera on a gimbal, a manipulator camera and a depth camera.
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
@@ -20,8 +20,9 @@
          a bias of a few decimetres that drifts over minutes. -->
     <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
                gnss_bias_std_m="0.3"/>
-    <depth_sensor camera="forward" rate_hz="15" min_range_m="0.2" max_range_m="12"
-                  noise_std_m="0.02" noise_per_m2="0.002"/>
+    <!-- A RealSense D435 registered to the forward camera (sim/SCENARIO_FORMAT.md). -->
+    <depth_camera camera="forward" width_px="212" height_px="120" hfov_deg="87" vfov_deg="58"
+                  rate_hz="15" latency_ms="30" min_depth_m="0.28" max_depth_m="10"/>
   </uav>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>

@@ -6,7 +6,6 @@ talon_add_test(NAME nodes_tests
     wind_side_test.cpp
     leaves_test.cpp
     platform_boundary_test.cpp
-    range_fusion_test.cpp
     team_test.cpp
     world_model_test.cpp
     tilt_wind_estimate_test.cpp

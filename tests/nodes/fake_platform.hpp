@@ -1,5 +1,5 @@
 // A scripted nodes::Platform for the mission tests: the test sets the pose and the clock,
-// queues camera images (blank, of the camera's size) and depth readings, and reads back every
+// queues camera images (blank, of the camera's size) and depth images, and reads back every
 // command the mission sent. Fly() moves the vehicle as a perfect follower of the latest
 // command, standing on the ground at z = 0, so closed-loop leaf tests need no simulator.
 #pragma once
@@ -67,7 +67,7 @@ class FakePlatform : public Platform {
   double time_s() const override { return time_s_; }
   PoseEstimate pose() const override { return LevelPose(p_WB_, yaw_rad_, time_s_, v_WB_); }
   std::vector<CameraImage> TakeCameraImages() override { return std::exchange(images_, {}); }
-  std::vector<RangeReading> TakeRangeReadings() override { return std::exchange(readings_, {}); }
+  std::vector<DepthImage> TakeDepthImages() override { return std::exchange(depth_images_, {}); }
   PlatformHealth health() const override { return health_; }
   void Send(const control::VelocityCommand& command) override { commands_.push_back(command); }
 
@@ -98,14 +98,18 @@ class FakePlatform : public Platform {
 
   /// A blank image of the camera's size, taken now from the present pose.
   void QueueImage() {
-    CameraImage image;
-    image.time_s = time_s_;
-    image.image_bgr = cv::Mat::zeros(description_.forward_camera.height_px,
-                                     description_.forward_camera.width_px, CV_8UC3);
-    image.X_WC = CameraPose_WC(pose(), description_);
-    images_.push_back(std::move(image));
+    QueueImage(cv::Mat::zeros(description_.forward_camera.height_px,
+                              description_.forward_camera.width_px, CV_8UC3));
   }
-  void QueueRangeReading(const RangeReading& reading) { readings_.push_back(reading); }
+  /// This image (of the camera's size), taken now from the present pose.
+  void QueueImage(const cv::Mat& image_bgr) {
+    images_.push_back({time_s_, image_bgr, CameraPose_WC(pose(), description_)});
+  }
+  /// A depth image (registered to the forward camera) exposed at time_s from the present pose.
+  void QueueDepthImage(const cv::Mat& depth_m, const perception::CameraIntrinsics& intrinsics,
+                       double time_s) {
+    depth_images_.push_back({time_s, depth_m, CameraPose_WC(pose(), description_), intrinsics});
+  }
 
   /// Every command sent, oldest first.
   const std::vector<control::VelocityCommand>& commands() const { return commands_; }
@@ -118,7 +122,7 @@ class FakePlatform : public Platform {
   double yaw_rad_ = 0.0;
   PlatformHealth health_;
   std::vector<CameraImage> images_;
-  std::vector<RangeReading> readings_;
+  std::vector<DepthImage> depth_images_;
   std::vector<control::VelocityCommand> commands_;
 };
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "fake_platform.hpp"
@@ -71,6 +72,47 @@ TEST(MissionRuntimeWithFakePlatform, ProcessesEveryQueuedImage) {
   EXPECT_EQ(mission.runtime().counters().frames, 2);
   EXPECT_EQ(mission.runtime().context().frame_count(), 2);
   EXPECT_TRUE(mission.runtime().context().world_model().balloons().empty());  // blank images
+}
+
+// A red balloon 5 m straight ahead of the fake camera, over a blue sky, and a depth image
+// (212 x 120, 87 degrees across) that sees its near surface everywhere.
+cv::Mat RedBalloonAhead() {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(235, 190, 140));
+  // The 0.225 m radius at 5 m subtends f * R / sqrt(L^2 - R^2) = 14.4 px (f = 320 px).
+  cv::circle(image, cv::Point(320 * 16 - 8, 240 * 16 - 8), static_cast<int>(14.4 * 16),
+             cv::Scalar(40, 35, 205), cv::FILLED, cv::LINE_AA, 4);
+  return image;
+}
+
+TEST(MissionRuntimeWithFakePlatform, FusesTheDepthImageNearestInTimeWithinTheWindow) {
+  const perception::CameraIntrinsics depth_intrinsics =
+      perception::CameraIntrinsics::FromHorizontalFov(212, 120, 87.0 * std::numbers::pi / 180);
+  const cv::Mat surface(120, 212, CV_32FC1, cv::Scalar(5.0f - 0.225f));
+  MissionHarness mission("<TakeOff altitude_m=\"4\"/>");
+  FakePlatform& platform = mission.platform();
+  platform.SetPose({10.0, 20.0, 3.0});
+  // A depth image 0.25 s before the colour image: outside the 0.1 s window, not fused.
+  platform.SetTime(1.0);
+  platform.QueueDepthImage(surface, depth_intrinsics, 1.0);
+  platform.SetTime(1.25);
+  platform.QueueImage(RedBalloonAhead());
+  mission.runtime().Update();
+  ASSERT_EQ(mission.runtime().counters().frames, 1);
+  ASSERT_EQ(mission.runtime().context().estimates().size(), 1u) << "the balloon is detected";
+  EXPECT_EQ(mission.runtime().counters().depth_fused, 0);
+  // One 30 ms older than the next colour image and one 90 ms newer: the nearer one fuses.
+  platform.SetTime(1.27);
+  platform.QueueDepthImage(surface, depth_intrinsics, 1.27);
+  platform.SetTime(1.30);
+  platform.QueueImage(RedBalloonAhead());
+  platform.SetTime(1.39);
+  platform.QueueDepthImage(cv::Mat::zeros(120, 212, CV_32FC1), depth_intrinsics, 1.39);
+  mission.runtime().Update();
+  EXPECT_EQ(mission.runtime().counters().depth_fused, 1);
+  const perception::BalloonEstimate& estimate = mission.runtime().context().estimates().at(0);
+  EXPECT_TRUE(estimate.depth_fused);
+  // The drawn disc's size-based range is off; the depth reading pulls the fused one to 5 m.
+  EXPECT_LT(std::abs(estimate.range_m - 5.0), std::abs(estimate.vision_range_m - 5.0));
 }
 
 // ------------------------------------------------------------- hand-filled context ----

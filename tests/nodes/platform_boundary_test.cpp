@@ -81,22 +81,34 @@ template <typename T>
 concept HasTruePosition = requires(T r) {
   r.p_WB_true;
 };
+/// The simulator's frames carry the pose they were rendered from (sim::CameraFrame and
+/// sim::DepthFrame name it X_WC_true) for traces; a Platform's images must not.
+template <typename T>
+concept HasTrueCameraPose = requires(T r) {
+  r.X_WC_true;
+};
 
 struct ReadingWithTruth {
   int truth_balloon_id = 0;
 };
+struct FrameWithTruth {
+  Eigen::Isometry3d X_WC_true;
+};
 
-// The concept is not vacuous: a struct with the field satisfies it.
+// The concepts are not vacuous: a struct with the field satisfies them.
 static_assert(HasTruthBalloonId<ReadingWithTruth>);
-// A depth reading says how far, not which balloon.
-static_assert(!HasTruthBalloonId<RangeReading>);
-static_assert(!HasBalloonId<RangeReading>);
+static_assert(HasTrueCameraPose<FrameWithTruth>);
+// A depth image says how far each pixel is, not which balloon, nor from where truly.
+static_assert(!HasTruthBalloonId<DepthImage>);
+static_assert(!HasBalloonId<DepthImage>);
+static_assert(!HasTrueCameraPose<DepthImage>);
+static_assert(!HasTrueCameraPose<CameraImage>);
 static_assert(!HasTruePosition<PoseEstimate>);
 
-TEST(PlatformBoundary, RangeReadingCarriesNoTruth) {
-  EXPECT_FALSE(HasTruthBalloonId<RangeReading>);
-  EXPECT_FALSE(HasBalloonId<RangeReading>);
-  EXPECT_TRUE(HasTruthBalloonId<ReadingWithTruth>);
+TEST(PlatformBoundary, DepthImageCarriesNoTruth) {
+  EXPECT_FALSE(HasTruthBalloonId<DepthImage>);
+  EXPECT_FALSE(HasTrueCameraPose<DepthImage>);
+  EXPECT_TRUE(HasTrueCameraPose<FrameWithTruth>);
 }
 
 }  // namespace

@@ -18,8 +18,7 @@
          a bias of a few decimetres that drifts over minutes. -->
     <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
                gnss_bias_std_m="0.3"/>
-    <depth_sensor camera="forward" rate_hz="15" min_range_m="0.2" max_range_m="12"
-                  noise_std_m="0.02" noise_per_m2="0.002"/>
+    <depth_camera camera="forward"/>
   </uav>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>

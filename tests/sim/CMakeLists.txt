@@ -3,6 +3,7 @@ talon_add_test(NAME sim_tests
     autopilot_test.cpp
     balloon_test.cpp
     camera_renderer_test.cpp
+    depth_renderer_test.cpp
     determinism_test.cpp
     message_bus_test.cpp
     multirotor_test.cpp

@@ -146,27 +146,48 @@ TEST(WorldSensors, CamerasRunAtTheirRatesWithTimestampsAndPoses) {
   EXPECT_NEAR(world.camera_model(0, 0).intrinsics().HorizontalFov_rad(), M_PI / 2, 1e-12);
 }
 
-TEST(WorldSensors, DepthSensorSeesBalloonsInViewAndRange) {
+TEST(WorldSensors, DepthCameraDeliversRegisteredImagesAfterItsLatency) {
   Scenario scenario = testing::HoveringUav({20, 20, 3});
   scenario.uavs[0].cameras = {CameraSpec::Forward()};
   scenario.uavs[0].depth.enabled = true;
-  for (const double x : {26.0, 40.0, 10.0}) {  // 6 m ahead, 20 m ahead, behind
-    BalloonSpec b;
-    b.id = static_cast<int>(scenario.balloons.size());
-    b.p_W_base = {x, 20};
-    b.height_m = 3.0;
-    scenario.balloons.push_back(b);
-  }
+  BalloonSpec b;
+  b.id = 0;
+  b.p_W_base = {26.0, 20.0};  // 6 m ahead
+  b.height_m = 3.0;
+  scenario.balloons.push_back(b);
   World world(scenario);
-  world.StepFor(0.5);
-  const std::vector<DepthReading> readings = world.TakeDepthReadings(0);
-  ASSERT_FALSE(readings.empty());
-  for (const DepthReading& r : readings) {
-    EXPECT_EQ(r.truth_balloon_id, 0);
-    const double truth_m = (world.balloon(0).p_WT() - world.true_state(0).p_WB).norm() - 0.225;
-    EXPECT_NEAR(r.range_m, truth_m, 0.5);
-    EXPECT_NEAR(r.pixel.x(), 319.5, 20.0);
+  const DepthCameraSpec& spec = scenario.uavs[0].depth;
+  const double step_s = world.step_s();
+  int delivered = 0;
+  while (world.time_s() < 1.0) {
+    world.Step();
+    for (const DepthFrame& frame : world.TakeDepthFrames(0)) {
+      ++delivered;
+      // Stamped with its exposure (the step at k / 15 Hz), handed over the latency later.
+      const double k = std::round(frame.time_s * spec.rate_hz);
+      EXPECT_NEAR(frame.time_s, k / spec.rate_hz, step_s);
+      EXPECT_GE(world.time_s() + 0.5 * step_s, frame.time_s + spec.latency_s);
+      EXPECT_LT(world.time_s() - step_s, frame.time_s + spec.latency_s);
+      ASSERT_EQ(frame.depth_m.type(), CV_32FC1);
+      EXPECT_EQ(frame.depth_m.cols, 212);
+      EXPECT_EQ(frame.depth_m.rows, 120);
+      // Registered to the forward camera: its optical centre and axes.
+      const Eigen::Isometry3d X_WC = scenario.uavs[0].cameras[0].X_WC(world.multirotor(0).X_WB());
+      EXPECT_LT((frame.X_WC_true.translation() - X_WC.translation()).norm(), 0.05);
+      // The balloon's near surface on its centre pixel, within 4 sigma of the stereo noise.
+      const Eigen::Vector3d p_CT = frame.X_WC_true.inverse() * world.balloon(0).p_WT();
+      const auto pixel = world.depth_camera_model(0).ProjectToPixel(p_CT);
+      ASSERT_TRUE(pixel.has_value());
+      const float z = frame.depth_m.at<float>(static_cast<int>(std::lround(pixel->y())),
+                                              static_cast<int>(std::lround(pixel->x())));
+      const double truth_m = (p_CT.norm() - 0.225) * p_CT.normalized().z();
+      if (z != 0.0f) {
+        EXPECT_NEAR(z, truth_m, 4.0 * spec.NoiseStd_m(truth_m) + 0.02);
+      }
+    }
   }
+  // Exposures at 0, 1/15, ..., 14/15 s; the last arrives at about 0.964 s.
+  EXPECT_EQ(delivered, 15);
 }
 
 }  // namespace

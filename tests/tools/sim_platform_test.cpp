@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "sim/scenario_loader.hpp"
 
 namespace talon::tools {
@@ -53,6 +57,46 @@ TEST(SimPlatform, ImagesAreTheForwardCameraWithTheirTimeAndRangesCarryNoTruth) {
   EXPECT_TRUE(platform.TakeCameraImages().empty()) << "taken images are gone";
   EXPECT_TRUE(platform.health().camera_ok);
   EXPECT_TRUE(platform.health().flying_ok);
+}
+
+TEST(SimPlatform, DepthImagesCarryTheEstimatedCameraPoseAtTheirExposure) {
+  const sim::Scenario scenario = Fixture();
+  sim::World world(scenario);
+  SimPlatform platform(world, 0);
+  const sim::CameraSpec& forward = scenario.uavs[0].cameras[0];
+  const auto pose = [](const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB) {
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.linear() = q_WB.toRotationMatrix();
+    X_WB.translation() = p_WB;
+    return X_WB;
+  };
+  // The estimated and the true camera pose after every step: a frame exposed in a step used
+  // that step's estimate.
+  std::vector<std::pair<double, Eigen::Isometry3d>> estimated, truth;
+  std::vector<nodes::DepthImage> images;
+  while (world.time_s() < 1.0) {
+    world.Step();
+    const sim::EstimatedState& e = world.estimated_state(0);
+    estimated.emplace_back(world.time_s(), forward.X_WC(pose(e.q_WB, e.p_WB)));
+    truth.emplace_back(world.time_s(), forward.X_WC(world.multirotor(0).X_WB()));
+    for (nodes::DepthImage& image : platform.TakeDepthImages())
+      images.push_back(image);
+  }
+  ASSERT_GE(images.size(), 10u);
+  for (const nodes::DepthImage& image : images) {
+    const auto at = [&](const std::vector<std::pair<double, Eigen::Isometry3d>>& poses) {
+      for (const auto& [t, X] : poses) {
+        if (std::abs(t - image.time_s) < 1e-9) return X;
+      }
+      ADD_FAILURE() << "no step at " << image.time_s;
+      return Eigen::Isometry3d::Identity();
+    };
+    EXPECT_TRUE(image.X_WC.isApprox(at(estimated), 1e-12)) << "at " << image.time_s;
+    // GNSS error: decimetres from the pose the image was rendered from.
+    EXPECT_GT((image.X_WC.translation() - at(truth).translation()).norm(), 1e-4);
+    EXPECT_EQ(image.intrinsics.width_px, image.depth_m.cols);
+    EXPECT_EQ(image.intrinsics.height_px, image.depth_m.rows);
+  }
 }
 
 TEST(SimPlatform, AClimbCommandReachesTheAutopilot) {

@@ -39,12 +39,19 @@ std::vector<nodes::CameraImage> SimPlatform::TakeCameraImages() {
   return images;
 }
 
-std::vector<nodes::RangeReading> SimPlatform::TakeRangeReadings() {
-  std::vector<nodes::RangeReading> readings;
-  for (const sim::DepthReading& reading : world_.TakeDepthReadings(uav_index_)) {
-    readings.push_back({reading.time_s, reading.pixel, reading.range_m});
+std::vector<nodes::DepthImage> SimPlatform::TakeDepthImages() {
+  std::vector<nodes::DepthImage> images;
+  // Only a depth camera registered to the forward camera is the mission's.
+  const sim::UavSpec& spec = world_.scenario().uavs.at(uav_index_);
+  if (!world_.has_depth_camera(uav_index_) || spec.depth.camera != spec.cameras.at(0).name) {
+    return images;
   }
-  return readings;
+  const perception::CameraIntrinsics& intrinsics =
+      world_.depth_camera_model(uav_index_).intrinsics();
+  for (sim::DepthFrame& frame : world_.TakeDepthFrames(uav_index_)) {
+    images.push_back({frame.time_s, std::move(frame.depth_m), frame.X_WC, intrinsics});
+  }
+  return images;
 }
 
 nodes::PlatformHealth SimPlatform::health() const {

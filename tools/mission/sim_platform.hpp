@@ -8,8 +8,8 @@
 namespace talon::tools {
 
 /// nodes::Platform on a simulated UAV: the mission sees the world's estimated state, the
-/// forward camera's images with their timestamp and believed pose, and the depth sensor's
-/// ranges (with the truth tag stripped), and its commands go to the UAV's autopilot. Ground
+/// forward camera's images and the depth camera's, each with its exposure time and believed
+/// pose (never the pose it was rendered from), and its commands go to the UAV's autopilot. Ground
 /// truth for traces and scoring is read from the World directly, never through here.
 class SimPlatform : public nodes::Platform {
  public:
@@ -20,7 +20,7 @@ class SimPlatform : public nodes::Platform {
   double time_s() const override { return world_.time_s(); }
   nodes::PoseEstimate pose() const override;
   std::vector<nodes::CameraImage> TakeCameraImages() override;
-  std::vector<nodes::RangeReading> TakeRangeReadings() override;
+  std::vector<nodes::DepthImage> TakeDepthImages() override;
   nodes::PlatformHealth health() const override;
   void Send(const control::VelocityCommand& command) override;
 

@@ -35,8 +35,8 @@ Scenario Airborne(int uavs, bool forward_camera_only) {
   return scenario;
 }
 
-// Flies every UAV in a 5 m circle (2 m/s forward, 0.4 rad/s yaw), draining frames and depth
-// readings like a Platform would. A crash would change what is measured, so it is an error.
+// Flies every UAV in a 5 m circle (2 m/s forward, 0.4 rad/s yaw), draining colour and depth
+// frames like a Platform would. A crash would change what is measured, so it is an error.
 void Fly(benchmark::State& state, const Scenario& scenario, bool sensors) {
   World world(scenario);
   world.SetSensorsEnabled(sensors);
@@ -54,7 +54,7 @@ void Fly(benchmark::State& state, const Scenario& scenario, bool sensors) {
       world.Step();
       for (int k = 0; k < world.uav_count(); ++k) {
         frames += static_cast<std::int64_t>(world.TakeCameraFrames(k).size());
-        benchmark::DoNotOptimize(world.TakeDepthReadings(k));
+        benchmark::DoNotOptimize(world.TakeDepthFrames(k));
       }
     }
     simulated_s += world.time_s() - start_s;
@@ -74,7 +74,7 @@ void BM_PhysicsAndForwardCamera30Hz(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsAndForwardCamera30Hz)->Unit(benchmark::kMillisecond);
 
-// Both cameras (640x480 at 30 Hz and 320x240 at 15 Hz) and the depth sensor.
+// Both cameras (640x480 at 30 Hz and 320x240 at 15 Hz) and the depth camera (212x120, 15 Hz).
 void BM_PhysicsAndAllSensors(benchmark::State& state) {
   Fly(state, Airborne(1, false), true);
 }
@@ -92,6 +92,17 @@ void BM_RenderForwardFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(world.RenderCamera(0, 0));
 }
 BENCHMARK(BM_RenderForwardFrame)->Unit(benchmark::kMicrosecond);
+
+// One depth frame (212x120, ray cast, stereo noise) of the default scenario from 5 m up at the
+// arena's west end, looking along it: ground, nets, poles and balloons in view. The budget is
+// 0.3 ms a frame (15 frames a simulated second within 20 ms of CPU for everything).
+void BM_RenderDepthFrame(benchmark::State& state) {
+  World world(Airborne(1, false));
+  world.StepFor(1.0);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(world.RenderDepth(0));
+}
+BENCHMARK(BM_RenderDepthFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace talon::sim
