@@ -80,6 +80,7 @@ RunRow RunRowFromJson(const json& object) {
   s.crashes = Required<int>(object, "crashes");
   s.ticks = Optional<std::int64_t>(object, "ticks", 0);
   s.frames = Optional<std::int64_t>(object, "frames", 0);
+  s.depth_fused = Optional<std::int64_t>(object, "depth_fused", 0);
   s.wall_time_s = Optional<double>(object, "wall_time_s", 0.0);
   s.real_time_factor = Optional<double>(object, "real_time_factor", 0.0);
   return row;

@@ -201,6 +201,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     summary.geofence_interventions += uav.geofence_interventions;
     summary.ticks += runtime.counters().ticks;
     summary.frames += runtime.counters().frames;
+    summary.depth_fused += runtime.counters().depth_fused;
     if (uav.failed) continue;
     int believed = 0;
     for (const nodes::BelievedBalloon& belief : runtime.context().world_model().balloons()) {

@@ -37,6 +37,7 @@ nlohmann::json MissionSummary::ToJson() const {
       {"crashes", crashes},
       {"ticks", ticks},
       {"frames", frames},
+      {"depth_fused", depth_fused},
       {"wall_time_s", wall_time_s},
       {"real_time_factor", real_time_factor},
   };

@@ -48,6 +48,8 @@ struct MissionSummary {
   int crashes = 0;
   std::int64_t ticks = 0;
   std::int64_t frames = 0;
+  /// Balloon estimates whose range took a depth camera reading (per frame, summed).
+  std::int64_t depth_fused = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
 
