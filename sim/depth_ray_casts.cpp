@@ -46,13 +46,6 @@ void PixelSpan(double lo, double hi, double f_px, double c_px, int n, int& first
   last = std::min(last, n - 1);
 }
 
-// Covered length of [0, x] by cords [k m - t/2, k m + t/2], for any x.
-double CoveredUpTo(double x_m, double mesh_m, double cord_m) {
-  const double shifted_m = x_m + 0.5 * cord_m;
-  const double periods = std::floor(shifted_m / mesh_m);
-  return periods * cord_m + std::min(shifted_m - periods * mesh_m, cord_m) - 0.5 * cord_m;
-}
-
 }  // namespace
 
 double RaySphereDepth(const Eigen::Vector3d& d_C, const Eigen::Vector3d& c_C, double radius_m) {
@@ -130,10 +123,7 @@ PixelRect CapsuleImageRect(const Eigen::Vector3d& a_C, const Eigen::Vector3d& b_
 
 double CordCoverage1D(double start_m, double width_m, double mesh_m, double cord_m) {
   if (width_m <= 0.0) return 0.0;
-  return std::clamp(
-      (CoveredUpTo(start_m + width_m, mesh_m, cord_m) - CoveredUpTo(start_m, mesh_m, cord_m)) /
-          width_m,
-      0.0, 1.0);
+  return CordMesh{mesh_m, cord_m}.Coverage(start_m, width_m, 1.0 / width_m);
 }
 
 }  // namespace talon::sim

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "perception/camera/camera_intrinsics.hpp"
 
@@ -41,6 +42,29 @@ PixelRect SphereImageRect(const Eigen::Vector3d& c_C, double radius_m,
 /// angular extent from the camera is that of its two end balls.
 PixelRect CapsuleImageRect(const Eigen::Vector3d& a_C, const Eigen::Vector3d& b_C, double radius_m,
                            const perception::CameraIntrinsics& k);
+
+/// The cords of a net's mesh along one axis: thickness cord_m, centred every mesh_m (at
+/// k * mesh_m). Defined here so the renderer's per-pixel loop inlines it.
+struct CordMesh {
+  double mesh_m = 0.25;
+  double cord_m = 0.012;
+
+  /// Fraction of [start_m, start_m + width_m] covered by cords; inv_width_m = 1 / width_m > 0.
+  double Coverage(double start_m, double width_m, double inv_width_m) const {
+    return std::clamp((CoveredUpTo(start_m + width_m) - CoveredUpTo(start_m)) * inv_width_m, 0.0,
+                      1.0);
+  }
+
+ private:
+  // Covered length of [0, x] (any x), up to a constant: the cords are [k m, k m + t] in x + t/2.
+  double CoveredUpTo(double x_m) const {
+    const double shifted_m = x_m + 0.5 * cord_m;
+    // floor without a libm call (the baseline x86-64 has no rounding instruction).
+    double periods = static_cast<double>(static_cast<long long>(shifted_m / mesh_m));
+    if (periods * mesh_m > shifted_m) periods -= 1.0;
+    return periods * cord_m + std::min(shifted_m - periods * mesh_m, cord_m);
+  }
+};
 
 /// Fraction of the interval [start_m, start_m + width_m] covered by cords of thickness cord_m
 /// centred every mesh_m (at k * mesh_m).

@@ -112,8 +112,8 @@ void DepthRenderer::CastGroundAndNets(const Eigen::Isometry3d& X_WC) {
 float DepthRenderer::NetDepth(const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W,
                               const Eigen::Vector3d& step_u_W, const Eigen::Vector3d& step_v_W,
                               float nearest_m) const {
-  const double mesh_m = arena_.net_mesh_m;
-  const double cord_m = arena_.net_cord_m;
+  const CordMesh mesh{arena_.net_mesh_m, arena_.net_cord_m};
+  const double cord_per_mesh = arena_.net_cord_m / arena_.net_mesh_m;
   float best = nearest_m;
   // The planes x = 0, x = L (the mesh runs along y) and y = 0, y = W (along x).
   for (int normal = 0; normal < 2; ++normal) {
@@ -124,7 +124,8 @@ float DepthRenderer::NetDepth(const Eigen::Vector3d& p_WC, const Eigen::Vector3d
       if (!net_near_[2 * normal + side]) continue;
       const double plane_m = side == 0 ? 0.0 : (normal == 0 ? arena_.length_m : arena_.width_m);
       if ((plane_m - p_WC[normal]) * d_W[normal] <= 0.0) continue;  // behind
-      const double z = (plane_m - p_WC[normal]) / d_W[normal];
+      const double inv_d_n = 1.0 / d_W[normal];
+      const double z = (plane_m - p_WC[normal]) * inv_d_n;
       // The range is at least the depth: beyond the opaque range no net counts.
       if (!(z > 0.0) || z >= best || z > net_opaque_range_m_) continue;
       const Eigen::Vector3d q_W = p_WC + z * d_W;
@@ -132,19 +133,20 @@ float DepthRenderer::NetDepth(const Eigen::Vector3d& p_WC, const Eigen::Vector3d
         continue;
       }
       // The pixel's footprint on the net: its image steps moved along the ray onto the plane.
-      const Eigen::Vector3d du_W = z * (step_u_W - d_W * (step_u_W[normal] / d_W[normal]));
-      const Eigen::Vector3d dv_W = z * (step_v_W - d_W * (step_v_W[normal] / d_W[normal]));
+      const Eigen::Vector3d du_W = z * (step_u_W - d_W * (step_u_W[normal] * inv_d_n));
+      const Eigen::Vector3d dv_W = z * (step_v_W - d_W * (step_v_W[normal] * inv_d_n));
       const double span_along_m = std::abs(du_W[along]) + std::abs(dv_W[along]);
       const double span_up_m = std::abs(du_W.z()) + std::abs(dv_W.z());
+      const double inv_along = 1.0 / span_along_m;
+      const double inv_up = 1.0 / span_up_m;
       // A span s meets at most s / mesh + 1 cords, so covers at most cord / mesh + cord / s of
       // itself: far away (wide footprints) that bound already says "see-through".
-      const double most_along = std::min(1.0, cord_m / mesh_m + cord_m / span_along_m);
-      const double most_up = std::min(1.0, cord_m / mesh_m + cord_m / span_up_m);
+      const double most_along = std::min(1.0, cord_per_mesh + mesh.cord_m * inv_along);
+      const double most_up = std::min(1.0, cord_per_mesh + mesh.cord_m * inv_up);
       if (1.0 - (1.0 - most_along) * (1.0 - most_up) < spec_.net_coverage_min) continue;
       const double open_along =
-          1.0 - CordCoverage1D(q_W[along] - 0.5 * span_along_m, span_along_m, mesh_m, cord_m);
-      const double open_up =
-          1.0 - CordCoverage1D(q_W.z() - 0.5 * span_up_m, span_up_m, mesh_m, cord_m);
+          1.0 - mesh.Coverage(q_W[along] - 0.5 * span_along_m, span_along_m, inv_along);
+      const double open_up = 1.0 - mesh.Coverage(q_W.z() - 0.5 * span_up_m, span_up_m, inv_up);
       if (1.0 - open_along * open_up >= spec_.net_coverage_min) best = static_cast<float>(z);
     }
   }

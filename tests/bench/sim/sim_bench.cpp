@@ -104,5 +104,16 @@ void BM_RenderDepthFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderDepthFrame)->Unit(benchmark::kMicrosecond);
 
+// The same 3 m from the east net, facing it: the nets' cords are cast at most pixels.
+void BM_RenderDepthFrameFacingANet(benchmark::State& state) {
+  Scenario scenario = Airborne(1, false);
+  scenario.uavs.front().p_WB.x() = 97.0;
+  World world(scenario);
+  world.StepFor(1.0);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(world.RenderDepth(0));
+}
+BENCHMARK(BM_RenderDepthFrameFacingANet)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace talon::sim
