@@ -14,6 +14,10 @@ add_library(talon_sim
   camera_renderer_objects.cpp
   camera_spec.cpp
   gnss_receiver.cpp
+  depth_camera_spec.cpp
+  depth_ray_casts.cpp
+  depth_renderer.cpp
+  depth_renderer_objects.cpp
   ground_truth_log.cpp
   imu.cpp
   multirotor.cpp
