@@ -8,18 +8,24 @@ find_package(tinyxml2 REQUIRED)
 
 add_library(talon_sim
   arena.cpp
+  auto_exposure.cpp
   autopilot.cpp
   balloon.cpp
   camera_renderer.cpp
   camera_renderer_objects.cpp
+  camera_renderer_scene.cpp
   camera_spec.cpp
   ground_truth_log.cpp
+  lens_distortion.cpp
+  motion_blur.cpp
   multirotor.cpp
   multirotor_params.cpp
+  scenario_camera_reader.cpp
   scenario_loader.cpp
   scenario_placement.cpp
   scenario_uav_reader.cpp
   seeding.cpp
+  sensor_noise.cpp
   sim_event.cpp
   snapshot.cpp
   state_estimator.cpp

@@ -6,7 +6,8 @@
 
 namespace talon::sim {
 
-/// One rendered image with when and from where it was taken.
+/// One rendered image with when (the exposure's time, not its delivery's) and from where it
+/// was taken.
 struct CameraFrame {
   double time_s = 0.0;
   int uav_index = 0;
@@ -19,6 +20,9 @@ struct CameraFrame {
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   /// The pose the image was really rendered from, for traces and scoring only.
   Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();
+  /// The exposure time and analogue gain the camera chose (as a real camera reports them).
+  double exposure_s = 0.0;
+  double gain = 1.0;
 };
 
 }  // namespace talon::sim

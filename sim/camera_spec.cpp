@@ -25,6 +25,19 @@ Eigen::Isometry3d CameraSpec::X_WC(const Eigen::Isometry3d& X_WB) const {
   return X_WC;
 }
 
+CameraSpec CameraSpec::Flawless() const {
+  CameraSpec flawless = *this;
+  flawless.distortion = {};
+  flawless.read_noise_std = 0.0;
+  flawless.electrons_per_level = 0.0;
+  flawless.motion_blur = false;
+  flawless.auto_exposure = false;
+  flawless.exposure_s = reference_exposure_s;
+  flawless.latency_s = 0.0;
+  flawless.drop_probability = 0.0;
+  return flawless;
+}
+
 CameraSpec CameraSpec::Manipulator() {
   CameraSpec spec;
   spec.name = "manipulator";

@@ -10,6 +10,7 @@
 #include "sim/distractor_spec.hpp"
 #include "sim/expectation_spec.hpp"
 #include "sim/fault_spec.hpp"
+#include "sim/lighting_spec.hpp"
 #include "sim/uav_spec.hpp"
 #include "sim/wind_params.hpp"
 
@@ -32,6 +33,8 @@ struct Scenario {
   std::vector<BalloonSpec> balloons;
   std::vector<UavSpec> uavs = {UavSpec{}};
   std::vector<DistractorSpec> distractors;
+  /// The sun and the sky the cameras see.
+  LightingSpec lighting;
   FaultSpec faults;
   /// The radio between the UAVs and their task manager (used when several UAVs fly).
   CommsSpec comms;

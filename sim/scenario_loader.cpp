@@ -43,6 +43,19 @@ void ReadArena(const XmlReader& xml, const XMLElement& e, ArenaSpec& arena) {
   }
 }
 
+void ReadLighting(const XmlReader& xml, const XMLElement& e, LightingSpec& lighting) {
+  xml.CheckAttributes(e, {"sun_azimuth_deg", "sun_elevation_deg", "sun_intensity", "ambient",
+                          "sky_zenith", "sky_horizon"});
+  lighting.sun_azimuth_rad =
+      kDeg * xml.Number(e, "sun_azimuth_deg", lighting.sun_azimuth_rad / kDeg, -360.0, 360.0);
+  lighting.sun_elevation_rad =
+      kDeg * xml.Number(e, "sun_elevation_deg", lighting.sun_elevation_rad / kDeg, -10.0, 90.0);
+  lighting.sun_intensity = xml.Number(e, "sun_intensity", lighting.sun_intensity, 0.0, 10.0);
+  lighting.ambient = xml.Number(e, "ambient", lighting.ambient, 0.0, 10.0);
+  lighting.sky_zenith = xml.ColourValue(e, "sky_zenith", lighting.sky_zenith);
+  lighting.sky_horizon = xml.ColourValue(e, "sky_horizon", lighting.sky_horizon);
+}
+
 void ReadWind(const XmlReader& xml, const XMLElement& e, WindParams& wind) {
   xml.CheckAttributes(e, {"speed_mps", "direction_deg", "gust_std_mps", "vertical_gust_std_mps",
                           "gust_length_m", "air_density_kgpm3"});
@@ -195,8 +208,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
                         "expected the root element <scenario>");
   }
   xml.CheckAttributes(*root, {"name", "seed", "step_ms", "time_limit_s"});
-  xml.CheckChildren(
-      *root, {"arena", "wind", "balloons", "uav", "distractor", "faults", "comms", "expect"});
+  xml.CheckChildren(*root, {"arena", "lighting", "wind", "balloons", "uav", "distractor", "faults",
+                            "comms", "expect"});
   Scenario scenario;
   scenario.source_path = source_name;
   scenario.name = xml.Text(*root, "name", "unnamed");
@@ -205,6 +218,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source_name,
   scenario.step_s = 1e-3 * xml.Number(*root, "step_ms", 2.0, 1.0, 4.0);
   scenario.time_limit_s = xml.Number(*root, "time_limit_s", 900.0, 0.001, 1e7);
   if (const XMLElement* e = root->FirstChildElement("arena")) ReadArena(xml, *e, scenario.arena);
+  if (const XMLElement* e = root->FirstChildElement("lighting"))
+    ReadLighting(xml, *e, scenario.lighting);
   if (const XMLElement* e = root->FirstChildElement("wind")) ReadWind(xml, *e, scenario.wind);
   for (const XMLElement* e = root->FirstChildElement("balloons"); e != nullptr;
        e = e->NextSiblingElement("balloons")) {

@@ -11,6 +11,8 @@ namespace talon::sim::detail {
 
 /// Every <uav> of the root, with its airframe, autopilot, estimator and sensors.
 void ReadUavs(const XmlReader& xml, const tinyxml2::XMLElement& root, Scenario& scenario);
+/// One <camera> of a <uav>: its geometry, lens, sensor, exposure and delivery.
+CameraSpec ReadCamera(const XmlReader& xml, const tinyxml2::XMLElement& e);
 /// <distractor>.
 void ReadDistractor(const XmlReader& xml, const tinyxml2::XMLElement& e, Scenario& scenario);
 /// <faults>; needs the UAVs read first, as faults name them.

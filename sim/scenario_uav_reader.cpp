@@ -75,28 +75,6 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
   p.gnss_noise_scale = xml.Number(e, "gnss_noise_scale", p.gnss_noise_scale, 0.0, 100.0);
 }
 
-CameraSpec ReadCamera(const XmlReader& xml, const XMLElement& e) {
-  xml.CheckAttributes(e,
-                      {"name", "width_px", "height_px", "hfov_deg", "rate_hz", "x_m", "y_m", "z_m",
-                       "pitch_down_deg", "stabilised", "noise_std", "motion_blur", "exposure_ms"});
-  const std::string name = xml.Text(e, "name", "forward");
-  CameraSpec c = name == "manipulator" ? CameraSpec::Manipulator() : CameraSpec::Forward();
-  c.name = name;
-  c.width_px = xml.Integer(e, "width_px", c.width_px, 16, 8192);
-  c.height_px = xml.Integer(e, "height_px", c.height_px, 16, 8192);
-  c.hfov_rad = kDeg * xml.Number(e, "hfov_deg", c.hfov_rad / kDeg, 5.0, 170.0);
-  c.rate_hz = xml.Number(e, "rate_hz", c.rate_hz, 0.1, 1000.0);
-  c.p_BC = {xml.Number(e, "x_m", c.p_BC.x(), -5.0, 5.0),
-            xml.Number(e, "y_m", c.p_BC.y(), -5.0, 5.0),
-            xml.Number(e, "z_m", c.p_BC.z(), -5.0, 5.0)};
-  c.pitch_down_rad = kDeg * xml.Number(e, "pitch_down_deg", c.pitch_down_rad / kDeg, -90.0, 90.0);
-  c.stabilised = xml.Boolean(e, "stabilised", c.stabilised);
-  c.noise_std = xml.Number(e, "noise_std", c.noise_std, 0.0, 100.0);
-  c.motion_blur = xml.Boolean(e, "motion_blur", c.motion_blur);
-  c.exposure_s = 1e-3 * xml.Number(e, "exposure_ms", 1e3 * c.exposure_s, 0.01, 1000.0);
-  return c;
-}
-
 void ReadDepth(const XmlReader& xml, const XMLElement& e, const std::vector<CameraSpec>& cameras,
                DepthSensorSpec& d) {
   xml.CheckAttributes(e, {"enabled", "camera", "rate_hz", "min_range_m", "max_range_m",
@@ -182,14 +160,22 @@ void ReadUavs(const XmlReader& xml, const XMLElement& root, Scenario& scenario) 
 }
 
 void ReadDistractor(const XmlReader& xml, const XMLElement& e, Scenario& scenario) {
-  xml.CheckAttributes(e, {"shape", "x_m", "y_m", "z_m", "size_m", "colour"});
+  xml.CheckAttributes(e, {"shape", "x_m", "y_m", "z_m", "size_m", "height_m", "yaw_deg", "colour"});
   DistractorSpec d;
-  d.shape = xml.Choice(e, "shape", "sphere", {"sphere", "box"}) == "box"
-                ? DistractorSpec::Shape::kBox
-                : DistractorSpec::Shape::kSphere;
+  const std::string shape =
+      xml.Choice(e, "shape", "sphere", {"sphere", "box", "cylinder", "panel"});
+  d.shape = shape == "box"        ? DistractorSpec::Shape::kBox
+            : shape == "cylinder" ? DistractorSpec::Shape::kCylinder
+            : shape == "panel"    ? DistractorSpec::Shape::kPanel
+                                  : DistractorSpec::Shape::kSphere;
   d.size_m = xml.Number(e, "size_m", d.size_m, 0.01, 50.0);
+  d.height_m = xml.Number(e, "height_m", d.size_m, 0.01, 50.0);
+  if (d.shape == DistractorSpec::Shape::kSphere && e.Attribute("height_m") != nullptr) {
+    xml.Fail(e, "a sphere has no height_m; expected size_m (its diameter) only");
+  }
+  d.yaw_rad = kDeg * xml.Number(e, "yaw_deg", 0.0, -360.0, 360.0);
   d.p_W = {xml.Number(e, "x_m", 0.0, -kBig, kBig), xml.Number(e, "y_m", 0.0, -kBig, kBig),
-           xml.Number(e, "z_m", 0.5 * d.size_m, -kBig, kBig)};
+           xml.Number(e, "z_m", 0.5 * d.Height_m(), -kBig, kBig)};
   d.colour = xml.ColourValue(e, "colour", d.colour);
   scenario.distractors.push_back(d);
 }

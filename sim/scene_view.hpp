@@ -6,6 +6,7 @@
 #include "sim/arena_spec.hpp"
 #include "sim/colour.hpp"
 #include "sim/distractor_spec.hpp"
+#include "sim/lighting_spec.hpp"
 
 namespace talon::sim {
 
@@ -30,6 +31,7 @@ struct SceneView {
   std::vector<Balloon> balloons;
   std::vector<Uav> uavs;
   std::vector<DistractorSpec> distractors;
+  LightingSpec lighting;
 };
 
 }  // namespace talon::sim

@@ -35,6 +35,15 @@ struct SimulatedUav {
   /// Which camera the depth sensor looks through (-1: none).
   int depth_camera_ = -1;
   std::mt19937_64 depth_noise;
+  /// Frames exposed but not yet delivered (the camera's latency), in exposure order, with
+  /// the time each becomes available.
+  struct PendingFrame {
+    double deliver_s = 0.0;
+    CameraFrame frame;
+  };
+  std::deque<PendingFrame> pending_frames;
+  /// Per camera: draws which frames are lost on the way.
+  std::vector<std::mt19937_64> frame_loss;
   std::deque<CameraFrame> frames;
   std::vector<DepthReading> depth_readings;
   bool failed = false;

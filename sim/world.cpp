@@ -53,6 +53,8 @@ SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_inde
     renderers.push_back(std::make_unique<CameraRenderer>(
         uav_spec.cameras[c], arena, scenario_seed,
         MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, name.c_str()))));
+    frame_loss.push_back(
+        MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, (name + "/loss").c_str())));
     if (uav_spec.depth.enabled && uav_spec.cameras[c].name == uav_spec.depth.camera) {
       depth_camera_ = static_cast<int>(c);
     }

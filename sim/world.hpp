@@ -58,12 +58,14 @@ class World {
   void SetCommand(int uav_index, const VelocityCommand& command);
   /// The UAV's pose estimate (GNSS and IMU errors included), as of its last update.
   const EstimatedState& estimated_state(int uav_index) const;
-  /// Camera frames rendered since the last call, oldest first (at most kMaxQueuedFrames per
-  /// UAV are kept; older ones are dropped).
+  /// Camera frames delivered since the last call, oldest first (at most kMaxQueuedFrames per
+  /// UAV are kept; older ones are dropped). A frame is stamped with its exposure's time and
+  /// delivered its camera's latency_s later, unless lost on the way (drop_probability).
   std::vector<CameraFrame> TakeCameraFrames(int uav_index);
   /// Depth readings since the last call, oldest first.
   std::vector<DepthReading> TakeDepthReadings(int uav_index);
-  /// The camera model a UAV's camera renders with (the intrinsics perception should use).
+  /// The calibrated model of a UAV's camera, lens distortion included: the intrinsics
+  /// perception should use.
   const perception::PinholeCamera& camera_model(int uav_index, int camera_index) const;
   /// Every event so far (pops, crashes, net contacts, failures), in time order.
   const std::vector<SimEvent>& events() const { return events_; }
@@ -74,7 +76,7 @@ class World {
   const Multirotor& multirotor(int uav_index) const;
   const Balloon& balloon(int balloon_index) const { return *balloons_.at(balloon_index); }
   const WindField& wind() const { return wind_; }
-  /// Renders a UAV's camera now, whatever its schedule (for `talon snapshot`).
+  /// Renders a UAV's camera now, whatever its schedule, latency or losses (for `talon snapshot`).
   CameraFrame RenderCamera(int uav_index, int camera_index);
   /// Physics-only runs (benchmarks, long batch runs) may switch the cameras and depth off.
   void SetSensorsEnabled(bool enabled) { sensors_enabled_ = enabled; }
@@ -94,6 +96,8 @@ class World {
   void Crash(SimulatedUav& uav, SimEvent::Cause cause, int balloon_id, int other_uav_index);
   SceneView MakeSceneView() const;
   CameraFrame Render(SimulatedUav& uav, int camera_index, const SceneView& scene);
+  /// Moves the frames whose latency has passed by t_s to the UAV's queue.
+  void DeliverFrames(SimulatedUav& uav, double t_s);
   void MeasureDepth(SimulatedUav& uav);
   SimulatedUav& uav(int uav_index);
   const SimulatedUav& uav(int uav_index) const;

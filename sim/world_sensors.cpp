@@ -1,6 +1,7 @@
 // The "sensors" stage of World::Step: cameras and depth sensors at their own rates.
 #include <cmath>
 #include <optional>
+#include <random>
 
 #include "sim/check.hpp"
 #include "sim/simulated_uav.hpp"
@@ -45,6 +46,7 @@ SceneView World::MakeSceneView() const {
   SceneView scene;
   scene.arena = scenario_.arena;
   scene.distractors = scenario_.distractors;
+  scene.lighting = scenario_.lighting;
   for (const auto& balloon : balloons_) {
     scene.balloons.push_back({balloon->p_WT(), balloon->spec().radius_m(), balloon->spec().colour,
                               balloon->popped(), balloon->p_W_base(), balloon->p_W_pole_top(),
@@ -67,11 +69,18 @@ CameraFrame World::Render(SimulatedUav& slot, int camera_index, const SceneView&
   frame.camera_name = spec.name;
   frame.X_WC_true = spec.X_WC(slot.multirotor->X_WB());
   frame.X_WC = spec.X_WC(Pose(estimate.q_WB, estimate.p_WB));
-  // The camera turns with the body unless the gimbal holds it; its rate in C drives blur.
-  const Eigen::Vector3d w_W = truth.q_WB * truth.w_WB_B;
-  const Eigen::Vector3d w_C = frame.X_WC_true.linear().transpose() *
-                              (spec.stabilised ? Eigen::Vector3d(0, 0, w_W.z()) : w_W);
-  slot.renderers[camera_index]->Render(frame.X_WC_true, scene, slot.index, w_C, frame.image);
+  // The camera turns with the body unless the gimbal holds it, and moves with the body's
+  // point it is mounted on; its true motion during the exposure blurs the image.
+  const Eigen::Vector3d w_WB_W = truth.q_WB * truth.w_WB_B;
+  const Eigen::Vector3d w_WC_W = spec.stabilised ? Eigen::Vector3d(0, 0, w_WB_W.z()) : w_WB_W;
+  const Eigen::Vector3d v_WC_W =
+      truth.v_WB + w_WB_W.cross(frame.X_WC_true.translation() - truth.p_WB);
+  const Eigen::Matrix3d R_CW = frame.X_WC_true.linear().transpose();
+  CameraRenderer& renderer = *slot.renderers[camera_index];
+  renderer.Render(frame.X_WC_true, scene, slot.index, {R_CW * w_WC_W, R_CW * v_WC_W}, frame.time_s,
+                  frame.image);
+  frame.exposure_s = renderer.last_exposure_s();
+  frame.gain = renderer.last_gain();
   return frame;
 }
 
@@ -97,15 +106,35 @@ void World::StageSensors() {
       if (!Due(slot->next_frame_[c], spec.rate_hz, t, scenario_.step_s)) continue;
       ++slot->next_frame_[c];
       if (InDropout(scenario_.faults, slot->index, spec.name, t)) continue;
+      // A frame lost on its way is not rendered: nothing would see it, and the exposure
+      // control only misses one of its many updates.
+      if (std::uniform_real_distribution<double>(0.0, 1.0)(slot->frame_loss[c]) <
+          spec.drop_probability) {
+        continue;
+      }
       if (!scene) scene = MakeSceneView();
-      slot->frames.push_back(Render(*slot, static_cast<int>(c), *scene));
-      if (static_cast<int>(slot->frames.size()) > kMaxQueuedFrames) slot->frames.pop_front();
+      slot->pending_frames.push_back(
+          {t + spec.latency_s, Render(*slot, static_cast<int>(c), *scene)});
     }
+    DeliverFrames(*slot, t);
     if (slot->depth_camera_ >= 0 &&
         Due(slot->next_depth_, slot->spec.depth.rate_hz, t, scenario_.step_s)) {
       ++slot->next_depth_;
       MeasureDepth(*slot);
     }
+  }
+}
+
+void World::DeliverFrames(SimulatedUav& slot, double t_s) {
+  // In exposure order; a camera with a shorter latency may overtake another's frame.
+  for (auto it = slot.pending_frames.begin(); it != slot.pending_frames.end();) {
+    if (it->deliver_s > t_s + 0.5 * scenario_.step_s) {
+      ++it;
+      continue;
+    }
+    slot.frames.push_back(std::move(it->frame));
+    if (static_cast<int>(slot.frames.size()) > kMaxQueuedFrames) slot.frames.pop_front();
+    it = slot.pending_frames.erase(it);
   }
 }
 

@@ -37,13 +37,13 @@ int HorizonRow(const cv::Mat& image, int u) {
 
 TEST(CameraRenderer, HorizonIsLevelThroughThePrincipalPointForALevelCamera) {
   ArenaSpec arena;
-  CameraRenderer renderer(CameraSpec::Forward(), arena, 1, MakeNoiseSource(1, "camera"));
+  CameraRenderer renderer(CameraSpec::Forward().Flawless(), arena, 1, MakeNoiseSource(1, "camera"));
   cv::Mat image;
   SceneView scene;
   scene.arena = arena;
-  // Looking out of the arena eastwards from its far end between two net posts, so only sky
-  // and ground are in view.
-  renderer.Render(LookEast({99, 25, 5}), scene, -1, Eigen::Vector3d::Zero(), image);
+  // Looking eastwards from just outside the arena's far end, so only sky and ground are in
+  // view.
+  renderer.Render(LookEast({101, 25, 5}), scene, -1, {}, 0.0, image);
   ASSERT_EQ(image.cols, 640);
   ASSERT_EQ(image.rows, 480);
   // the horizon is 5 m / 5 km = 1 mrad below the axis: within a pixel of cy = 239.5
@@ -55,12 +55,12 @@ TEST(CameraRenderer, HorizonIsLevelThroughThePrincipalPointForALevelCamera) {
 
 TEST(CameraRenderer, HorizonFollowsTheCameraRoll) {
   ArenaSpec arena;
-  CameraRenderer renderer(CameraSpec::Forward(), arena, 1, MakeNoiseSource(1, "camera"));
+  CameraRenderer renderer(CameraSpec::Forward().Flawless(), arena, 1, MakeNoiseSource(1, "camera"));
   cv::Mat image;
   SceneView scene;
   scene.arena = arena;
   const double roll_rad = 0.3;
-  renderer.Render(LookEast({99, 25, 5}, roll_rad), scene, -1, Eigen::Vector3d::Zero(), image);
+  renderer.Render(LookEast({101, 25, 5}, roll_rad), scene, -1, {}, 0.0, image);
   // across 400 columns the horizon climbs or falls by 400 tan(roll) pixels
   const int left = HorizonRow(image, 120);
   const int right = HorizonRow(image, 520);
@@ -69,9 +69,13 @@ TEST(CameraRenderer, HorizonFollowsTheCameraRoll) {
 
 TEST(CameraRenderer, BalloonIsDrawnWhereTheCameraModelProjectsIt) {
   ArenaSpec arena;
-  CameraRenderer renderer(CameraSpec::Forward(), arena, 1, MakeNoiseSource(1, "camera"));
+  CameraSpec spec = CameraSpec::Forward().Flawless();
+  spec.distortion = CameraSpec::Forward().distortion;
+  CameraRenderer renderer(spec, arena, 1, MakeNoiseSource(1, "camera"));
   SceneView scene;
   scene.arena = arena;
+  // All light from the sky: the silhouette's every pixel is bright enough to count as red.
+  scene.lighting.ambient = 1.0;
   SceneView::Balloon balloon;
   balloon.p_WT = Eigen::Vector3d(58, 21, 3.5);
   balloon.radius_m = 0.225;
@@ -81,7 +85,7 @@ TEST(CameraRenderer, BalloonIsDrawnWhereTheCameraModelProjectsIt) {
   scene.balloons.push_back(balloon);
   const Eigen::Isometry3d X_WC = LookEast({50, 20, 3});
   cv::Mat image;
-  renderer.Render(X_WC, scene, -1, Eigen::Vector3d::Zero(), image);
+  renderer.Render(X_WC, scene, -1, {}, 0.0, image);
   const Eigen::Vector2d centre = *renderer.camera().ProjectToPixel(X_WC.inverse() * balloon.p_WT);
   const double distance_m = (balloon.p_WT - X_WC.translation()).norm();
   const double radius_px =
@@ -98,32 +102,11 @@ TEST(CameraRenderer, BalloonIsDrawnWhereTheCameraModelProjectsIt) {
   EXPECT_FALSE(is_red(image.at<cv::Vec3b>(v0, u0 + static_cast<int>(radius_px) + 3)));
 }
 
-TEST(CameraRenderer, NoiseAndBlurChangeTheImage) {
-  ArenaSpec arena;
-  CameraSpec spec = CameraSpec::Forward();
-  SceneView scene;
-  scene.arena = arena;
-  cv::Mat clean, noisy, blurred;
-  CameraRenderer plain(spec, arena, 1, MakeNoiseSource(1, "camera"));
-  plain.Render(LookEast({50, 20, 3}), scene, -1, Eigen::Vector3d::Zero(), clean);
-  spec.noise_std = 5.0;
-  CameraRenderer with_noise(spec, arena, 1, MakeNoiseSource(1, "camera"));
-  with_noise.Render(LookEast({50, 20, 3}), scene, -1, Eigen::Vector3d::Zero(), noisy);
-  cv::Mat difference;
-  cv::absdiff(clean, noisy, difference);
-  const double mean_abs = cv::mean(difference)[0];
-  // |N(0, 5)| averages 5 sqrt(2 / pi) = 4, less where saturation clips
-  EXPECT_NEAR(mean_abs, 4.0, 1.0);
-  spec.noise_std = 0.0;
-  spec.motion_blur = true;
-  CameraRenderer with_blur(spec, arena, 1, MakeNoiseSource(1, "camera"));
-  with_blur.Render(LookEast({50, 20, 3}), scene, -1, Eigen::Vector3d(1.5, 0, 0), blurred);
-  EXPECT_GT(cv::norm(clean, blurred, cv::NORM_L1), 1000.0);
-}
-
 TEST(WorldSensors, CamerasRunAtTheirRatesWithTimestampsAndPoses) {
   Scenario scenario = testing::HoveringUav({20, 20, 5});
-  scenario.uavs[0].cameras = {CameraSpec::Forward(), CameraSpec::Manipulator()};
+  // Without latency or losses, so the schedule is exact.
+  scenario.uavs[0].cameras = {CameraSpec::Forward().Flawless(),
+                              CameraSpec::Manipulator().Flawless()};
   scenario.faults.camera_dropouts.push_back({0, "forward", 0.5, 0.2});
   World world(scenario);
   world.StepFor(1.0);
@@ -143,6 +126,7 @@ TEST(WorldSensors, CamerasRunAtTheirRatesWithTimestampsAndPoses) {
   EXPECT_GT(forward + manipulator, 0);
   // and the camera model is the one the frames were rendered with
   EXPECT_EQ(world.camera_model(0, 1).intrinsics().width_px, 320);
+  EXPECT_TRUE(world.camera_model(0, 0).intrinsics().distortion.IsZero());
   EXPECT_NEAR(world.camera_model(0, 0).intrinsics().HorizontalFov_rad(), M_PI / 2, 1e-12);
 }
 

@@ -68,8 +68,8 @@ TEST(Determinism, AnotherSeedGivesAnotherRun) {
 }
 
 TEST(Determinism, SameSeedGivesIdenticalNoisyFrames) {
+  // The default camera's flaws (noise, exposure, losses) are all drawn from the seed.
   Scenario scenario = LoadScenario(kDefault, 5);
-  scenario.uavs[0].cameras[0].noise_std = 4.0;
   scenario.uavs[0].p_WB.z() = 3.0;
   auto frame_after = [&](double t_s) {
     World world(scenario);

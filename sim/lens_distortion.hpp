@@ -1,0 +1,30 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "perception/camera/pinhole_camera.hpp"
+
+namespace talon::sim {
+
+/// Turns an ideal pinhole image into the image a real lens forms. The ideal camera has the
+/// lens's focal lengths and is just large enough that every pixel of the lens's image looks
+/// at a point of it; each lens pixel takes the ideal image at the pixel its ray meets there:
+///   ideal_px = f * PixelToNormalised(lens_px) + c_ideal,
+/// interpolated bilinearly. The maps are built once; each frame is one cv::remap.
+class LensDistortion {
+ public:
+  /// lens: the camera as calibrated (intrinsics with distortion).
+  explicit LensDistortion(const perception::PinholeCamera& lens);
+
+  /// The ideal pinhole camera to render with (no distortion).
+  const perception::PinholeCamera& ideal() const { return ideal_; }
+  /// Distorts ideal_image (the ideal camera's size) into image (the lens's size).
+  void Apply(const cv::Mat& ideal_image, cv::Mat& image) const;
+
+ private:
+  perception::PinholeCamera ideal_;
+  cv::Mat map_xy_;
+  cv::Mat map_fraction_;
+};
+
+}  // namespace talon::sim
