@@ -193,8 +193,7 @@ void CameraRenderer::DrawSegment_W(const Eigen::Isometry3d& X_CW, const Eigen::V
     const int thickness = std::clamp(static_cast<int>(std::lround(width_px)), 1, kMaxThickness_px);
     const cv::Scalar shade = coverage && width_px < 1.0 ? colour * width_px : colour;
     cv::line(image, ToFixed(*render_camera().ProjectToPixel(a)),
-             ToFixed(*render_camera().ProjectToPixel(end)), shade, thickness,
-             coverage ? cv::LINE_AA : cv::LINE_8, kShift);
+             ToFixed(*render_camera().ProjectToPixel(end)), shade, thickness, cv::LINE_8, kShift);
     if (last) return;
     a = end;
   }

@@ -22,7 +22,7 @@ constexpr double kCell_m = 1.5;
 constexpr double kCellRange_m = 18.0;
 // Cords are drawn one by one where the mesh spans at least this many pixels; beyond, the
 // net is a see-through darkening of its coverage, so the mesh never aliases into moire.
-constexpr double kMinResolvedMesh_px = 6.0;
+constexpr double kMinResolvedMesh_px = 10.0;
 
 std::vector<Eigen::Vector3d> Rectangle_W(double x0, double y0, double x1, double y1) {
   return {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};

@@ -35,9 +35,10 @@ bt::NodeStatus AlignToTarget::OnRunning() {
   const double yaw_rad = control::Attitude::YawOf(state.R_WB);
   double bearing_error_rad = 0.0;  // counter-clockwise positive, like yaw
   if (target.in_view) {
-    const perception::CameraIntrinsics& camera = mission.camera().intrinsics();
-    // Image x grows to the right, which is clockwise seen from above.
-    bearing_error_rad = -std::atan2(target.pixel_px.x() - camera.cx_px, camera.fx_px);
+    // The pixel's ray, the lens's distortion undone. Image x grows to the right, which is
+    // clockwise seen from above.
+    const Eigen::Vector3d ray_C = mission.camera().PixelToRay_C(target.pixel_px);
+    bearing_error_rad = -std::atan2(ray_C.x(), ray_C.z());
   } else {
     const Eigen::Vector3d to_target = target.p_W - state.p_WB;
     bearing_error_rad = control::WrapAngle(std::atan2(to_target.y(), to_target.x()) - yaw_rad);

@@ -119,7 +119,9 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     params.p_BS = mission.description().p_BS - Eigen::Vector3d(0.0, 0.0, aim_above_m_.Get());
     params.lead_time_max_s = 0.0;  // the pixel's velocity is not tracked here yet
     control::PixelDirectionGuidance::Observation observation;
-    observation.pixel_px = target.pixel_px;
+    // The guidance law is pinhole maths on fx and c: hand it the pixel an ideal pinhole with
+    // the camera's fx and c would have seen, the lens's distortion undone.
+    observation.pixel_px = mission.camera().UndistortPixel(target.pixel_px);
     observation.range_m = target.range_m;
     last_command_ = control::PixelDirectionGuidance(params)
                         .Compute(mission.state(), mission.R_BC(), observation)

@@ -39,7 +39,12 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
 void MissionContext::SetFrame(std::vector<perception::BalloonEstimate> estimates, double time_s,
                               const Eigen::Isometry3d& X_WC) {
   estimates_ = std::move(estimates);
-  world_model_.Update(estimates_, time_s);
+  // Round things of the balloons' colour where the rules stand no balloon are not believed in.
+  std::vector<perception::BalloonEstimate> plausible;
+  for (const perception::BalloonEstimate& estimate : estimates_) {
+    if (setup_.MayHoldBalloon(estimate.p_WT)) plausible.push_back(estimate);
+  }
+  world_model_.Update(plausible, time_s);
   ++frame_count_;
   last_frame_time_s_ = time_s;
   X_WC_ = X_WC;

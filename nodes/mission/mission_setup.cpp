@@ -19,6 +19,9 @@ void MissionSetup::Validate() const {
           "search_margin_m must not be negative");
   require(std::isfinite(fence_margin_m) && fence_margin_m >= 0.0,
           "fence_margin_m must not be negative");
+  require(std::isfinite(balloon_min_height_m), "balloon_min_height_m must be finite");
+  require(std::isfinite(balloon_outside_m) && balloon_outside_m >= 0.0,
+          "balloon_outside_m must not be negative");
 }
 
 }  // namespace talon::nodes

@@ -19,6 +19,17 @@ struct MissionSetup {
   double search_margin_m = 5.0;
   /// The geofence keeps the UAV this far inside the nets.
   double fence_margin_m = 1.5;
+  /// The rules stand balloons inside the nets, centred 2 m or more up on poles. A sighting
+  /// lower than balloon_min_height_m, or further than balloon_outside_m beyond the nets, is
+  /// clutter in the balloons' colour (a ball on the ground, one behind the nets) or a range
+  /// too poor to fly to.
+  double balloon_min_height_m = 1.0;
+  double balloon_outside_m = 1.0;
+
+  /// Whether the rules allow a balloon at p_W.
+  bool MayHoldBalloon(const Eigen::Vector3d& p_W) const {
+    return p_W.z() >= balloon_min_height_m && arena.Contains(p_W.head<2>(), balloon_outside_m);
+  }
 
   /// Throws std::invalid_argument naming the field when a value is out of range.
   void Validate() const;

@@ -11,7 +11,8 @@ ColourClassSpec ColourClassSpec::Preset(const std::string& name) {
     // Hue wraps at 180 in OpenCV's 8-bit HSV, so red is two ranges.
     spec.hsv_ranges = {{0, 10, 110, 255, 60, 255}, {168, 180, 110, 255, 60, 255}};
   } else if (name == "green") {
-    spec.hsv_ranges = {{38, 88, 90, 255, 45, 255}};
+    // Down to value 25: a balloon lit from behind shows its shadowed side, a third as bright.
+    spec.hsv_ranges = {{38, 88, 90, 255, 25, 255}};
   } else if (name == "white") {
     // A threshold alone cannot split a white balloon from a pale sky: the blue-excess cue,
     // local contrast and the sky check do the rest.

@@ -1,12 +1,17 @@
 <?xml version="1.0"?>
 <!-- MBZIRC 2020 Challenge 1: five green balloons on poles placed from the seed in a netted
      100 m x 40 m x 20 m arena, 3 m/s wind with gusts, one M600-class UAV in the take-off
-     zone with a forward camera on a gimbal, a manipulator camera and a depth sensor.
+     zone with a forward camera on a gimbal, a manipulator camera and a depth sensor. The
+     cameras have a real camera's flaws (the <camera> defaults of sim/SCENARIO_FORMAT.md: lens
+     distortion, sensor noise, motion blur, auto exposure, 40 ms latency, 2 % lost frames).
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
+  <!-- A clear desert morning: the sun high in the south-west. -->
+  <lighting sun_azimuth_deg="228" sun_elevation_deg="50" sun_intensity="1" ambient="0.35"
+            sky_zenith="#6ea0e1" sky_horizon="#d7e4f0"/>
   <wind speed_mps="3" direction_deg="60" gust_std_mps="1.0" vertical_gust_std_mps="0.4"
         gust_length_m="30"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
@@ -25,4 +30,14 @@
   </uav>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
+  <!-- Clutter in the balloons' own green, so colour alone does not tell them apart. Round
+       green things stand only where the rules put no balloon (a balloon is centred 2 to 4 m
+       up, on a pole, inside the nets): a ball lying on the ground inside the arena, and one
+       on a post 4 m behind the east net. Not round: a bin, a sign board, a crate. -->
+  <distractor shape="sphere" x_m="40" y_m="30" z_m="0.25" size_m="0.5" colour="#1ea03c"/>
+  <distractor shape="sphere" x_m="104" y_m="18" z_m="3.0" size_m="0.45" colour="#1ea03c"/>
+  <distractor shape="cylinder" x_m="60" y_m="4" size_m="0.6" height_m="0.9" colour="#1ea03c"/>
+  <distractor shape="panel" x_m="25" y_m="37" size_m="1.5" height_m="1.0" yaw_deg="-90"
+              colour="#1ea03c"/>
+  <distractor shape="box" x_m="85" y_m="12" size_m="0.8" height_m="0.6" colour="#2a8a3a"/>
 </scenario>

@@ -230,6 +230,21 @@ TEST_F(LeafTest, AlignToTargetTurnsClockwiseToATargetRightOfCentre) {
   EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
 }
 
+TEST_F(LeafTest, AlignToTargetUndoesTheLensDistortion) {
+  // given a barrel-distorted lens, which images a balloon 2 m right at 6 m nearer the centre
+  // than a pinhole would
+  description_.forward_camera.distortion = {.k1 = -0.12, .k2 = 0.03, .p1 = 5e-4, .p2 = 5e-4};
+  UseSetup(MissionSetup{});
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(16.0, 18.0, 3.0), 1)});
+  const perception::CameraIntrinsics& k = context().camera().intrinsics();
+  ASSERT_LT(Belief(1).pixel_px.x() - k.cx_px, k.fx_px * 2.0 / 6.0 - 1.0);
+  // then the bearing is still the true one, -atan(2 / 6)
+  Load("<AlignToTarget target=\"1\" tolerance_deg=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_NEAR(context().TakeCommand().yaw_rate_rad_s, -1.5 * std::atan(2.0 / 6.0), 1e-6);
+}
+
 TEST_F(LeafTest, AlignToTargetTurnsCounterClockwiseToATargetLeftOfCentre) {
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(16.0, 21.0, 3.0), 1)});
