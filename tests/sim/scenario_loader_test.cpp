@@ -153,3 +153,72 @@ TEST(ScenarioLoader, CommsLossAboveOneIsRefused) {
 
 }  // namespace
 }  // namespace talon::sim
+
+namespace talon::sim {
+namespace {
+
+TEST(ScenarioLoader, CameraFlawsAreOnByDefaultAndReadInSiUnits) {
+  // given a camera that names none of its flaws, and one that sets them all
+  const Scenario s = ParseScenario(R"(<scenario>
+    <uav>
+      <camera name="forward"/>
+      <camera name="side" k1="-0.2" k2="0.05" k3="0.001" p1="0.001" p2="-0.001"
+              read_noise_std="3" electrons_per_level="20" motion_blur="false" blur_depth_m="5"
+              reference_exposure_ms="2" auto_exposure="false" exposure_ms="8"
+              exposure_min_ms="0.1" exposure_max_ms="10" exposure_target="90"
+              exposure_time_constant_s="0.5" gain_max="4" latency_ms="60" drop_probability="0.1"/>
+    </uav>
+  </scenario>)",
+                                   "test.xml");
+  const CameraSpec& plain = s.uavs[0].cameras[0];
+  EXPECT_DOUBLE_EQ(plain.distortion.k1, -0.12);
+  EXPECT_GT(plain.read_noise_std, 0.0);
+  EXPECT_TRUE(plain.motion_blur && plain.auto_exposure);
+  EXPECT_DOUBLE_EQ(plain.latency_s, 0.04);
+  EXPECT_DOUBLE_EQ(plain.drop_probability, 0.02);
+  const CameraSpec& c = s.uavs[0].cameras[1];
+  EXPECT_DOUBLE_EQ(c.distortion.k2, 0.05);
+  EXPECT_DOUBLE_EQ(c.distortion.p2, -0.001);
+  EXPECT_DOUBLE_EQ(c.electrons_per_level, 20.0);
+  EXPECT_FALSE(c.motion_blur);
+  EXPECT_DOUBLE_EQ(c.reference_exposure_s, 0.002);
+  EXPECT_DOUBLE_EQ(c.exposure_s, 0.008);
+  EXPECT_DOUBLE_EQ(c.exposure_max_s, 0.010);
+  EXPECT_DOUBLE_EQ(c.exposure_time_constant_s, 0.5);
+  EXPECT_DOUBLE_EQ(c.latency_s, 0.06);
+}
+
+TEST(ScenarioLoader, LensThatFoldsOverOrExposureLongerThanAFrameIsRefused) {
+  EXPECT_NE(ErrorOf(R"(<scenario><uav><camera k1="-0.6"/></uav></scenario>)").find("folds over"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(R"(<scenario><uav><camera rate_hz="100" exposure_max_ms="20"/></uav>
+                       </scenario>)")
+                .find("exposure_max_ms"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, LightingAndDistractorShapes) {
+  const Scenario s = ParseScenario(R"(<scenario>
+    <lighting sun_azimuth_deg="90" sun_elevation_deg="30" sun_intensity="0.8" ambient="0.2"
+              sky_zenith="#102030" sky_horizon="white"/>
+    <distractor shape="cylinder" x_m="10" y_m="5" size_m="0.6" height_m="0.9" colour="green"/>
+    <distractor shape="panel" x_m="20" y_m="5" size_m="1.5" height_m="1" yaw_deg="90"/>
+    <uav/>
+  </scenario>)",
+                                   "test.xml");
+  EXPECT_NEAR(s.lighting.ToSun_W().y(), std::cos(30.0 * M_PI / 180.0), 1e-12);
+  EXPECT_NEAR(s.lighting.ToSun_W().z(), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(s.lighting.ambient, 0.2);
+  EXPECT_EQ(s.lighting.sky_zenith, (Colour{16, 32, 48}));
+  ASSERT_EQ(s.distractors.size(), 2u);
+  EXPECT_EQ(s.distractors[0].shape, DistractorSpec::Shape::kCylinder);
+  EXPECT_DOUBLE_EQ(s.distractors[0].p_W.z(), 0.45);  // standing on the ground
+  EXPECT_EQ(s.distractors[1].shape, DistractorSpec::Shape::kPanel);
+  EXPECT_NEAR(s.distractors[1].yaw_rad, M_PI / 2, 1e-12);
+  EXPECT_NE(ErrorOf(R"(<scenario><uav/><distractor shape="sphere" height_m="2"/></scenario>)")
+                .find("no height_m"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace talon::sim

@@ -1,9 +1,11 @@
 // Real-time factors of the simulator on one core. Run from a Release build:
 //   build/sim/tests/bench/sim/sim_bench --benchmark_min_time=2
 // The counter "realtime_x" is simulated seconds per second of this thread's CPU time: the
-// one-core figure, unaffected by other processes sharing the machine.
+// one-core figure, unaffected by other processes sharing the machine. OpenCV runs on this
+// thread alone (cv::setNumThreads(1)) so none of the work escapes the clock.
 #include <benchmark/benchmark.h>
 
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "sim/scenario_loader.hpp"
@@ -38,6 +40,7 @@ Scenario Airborne(int uavs, bool forward_camera_only) {
 // Flies every UAV in a 5 m circle (2 m/s forward, 0.4 rad/s yaw), draining frames and depth
 // readings like a Platform would. A crash would change what is measured, so it is an error.
 void Fly(benchmark::State& state, const Scenario& scenario, bool sensors) {
+  cv::setNumThreads(1);
   World world(scenario);
   world.SetSensorsEnabled(sensors);
   VelocityCommand command;
@@ -62,6 +65,7 @@ void Fly(benchmark::State& state, const Scenario& scenario, bool sensors) {
   if (!world.events().empty()) state.SkipWithError("a UAV crashed or popped a balloon");
   state.counters["realtime_x"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
   state.counters["frames_per_sim_s"] = static_cast<double>(frames) / simulated_s;
+  cv::setNumThreads(-1);
 }
 
 void BM_Physics_OneUavFiveBalloons(benchmark::State& state) {
@@ -85,13 +89,26 @@ void BM_Physics_FiveUavsFiveBalloons(benchmark::State& state) {
 }
 BENCHMARK(BM_Physics_FiveUavsFiveBalloons)->Unit(benchmark::kMillisecond);
 
+// One 640x480 forward frame, per frame, on one core (OpenCV's worker threads would hide
+// their CPU time from this thread's clock). `flaws` 0: the flawless camera (the scene alone);
+// 1: the default camera (lens, noise, exposure; hovering, so no blur); 2: the default camera
+// turning at 1 rad/s, so motion blur too.
 void BM_RenderForwardFrame(benchmark::State& state) {
-  World world(Airborne(1, true));
+  cv::setNumThreads(1);
+  Scenario scenario = Airborne(1, true);
+  if (state.range(0) == 0) scenario.uavs[0].cameras[0] = scenario.uavs[0].cameras[0].Flawless();
+  World world(scenario);
+  if (state.range(0) == 2) {
+    VelocityCommand turn;
+    turn.yaw_rate_radps = 1.0;
+    world.SetCommand(0, turn);
+  }
   world.StepFor(1.0);
   for (auto _ : state)
     benchmark::DoNotOptimize(world.RenderCamera(0, 0));
+  cv::setNumThreads(-1);
 }
-BENCHMARK(BM_RenderForwardFrame)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderForwardFrame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace talon::sim
