@@ -23,7 +23,9 @@ struct ColourAndShapeDetectorParams {
   /// Shape checks on the full-resolution contour.
   double min_circularity = 0.6;
   double min_convexity = 0.85;
-  double min_axis_ratio = 0.45;  ///< minor / major axis of the fitted ellipse
+  /// minor / major axis of the fitted ellipse. A balloon stays above 0.85 even blurred or at
+  /// a distorting lens's edge; a board or a bin in the balloons' colour seldom reaches 0.75.
+  double min_axis_ratio = 0.68;
   /// Closing kernel on the full-resolution mask (bridges anti-aliased gaps); 0 for none.
   int close_kernel_px = 3;
   /// Margin added around a coarse blob for the full-resolution pass.
