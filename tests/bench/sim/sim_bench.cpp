@@ -92,11 +92,17 @@ BENCHMARK(BM_Physics_FiveUavsFiveBalloons)->Unit(benchmark::kMillisecond);
 // One 640x480 forward frame, per frame, on one core (OpenCV's worker threads would hide
 // their CPU time from this thread's clock). `flaws` 0: the flawless camera (the scene alone);
 // 1: the default camera (lens, noise, exposure; hovering, so no blur); 2: the default camera
-// turning at 1 rad/s, so motion blur too.
+// turning at 1 rad/s, so motion blur too; 3: as 1 at 320x240, what a budget of 20 ms of CPU
+// per simulated second could afford at 30 Hz.
 void BM_RenderForwardFrame(benchmark::State& state) {
   cv::setNumThreads(1);
   Scenario scenario = Airborne(1, true);
-  if (state.range(0) == 0) scenario.uavs[0].cameras[0] = scenario.uavs[0].cameras[0].Flawless();
+  CameraSpec& camera = scenario.uavs[0].cameras[0];
+  if (state.range(0) == 0) camera = camera.Flawless();
+  if (state.range(0) == 3) {
+    camera.width_px = 320;
+    camera.height_px = 240;
+  }
   World world(scenario);
   if (state.range(0) == 2) {
     VelocityCommand turn;
@@ -108,7 +114,7 @@ void BM_RenderForwardFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(world.RenderCamera(0, 0));
   cv::setNumThreads(-1);
 }
-BENCHMARK(BM_RenderForwardFrame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderForwardFrame)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace talon::sim
