@@ -8,10 +8,12 @@ find_package(tinyxml2 REQUIRED)
 
 add_library(talon_sim
   arena.cpp
+  auto_exposure.cpp
   autopilot.cpp
   balloon.cpp
   camera_renderer.cpp
   camera_renderer_objects.cpp
+  camera_renderer_scene.cpp
   camera_spec.cpp
   gnss_receiver.cpp
   depth_camera_spec.cpp
@@ -20,13 +22,17 @@ add_library(talon_sim
   depth_renderer_objects.cpp
   ground_truth_log.cpp
   imu.cpp
+  lens_distortion.cpp
+  motion_blur.cpp
   multirotor.cpp
   multirotor_params.cpp
   navigation_filter.cpp
+  scenario_camera_reader.cpp
   scenario_loader.cpp
   scenario_placement.cpp
   scenario_uav_reader.cpp
   seeding.cpp
+  sensor_noise.cpp
   sim_event.cpp
   snapshot.cpp
   state_estimator.cpp

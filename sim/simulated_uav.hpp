@@ -36,6 +36,15 @@ struct SimulatedUav {
   /// The colour camera the depth camera is registered to (-1: no depth camera).
   int depth_camera_ = -1;
   std::unique_ptr<DepthRenderer> depth_renderer;
+  /// Frames exposed but not yet delivered (the camera's latency), in exposure order, with
+  /// the time each becomes available.
+  struct PendingFrame {
+    double deliver_s = 0.0;
+    CameraFrame frame;
+  };
+  std::deque<PendingFrame> pending_frames;
+  /// Per camera: draws which frames are lost on the way.
+  std::vector<std::mt19937_64> frame_loss;
   std::deque<CameraFrame> frames;
   /// Depth frames exposed and not yet delivered (latency), and delivered ones not yet taken.
   std::deque<DepthFrame> depth_in_flight;

@@ -60,13 +60,15 @@ class World {
   /// The latest pose estimate the UAV's navigation has delivered: published at the
   /// estimator's rate_hz, arriving latency_s after the instant it describes (its time_s).
   const EstimatedState& estimated_state(int uav_index) const;
-  /// Camera frames rendered since the last call, oldest first (at most kMaxQueuedFrames per
-  /// UAV are kept; older ones are dropped).
+  /// Camera frames delivered since the last call, oldest first (at most kMaxQueuedFrames per
+  /// UAV are kept; older ones are dropped). A frame is stamped with its exposure's time and
+  /// delivered its camera's latency_s later, unless lost on the way (drop_probability).
   std::vector<CameraFrame> TakeCameraFrames(int uav_index);
   /// Depth frames delivered since the last call (each its latency after its exposure), oldest
   /// first (at most kMaxQueuedFrames per UAV are kept; older ones are dropped).
   std::vector<DepthFrame> TakeDepthFrames(int uav_index);
-  /// The camera model a UAV's camera renders with (the intrinsics perception should use).
+  /// The calibrated model of a UAV's camera, lens distortion included: the intrinsics
+  /// perception should use.
   const perception::PinholeCamera& camera_model(int uav_index, int camera_index) const;
   /// Whether the UAV has a depth camera, and its model (an ideal pinhole registered to the
   /// colour camera DepthCameraSpec::camera names); the model throws std::logic_error without.
@@ -83,7 +85,7 @@ class World {
   const StateEstimator& navigation(int uav_index) const;
   const Balloon& balloon(int balloon_index) const { return *balloons_.at(balloon_index); }
   const WindField& wind() const { return wind_; }
-  /// Renders a UAV's camera now, whatever its schedule (for `talon snapshot`).
+  /// Renders a UAV's camera now, whatever its schedule, latency or losses (for `talon snapshot`).
   CameraFrame RenderCamera(int uav_index, int camera_index);
   /// Renders a UAV's depth camera now, whatever its schedule (benchmarks, tools).
   DepthFrame RenderDepth(int uav_index);
@@ -110,6 +112,8 @@ class World {
   CameraFrame Render(SimulatedUav& uav, int camera_index, const SceneView& scene);
   DepthFrame RenderDepthFrame(SimulatedUav& uav, const SceneView& scene);
   void DeliverDepthFrames(SimulatedUav& uav);
+  /// Moves the frames whose latency has passed by t_s to the UAV's queue.
+  void DeliverFrames(SimulatedUav& uav, double t_s);
   SimulatedUav& uav(int uav_index);
   const SimulatedUav& uav(int uav_index) const;
 
