@@ -72,13 +72,13 @@ TEST(SimPlatform, DepthImagesCarryTheEstimatedCameraPoseAtTheirExposure) {
     X_WB.translation() = p_WB;
     return X_WB;
   };
-  // The estimated and the true camera pose after every step: a frame exposed in a step used
-  // that step's estimate.
+  // The estimated (the filter's estimate for that instant) and the true camera pose after
+  // every step: a frame exposed in a step carries the estimate of its exposure's instant.
   std::vector<std::pair<double, Eigen::Isometry3d>> estimated, truth;
   std::vector<nodes::DepthImage> images;
   while (world.time_s() < 1.0) {
     world.Step();
-    const sim::EstimatedState& e = world.estimated_state(0);
+    const sim::EstimatedState e = world.navigation(0).EstimateAt(world.time_s());
     estimated.emplace_back(world.time_s(), forward.X_WC(pose(e.q_WB, e.p_WB)));
     truth.emplace_back(world.time_s(), forward.X_WC(world.multirotor(0).X_WB()));
     for (nodes::DepthImage& image : platform.TakeDepthImages())
