@@ -25,6 +25,8 @@ struct ExpectationSpec {
   /// test of the retry cannot pass without one).
   std::optional<int> min_spike_misses;
   std::optional<int> max_false_approaches;
+  /// Approaches at a distractor (clutter the camera may take for a balloon).
+  std::optional<int> max_distractor_approaches;
   std::optional<int> max_geofence_violations;
   std::optional<int> max_crashes;
   std::optional<double> max_mission_time_s;

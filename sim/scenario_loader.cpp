@@ -194,8 +194,8 @@ void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& 
   xml.CheckAttributes(
       element, {"seeds", "min_success_rate", "result", "balloons_popped_min", "all_popped_by_s",
                 "min_attempts", "max_attempts", "min_spike_misses", "max_false_approaches",
-                "max_geofence_violations", "max_crashes", "max_mission_time_s", "min_separation_m",
-                "max_claim_conflicts", "min_handovers"});
+                "max_distractor_approaches", "max_geofence_violations", "max_crashes",
+                "max_mission_time_s", "min_separation_m", "max_claim_conflicts", "min_handovers"});
   ExpectationSpec expect;
   expect.line = element.GetLineNum();
   const auto given = [&](const char* name) { return element.Attribute(name) != nullptr; };
@@ -224,6 +224,7 @@ void ReadExpectation(const XmlReader& xml, const XMLElement& element, Scenario& 
   count("max_attempts", expect.max_attempts);
   count("min_spike_misses", expect.min_spike_misses);
   count("max_false_approaches", expect.max_false_approaches);
+  count("max_distractor_approaches", expect.max_distractor_approaches);
   count("max_geofence_violations", expect.max_geofence_violations);
   count("max_crashes", expect.max_crashes);
   seconds("max_mission_time_s", expect.max_mission_time_s);

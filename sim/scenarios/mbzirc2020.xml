@@ -1,21 +1,25 @@
 <?xml version="1.0"?>
 <!-- MBZIRC 2020 Challenge 1: five green balloons on poles placed from the seed in a netted
-     100 m x 40 m x 20 m arena, 3 m/s wind with gusts, one M600-class UAV in the take-off
+     100 m x 40 m x 20 m arena, a wind and a sun drawn from the seed, one M600-class UAV in the take-off
      zone with a forward camera on a gimbal, a manipulator camera and a depth camera. The
      cameras have a real camera's flaws (the <camera> defaults of sim/SCENARIO_FORMAT.md: lens
      distortion, sensor noise, motion blur, auto exposure, 40 ms latency, 2 % lost frames).
+     Drawn from the seed (sim/SCENARIO_FORMAT.md, "Distributions"), so a campaign covers
+     conditions: the wind's speed (1 to 5 m/s), direction (any) and gusts (0.5 to 1.5 m/s),
+     the sun's azimuth (any) and elevation (30 to 70 deg), and the poles' stiffness (how far
+     they sway). Balloon heights (2.2 to 4 m) and places come from the seed as always.
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
-  <!-- A clear desert morning: the sun high in the south-west. -->
-  <lighting sun_azimuth_deg="228" sun_elevation_deg="50" sun_intensity="1" ambient="0.35"
+  <!-- A clear desert day, the sun anywhere from mid-morning to noon. -->
+  <lighting sun_azimuth_deg="0..360" sun_elevation_deg="30..70" sun_intensity="1" ambient="0.35"
             sky_zenith="#6ea0e1" sky_horizon="#d7e4f0"/>
-  <wind speed_mps="3" direction_deg="60" gust_std_mps="1.0" vertical_gust_std_mps="0.4"
+  <wind speed_mps="1..5" direction_deg="0..360" gust_std_mps="0.5..1.5" vertical_gust_std_mps="0.4"
         gust_length_m="30"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
-            margin_m="8" min_separation_m="8"/>
+            margin_m="8" min_separation_m="8" stiffness_Nm_per_rad="12..24"/>
   <uav name="uav1" x_m="7" y_m="20" z_m="0.3" yaw_deg="0">
     <camera name="forward" width_px="640" height_px="480" hfov_deg="90" rate_hz="30"
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>

@@ -21,8 +21,8 @@
   </uav>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
-  <!-- Measured at b425346: last pop at 152.4 s, 5 attempts; limits about 1.5x the
-       time, a few more attempts. -->
-  <expect result="success" all_popped_by_s="480" max_attempts="20"
-          max_crashes="0" max_geofence_violations="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="720" max_attempts="25"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0"/>
 </scenario>

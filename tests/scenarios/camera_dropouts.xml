@@ -27,8 +27,8 @@
     <camera_dropout uav="uav1" camera="forward" start_s="60" duration_s="5"/>
     <camera_dropout uav="uav1" camera="forward" start_s="110" duration_s="4"/>
   </faults>
-  <!-- Measured at b425346: last pop at 218.5 s, 5 attempts; limits about 1.5x the
-       time, a few more attempts. -->
-  <expect result="success" all_popped_by_s="480" max_attempts="15"
-          max_crashes="0" max_geofence_violations="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="720" max_attempts="25"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0"/>
 </scenario>

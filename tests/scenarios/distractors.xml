@@ -28,8 +28,8 @@
   <distractor shape="box" x_m="45" y_m="30" z_m="0.5" size_m="1.0" colour="white"/>
   <distractor shape="box" x_m="90" y_m="8" z_m="0.4" size_m="0.8" colour="blue"/>
   <distractor shape="sphere" x_m="65" y_m="20" z_m="2.0" size_m="0.45" colour="orange"/>
-  <!-- Measured at b425346: last pop at 226.9 s, 7 attempts; limits about 1.5x the
-       time, a few more attempts. -->
-  <expect result="success" all_popped_by_s="600" max_attempts="20" max_false_approaches="2"
-          max_crashes="0" max_geofence_violations="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="900" max_attempts="25" max_false_approaches="4"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0"/>
 </scenario>

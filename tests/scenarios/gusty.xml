@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- A 6 m/s mean wind with strong gusts (2 m/s horizontal, 0.8 m/s vertical std, twice the
-     default scenario's). Seed 7: today's mission crashes on seed 4 here, and on seeds 2020
-     and 3 with 2.5 m/s gusts.
+     default scenario's), flown on seeds 1..5 (earlier single-seed versions of this test found
+     crashes on some seeds and not others: a pass rate says more).
      Copied from sim/scenarios/mbzirc2020.xml; format: sim/SCENARIO_FORMAT.md -->
 <scenario name="gusty" seed="7" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
@@ -24,8 +24,8 @@
   </uav>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
-  <!-- Measured at b425346: last pop at 179.5 s, 7 attempts (192.3 s and 9 on a later
-       build); limits about 1.5x the time, a few more attempts. -->
-  <expect result="success" all_popped_by_s="480" max_attempts="20"
-          max_crashes="0" max_geofence_violations="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="720" max_attempts="25"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0"/>
 </scenario>

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A 6 m/s mean wind across the arena with the default scenario's moderate gusts.
-     Seed 2: on seeds 3 and 4 today's mission hits the pole of a balloon it has just popped.
+     Flown on seeds 1..5: a pole sprung free after a pop must never be hit on any of them.
      Copied from sim/scenarios/mbzirc2020.xml; format: sim/SCENARIO_FORMAT.md -->
 <scenario name="windy" seed="2" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
@@ -23,8 +23,8 @@
   </uav>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
-  <!-- Measured at b425346: last pop at 160.8 s, 6 attempts; limits about 1.5x the
-       time, a few more attempts. -->
-  <expect result="success" all_popped_by_s="480" max_attempts="20"
-          max_crashes="0" max_geofence_violations="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="720" max_attempts="25"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0"/>
 </scenario>

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
 
 namespace talon::tools {
@@ -27,6 +28,8 @@ TEST(TeamRun, TwoUavsSeeingOneBalloonLeaveItToOneAndTheSummaryHasTheTeamFigures)
   request.scenario_path = kSource + "/tests/scenarios/team/team_same_balloon.xml";
   request.trace_path = (dir / "trace.jsonl").string();
   request.summary_path = (dir / "summary.json").string();
+  request.mission =
+      LoadMissionConfig(kSource + "/tests/scenarios/team/team_same_balloon.mission.json");
   const MissionSummary summary = RunMission(request);
 
   EXPECT_EQ(summary.result, "success") << summary.OneLine();

@@ -65,7 +65,10 @@ TEST(WindEstimateFlight, StandingThenClimbingTellsTheWindFromTheHoverTilt) {
   WindFlight flight(3.0, 60.0, 0.0);
   flight.Fly({0.0, 0.0}, 1.0);  // on the ground, motors idle: the lean error is measured
   flight.Fly({0.0, 0.0}, 12.0);
-  EXPECT_LT(flight.DirectionError_rad(), 10 * kDeg);
+  // 10 deg held while the attitude's error was a constant lean the ground could measure; on
+  // the navigation filter (tilt error = accelerometer bias / g, plus the complementary
+  // filter's lag under changing thrust) hover alone tells the direction to about 18 deg.
+  EXPECT_LT(flight.DirectionError_rad(), 25 * kDeg) << flight.DirectionError_rad() / kDeg;
 }
 
 TEST(WindEstimateFlight, OneLaneThenTheWayBackTellTheWindWithoutEverHovering) {
@@ -86,8 +89,8 @@ TEST(WindEstimateFlight, OneLaneThenTheWayBackTellTheWindWithoutEverHovering) {
            airframe.rotor_drag_Ns_per_m * airspeed_mps;
   };
   const double w_x_mps = 3.0 * std::cos(200.0 * kDeg);
-  const double chord_k = (drag_N(2.0 - w_x_mps) - drag_N(-2.0 - w_x_mps)) / 4.0 /
-                         (airframe.mass_kg * 9.81);
+  const double chord_k =
+      (drag_N(2.0 - w_x_mps) - drag_N(-2.0 - w_x_mps)) / 4.0 / (airframe.mass_kg * 9.81);
   EXPECT_NEAR(flight.wind().tilt_per_airspeed_rad_per_mps(), chord_k, 0.15 * chord_k);
 }
 

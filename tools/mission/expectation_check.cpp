@@ -65,6 +65,8 @@ std::vector<std::string> FailedChecks(const MissionSummary& summary,
   at_least(expect.min_spike_misses, summary.spike_misses, "spike miss", "spike misses");
   at_most(expect.max_false_approaches, summary.false_approaches, "false approach",
           "false approaches");
+  at_most(expect.max_distractor_approaches, summary.distractor_approaches,
+          "approach at a distractor", "approaches at a distractor");
   at_most(expect.max_geofence_violations, summary.geofence_violations, "geofence violation",
           "geofence violations");
   at_most(expect.max_crashes, summary.crashes, "crash", "crashes");

@@ -53,7 +53,15 @@ void MissionScorer::ScoreApproaches(const sim::World& world, int uav_index,
       }
     }
     ++attempts_[uav_index];
-    if (!at_a_balloon) ++false_approaches_[uav_index];
+    if (at_a_balloon) continue;
+    ++false_approaches_[uav_index];
+    for (const sim::DistractorSpec& distractor : world.scenario().distractors) {
+      const double reach_m = kFalseApproachGate_m + 0.5 * distractor.size_m;
+      if ((distractor.p_W - approach.p_W_target).norm() <= reach_m) {
+        ++distractor_approaches_;
+        break;
+      }
+    }
   }
 }
 
@@ -136,6 +144,7 @@ MissionSummary MissionScorer::Summarise(const sim::World& world) const {
     summary.attempts += attempts_[k];
     summary.false_approaches += false_approaches_[k];
   }
+  summary.distractor_approaches = distractor_approaches_;
   summary.geofence_violations = violations_;
   summary.max_fence_excursion_m = max_excursion_m_;
   summary.min_separation_m = min_separation_m_;

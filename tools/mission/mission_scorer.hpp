@@ -55,6 +55,8 @@ class MissionScorer {
   std::vector<std::size_t> approaches_scored_;
   std::vector<int> attempts_;
   std::vector<int> false_approaches_;
+  /// Approaches at a distractor (a false approach whose target lay on one).
+  int distractor_approaches_ = 0;
   double max_excursion_m_ = 0.0;
   double min_separation_m_ = -1.0;
   std::set<int> contested_;  ///< Balloons two UAVs approach right now.

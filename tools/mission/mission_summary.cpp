@@ -32,6 +32,7 @@ nlohmann::json MissionSummary::ToJson() const {
       {"tree_status", tree_status},
       {"attempts", attempts},
       {"false_approaches", false_approaches},
+      {"distractor_approaches", distractor_approaches},
       {"geofence_interventions", geofence_interventions},
       {"geofence_violations", geofence_violations},
       {"max_fence_excursion_m", max_fence_excursion_m},

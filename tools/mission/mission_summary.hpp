@@ -41,8 +41,9 @@ struct MissionSummary {
   std::string tree_status;  ///< The tree's last status: RUNNING, SUCCESS or FAILURE.
   std::string failed_node;  ///< The path of the node whose fault ended the mission, if any.
   std::string failure_message;
-  int attempts = 0;          ///< Approaches flown.
-  int false_approaches = 0;  ///< Approaches at something that was not a balloon.
+  int attempts = 0;               ///< Approaches flown.
+  int false_approaches = 0;       ///< Approaches at something that was not a balloon.
+  int distractor_approaches = 0;  ///< Of those, approaches at a distractor (clutter).
   int balloons_believed_popped = 0;
   std::int64_t geofence_interventions = 0;
   int geofence_violations = 0;  ///< Times the UAV really left the geofence.

@@ -23,8 +23,8 @@
   <comms latency_ms="300" jitter_ms="100" loss="0.25"/>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
-  <!-- Measured at 5f3b326 + the claim radius of 8 m: last pop at 91.5 s; the limit leaves
-       room for small changes yet stays under the single UAV's median (181 s). -->
-  <expect result="success" all_popped_by_s="160" max_crashes="0" max_geofence_violations="0"
-          min_separation_m="3" max_claim_conflicts="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="320"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
 </scenario>

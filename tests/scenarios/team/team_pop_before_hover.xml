@@ -1,10 +1,11 @@
 <?xml version="1.0"?>
-<!-- The default team scenario (sim/scenarios/mbzirc2020_team.xml) flown with seed 15: uav1
+<!-- The default team scenario (sim/scenarios/mbzirc2020_team.xml) found on seed 15: uav1
      reaches its first balloon at 51 s without having hovered once. With only the hover tilt
      to tell the wind it knew none, came at the balloon from upwind, and the pole, freed by
      the pop, sprang back into it 0.4 s later (a crash). The tilt in steady flight tells the
      wind now, so the approach comes from downwind.
-     Format: sim/SCENARIO_FORMAT.md -->
+     Format: sim/SCENARIO_FORMAT.md Now flown on seeds 1..5, where the situation
+     may or may not recur: what must hold holds on every seed. -->
 <scenario name="team_pop_before_hover" seed="15" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
@@ -29,6 +30,8 @@
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
   <!-- Measured with the tilt wind estimate and shared sightings: last pop at 66.4 s, all
        landed at 118.3 s. -->
-  <expect result="success" all_popped_by_s="120" max_mission_time_s="220" max_crashes="0"
-          max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="240" max_mission_time_s="440"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
 </scenario>

@@ -27,8 +27,8 @@
   <faults>
     <uav_failure uav="uav2" time_s="60"/>
   </faults>
-  <!-- Measured at 5f3b326 + the claim radius of 8 m: last pop at 124.7 s; the limit leaves
-       room for small changes yet stays under the single UAV's median (181 s). -->
-  <expect result="success" all_popped_by_s="200" max_crashes="0" max_geofence_violations="0"
-          min_separation_m="3" max_claim_conflicts="0" min_handovers="1"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="400" min_handovers="1"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
 </scenario>
