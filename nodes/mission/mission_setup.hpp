@@ -20,10 +20,10 @@ struct MissionSetup {
   /// The geofence keeps the UAV this far inside the nets.
   double fence_margin_m = 1.5;
   /// The rules stand balloons inside the nets, centred 2 m or more up on poles. A sighting
-  /// lower than balloon_min_height_m, or further than balloon_outside_m beyond the nets, is
-  /// clutter in the balloons' colour (a ball on the ground, one behind the nets) or a range
-  /// too poor to fly to.
-  double balloon_min_height_m = 1.0;
+  /// lower than balloon_min_height_m (half a metre of range error below the lowest balloon),
+  /// or further than balloon_outside_m beyond the nets, is clutter in the balloons' colour (a
+  /// ball on the ground, one behind the nets) or a range too poor to fly to.
+  double balloon_min_height_m = 1.5;
   double balloon_outside_m = 1.0;
 
   /// Whether the rules allow a balloon at p_W.
