@@ -21,12 +21,18 @@ std::string ErrorOf(const std::string& xml) {
   return "";
 }
 
-TEST(ScenarioLoader, DefaultScenarioHasFiveBalloonsAndGustyWind) {
+TEST(ScenarioLoader, DefaultScenarioHasFiveBalloonsAndAGustyWindDrawnFromTheSeed) {
   const Scenario s = LoadScenario(kDefault);
   EXPECT_EQ(s.name, "mbzirc2020");
   ASSERT_EQ(s.balloons.size(), 5u);
-  EXPECT_DOUBLE_EQ(s.wind.mean_speed_mps, 3.0);
-  EXPECT_GT(s.wind.gust_std_mps, 0.0);
+  // The wind, the gusts, the sun and the poles' stiffness are drawn (see the file's comment).
+  EXPECT_GE(s.wind.mean_speed_mps, 1.0);
+  EXPECT_LE(s.wind.mean_speed_mps, 5.0);
+  EXPECT_GE(s.wind.gust_std_mps, 0.5);
+  EXPECT_LE(s.wind.gust_std_mps, 1.5);
+  EXPECT_EQ(s.drawn.size(), 6u);
+  EXPECT_NE(LoadScenario(kDefault, 2).wind.mean_speed_mps,
+            LoadScenario(kDefault, 3).wind.mean_speed_mps);
   EXPECT_DOUBLE_EQ(s.step_s, 0.002);
   ASSERT_EQ(s.uavs.size(), 1u);
   EXPECT_EQ(s.uavs[0].cameras.size(), 2u);
