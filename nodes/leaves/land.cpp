@@ -32,14 +32,20 @@ bt::NodeStatus Land::OnStart() {
 bt::NodeStatus Land::OnRunning() {
   MissionContext& mission = MissionOf(*this);
   const PoseEstimate& pose = mission.pose();
-  // Touchdown is when a commanded descent no longer moves the vehicle: the estimated height
-  // alone cannot tell, being off by the GNSS error.
-  const bool still_on_ground =
-      pose.p_WB.z() <= touchdown_height_m_.Get() && pose.v_WB.norm() < 0.15;
-  if (!still_on_ground) {
+  // Touchdown is when a commanded descent no longer moves the vehicle down: the estimated
+  // height alone cannot tell, being off by the GNSS error, and the estimated speed is too
+  // noisy to stay under a tight threshold for a whole second. So: no clear vertical speed,
+  // and the estimated height has moved by less than kStillHeight_m since the window began.
+  constexpr double kStillHeight_m = 0.15;
+  constexpr double kStillSpeed_m_s = 0.25;
+  const bool low =
+      pose.p_WB.z() <= touchdown_height_m_.Get() && std::abs(pose.v_WB.z()) < kStillSpeed_m_s;
+  if (!low || (still_since_s_ >= 0.0 && std::abs(pose.p_WB.z() - still_z_m_) > kStillHeight_m)) {
     still_since_s_ = -1.0;
-  } else if (still_since_s_ < 0.0) {
+  }
+  if (low && still_since_s_ < 0.0) {
     still_since_s_ = now_s();
+    still_z_m_ = pose.p_WB.z();
   }
   if (still_since_s_ >= 0.0 && now_s() - still_since_s_ >= settle_s_.Get()) {
     return bt::NodeStatus::kSuccess;

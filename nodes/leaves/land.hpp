@@ -25,6 +25,7 @@ class Land : public bt::StatefulActionNode {
   bt::Input<double> settle_s_;
   bt::Input<double> timeout_s_;
   double still_since_s_ = -1.0;
+  double still_z_m_ = 0.0;
   double give_up_s_ = 0.0;
 };
 
