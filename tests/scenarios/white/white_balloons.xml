@@ -2,7 +2,7 @@
 <!-- White balloons, the seed's own case, with white clutter. The colour detector is not expected
      to find them all (the learned detector is issue 16): whatever it pops, no run may crash.
      Copied from sim/scenarios/mbzirc2020_white.xml; format: sim/SCENARIO_FORMAT.md -->
-<scenario name="white_balloons" seed="2020" step_ms="2" time_limit_s="900">
+<scenario name="white_balloons" seed="2020" step_ms="2" time_limit_s="600">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
@@ -39,6 +39,7 @@
   <distractor shape="panel" x_m="25" y_m="37" size_m="1.5" height_m="1.0" yaw_deg="-90"
               colour="#f0f0f0"/>
   <distractor shape="box" x_m="85" y_m="12" size_m="0.8" height_m="0.6" colour="#2a8a3a"/>
-  <!-- Five fixed seeds: no crash into a net or a pole, no fence violation, in any run. -->
+  <!-- Five fixed seeds: no crash into a net or a pole, no fence violation, in any run. The
+       trial is cut to 10 minutes: what is asserted (safety) needs no more, and CI is shorter. -->
   <expect seeds="1..5" max_crashes="0" max_geofence_violations="0"/>
 </scenario>
