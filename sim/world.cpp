@@ -223,24 +223,30 @@ void World::StageGroundContacts() {
     if (vehicle.state().p_WB.z() > 0.5 * vehicle.params().collision_box_m.norm() + 0.05) {
       continue;
     }
-    dContact contact[kMaxGroundContacts];
-    const int count = dCollide(vehicle.collision_box(), arena_->ground(), kMaxGroundContacts,
-                               &contact[0].geom, sizeof(dContact));
+    const int count = AttachContacts(vehicle.collision_box(), arena_->ground(), kMaxGroundContacts,
+                                     {0.8, 0.2, 1e-4}, vehicle.body(), nullptr);
     if (count == 0) continue;
     slot->on_ground = true;
     const double v_down_mps = -vehicle.state().v_WB.z();
     if (!vehicle.state().crashed && v_down_mps > vehicle.params().max_landing_speed_mps) {
       Crash(*slot, SimEvent::Cause::kGround, -1, -1);
     }
-    for (int i = 0; i < count; ++i) {
-      contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
-      contact[i].surface.mu = 0.8;
-      contact[i].surface.soft_erp = 0.2;
-      contact[i].surface.soft_cfm = 1e-4;
-      dJointID joint = dJointCreateContact(world_, contacts_, &contact[i]);
-      dJointAttach(joint, vehicle.body(), nullptr);
-    }
   }
+}
+
+int World::AttachContacts(dGeomID a, dGeomID b, int max_contacts, const ContactSurface& surface,
+                          dBodyID body_a, dBodyID body_b) {
+  TALON_SIM_CHECK(max_contacts > 0 && max_contacts <= kMaxContacts);
+  dContact contact[kMaxContacts];
+  const int count = dCollide(a, b, max_contacts, &contact[0].geom, sizeof(dContact));
+  for (int i = 0; i < count; ++i) {
+    contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    contact[i].surface.mu = surface.mu;
+    contact[i].surface.soft_erp = surface.soft_erp;
+    contact[i].surface.soft_cfm = surface.soft_cfm;
+    dJointAttach(dJointCreateContact(world_, contacts_, &contact[i]), body_a, body_b);
+  }
+  return count;
 }
 
 void World::StageIntegrate() {

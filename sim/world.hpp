@@ -100,6 +100,17 @@ class World {
   void StageForces();
   void StageGroundContacts();
   void StageBalloonContacts();
+  /// A soft contact's friction and ODE softness.
+  struct ContactSurface {
+    double mu = 0.0;
+    double soft_erp = 0.2;
+    double soft_cfm = 1e-4;
+  };
+  static constexpr int kMaxContacts = 8;
+  /// Collides geoms a and b and joins their bodies (nullptr: the static world) by a soft
+  /// contact joint per contact point, for the next dWorldStep. Returns the contact count.
+  int AttachContacts(dGeomID a, dGeomID b, int max_contacts, const ContactSurface& surface,
+                     dBodyID body_a, dBodyID body_b);
   /// Whether the vehicle's spike tip touches the balloon closing faster than its pop speed.
   bool TipPops(const Multirotor& vehicle, const Balloon& balloon) const;
   void StageIntegrate();

@@ -46,31 +46,23 @@ void World::StageBalloonContacts() {
     for (auto& balloon : balloons_) {
       if (balloon->popped()) continue;
       if ((balloon->p_WT() - p_WB).norm() > reach_m + balloon->spec().radius_m()) continue;
-      const bool blunt = time_s() < slot->spike_blunt_until_s;
-      if (!blunt && TipPops(vehicle, *balloon) && slot->spike_misses_left > 0) {
+      const bool sharp = time_s() >= slot->spike_blunt_until_s;
+      if (sharp && TipPops(vehicle, *balloon)) {
+        if (slot->spike_misses_left == 0) {
+          balloon->Pop();
+          events_.push_back({time_s(), SimEvent::Kind::kPop, SimEvent::Cause::kNone, slot->index,
+                             balloon->spec().id, -1});
+          continue;
+        }
         --slot->spike_misses_left;
         slot->spike_blunt_until_s = time_s() + slot->spike_blunt_s;
         events_.push_back({time_s(), SimEvent::Kind::kSpikeMiss, SimEvent::Cause::kNone,
                            slot->index, balloon->spec().id, -1});
-      } else if (!blunt && TipPops(vehicle, *balloon)) {
-        balloon->Pop();
-        events_.push_back({time_s(), SimEvent::Kind::kPop, SimEvent::Cause::kNone, slot->index,
-                           balloon->spec().id, -1});
-        continue;
       }
       for (dGeomID part : {vehicle.spike_tip(), vehicle.spike(), vehicle.collision_box()}) {
-        dContact contact[kMaxBalloonContacts];
-        const int count = dCollide(part, balloon->sphere(), kMaxBalloonContacts, &contact[0].geom,
-                                   sizeof(dContact));
-        for (int i = 0; i < count; ++i) {
-          // A taut latex skin: slippery and springy, not a rigid wall.
-          contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
-          contact[i].surface.mu = 0.2;
-          contact[i].surface.soft_erp = 0.2;
-          contact[i].surface.soft_cfm = 1e-3;
-          dJointID joint = dJointCreateContact(world_, contacts_, &contact[i]);
-          dJointAttach(joint, vehicle.body(), balloon->body());
-        }
+        // A taut latex skin: slippery and springy, not a rigid wall.
+        AttachContacts(part, balloon->sphere(), kMaxBalloonContacts, {0.2, 0.2, 1e-3},
+                       vehicle.body(), balloon->body());
       }
     }
   }
