@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <cstdint>
+#include <limits>
+
+#include "sim/check.hpp"
 
 namespace talon::sim {
 namespace {
@@ -10,7 +13,7 @@ namespace {
 using perception::CameraIntrinsics;
 using perception::PinholeCamera;
 
-// Ideal pixels to spare around what the lens sees, so bilinear reads stay inside.
+// Ideal pixels to spare around what the lens sees, so every lookup stays inside.
 constexpr double kMargin_px = 2.0;
 
 // The ideal pinhole with the lens's focal lengths whose image covers the undistorted rays of
@@ -50,21 +53,43 @@ CameraIntrinsics IdealCovering(const PinholeCamera& lens) {
 LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering(lens)) {
   const CameraIntrinsics& k = lens.intrinsics();
   const CameraIntrinsics& ideal = ideal_.intrinsics();
-  cv::Mat map_x(k.height_px, k.width_px, CV_32FC1);
-  cv::Mat map_y(k.height_px, k.width_px, CV_32FC1);
+  TALON_SIM_CHECK(static_cast<std::int64_t>(ideal.width_px) * ideal.height_px * 3 <
+                  std::numeric_limits<std::int32_t>::max());
+  source_offset_.resize(static_cast<std::size_t>(k.width_px) * k.height_px);
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
       const Eigen::Vector2d xy = lens.PixelToNormalised({u, v});
-      map_x.at<float>(v, u) = static_cast<float>(ideal.fx_px * xy.x() + ideal.cx_px);
-      map_y.at<float>(v, u) = static_cast<float>(ideal.fy_px * xy.y() + ideal.cy_px);
+      // Rounded to the nearest ideal pixel: the scene is drawn without anti-aliasing, so
+      // bilinear weights would only soften its edges, at several times the cost.
+      const int x = std::clamp(static_cast<int>(std::lround(ideal.fx_px * xy.x() + ideal.cx_px)),
+                               0, ideal.width_px - 1);
+      const int y = std::clamp(static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px)),
+                               0, ideal.height_px - 1);
+      source_offset_[static_cast<std::size_t>(v) * k.width_px + u] = 3 * (y * ideal.width_px + x);
     }
   }
-  // Fixed-point maps: remap's fast path.
-  cv::convertMaps(map_x, map_y, map_xy_, map_fraction_, CV_16SC2);
+  width_px_ = k.width_px;
+  height_px_ = k.height_px;
 }
 
 void LensDistortion::Apply(const cv::Mat& ideal_image, cv::Mat& image) const {
-  cv::remap(ideal_image, image, map_xy_, map_fraction_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  const CameraIntrinsics& ideal = ideal_.intrinsics();
+  TALON_SIM_CHECK(ideal_image.type() == CV_8UC3 && ideal_image.cols == ideal.width_px &&
+                  ideal_image.rows == ideal.height_px && ideal_image.isContinuous());
+  image.create(height_px_, width_px_, CV_8UC3);
+  // A gather OpenCV's remap does one pixel at a time with bounds checks; the offsets are
+  // known in range, so a plain loop is three times faster.
+  const std::uint8_t* source = ideal_image.ptr<std::uint8_t>(0);
+  const std::int32_t* offset = source_offset_.data();
+  for (int row = 0; row < height_px_; ++row) {
+    std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
+    for (int col = 0; col < width_px_; ++col, pixel += 3, ++offset) {
+      const std::uint8_t* from = source + *offset;
+      pixel[0] = from[0];
+      pixel[1] = from[1];
+      pixel[2] = from[2];
+    }
+  }
 }
 
 }  // namespace talon::sim

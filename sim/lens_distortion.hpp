@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "perception/camera/pinhole_camera.hpp"
 
@@ -10,7 +12,7 @@ namespace talon::sim {
 /// lens's focal lengths and is just large enough that every pixel of the lens's image looks
 /// at a point of it; each lens pixel takes the ideal image at the pixel its ray meets there:
 ///   ideal_px = f * PixelToNormalised(lens_px) + c_ideal,
-/// interpolated bilinearly. The maps are built once; each frame is one cv::remap.
+/// the nearest ideal pixel to it. The map is built once; each frame is one gather.
 class LensDistortion {
  public:
   /// lens: the camera as calibrated (intrinsics with distortion).
@@ -23,8 +25,10 @@ class LensDistortion {
 
  private:
   perception::PinholeCamera ideal_;
-  cv::Mat map_xy_;
-  cv::Mat map_fraction_;
+  /// Per lens pixel, row by row: the byte offset of the ideal pixel it takes.
+  std::vector<std::int32_t> source_offset_;
+  int width_px_ = 0;
+  int height_px_ = 0;
 };
 
 }  // namespace talon::sim

@@ -32,6 +32,8 @@ struct SimulatedUav {
   std::vector<std::unique_ptr<CameraRenderer>> renderers;
   /// Index of the next frame due per camera: frame k is due at k / rate_hz.
   std::vector<std::int64_t> next_frame_;
+  /// Per camera: whether it is rendered and delivered (World::SetCameraStreaming).
+  std::vector<char> streaming;
   std::int64_t next_depth_ = 0;
   /// The colour camera the depth camera is registered to (-1: no depth camera).
   int depth_camera_ = -1;

@@ -45,7 +45,8 @@ SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_inde
       autopilot(uav_spec.multirotor, uav_spec.autopilot),
       estimator(uav_spec.estimator, MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "gnss")),
                 MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "imu"))),
-      next_frame_(uav_spec.cameras.size(), 0) {
+      next_frame_(uav_spec.cameras.size(), 0),
+      streaming(uav_spec.cameras.size(), 1) {
   for (std::size_t c = 0; c < uav_spec.cameras.size(); ++c) {
     const std::string name = "camera/" + uav_spec.cameras[c].name;
     renderers.push_back(std::make_unique<CameraRenderer>(
@@ -136,6 +137,10 @@ void World::StepFor(double duration_s) {
 void World::SetCommand(int uav_index, const VelocityCommand& command) {
   TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_radps));
   uav(uav_index).command = command;
+}
+
+void World::SetCameraStreaming(int uav_index, int camera_index, bool streaming) {
+  uav(uav_index).streaming.at(static_cast<std::size_t>(camera_index)) = streaming ? 1 : 0;
 }
 
 const EstimatedState& World::estimated_state(int uav_index) const {

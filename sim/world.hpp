@@ -89,6 +89,9 @@ class World {
   CameraFrame RenderCamera(int uav_index, int camera_index);
   /// Renders a UAV's depth camera now, whatever its schedule (benchmarks, tools).
   DepthFrame RenderDepth(int uav_index);
+  /// A camera whose frames nothing reads may stop streaming (a payload computer does not run
+  /// a camera it does not use): it is then neither rendered nor delivered. All stream at first.
+  void SetCameraStreaming(int uav_index, int camera_index, bool streaming);
   /// Physics-only runs (benchmarks, long batch runs) may switch the cameras and depth off.
   void SetSensorsEnabled(bool enabled) { sensors_enabled_ = enabled; }
 

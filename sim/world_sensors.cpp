@@ -99,6 +99,7 @@ void World::StageSensors() {
       const CameraSpec& spec = slot->spec.cameras[c];
       if (!Due(slot->next_frame_[c], spec.rate_hz, t, scenario_.step_s)) continue;
       ++slot->next_frame_[c];
+      if (!slot->streaming[c]) continue;
       if (InDropout(scenario_.faults, slot->index, spec.name, t)) continue;
       // A frame lost on its way is not rendered: nothing would see it, and the exposure
       // control only misses one of its many updates.

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sim/world.hpp"
@@ -79,6 +81,35 @@ TEST(CameraDelivery, TheSameSeedLosesTheSameFrames) {
   EXPECT_EQ(a, stamps(scenario));
   scenario.seed += 1;
   EXPECT_NE(a, stamps(scenario));
+}
+
+TEST(CameraDelivery, ACameraThatStopsStreamingDeliversNothingAndLeavesTheOthersAsTheyWere) {
+  // given two 30 Hz cameras, lossy, and the frames camera 0 delivers with both streaming
+  Scenario scenario = testing::HoveringUav({20, 20, 5});
+  scenario.uavs[0].cameras = {TinyCamera(30.0, 0.02, 0.2), TinyCamera(30.0, 0.02, 0.2)};
+  scenario.uavs[0].cameras[1].name = "manipulator";
+  auto frames = [&](bool second_streams) {
+    World world(scenario);
+    world.SetCameraStreaming(0, 1, second_streams);
+    std::vector<std::pair<int, double>> taken;
+    while (world.time_s() < 2.0) {
+      world.Step();
+      for (const CameraFrame& frame : world.TakeCameraFrames(0))
+        taken.emplace_back(frame.camera_index, frame.time_s);
+    }
+    return taken;
+  };
+  const auto both = frames(true);
+  // when camera 1 stops streaming
+  const auto first_only = frames(false);
+  // then it delivers nothing, and camera 0 delivers exactly the frames it did
+  std::vector<std::pair<int, double>> first_of_both;
+  for (const auto& frame : both)
+    if (frame.first == 0) first_of_both.push_back(frame);
+  EXPECT_LT(first_of_both.size(), both.size());
+  EXPECT_EQ(first_only, first_of_both);
+  World world(scenario);
+  EXPECT_THROW(world.SetCameraStreaming(0, 2, false), std::out_of_range);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/videoio.hpp>
 #include <thread>
 
@@ -91,6 +92,9 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   const int uav_count = static_cast<int>(scenario.uavs.size());
   if (uav_count < 1) throw MissionSetupError("the scenario has no UAV to fly");
   const bool team = uav_count > 1;
+  // A mission is one thread's work: OpenCV's workers cost more in hand-offs than they save on
+  // images this small, and would compete with a campaign's other workers and parallel tests.
+  cv::setNumThreads(1);
   const bt::NodeFactory factory = MakeNodeFactory();
   // One tree per UAV, each with its own blackboard, as each would run on its own computer.
   std::vector<bt::Tree> trees;

@@ -15,6 +15,9 @@ SimPlatform::SimPlatform(sim::World& world, int uav_index) : world_(world), uav_
   description_.p_BC = spec.cameras.at(0).p_BC;
   const sim::MultirotorParams& airframe = spec.multirotor;
   description_.p_BS = airframe.spike_base_B + airframe.spike_length_m * Eigen::Vector3d::UnitX();
+  // The mission reads the forward camera alone; the others would be rendered for nothing.
+  for (std::size_t c = 1; c < spec.cameras.size(); ++c)
+    world.SetCameraStreaming(uav_index, static_cast<int>(c), false);
 }
 
 nodes::PoseEstimate SimPlatform::pose() const {
