@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
+#include <optional>
+
+#include "bt/xml/xml_characters.hpp"
 
 namespace talon::bt {
 namespace {
@@ -42,42 +46,40 @@ std::string_view TrimView(std::string_view text) {
   return text.substr(first, last - first);
 }
 
-void AppendUtf8(std::string& out, std::uint32_t code) {
-  if (code < 0x80) {
-    out.push_back(static_cast<char>(code));
-  } else if (code < 0x800) {
-    out.push_back(static_cast<char>(0xC0 | (code >> 6)));
-    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
-  } else if (code < 0x10000) {
-    out.push_back(static_cast<char>(0xE0 | (code >> 12)));
-    out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
-    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
-  } else {
-    out.push_back(static_cast<char>(0xF0 | (code >> 18)));
-    out.push_back(static_cast<char>(0x80 | ((code >> 12) & 0x3F)));
-    out.push_back(static_cast<char>(0x80 | ((code >> 6) & 0x3F)));
-    out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
-  }
-}
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+// What ParseName was looking for, for its message.
+enum class NameKind { kElement, kAttribute, kEndTag };
 
 }  // namespace
 
-/// Recursive-descent over the text with an explicit stack of open elements.
+/// Recursive-descent over the text with an explicit stack of open elements. The characters
+/// are checked once, up front, so the rest may assume UTF-8 of XML characters only.
 class XmlParser {
  public:
   explicit XmlParser(XmlDocument& document)
       : document_(document), text_(*document.text_), size_(text_.size()) {}
 
   void Run() {
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF") position_ = 3;
-    SkipMisc();
+    if (text_.starts_with(kUtf8ByteOrderMark)) position_ = kUtf8ByteOrderMark.size();
+    if (const std::optional<CharacterProblem> problem =
+            FindInvalidCharacter(text_.substr(position_))) {
+      Fail(position_ + problem->offset, problem->message);
+    }
+    SkipMisc(/*before_root=*/true);
     if (position_ >= size_ || text_[position_] != '<') Fail(position_, "expected the root element");
     ParseElement();
-    SkipMisc();
+    SkipMisc(/*before_root=*/false);
     if (position_ < size_) Fail(position_, "unexpected content after the root element");
   }
 
  private:
+  struct Open {
+    int index = 0;
+    int last_child = -1;
+    std::string text;
+  };
+
   [[noreturn]] void Fail(std::size_t offset, const std::string& message) {
     throw LoadError(document_.LocationOf(static_cast<std::uint32_t>(offset)),
                     "malformed XML: " + message);
@@ -99,8 +101,8 @@ class XmlParser {
     position_ = end + terminator.size();
   }
 
-  // Comments, processing instructions, a DOCTYPE and white space.
-  void SkipMisc() {
+  // Comments, processing instructions, white space and, before the root, one DOCTYPE.
+  void SkipMisc(bool before_root) {
     while (true) {
       SkipSpaces();
       if (StartsWith("<!--")) {
@@ -108,17 +110,52 @@ class XmlParser {
       } else if (StartsWith("<?")) {
         SkipPast("?>", "processing instruction");
       } else if (StartsWith("<!DOCTYPE")) {
-        SkipPast(">", "DOCTYPE");
+        if (!before_root) Fail(position_, "a DOCTYPE must come before the root element");
+        if (seen_doctype_) Fail(position_, "a second DOCTYPE; a file may have only one");
+        seen_doctype_ = true;
+        SkipDoctype();
       } else {
         return;
       }
     }
   }
 
-  std::string_view ParseName() {
+  // <!DOCTYPE name ExternalID? ('[' internal subset ']')? '>'. The quoted parts of the external
+  // ID may hold '>' or '['. An internal subset declares entities and defaults this parser would
+  // not apply, so it is refused rather than skipped (skipping it to the first '>' would report
+  // a confusing error further on, or read the file differently from a full XML parser).
+  void SkipDoctype() {
+    const std::size_t start = position_;
+    char quote = 0;
+    for (std::size_t i = position_ + std::string_view("<!DOCTYPE").size(); i < size_; ++i) {
+      const char c = text_[i];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '[') {
+        Fail(i,
+             "DOCTYPE with an internal subset is not supported (its declarations would be "
+             "ignored); remove the [...] part");
+      } else if (c == '>') {
+        position_ = i + 1;
+        return;
+      }
+    }
+    Fail(start, "unterminated DOCTYPE");
+  }
+
+  std::string_view ParseName(NameKind kind) {
     const std::size_t start = position_;
     if (position_ >= size_ || !kNameStart[static_cast<unsigned char>(text_[position_])]) {
-      Fail(position_, "expected a name");
+      switch (kind) {
+        case NameKind::kElement:
+          Fail(position_, "expected an element name after '<' (write &lt; for a '<' in text)");
+        case NameKind::kAttribute:
+          Fail(position_, "expected an attribute name, '>' or '/>'");
+        case NameKind::kEndTag:
+          Fail(position_, "expected the element's name after '</'");
+      }
     }
     ++position_;
     while (position_ < size_ && kNameChar[static_cast<unsigned char>(text_[position_])]) {
@@ -138,38 +175,83 @@ class XmlParser {
         decoded.push_back(raw[i]);
         continue;
       }
-      const std::size_t semicolon = raw.find(';', i);
-      if (semicolon == std::string_view::npos || semicolon - i > 10) {
-        Fail(start + i, "'&' must start an entity such as &amp;");
-      }
-      const std::string_view entity = raw.substr(i + 1, semicolon - i - 1);
-      if (entity == "amp") {
-        decoded.push_back('&');
-      } else if (entity == "lt") {
-        decoded.push_back('<');
-      } else if (entity == "gt") {
-        decoded.push_back('>');
-      } else if (entity == "quot") {
-        decoded.push_back('"');
-      } else if (entity == "apos") {
-        decoded.push_back('\'');
-      } else if (entity.size() > 1 && entity[0] == '#') {
-        const bool hex = entity[1] == 'x' || entity[1] == 'X';
-        const std::string_view digits = entity.substr(hex ? 2 : 1);
-        std::uint32_t code = 0;
-        const auto [end_ptr, error] =
-            std::from_chars(digits.data(), digits.data() + digits.size(), code, hex ? 16 : 10);
-        if (error != std::errc() || end_ptr != digits.data() + digits.size() || code > 0x10FFFF) {
-          Fail(start + i, "bad character reference '&" + std::string(entity) + ";'");
-        }
-        AppendUtf8(decoded, code);
-      } else {
-        Fail(start + i, "unknown entity '&" + std::string(entity) + ";'");
-      }
-      i = semicolon;
+      i = DecodeReference(raw, i, start, decoded);
     }
     document_.decoded_.push_back(std::move(decoded));
     return document_.decoded_.back();
+  }
+
+  // Appends what the reference at raw[amp] stands for (raw starts at text_[base]); returns the
+  // index of its ';'.
+  std::size_t DecodeReference(std::string_view raw, std::size_t amp, std::size_t base,
+                              std::string& out) {
+    std::size_t end = amp + 1;
+    while (end < raw.size() &&
+           (raw[end] == '#' || kNameChar[static_cast<unsigned char>(raw[end])])) {
+      ++end;
+    }
+    const std::string_view entity = raw.substr(amp + 1, end - amp - 1);
+    if (entity.empty()) {
+      Fail(base + amp, "'&' must start an entity such as &amp; (write &amp; for a '&')");
+    }
+    if (end >= raw.size() || raw[end] != ';') {
+      Fail(base + amp, "entity '&" + std::string(entity) + "' needs a ';' at its end");
+    }
+    if (entity == "amp") {
+      out.push_back('&');
+    } else if (entity == "lt") {
+      out.push_back('<');
+    } else if (entity == "gt") {
+      out.push_back('>');
+    } else if (entity == "quot") {
+      out.push_back('"');
+    } else if (entity == "apos") {
+      out.push_back('\'');
+    } else if (entity[0] == '#') {
+      AppendUtf8(out, CharacterReference(entity, base + amp));
+    } else {
+      Fail(base + amp, "unknown entity '&" + std::string(entity) +
+                           ";'; XML has only &amp; &lt; &gt; &quot; &apos; and &#...;");
+    }
+    return end;
+  }
+
+  // The code point of "#65" or "#x41" (the text between '&' and ';'), if XML allows it.
+  std::uint32_t CharacterReference(std::string_view entity, std::size_t offset) {
+    const std::string written = "'&" + std::string(entity) + ";'";
+    const bool hex = entity.size() > 1 && entity[1] == 'x';
+    const std::string_view digits = entity.substr(hex ? 2 : 1);
+    const bool all_digits =
+        !digits.empty() && std::all_of(digits.begin(), digits.end(), [hex](char c) {
+          return hex ? std::isxdigit(static_cast<unsigned char>(c)) != 0
+                     : std::isdigit(static_cast<unsigned char>(c)) != 0;
+        });
+    if (!all_digits) {
+      Fail(offset, "bad character reference " + written +
+                       "; expected &#DIGITS; or &#xHEX; (with a lowercase x)");
+    }
+    // Saturate just past the last code point, so that any number of digits cannot overflow.
+    constexpr std::uint32_t kPastLast = 0x110000;
+    std::uint32_t code = 0;
+    for (const char c : digits) {
+      std::uint32_t digit = 0;
+      std::from_chars(&c, &c + 1, digit, hex ? 16 : 10);
+      code = std::min(kPastLast, code * (hex ? 16 : 10) + digit);
+    }
+    if (code >= kPastLast) {
+      Fail(offset, "character reference " + written + " is beyond U+10FFFF, the last code point");
+    }
+    if (code >= 0xD800 && code <= 0xDFFF) {
+      Fail(offset, "character reference " + written + " is the surrogate " + CodePointName(code) +
+                       ", which is not a character");
+    }
+    if (code == 0)
+      Fail(offset, "character reference " + written + " is NUL, which XML does not allow");
+    if (!IsXmlChar(code)) {
+      Fail(offset, "character reference " + written + " is " + CodePointName(code) +
+                       ", which XML 1.0 does not allow");
+    }
+    return code;
   }
 
   void ParseAttributes(int element_index) {
@@ -184,7 +266,7 @@ class XmlParser {
       if (position_ == before_space) Fail(position_, "expected white space before an attribute");
       XmlAttribute attribute;
       attribute.name_offset = static_cast<std::uint32_t>(position_);
-      attribute.name = ParseName();
+      attribute.name = ParseName(NameKind::kAttribute);
       SkipSpaces();
       if (position_ >= size_ || text_[position_] != '=') {
         Fail(position_, "expected '=' after attribute '" + std::string(attribute.name) + "'");
@@ -226,44 +308,64 @@ class XmlParser {
     }
   }
 
-  void ParseElement() {
-    struct Open {
-      int index;
-      int last_child;
-      std::string text;
-    };
-    std::vector<Open> stack;
-    auto open_element = [&]() {
-      const std::size_t start = position_;
-      ++position_;  // '<'
-      XmlElement element;
-      element.offset = static_cast<std::uint32_t>(start);
-      element.name = ParseName();
-      const int index = static_cast<int>(document_.elements_.size());
-      document_.elements_.push_back(element);
-      if (!stack.empty()) {
-        Open& parent = stack.back();
-        XmlElement& parent_element = document_.elements_[static_cast<std::size_t>(parent.index)];
-        if (parent.last_child == -1) {
-          parent_element.first_child = index;
-        } else {
-          document_.elements_[static_cast<std::size_t>(parent.last_child)].next_sibling = index;
-        }
-        ++parent_element.child_count;
-        parent.last_child = index;
+  // At a '<' that starts a tag: the element, its attributes, and either its end (`/>`) or a
+  // new entry on the stack of open elements.
+  void OpenElement() {
+    const std::size_t start = position_;
+    ++position_;  // '<'
+    XmlElement element;
+    element.offset = static_cast<std::uint32_t>(start);
+    element.name = ParseName(NameKind::kElement);
+    const int index = static_cast<int>(document_.elements_.size());
+    document_.elements_.push_back(element);
+    if (!stack_.empty()) {
+      Open& parent = stack_.back();
+      XmlElement& parent_element = document_.elements_[static_cast<std::size_t>(parent.index)];
+      if (parent.last_child == -1) {
+        parent_element.first_child = index;
+      } else {
+        document_.elements_[static_cast<std::size_t>(parent.last_child)].next_sibling = index;
       }
-      ParseAttributes(index);
-      if (text_[position_] == '/') {
-        if (position_ + 1 >= size_ || text_[position_ + 1] != '>') Fail(position_, "expected '/>'");
-        position_ += 2;
-        return;
-      }
-      ++position_;  // '>'
-      stack.push_back(Open{index, -1, {}});
-    };
+      ++parent_element.child_count;
+      parent.last_child = index;
+    }
+    ParseAttributes(index);
+    if (text_[position_] == '/') {
+      if (position_ + 1 >= size_ || text_[position_ + 1] != '>') Fail(position_, "expected '/>'");
+      position_ += 2;
+      return;
+    }
+    ++position_;  // '>'
+    stack_.push_back(Open{index, -1, {}});
+  }
 
-    open_element();
-    while (!stack.empty()) {
+  // At the "</" of an end tag: it must name the innermost open element.
+  void CloseElement() {
+    const std::size_t close_start = position_;
+    position_ += 2;
+    const std::string_view name = ParseName(NameKind::kEndTag);
+    SkipSpaces();
+    if (position_ >= size_ || text_[position_] != '>') {
+      Fail(position_, "expected '>' to end </" + std::string(name) + ">");
+    }
+    ++position_;
+    Open& open = stack_.back();
+    XmlElement& element = document_.elements_[static_cast<std::size_t>(open.index)];
+    if (name != element.name) {
+      Fail(close_start, "end tag </" + std::string(name) + "> does not match <" +
+                            std::string(element.name) + "> opened at line " +
+                            std::to_string(document_.LocationOf(element.offset).line));
+    }
+    if (!open.text.empty()) {
+      document_.decoded_.push_back(std::string(TrimView(open.text)));
+      element.text = document_.decoded_.back();
+    }
+    stack_.pop_back();
+  }
+
+  void ParseElement() {
+    OpenElement();
+    while (!stack_.empty()) {
       const std::size_t text_start = position_;
       // Between elements there is mostly indentation: skip it before searching, and keep no
       // text when nothing else is there.
@@ -274,45 +376,28 @@ class XmlParser {
                                    ? after_spaces
                                    : text_.find('<', after_spaces);
       if (next == std::string_view::npos) {
-        const XmlElement& open = document_.elements_[static_cast<std::size_t>(stack.back().index)];
+        const XmlElement& open = document_.elements_[static_cast<std::size_t>(stack_.back().index)];
         Fail(open.offset, "element <" + std::string(open.name) + "> is never closed");
       }
       if (next > after_spaces) {
         const std::string_view piece = Decode(text_start, next);
-        if (!TrimView(piece).empty()) stack.back().text += piece;
+        if (!TrimView(piece).empty()) stack_.back().text += piece;
       }
       position_ = next;
       // Dispatch on the character after '<': most tags are elements, so most compare nothing.
       const char after_lt = position_ + 1 < size_ ? text_[position_ + 1] : '\0';
       if (after_lt == '/') {
-        const std::size_t close_start = position_;
-        position_ += 2;
-        const std::string_view name = ParseName();
-        SkipSpaces();
-        if (position_ >= size_ || text_[position_] != '>') Fail(position_, "expected '>'");
-        ++position_;
-        Open& open = stack.back();
-        XmlElement& element = document_.elements_[static_cast<std::size_t>(open.index)];
-        if (name != element.name) {
-          Fail(close_start, "end tag </" + std::string(name) + "> does not match <" +
-                                std::string(element.name) + "> opened at line " +
-                                std::to_string(document_.LocationOf(element.offset).line));
-        }
-        if (!open.text.empty()) {
-          document_.decoded_.push_back(std::string(TrimView(open.text)));
-          element.text = document_.decoded_.back();
-        }
-        stack.pop_back();
+        CloseElement();
       } else if (after_lt == '!' && StartsWith("<!--")) {
         SkipPast("-->", "comment");
       } else if (after_lt == '!' && StartsWith("<![CDATA[")) {
         const std::size_t start = position_ + 9;
         SkipPast("]]>", "CDATA section");
-        stack.back().text += text_.substr(start, position_ - 3 - start);
+        stack_.back().text += text_.substr(start, position_ - 3 - start);
       } else if (after_lt == '?') {
         SkipPast("?>", "processing instruction");
       } else {
-        open_element();
+        OpenElement();
       }
     }
   }
@@ -321,6 +406,8 @@ class XmlParser {
   std::string_view text_;
   std::size_t size_ = 0;
   std::size_t position_ = 0;
+  std::vector<Open> stack_;
+  bool seen_doctype_ = false;
 };
 
 XmlDocument XmlDocument::Parse(std::string text, std::string file_name) {
@@ -351,8 +438,19 @@ SourceLocation XmlDocument::LocationOf(std::uint32_t offset) const {
   }
   const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   const std::size_t line_index = static_cast<std::size_t>(after - line_starts_.begin()) - 1;
-  return SourceLocation{file_, static_cast<int>(line_index + 1),
-                        static_cast<int>(offset - line_starts_[line_index]) + 1};
+  // Columns count characters, as editors do, not bytes: every byte but UTF-8's continuation
+  // bytes (10xxxxxx) starts one. A byte order mark is no character an editor shows.
+  std::size_t column_start = line_starts_[line_index];
+  if (column_start == 0 && text.starts_with(kUtf8ByteOrderMark) &&
+      offset >= kUtf8ByteOrderMark.size()) {
+    column_start = kUtf8ByteOrderMark.size();
+  }
+  const std::size_t end = std::min<std::size_t>(offset, text.size());
+  int column = 1;
+  for (std::size_t i = column_start; i < end; ++i) {
+    column += (static_cast<unsigned char>(text[i]) & 0xC0u) != 0x80u;
+  }
+  return SourceLocation{file_, static_cast<int>(line_index + 1), column};
 }
 
 SourceLocation XmlDocument::LocationInValue(const XmlAttribute& attribute,

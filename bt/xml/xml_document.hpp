@@ -38,8 +38,12 @@ struct XmlElement {
 /// the document's own copy of the text. Written for behaviour-tree files, where parsing
 /// speed matters (trees are built per mission and per test) and every error must carry a
 /// line and a column; tinyxml2 takes 45 us on the 11 kB benchmark tree and reports no
-/// columns. It reads elements, attributes, character data, CDATA, comments, processing
-/// instructions, a DOCTYPE line and the five predefined and numeric entities.
+/// columns. It reads UTF-8 (with or without a byte order mark), elements, attributes,
+/// character data, CDATA, comments, processing instructions, a DOCTYPE without an internal
+/// subset, the five predefined entities and character references. It is strict where a lax
+/// reading would run a different tree from the one written: NUL and other characters XML 1.0
+/// does not allow, invalid UTF-8, references to such characters and internal subsets (whose
+/// entities it would not expand) are errors.
 class XmlDocument {
  public:
   /// Throws LoadError with file:line:col on malformed XML.
@@ -64,6 +68,7 @@ class XmlDocument {
     }
   }
 
+  /// The line and column of a byte offset; columns count characters, not bytes, from 1.
   SourceLocation LocationOf(std::uint32_t offset) const;
   SourceLocation LocationOf(const XmlElement& element) const { return LocationOf(element.offset); }
   SourceLocation LocationOf(const XmlAttribute& attribute) const {
