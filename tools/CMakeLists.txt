@@ -34,7 +34,8 @@ add_executable(talon
   talon/snapshot_verb.cpp
   talon/test_verb.cpp
   talon/trace_verb.cpp
-  talon/view_verb.cpp)
+  talon/view_verb.cpp
+  talon/usage_errors.cpp)
 target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
                                     nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools Threads::Threads)

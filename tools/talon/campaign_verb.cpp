@@ -29,6 +29,7 @@
 #include "tools/campaign/tree_aggregate.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/node_catalogue.hpp"
+#include "tools/talon/usage_errors.hpp"
 #include "tools/talon/verb_failed.hpp"
 
 namespace talon::tools {
@@ -309,6 +310,7 @@ struct CampaignCommandLine {
         "merge", "Merge shard folders' runs.jsonl and traces into one folder, with its report");
     merge_verb->add_option("folders", merge.inputs, "campaign folders to merge")->required();
     merge_verb->add_option("--out", merge.out_dir, "the merged folder")->required();
+    RequireFiniteNumbers(app);
   }
 
   void Run(std::vector<std::string> arguments) {
@@ -316,9 +318,9 @@ struct CampaignCommandLine {
     try {
       app.parse(arguments);
     } catch (const CLI::ParseError& error) {
-      const int code = app.exit(error);  // Prints the help, or CLI11's message.
-      if (code == 0) return;
-      throw VerbFailed(2);
+      const int code = ExitOnUsageError(app, error, "talon campaign");
+      if (code == 0) return;  // --help
+      throw VerbFailed(code);
     }
     if (merge_verb->parsed()) return Merge(merge);
     if (campaign.trees.empty()) BadInput("give at least one --tree FILE");

@@ -17,6 +17,7 @@
 #include "perception/detection/colour_and_shape_detector.hpp"
 #include "perception/localisation/balloon_localiser.hpp"
 #include "perception/pipeline/detect_and_localise.hpp"
+#include "tools/talon/verb_failed.hpp"
 
 namespace talon::tools {
 namespace {
@@ -163,8 +164,9 @@ void RunDetect(const DetectOptions& options) {
     }
     if (options.json) std::printf("%s\n", report.dump(2).c_str());
   } catch (const std::invalid_argument& e) {
-    // CLI11 prints it and exits non-zero, as for any other bad option.
-    throw CLI::ValidationError("talon detect", e.what());
+    // Bad input, as a bad option is: one line and exit 2.
+    std::fprintf(stderr, "talon detect: %s\n", e.what());
+    throw VerbFailed(2);
   }
 }
 

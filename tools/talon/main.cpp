@@ -14,6 +14,7 @@
 #include "snapshot_verb.hpp"
 #include "test_verb.hpp"
 #include "trace_verb.hpp"
+#include "usage_errors.hpp"
 #include "verb_failed.hpp"
 #include "view_verb.hpp"
 
@@ -32,10 +33,11 @@ int main(int argc, char** argv) {
   talon::tools::AddTestVerb(app);
   talon::tools::AddTraceVerb(app);
   talon::tools::AddViewVerb(app);
+  talon::tools::RequireFiniteNumbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    return talon::tools::ExitOnUsageError(app, error, "talon");
   } catch (const talon::tools::VerbFailed& failed) {
     return failed.code;
   } catch (const talon::bt::LoadError& error) {

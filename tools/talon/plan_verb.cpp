@@ -18,6 +18,7 @@
 #include "sim/scenario.hpp"
 #include "sim/scenario_loader.hpp"
 #include "tools/mission/mission_setup_from_scenario.hpp"
+#include "tools/talon/verb_failed.hpp"
 
 namespace talon::tools {
 namespace {
@@ -226,8 +227,9 @@ void RunPlan(const PlanOptions& options, const PlanOverrides& overrides) {
       std::printf("svg               %s\n", options.svg_path.c_str());
     }
   } catch (const std::invalid_argument& e) {
-    // CLI11 prints it and exits non-zero, as for any other bad option.
-    throw CLI::ValidationError("talon plan", e.what());
+    // Bad input, as a bad option is: one line and exit 2.
+    std::fprintf(stderr, "talon plan: %s\n", e.what());
+    throw VerbFailed(2);
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "sim/scenario_loader.hpp"
 #include "sim/snapshot.hpp"
+#include "tools/talon/usage_errors.hpp"
 
 namespace talon::tools {
 namespace {
@@ -45,9 +46,9 @@ void AddSnapshotVerb(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   verb->add_option("--seed", options->seed, "seed (default: the scenario's)");
-  verb->add_option("--uav", options->uav, "UAV index, 0-based")->check(CLI::NonNegativeNumber);
+  verb->add_option("--uav", options->uav, "UAV index, 0-based")->check(NotNegative());
   verb->add_option("--time", options->time_s, "sim time to render at, seconds")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NotNegative());
   verb->add_option("--camera", options->camera, "camera name (forward, manipulator, ...)");
   verb->add_option("-o,--output", options->output, "PNG file to write")->required();
   verb->callback([options] { RunSnapshot(*options); });
