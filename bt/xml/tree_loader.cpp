@@ -24,9 +24,11 @@ std::vector<Diagnostic> TreeLoader::CheckFile(const std::string& path,
   std::vector<Diagnostic> problems;
   try {
     const TreeDocument document = TreeDocument::FromFile(path, factory_);
-    // A file of several trees without a main one is a library to include, not an error,
-    // unless it (or the caller) names a main tree that is missing.
-    if (document.names_main_tree() || !options.main_tree_id.empty()) {
+    // The main tree is resolved as for a run, so that check fails whatever run would fail
+    // on: a main tree named but missing, or several trees and none named (which tree would
+    // run?). A file that defines no tree at all is left alone (a TreeNodesModel to include).
+    if (!document.tree_ids().empty() || document.names_main_tree() ||
+        !options.main_tree_id.empty()) {
       try {
         document.MainTree(options.main_tree_id);
       } catch (const LoadError& error) {

@@ -24,8 +24,9 @@ class TreeLoader {
   Tree LoadText(std::string xml, const LoadOptions& options = {},
                 std::string file_name = "<string>") const;
 
-  /// Checks every BehaviorTree of the file (and its includes), not only the main one.
-  /// Returns every problem found; empty when the file is valid.
+  /// Checks every BehaviorTree of the file (and its includes), not only the main one, and
+  /// that the main tree is known: several trees and no main_tree_to_execute is a problem, as
+  /// it is for LoadFile. Returns every problem found; empty when the file is valid.
   std::vector<Diagnostic> CheckFile(const std::string& path, const LoadOptions& options) const;
 
  private:

@@ -283,6 +283,21 @@ TEST_F(LoadErrorsTest, CheckFileReportsEveryProblemOfEveryTree) {
   for (const Diagnostic& problem : problems)
     lines.push_back(problem.location.line);
   EXPECT_EQ(lines, (std::vector<int>{4, 5, 9}));
+  // and a file of several trees that names none of them is a problem too, at <root>, as it
+  // is for a run,
+  std::ofstream(path) << "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"A\"><AlwaysSuccess/>"
+                         "</BehaviorTree>\n<BehaviorTree ID=\"B\"><AlwaysSuccess/>"
+                         "</BehaviorTree>\n</root>\n";
+  const std::vector<Diagnostic> unnamed = TreeLoader(factory_).CheckFile(path.string(), {});
+  ASSERT_EQ(unnamed.size(), 1u);
+  EXPECT_NE(unnamed[0].message.find("several trees (A, B) and no main tree"), std::string::npos)
+      << unnamed[0].ToString();
+  EXPECT_EQ(unnamed[0].location.line, 1);
+  EXPECT_EQ(unnamed[0].location.column, 1);
+  // unless the caller names the tree to run;
+  LoadOptions main_b;
+  main_b.main_tree_id = "B";
+  EXPECT_TRUE(TreeLoader(factory_).CheckFile(path.string(), main_b).empty());
   // and a valid file gives none.
   std::ofstream(path) << "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><AlwaysSuccess/>"
                          "</BehaviorTree></root>";

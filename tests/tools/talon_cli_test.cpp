@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "talon_runner.hpp"
 
@@ -49,14 +50,40 @@ TEST(TalonCheck, UsesAPaletteForNodeTypesOfOtherPlugins) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
-TEST(TalonCheck, AcceptsALibraryOfSubtreesWithoutAMainTree) {
-  const CommandResult run = Talon("check " + Data("subtree_library.xml"));
+TEST(TalonVerbs, SeveralTreesAndNoMainTreeIsAnErrorForEveryVerbThatRunsTheFile) {
+  // Given a file of two trees that does not say which one runs,
+  const std::string library = Data("subtree_library.xml");
+  const std::string out = TempPath("several_trees_campaign");
+  struct Verb {
+    std::string arguments;
+    int exit_code;
+  };
+  const std::vector<Verb> verbs = {
+      {"check " + library, 1},
+      {"dry-run " + library + " --ticks 1", 1},
+      {"run --tree " + library + " --scenario " + Data("run/one_balloon.xml"), 2},
+      {"test " + Data("test_verb/quiet_flight.xml") + " --tree " + library, 2},
+      {"campaign --tree " + library + " --scenario " + Data("run/one_balloon.xml") +
+           " --seeds 1..1 --out " + out,
+       2},
+  };
+  for (const Verb& verb : verbs) {
+    // when a verb would run it, then it refuses before ticking, naming the trees, at <root>.
+    const CommandResult run = Talon(verb.arguments);
+    EXPECT_EQ(run.exit_code, verb.exit_code) << verb.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find("subtree_library.xml:1:1: error: several trees (Hover, Climb) and "
+                              "no main tree; add main_tree_to_execute"),
+              std::string::npos)
+        << verb.arguments << "\n"
+        << run.output;
+    EXPECT_EQ(run.output.find("PASS"), std::string::npos) << run.output;
+  }
+}
+
+TEST(TalonCheck, ALibraryOfSubtreesIsCheckedThroughAFileThatIncludesIt) {
+  const CommandResult run = Talon("check " + Data("uses_subtree_library.xml"));
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  // Running it still needs a main tree.
-  const CommandResult dry = Talon("dry-run " + Data("subtree_library.xml") + " --ticks 1");
-  EXPECT_EQ(dry.exit_code, 1);
-  EXPECT_NE(dry.output.find("several trees (Hover, Climb) and no main tree"), std::string::npos)
-      << dry.output;
+  EXPECT_NE(run.output.find("1 file valid"), std::string::npos) << run.output;
 }
 
 TEST(TalonCheck, SaysWhenAFileCannotBeRead) {

@@ -1,5 +1,5 @@
 <root BTCPP_format="4">
-  <!-- A library of subtrees to <include>: no main tree, and that is fine for talon check. -->
+  <!-- A library of subtrees to <include>: no main tree, so no verb runs or checks it alone. -->
   <BehaviorTree ID="Hover">
     <AlwaysSuccess name="hover"/>
   </BehaviorTree>
