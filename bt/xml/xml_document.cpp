@@ -455,12 +455,22 @@ SourceLocation XmlDocument::LocationOf(std::uint32_t offset) const {
 
 SourceLocation XmlDocument::LocationInValue(const XmlAttribute& attribute,
                                             int column_in_value) const {
-  // Walk the raw text so that an entity (&amp;) counts as the one character it stands for.
+  // Walk the raw text so that an entity (&amp;) counts as the bytes it stands for: one for
+  // the predefined five, a character's UTF-8 length for a reference (&#xE9; is two).
   const std::string& text = *text_;
   std::size_t raw = attribute.value_offset;
   for (int decoded = 1; decoded < column_in_value && raw < text.size(); ++decoded) {
     if (text[raw] == '&') {
       const std::size_t semicolon = text.find(';', raw);
+      if (semicolon != std::string::npos && raw + 1 < semicolon && text[raw + 1] == '#') {
+        const bool hex = text[raw + 2] == 'x';
+        std::uint32_t code = 0;
+        std::from_chars(text.data() + raw + (hex ? 3 : 2), text.data() + semicolon, code,
+                        hex ? 16 : 10);
+        std::string utf8;
+        AppendUtf8(utf8, code);
+        decoded += static_cast<int>(utf8.size()) - 1;
+      }
       raw = semicolon == std::string::npos ? raw + 1 : semicolon + 1;
     } else {
       ++raw;

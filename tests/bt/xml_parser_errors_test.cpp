@@ -79,6 +79,8 @@ const ErrorRow kErrorRows[] = {
      "end tag </Sequenc> does not match <Sequence> opened at line 2", 3, 3},
     {"ElementNeverClosed", "<root>\n  <Sequence>\n", "element <Sequence> is never closed", 2, 3},
     {"UnterminatedCommentInContent", "<root>\n <!-- x\n</root>", "unterminated comment", 2, 2},
+    {"UnterminatedProcessingInstructionInContent", "<root>\n  <?target data\n</root>",
+     "unterminated processing instruction", 2, 3},
     {"UnterminatedCdataSection", "<root><![CDATA[a < b</root>", "unterminated CDATA section", 1, 7},
 
     // Entities and character references, in attribute values and in text.
@@ -175,6 +177,15 @@ TEST(XmlParserLocations, ColumnsAfterAByteOrderMarkCountFromTheFirstVisibleChara
   const SourceLocation where = document.LocationOf(*document.FindAttribute(document.root(), "a"));
   EXPECT_EQ(where.line, 1);
   EXPECT_EQ(where.column, 7);
+}
+
+TEST(XmlParserLocations, APlaceInAValueCountsAReferenceAsTheBytesItStandsFor) {
+  // Given a value "&#xE9;&amp;x" (decoded: two bytes of e-acute, '&', 'x'),
+  const XmlDocument document = XmlDocument::Parse("<root a=\"&#xE9;&amp;x\"/>", "tree.xml");
+  const XmlAttribute& a = *document.FindAttribute(document.root(), "a");
+  // when byte 4 of the decoded value (the x) is located, then it is the x in the file.
+  EXPECT_EQ(document.LocationInValue(a, 4).column, 21);
+  EXPECT_EQ(document.LocationInValue(a, 3).column, 16);  // the &amp;
 }
 
 }  // namespace
