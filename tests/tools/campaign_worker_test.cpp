@@ -88,10 +88,21 @@ TEST(TalonCampaign, ACrashingWorkerIsAFailedRowAndFailedRunsKeepTheirTraces) {
   const fs::path out = dir / "out";
   const std::string tree = std::string(TALON_TREES_DIR) + "/mbzirc_single.xml";
   setenv("TALON_CAMPAIGN_TEST_CRASH_SEED", "2", 1);
+  // Under AddressSanitizer the worker's SIGSEGV would be caught, reported and turned into
+  // exit 1; the worker must die of the signal, as it does outside the sanitizer build.
+  const char* asan_options = std::getenv("ASAN_OPTIONS");
+  const std::string saved_asan_options = asan_options != nullptr ? asan_options : "";
+  setenv("ASAN_OPTIONS",
+         (saved_asan_options.empty() ? "" : saved_asan_options + ":") + "handle_segv=0", 1);
   const CommandResult run =
       Talon("campaign --tree " + tree + " --scenario " + ShortTimeoutScenario(dir).string() +
             " --seeds 1..2 -j 2 --out " + out.string());
   unsetenv("TALON_CAMPAIGN_TEST_CRASH_SEED");
+  if (asan_options != nullptr) {
+    setenv("ASAN_OPTIONS", saved_asan_options.c_str(), 1);
+  } else {
+    unsetenv("ASAN_OPTIONS");
+  }
 
   // Then the campaign finishes with both rows, the crash one saying so.
   ASSERT_EQ(run.exit_code, 0) << run.output;
