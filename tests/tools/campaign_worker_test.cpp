@@ -92,8 +92,9 @@ TEST(TalonCampaign, ACrashingWorkerIsAFailedRowAndFailedRunsKeepTheirTraces) {
   // exit 1; the worker must die of the signal, as it does outside the sanitizer build.
   const char* asan_options = std::getenv("ASAN_OPTIONS");
   const std::string saved_asan_options = asan_options != nullptr ? asan_options : "";
-  setenv("ASAN_OPTIONS",
-         (saved_asan_options.empty() ? "" : saved_asan_options + ":") + "handle_segv=0", 1);
+  const std::string crash_options =
+      (saved_asan_options.empty() ? "" : saved_asan_options + ":") + "handle_segv=0";
+  setenv("ASAN_OPTIONS", crash_options.c_str(), 1);
   const CommandResult run =
       Talon("campaign --tree " + tree + " --scenario " + ShortTimeoutScenario(dir).string() +
             " --seeds 1..2 -j 2 --out " + out.string());
