@@ -8,6 +8,7 @@ add_dependencies(tools_tests talon)
 
 # The trace viewer's commands and exports (tools/viewer/), on tests/viewer/fixtures/.
 talon_add_test(NAME viewer_tests SOURCES viewer_cli_test.cpp btlog_export_test.cpp
+                                        damaged_trace_test.cpp
                LIBS talon_viewer)
 target_compile_definitions(viewer_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"

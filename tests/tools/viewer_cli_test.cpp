@@ -81,15 +81,15 @@ TEST(TalonView, EmbeddedDataCannotCloseItsScriptTag) {
 TEST(TalonView, RefusesAnUnknownVersionOrANonTrace) {
   const CommandResult version =
       Talon("view " + Fixture("unknown_version.jsonl") + " -o " + TempPath("x.html"));
-  EXPECT_EQ(version.exit_code, 1);
+  EXPECT_EQ(version.exit_code, 2);
   EXPECT_NE(version.output.find("talon-trace version 2 is not one this talon reads"),
             std::string::npos)
       << version.output;
   const CommandResult other = Talon("view " + std::string(TALON_VIEWER_FIXTURES) +
                                     "/../package.json -o " + TempPath("x.html"));
-  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.output.find("not a talon-trace"), std::string::npos) << other.output;
-  EXPECT_EQ(Talon("view /no/such/trace.jsonl -o " + TempPath("x.html")).exit_code, 1);
+  EXPECT_EQ(Talon("view /no/such/trace.jsonl -o " + TempPath("x.html")).exit_code, 2);
 }
 
 TEST(TalonView, WarnsOfDamagedLinesAndStillWritesThePage) {

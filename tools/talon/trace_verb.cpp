@@ -42,7 +42,7 @@ void RunExport(const ExportOptions& options) {
   try {
     trace = viewer::ReadTraceFile(options.trace_path);
   } catch (const viewer::TraceFormatError& error) {
-    Fail(std::string("error: ") + error.what(), 1);
+    Fail(std::string("error: ") + error.what(), 2);  // bad input, as for every verb
   }
   for (const std::string& problem : trace.problems)
     std::cerr << "warning: " << problem << '\n';

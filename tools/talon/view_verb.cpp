@@ -30,7 +30,7 @@ struct ViewOptions {
 
 std::vector<std::string> ReadLines(const std::string& path) {
   std::ifstream in(path);
-  if (!in) Fail("cannot read '" + path + "'", 1);
+  if (!in) Fail("cannot read '" + path + "'", 2);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);)
     lines.push_back(std::move(line));
@@ -48,7 +48,7 @@ viewer::Trace CheckedTrace(const std::vector<std::string>& lines, const std::str
       std::cerr << "warning: " << problem << '\n';
     return trace;
   } catch (const viewer::TraceFormatError& error) {
-    Fail(std::string("error: ") + error.what(), 1);
+    Fail(std::string("error: ") + error.what(), 2);  // bad input, as for every verb
   }
 }
 

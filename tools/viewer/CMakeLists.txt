@@ -15,6 +15,8 @@ add_custom_command(
 # Reading talon-trace files and turning them into a page, a terminal view and exports.
 add_library(talon_viewer STATIC
   trace_file.cpp
+  trace_record.cpp
+  trace_tree_shape.cpp
   trace_statuses.cpp
   trace_columns.cpp
   html_page.cpp

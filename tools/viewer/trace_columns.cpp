@@ -8,6 +8,8 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "tools/viewer/trace_record.hpp"
+
 namespace talon::viewer {
 namespace {
 
@@ -208,7 +210,7 @@ json EncodeTraceColumns(const std::vector<std::string>& lines, const std::string
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
     json& record = parsed[i];
-    record = json::parse(lines[i], nullptr, false);
+    record = ParseRecord(lines[i]);
     const std::size_t line = i + 1;
     if (record.is_discarded()) {
       raw.push_back(json::array({line, lines[i]}));

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <fstream>
 
+#include "tools/viewer/trace_record.hpp"
+#include "tools/viewer/trace_tree_shape.hpp"
+
 namespace talon::viewer {
 namespace {
 
@@ -36,14 +39,21 @@ TraceRun RunFrom(const nlohmann::json& header) {
   run.header = header;
   for (const nlohmann::json& node : header.at("nodes"))
     run.nodes.push_back(NodeFrom(node));
-  for (const TraceNode& node : run.nodes) {
-    for (const int child : node.children) {
-      const auto found = std::find_if(run.nodes.begin(), run.nodes.end(),
-                                      [child](const TraceNode& n) { return n.uid == child; });
-      if (found != run.nodes.end()) found->parent_uid = node.uid;
-    }
-  }
+  LinkTraceTree(run);
   return run;
+}
+
+// A header that cannot be read is fatal, not a skipped line: every tick after it refers to its
+// nodes, and none of them could be shown.
+TraceRun HeaderRunFrom(const nlohmann::json& header, const std::string& prefix) {
+  try {
+    CheckHeader(header);
+    return RunFrom(header);
+  } catch (const TraceFormatError& error) {
+    throw TraceFormatError(prefix + error.what());
+  } catch (const std::exception& error) {
+    throw TraceFormatError(prefix + "a damaged header record (" + error.what() + ")");
+  }
 }
 
 TraceTick TickFrom(const nlohmann::json& record) {
@@ -71,9 +81,8 @@ std::string LinePrefix(const std::string& name, int line) {
 }  // namespace
 
 const TraceNode* TraceRun::FindNode(int uid) const {
-  const auto found =
-      std::find_if(nodes.begin(), nodes.end(), [uid](const TraceNode& n) { return n.uid == uid; });
-  return found == nodes.end() ? nullptr : &*found;
+  const auto found = index_of_uid.find(uid);
+  return found == index_of_uid.end() ? nullptr : &nodes[found->second];
 }
 
 const TraceNode& TraceRun::Root() const {
@@ -132,8 +141,14 @@ Trace ReadTrace(std::istream& in, const std::string& name) {
   while (std::getline(in, text)) {
     ++line;
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    nlohmann::json record = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    const bool too_deep = NestsTooDeeply(text);
+    nlohmann::json record = ParseRecord(text);
     if (!saw_header) {
+      if (too_deep) {
+        throw TraceFormatError(LinePrefix(name, line) +
+                               "not a talon-trace: the line nests deeper " + "than " +
+                               std::to_string(kMaxRecordNesting) + " levels");
+      }
       if (record.is_discarded()) {
         throw TraceFormatError(LinePrefix(name, line) + "not a talon-trace: the line is not JSON");
       }
@@ -144,19 +159,21 @@ Trace ReadTrace(std::istream& in, const std::string& name) {
       }
     }
     if (record.is_discarded() || !record.is_object()) {
-      trace.problems.push_back(LinePrefix(name, line) + "not a JSON object");
+      trace.problems.push_back(
+          LinePrefix(name, line) +
+          (too_deep ? "nests deeper than " + std::to_string(kMaxRecordNesting) + " levels"
+                    : std::string("not a JSON object")));
       continue;
     }
     const std::string type = record.value("type", "");
     try {
       if (type == "header") {
-        CheckHeader(record);
         if (trace.FindRun(UavOf(record)) != nullptr) {
           trace.problems.push_back(LinePrefix(name, line) + "a second header for UAV " +
                                    std::to_string(UavOf(record)));
           continue;
         }
-        trace.runs.push_back(RunFrom(record));
+        trace.runs.push_back(HeaderRunFrom(record, LinePrefix(name, line)));
         saw_header = true;
       } else if (type == "tick") {
         const int uav = UavOf(record);
@@ -170,6 +187,8 @@ Trace ReadTrace(std::istream& in, const std::string& name) {
         run->ticks.push_back(TickFrom(record));
       }
       // World snapshots, events, errors and newer record types are the page's to read.
+    } catch (const TraceFormatError&) {
+      throw;
     } catch (const std::exception& error) {
       trace.problems.push_back(LinePrefix(name, line) + "a damaged " + type + " record (" +
                                error.what() + ")");

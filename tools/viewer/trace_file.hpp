@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "bt/core/node_status.hpp"
@@ -49,6 +50,8 @@ struct TraceRun {
   int uav = 0;
   nlohmann::json header;
   std::vector<TraceNode> nodes;
+  /// uid -> position in `nodes`; made with them (LinkTraceTree), so lookups stay linear in all.
+  std::unordered_map<int, std::size_t> index_of_uid;
   std::vector<TraceTick> ticks;
 
   const TraceNode* FindNode(int uid) const;
@@ -74,8 +77,9 @@ inline constexpr int kTraceVersion = 1;
 /// Throws TraceFormatError unless `header` is a talon-trace header of a version we read.
 void CheckHeader(const nlohmann::json& header);
 
-/// Reads a trace; `name` is for messages. Throws TraceFormatError when the first record is not
-/// a known header; damaged later lines are skipped and listed in `problems`.
+/// Reads a trace; `name` is for messages. Throws TraceFormatError (`name:line: why`) when the
+/// first record is not a known header or any header is damaged (not one tree: see
+/// LinkTraceTree); damaged tick and other lines are skipped and listed in `problems`.
 Trace ReadTrace(std::istream& in, const std::string& name);
 Trace ReadTraceFile(const std::string& path);
 
