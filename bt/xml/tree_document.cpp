@@ -1,9 +1,9 @@
 #include "bt/xml/tree_document.hpp"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace talon::bt {
 namespace {
@@ -23,14 +23,29 @@ std::string Attribute(const XmlDocument& document, const XmlElement& element,
 
 std::string ReadTextFile(const std::string& path) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) {
     throw LoadError(SourceLocation{path, 0, 0}, "is a directory, expected an XML file");
+  }
+  // A device or FIFO (/dev/zero, /dev/urandom, a pipe) may never end.
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw LoadError(SourceLocation{path, 0, 0},
+                    "is not a regular file (a device, FIFO or socket), expected an XML file");
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) throw LoadError(SourceLocation{path, 0, 0}, "cannot open the file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
+  // Read in pieces rather than by the size the file reports (files under /proc say 0).
+  std::string text;
+  std::array<char, 1 << 16> piece{};
+  while (file.read(piece.data(), piece.size()) || file.gcount() > 0) {
+    text.append(piece.data(), static_cast<std::size_t>(file.gcount()));
+    if (text.size() > kMaxTreeFileBytes) {
+      throw LoadError(SourceLocation{path, 0, 0}, "is larger than " +
+                                                      std::to_string(kMaxTreeFileBytes >> 20) +
+                                                      " MiB, the most a tree file may be");
+    }
+  }
+  return text;
 }
 
 const TypeInfo* TypeFromModelName(std::string_view name) {
@@ -146,9 +161,10 @@ void TreeDocument::AddFile(std::string text, std::string file_name, const NodeFa
       std::string text;
       try {
         text = ReadTextFile(target_name);
-      } catch (const LoadError&) {
+      } catch (const LoadError& error) {
         problems.push_back(
-            {document.LocationOf(*path), "cannot read included file '" + target_name + "'"});
+            {document.LocationOf(*path), "cannot read included file '" + target_name +
+                                             "': " + error.diagnostics().front().message});
         include_stack.pop_back();
         return;
       }

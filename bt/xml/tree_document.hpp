@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <deque>
 #include <map>
 #include <string>
@@ -55,7 +56,12 @@ class TreeDocument {
   std::uint32_t main_tree_offset_ = 0;
 };
 
-/// The contents of a file; throws LoadError naming the path when it cannot be read.
+/// The largest tree file read: the biggest shipped tree is a few kB, and a cap keeps a mistake
+/// (a log, an image, a 16 MB tag) from holding up `talon check` in an editor.
+inline constexpr std::size_t kMaxTreeFileBytes = std::size_t{8} << 20;
+
+/// The contents of a regular file of at most kMaxTreeFileBytes; throws LoadError naming the
+/// path when it cannot be read, is a directory, device or FIFO, or is larger.
 std::string ReadTextFile(const std::string& path);
 
 /// The TypeInfo for a type name as a TreeNodesModel writes it ("int", "double",
