@@ -57,17 +57,25 @@ std::string TickError::ToString() const {
 }
 
 std::string NearestName(const std::string& word, const std::vector<std::string>& candidates) {
+  // No typo of a name is this long; measuring one against every candidate would cost
+  // its length times theirs, which for a 16 MB tag is minutes.
+  constexpr std::size_t kMaxWordLength = 128;
+  if (word.size() > kMaxWordLength) return std::string();
+  // A third of the word's length catches typos without suggesting unrelated names.
+  const int limit = std::max(2, static_cast<int>(word.size()) / 3);
   std::string best;
   int best_distance = 0;
   for (const std::string& candidate : candidates) {
+    // The distance is at least the difference in lengths: skip what cannot be within the limit.
+    const auto length_gap = static_cast<int>(std::max(word.size(), candidate.size()) -
+                                             std::min(word.size(), candidate.size()));
+    if (length_gap > limit) continue;
     const int distance = EditDistance(word, candidate);
     if (best.empty() || distance < best_distance) {
       best = candidate;
       best_distance = distance;
     }
   }
-  // A third of the word's length catches typos without suggesting unrelated names.
-  const int limit = std::max(2, static_cast<int>(word.size()) / 3);
   return (!best.empty() && best_distance <= limit) ? best : std::string();
 }
 

@@ -1,6 +1,6 @@
 #include "bt/xml/tree_loader.hpp"
 
-#include <algorithm>
+#include <unordered_set>
 
 #include "bt/xml/tree_builder.hpp"
 #include "bt/xml/tree_document.hpp"
@@ -22,6 +22,9 @@ Tree TreeLoader::LoadText(std::string xml, const LoadOptions& options,
 std::vector<Diagnostic> TreeLoader::CheckFile(const std::string& path,
                                               const LoadOptions& options) const {
   std::vector<Diagnostic> problems;
+  // A subtree used by several trees would otherwise report its problems once per user. A set,
+  // not a search of the list: a tree with 20,000 bad attributes has as many problems.
+  std::unordered_set<std::string> seen;
   try {
     const TreeDocument document = TreeDocument::FromFile(path, factory_);
     // The main tree is resolved as for a run, so that check fails whatever run would fail
@@ -33,6 +36,8 @@ std::vector<Diagnostic> TreeLoader::CheckFile(const std::string& path,
         document.MainTree(options.main_tree_id);
       } catch (const LoadError& error) {
         problems = error.diagnostics();
+        for (const Diagnostic& diagnostic : problems)
+          seen.insert(diagnostic.ToString());
       }
     }
     for (const std::string& id : document.tree_ids()) {
@@ -40,11 +45,7 @@ std::vector<Diagnostic> TreeLoader::CheckFile(const std::string& path,
       tree_options.main_tree_id = id;
       for (Diagnostic& diagnostic :
            TreeBuilder(factory_, document, tree_options).Check(*document.FindTree(id))) {
-        // A subtree used by several trees would otherwise report its problems once per user.
-        const bool seen = std::any_of(problems.begin(), problems.end(), [&](const Diagnostic& d) {
-          return d.ToString() == diagnostic.ToString();
-        });
-        if (!seen) problems.push_back(std::move(diagnostic));
+        if (seen.insert(diagnostic.ToString()).second) problems.push_back(std::move(diagnostic));
       }
     }
   } catch (const LoadError& error) {

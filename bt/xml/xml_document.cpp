@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <optional>
+#include <unordered_set>
 
 #include "bt/xml/xml_characters.hpp"
 
@@ -254,6 +255,29 @@ class XmlParser {
     return code;
   }
 
+  // A scan is fastest for the handful of attributes a node has; past kScannedAttributes a set
+  // of names keeps an element of thousands linear (a scan is quadratic: minutes for 100,000).
+  void CheckUnique(int first_attribute, const XmlAttribute& attribute) {
+    constexpr int kScannedAttributes = 16;
+    const int count = static_cast<int>(document_.attributes_.size()) - first_attribute;
+    const auto begin = document_.attributes_.begin() + first_attribute;
+    bool duplicate = false;
+    if (count < kScannedAttributes) {
+      duplicate = std::any_of(begin, document_.attributes_.end(),
+                              [&](const XmlAttribute& a) { return a.name == attribute.name; });
+    } else {
+      if (count == kScannedAttributes) {
+        attribute_names_.clear();
+        for (auto at = begin; at != document_.attributes_.end(); ++at)
+          attribute_names_.insert(at->name);
+      }
+      duplicate = !attribute_names_.insert(attribute.name).second;
+    }
+    if (duplicate) {
+      Fail(attribute.name_offset, "duplicate attribute '" + std::string(attribute.name) + "'");
+    }
+  }
+
   void ParseAttributes(int element_index) {
     XmlElement& element = document_.elements_[static_cast<std::size_t>(element_index)];
     element.first_attribute = static_cast<int>(document_.attributes_.size());
@@ -297,12 +321,7 @@ class XmlParser {
       attribute.value = has_entity ? Decode(value_start, value_end)
                                    : text_.substr(value_start, value_end - value_start);
       position_ = value_end + 1;
-      for (int i = element.first_attribute; i < static_cast<int>(document_.attributes_.size());
-           ++i) {
-        if (document_.attributes_[i].name == attribute.name) {
-          Fail(attribute.name_offset, "duplicate attribute '" + std::string(attribute.name) + "'");
-        }
-      }
+      CheckUnique(element.first_attribute, attribute);
       document_.attributes_.push_back(attribute);
       ++document_.elements_[static_cast<std::size_t>(element_index)].attribute_count;
     }
@@ -408,6 +427,7 @@ class XmlParser {
   std::size_t position_ = 0;
   std::vector<Open> stack_;
   bool seen_doctype_ = false;
+  std::unordered_set<std::string_view> attribute_names_;  // of one element with many
 };
 
 XmlDocument XmlDocument::Parse(std::string text, std::string file_name) {
@@ -447,9 +467,17 @@ SourceLocation XmlDocument::LocationOf(std::uint32_t offset) const {
   }
   const std::size_t end = std::min<std::size_t>(offset, text.size());
   int column = 1;
+  // Locations come mostly in order: go on from the last one when it is earlier on this line,
+  // so 100,000 problems on one long line cost one pass over it, not one each.
+  if (column_cache_.line_index == line_index && column_cache_.offset >= column_start &&
+      column_cache_.offset <= end) {
+    column_start = column_cache_.offset;
+    column = column_cache_.column;
+  }
   for (std::size_t i = column_start; i < end; ++i) {
     column += (static_cast<unsigned char>(text[i]) & 0xC0u) != 0x80u;
   }
+  column_cache_ = {line_index, end, column};
   return SourceLocation{file_, static_cast<int>(line_index + 1), column};
 }
 

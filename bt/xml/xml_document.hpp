@@ -93,6 +93,12 @@ class XmlDocument {
   /// Decoded values of attributes and text that contained entities.
   std::deque<std::string> decoded_;
   mutable std::vector<std::uint32_t> line_starts_;
+  struct ColumnCache {
+    std::size_t line_index = static_cast<std::size_t>(-1);
+    std::size_t offset = 0;
+    int column = 1;
+  };
+  mutable ColumnCache column_cache_;  // the last location's column, for the next on its line
 };
 
 }  // namespace talon::bt
