@@ -1,5 +1,5 @@
 talon_add_test(NAME tools_tests SOURCES talon_cli_test.cpp plan_verb_test.cpp run_verb_test.cpp
-                                      usage_errors_test.cpp LIBS talon_bt)
+                                      usage_errors_test.cpp damaged_tree_test.cpp LIBS talon_bt)
 target_compile_definitions(tools_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -8,6 +8,7 @@ add_dependencies(tools_tests talon)
 
 # The trace viewer's commands and exports (tools/viewer/), on tests/viewer/fixtures/.
 talon_add_test(NAME viewer_tests SOURCES viewer_cli_test.cpp btlog_export_test.cpp
+                                        damaged_trace_test.cpp
                LIBS talon_viewer)
 target_compile_definitions(viewer_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
