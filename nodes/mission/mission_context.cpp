@@ -5,11 +5,13 @@
 namespace talon::nodes {
 
 MissionContext::MissionContext(const MissionSetup& setup, const PlatformDescription& description,
-                               const control::Geofence::Params& fence)
+                               const control::Geofence::Params& fence,
+                               const WorldModel::Params& world_model)
     : setup_(setup),
       description_(description),
       camera_(description.forward_camera),
-      geofence_(fence) {
+      geofence_(fence),
+      world_model_(world_model) {
   setup_.Validate();
 }
 

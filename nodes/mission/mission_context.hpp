@@ -33,7 +33,8 @@ struct ApproachRecord {
 class MissionContext {
  public:
   MissionContext(const MissionSetup& setup, const PlatformDescription& description,
-                 const control::Geofence::Params& fence);
+                 const control::Geofence::Params& fence,
+                 const WorldModel::Params& world_model = {});
 
   const MissionSetup& setup() const { return setup_; }
   const PlatformDescription& description() const { return description_; }

@@ -38,7 +38,7 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
     : platform_(platform),
       tree_(tree),
       params_(params),
-      context_(setup, platform.description(), FenceFor(setup, params)),
+      context_(setup, platform.description(), FenceFor(setup, params), params.world_model),
       pipeline_(platform.description().forward_camera, params.perception),
       pole_clearance_(params.poles),
       separation_(params.separation) {

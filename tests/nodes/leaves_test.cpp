@@ -64,6 +64,15 @@ TEST(ReturnHomeLeaf, FliesTowardHomeAndSucceedsNearIt) {
   EXPECT_LE((mission.platform().pose().p_WB - p_W_goal).norm(), 0.5);
 }
 
+TEST(MissionRuntimeWithFakePlatform, TheWorldModelTakesTheMissionsParameters) {
+  MissionParams params;
+  params.world_model.gate_m = 0.7;
+  params.world_model.max_range_m = 9.0;
+  MissionHarness mission("<TakeOff altitude_m=\"4\"/>", {}, params);
+  EXPECT_EQ(mission.runtime().context().world_model().params().gate_m, 0.7);
+  EXPECT_EQ(mission.runtime().context().world_model().params().max_range_m, 9.0);
+}
+
 TEST(MissionRuntimeWithFakePlatform, ProcessesEveryQueuedImage) {
   MissionHarness mission("<TakeOff altitude_m=\"4\"/>");
   mission.platform().QueueImage();
