@@ -94,6 +94,10 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
   MissionContext& mission = MissionOf(*this);
   const BelievedBalloon& target = TargetOf(mission, target_.Get());
   const double close_range_m = RequirePositive(close_range_m_.Get(), "close_range_m");
+  if (target.refuted) {
+    SetFailureReason("the depth camera found the target further off than a balloon: clutter");
+    return bt::NodeStatus::kFailure;
+  }
   if (target.in_view && UpwindOfTarget(mission, target)) {
     SetFailureReason("came round upwind of the target, where its freed pole would spring");
     return bt::NodeStatus::kFailure;

@@ -116,6 +116,10 @@ bt::NodeStatus ChangeCourse::OnRunning() {
     SetFailureReason("the target is believed popped");
     return bt::NodeStatus::kFailure;
   }
+  if (target.refuted) {
+    SetFailureReason("the depth camera found the target further off than a balloon: clutter");
+    return bt::NodeStatus::kFailure;
+  }
   const double range_m = RequirePositive(range_m_.Get(), "range_m");
   const control::UavState state = mission.state();
   const Eigen::Vector3d to_target = target.p_W - state.p_WB;

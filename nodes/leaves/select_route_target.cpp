@@ -23,7 +23,7 @@ bt::NodeStatus SelectRouteTarget::OnTick() {
   const BelievedBalloon* nearest = nullptr;
   double nearest_m = std::numeric_limits<double>::infinity();
   for (const BelievedBalloon& belief : mission.world_model().balloons()) {
-    if (belief.popped || belief.attempts >= max_attempts_.Get()) continue;
+    if (belief.popped || belief.refuted || belief.attempts >= max_attempts_.Get()) continue;
     const double distance_m = (belief.p_W - p_WB).norm();
     if (distance_m < nearest_m) {
       nearest = &belief;

@@ -21,6 +21,10 @@ struct BelievedBalloon {
   Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
   double box_width_px = 0.0;
   double range_m = 0.0;
+  /// Clutter, not a balloon: the depth camera refuted its track (WorldModel::Params::
+  /// refuted_after), and no agreeing depth reading has been fused into it since. Never
+  /// engaged, no pole is kept for it.
+  bool refuted = false;
   int attempts = 0;     ///< Approaches flown at it.
   bool popped = false;  ///< Believed popped (MarkPopped), so never chased again.
   /// Believed popped because the team said so, not from this UAV's own attempt: it is not

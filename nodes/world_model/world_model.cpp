@@ -19,10 +19,10 @@ double EstimateSigma_m(const perception::BalloonEstimate& estimate) {
 
 WorldModel::WorldModel(const Params& params) : params_(params) {
   if (!(params.gate_m > 0.0) || !(params.sigma_floor_m > 0.0) || !(params.popped_gate_m >= 0.0) ||
-      !(params.max_range_m > 0.0)) {
+      !(params.max_range_m > 0.0) || params.refuted_after < 1) {
     throw std::invalid_argument(
-        "WorldModel: gate_m, sigma_floor_m and max_range_m must be positive, popped_gate_m not "
-        "negative");
+        "WorldModel: gate_m, sigma_floor_m, max_range_m and refuted_after must be positive, "
+        "popped_gate_m not negative");
   }
 }
 
@@ -31,6 +31,7 @@ void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimate
     belief.in_view = false;
   for (const perception::BalloonEstimate& estimate : estimates) {
     if (!estimate.p_WT.allFinite() || estimate.range_m > params_.max_range_m) continue;
+    if (IsClutter(estimate)) continue;
     BelievedBalloon* belief = Associate(estimate);
     if (belief == nullptr) {
       if (!estimate.confirmed) continue;
@@ -46,6 +47,8 @@ void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimate
       continue;
     } else {
       Fuse(*belief, estimate, time_s);
+      // A depth reading that agrees with its size: a balloon after all.
+      if (estimate.depth_fused) belief->refuted = false;
     }
     belief->track_id = estimate.track_id;
     belief->last_seen_s = time_s;
@@ -82,6 +85,8 @@ void WorldModel::MergeDuplicates() {
         keep.sightings += other.sightings;
         keep.sigma_m = std::min(keep.sigma_m, other.sigma_m);
         keep.attempts = std::max(keep.attempts, other.attempts);
+        // Clutter and a balloon close together: the balloon's evidence wins.
+        keep.refuted = keep.refuted && other.refuted;
         if (other.in_view) {
           keep.in_view = true;
           keep.track_id = other.track_id;
@@ -96,6 +101,30 @@ void WorldModel::MergeDuplicates() {
       balloons_.erase(balloons_.begin() + static_cast<std::ptrdiff_t>(j));
     }
   }
+}
+
+bool WorldModel::IsClutter(const perception::BalloonEstimate& estimate) {
+  if (estimate.track_id < 0) return estimate.depth_refuted;
+  // Clutter keeps its track: once the depth camera has refuted a track, its sightings from
+  // beyond the depth camera's reach (where nothing refutes them) are clutter's too, and give
+  // no new belief to chase.
+  const auto found = track_refutations_.find(estimate.track_id);
+  if (estimate.depth_refuted) {
+    int& refutations = track_refutations_[estimate.track_id];
+    refutations = std::min(refutations + 1, 2 * params_.refuted_after);
+    if (refutations >= params_.refuted_after) {
+      for (BelievedBalloon& belief : balloons_) {
+        if (belief.track_id == estimate.track_id && !belief.popped) belief.refuted = true;
+      }
+    }
+    return true;
+  }
+  if (found == track_refutations_.end()) return false;
+  if (estimate.depth_fused && --found->second <= 0) {
+    track_refutations_.erase(found);
+    return false;
+  }
+  return found->second >= params_.refuted_after;
 }
 
 BelievedBalloon* WorldModel::Associate(const perception::BalloonEstimate& estimate) {
@@ -165,7 +194,7 @@ std::vector<Eigen::Vector3d> WorldModel::PoppedHere_W() const {
 std::vector<Eigen::Vector3d> WorldModel::Standing_W() const {
   std::vector<Eigen::Vector3d> standing_W;
   for (const BelievedBalloon& belief : balloons_) {
-    if (!belief.popped) standing_W.push_back(belief.p_W);
+    if (!belief.popped && !belief.refuted) standing_W.push_back(belief.p_W);
   }
   return standing_W;
 }
@@ -203,7 +232,7 @@ void WorldModel::MarkPoppedElsewhere(const Eigen::Vector3d& p_W) {
 
 int WorldModel::RemainingCount() const {
   return static_cast<int>(std::count_if(balloons_.begin(), balloons_.end(),
-                                        [](const BelievedBalloon& b) { return !b.popped; }));
+                                        [](const BelievedBalloon& b) { return !b.popped && !b.refuted; }));
 }
 
 std::optional<int> WorldModel::NearestInView(
@@ -212,7 +241,7 @@ std::optional<int> WorldModel::NearestInView(
   std::optional<int> nearest;
   double nearest_m = std::numeric_limits<double>::infinity();
   for (const BelievedBalloon& belief : balloons_) {
-    if (!belief.in_view || belief.popped || belief.attempts >= max_attempts ||
+    if (!belief.in_view || belief.popped || belief.refuted || belief.attempts >= max_attempts ||
         belief.consecutive_frames < min_consecutive || (eligible && !eligible(belief))) {
       continue;
     }

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -34,13 +36,21 @@ class WorldModel {
     /// A balloon a teammate popped is the belief within this of where it says: wider than
     /// the merge distance, as two UAVs' estimates of one balloon differ more than one's.
     double team_popped_gate_m = 2.5;
+    /// A track is clutter's once its depth refutations outnumber its depth-agreeing frames by
+    /// this many: a few frames, so that one misregistered depth image is not enough, and the
+    /// clutter is known well before a course change comes within range of it.
+    int refuted_after = 3;
   };
 
   WorldModel() : WorldModel(Params{}) {}
   explicit WorldModel(const Params& params);
 
   /// Fuses one frame's estimates (p_WT already in world), taken at time_s. Unconfirmed
-  /// estimates only refresh a belief that already holds their track.
+  /// estimates only refresh a belief that already holds their track. Estimates the depth
+  /// camera refuted (depth_refuted) are never fused nor give a belief: they count against
+  /// their track, and a track refuted refuted_after times (net of agreeing depth readings)
+  /// is clutter's: its belief is refuted (BelievedBalloon::refuted) and its later sightings
+  /// are dropped.
   void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
 
   /// Another UAV popped the balloon at p_W: the nearest belief within team_popped_gate_m is
@@ -53,7 +63,7 @@ class WorldModel {
   /// that absorbed it, so a tree's target survives the merge.
   const BelievedBalloon* Find(int id) const;
   BelievedBalloon* Find(int id);
-  /// Beliefs not believed popped.
+  /// Beliefs not believed popped nor refuted.
   int RemainingCount() const;
   /// Where this UAV believes it popped balloons (not those the team told it of), and where
   /// it believes balloons still stand: what it tells the team.
@@ -61,7 +71,7 @@ class WorldModel {
   std::vector<Eigen::Vector3d> Standing_W() const;
   /// A belief within within_m of p_W.
   bool Knows(const Eigen::Vector3d& p_W, double within_m) const;
-  /// The nearest in-view belief not popped, with fewer than max_attempts approaches and at
+  /// The nearest in-view belief not popped nor refuted, with fewer than max_attempts approaches and at
   /// least min_consecutive frames in a row; nullopt when none.
   /// eligible, when given, rules out more (another UAV's claim).
   std::optional<int> NearestInView(
@@ -71,12 +81,18 @@ class WorldModel {
 
  private:
   BelievedBalloon* Associate(const perception::BalloonEstimate& estimate);
+  /// Counts the estimate's depth verdict against its track; true when the estimate is
+  /// clutter's (refuted now, or of a track refuted refuted_after times net of agreeing
+  /// readings), and marks the belief holding such a track refuted.
+  bool IsClutter(const perception::BalloonEstimate& estimate);
   void MergeDuplicates();
   void Fuse(BelievedBalloon& belief, const perception::BalloonEstimate& estimate,
             double time_s) const;
 
   Params params_;
   std::vector<BelievedBalloon> balloons_;
+  /// Per track: depth refutations less agreeing readings, for tracks refuted at least once.
+  std::map<std::int64_t, int> track_refutations_;
   /// (merged id, absorbing id), in merge order.
   std::vector<std::pair<int, int>> merged_into_;
   int next_id_ = 1;

@@ -20,6 +20,10 @@ struct BalloonEstimate {
   double bearing_sigma_rad = 0;
   double vision_range_m = 0;  ///< range from the known diameter alone
   bool depth_fused = false;
+  /// The depth camera saw where its size puts it and found it further off
+  /// (BalloonLocaliser::RefutedByDepth): something larger than a balloon, not one. Its range
+  /// stays the size-based one; no depth is fused.
+  bool depth_refuted = false;
   int outline_points = 0;
 };
 

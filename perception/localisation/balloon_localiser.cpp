@@ -28,6 +28,12 @@ void BalloonLocaliserParams::Validate() const {
   if (!(depth_min_valid_fraction >= 0 && depth_min_valid_fraction <= 1)) {
     fail("depth_min_valid_fraction must be in [0, 1]");
   }
+  if (!(depth_min_inside_fraction > 0 && depth_min_inside_fraction <= 1)) {
+    fail("depth_min_inside_fraction must be in (0, 1]");
+  }
+  if (!(depth_refute_excess_fraction >= 0 && std::isfinite(depth_refute_excess_fraction))) {
+    fail("depth_refute_excess_fraction must be finite and non-negative");
+  }
   if (!(outline_sigma_px > 0)) fail("outline_sigma_px must be positive");
   if (!(region_growth >= 0 && region_growth <= 2)) fail("region_growth must be in [0, 2]");
   if (min_outline_points < 5) fail("min_outline_points must be at least 5");
@@ -136,8 +142,10 @@ std::optional<DepthReading> BalloonLocaliser::SampleDepth(const RegisteredDepth&
   const double r_u = params_.depth_core_fraction * k.fx_px * tan_a;
   const double r_v = params_.depth_core_fraction * k.fy_px * tan_a;
   std::vector<float> values;
-  int pixels = 0;
+  int core_pixels = 0;
+  int pixels = 0;  // of the core, inside the image
   const auto take = [&](int row, int col) {
+    ++core_pixels;
     if (row < 0 || row >= image.rows || col < 0 || col >= image.cols) return;
     ++pixels;
     const float value = image.at<float>(row, col);
@@ -158,7 +166,12 @@ std::optional<DepthReading> BalloonLocaliser::SampleDepth(const RegisteredDepth&
     }
   }
   if (values.empty() || values.size() < params_.depth_min_valid_fraction * pixels) {
-    return std::nullopt;
+    if (pixels == 0 || pixels < params_.depth_min_inside_fraction * core_pixels) {
+      return std::nullopt;
+    }
+    DepthReading nothing_in_range;
+    nothing_in_range.depth_m = std::numeric_limits<double>::infinity();
+    return nothing_in_range;
   }
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
   // The surface at that depth on the centre ray in D is the centre's range less R there; the
@@ -169,6 +182,28 @@ std::optional<DepthReading> BalloonLocaliser::SampleDepth(const RegisteredDepth&
   DepthReading reading;
   reading.depth_m = (range_C_m - radius_m) * estimate.o_CT.z();
   return reading;
+}
+
+bool BalloonLocaliser::RefutedByDepth(const DepthReading& depth,
+                                      const BalloonEstimate& estimate) const {
+  if (std::isnan(depth.depth_m) || !(estimate.vision_range_m > 0) || !(estimate.o_CT.z() > 0)) {
+    return false;
+  }
+  const double radius_m = 0.5 * params_.diameter_m;
+  const auto sigma_at = [&](double depth_m) {
+    return std::isfinite(depth.sigma_m) && depth.sigma_m > 0
+               ? depth.sigma_m
+               : std::max(params_.depth_sigma_floor_m,
+                          params_.depth_sigma_per_m2 * depth_m * depth_m);
+  };
+  // The least depth the reading allows: three of its standard deviations short of it. With
+  // nothing within the span most of the core reads beyond max_depth_m, so its median does too:
+  // one standard deviation short of the span's end.
+  const double least_depth_m = std::isinf(depth.depth_m)
+                                   ? params_.max_depth_m - sigma_at(params_.max_depth_m)
+                                   : depth.depth_m - 3.0 * sigma_at(depth.depth_m);
+  const double least_range_m = least_depth_m / estimate.o_CT.z() + radius_m;
+  return least_range_m > (1.0 + params_.depth_refute_excess_fraction) * estimate.vision_range_m;
 }
 
 void BalloonLocaliser::ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate) {

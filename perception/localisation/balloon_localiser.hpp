@@ -15,7 +15,9 @@ namespace talon::perception {
 
 /// A depth reading for one balloon, RealSense convention: the depth (z along the optical
 /// axis, not the range) of the surface seen at the balloon's centre pixel, from a depth
-/// camera registered to the colour camera.
+/// camera registered to the colour camera. +infinity: the depth camera saw the balloon's
+/// place and found no surface there within its span (SampleDepth), so whatever was seen is
+/// further than max_depth_m.
 struct DepthReading {
   double depth_m = std::numeric_limits<double>::quiet_NaN();
   /// One standard deviation; NaN: use the localiser's model.
@@ -38,6 +40,15 @@ struct BalloonLocaliserParams {
   double depth_core_fraction = 0.6;
   /// ... and only when at least this fraction of that core holds valid depths.
   double depth_min_valid_fraction = 0.25;
+  /// A core at least this much inside the depth image yet with too few valid depths reads as
+  /// "nothing within max_depth_m" (+infinity), not as "no reading".
+  double depth_min_inside_fraction = 0.9;
+  /// A depth camera sees a 45 cm balloon wherever its size puts it in range; when the depth
+  /// reading puts the thing further than its size does by more than this fraction (beyond
+  /// 3 sigma of the reading), it is larger than a balloon, and further off: green clutter (a
+  /// board, a bin) whose outline passed for round. Size-based ranges of real balloons are
+  /// within a few percent; clutter mistaken for one comes out two to three times too near.
+  double depth_refute_excess_fraction = 0.15;
   /// Angular uncertainty floor of an outline point, in pixels (quantisation).
   double outline_sigma_px = 0.3;
   /// How much a box is grown on each side before it is segmented (fraction of its size).
@@ -80,7 +91,10 @@ class BalloonLocaliser {
   /// returned as FuseDepth takes it: the depth in C of the near surface on the estimate's
   /// centre ray. nullopt when the image is empty, not CV_32FC1, not of the intrinsics' size,
   /// the balloon is not in front of it, or fewer than depth_min_valid_fraction of the core's
-  /// pixels are valid.
+  /// pixels are valid; a reading of +infinity when the core lies at least
+  /// depth_min_inside_fraction inside the image but too few of its pixels are valid (no
+  /// surface within [min_depth_m, max_depth_m] there: stereo's own dropouts are a few
+  /// percent of pixels).
   std::optional<DepthReading> SampleDepth(const RegisteredDepth& depth,
                                           const Eigen::Isometry3d& X_WC,
                                           const BalloonEstimate& estimate) const;
@@ -90,6 +104,13 @@ class BalloonLocaliser {
   /// L_depth = depth / o_z + R, weighted by inverse variance with the vision range. Readings
   /// outside [min_depth_m, max_depth_m] or not finite are ignored.
   void FuseDepth(const DepthReading& depth, BalloonEstimate& estimate) const;
+
+  /// Whether a depth reading shows that a vision-only estimate is not a balloon: the
+  /// reading puts it further than (1 + depth_refute_excess_fraction) times its size-based
+  /// range, beyond three of the reading's standard deviations. A reading of +infinity puts it
+  /// at max_depth_m or more. A reading nearer than the size-based range refutes nothing (a
+  /// net's cords or a pole in front).
+  bool RefutedByDepth(const DepthReading& depth, const BalloonEstimate& estimate) const;
 
   /// Fills p_WT = X_WC * p_CT.
   static void ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate);

@@ -54,7 +54,11 @@ const std::vector<BalloonEstimate>& BalloonPipeline::Process(const cv::Mat& imag
     if (!estimate) continue;
     if (depth != nullptr) {
       if (const auto reading = localiser_.SampleDepth(*depth, X_WC, *estimate)) {
-        localiser_.FuseDepth(*reading, *estimate);
+        if (localiser_.RefutedByDepth(*reading, *estimate)) {
+          estimate->depth_refuted = true;
+        } else {
+          localiser_.FuseDepth(*reading, *estimate);
+        }
       }
     }
     estimate->track_id = track.id;

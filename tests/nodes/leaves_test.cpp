@@ -198,6 +198,26 @@ TEST_F(LeafTest, SelectTargetSkipsABalloonApproachedTooOften) {
   EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 1);
 }
 
+TEST_F(LeafTest, SelectTargetSkipsABalloonTheDepthCameraRefuted) {
+  // The nearer round thing is clutter further off (its belief refuted): the far one is chosen.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1), Seen(Eigen::Vector3d(15.0, 19.0, 3.0), 2)});
+  context().world_model().Find(2)->refuted = true;
+  Load("<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"6\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 1);
+}
+
+TEST_F(LeafTest, ChangeCourseAndApproachFailAtOnceForARefutedTarget) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(19.0, 20.0, 3.0), 1)});
+  context().world_model().Find(1)->refuted = true;
+  Load("<ChangeCourse target=\"1\" range_m=\"8.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  Load("<ApproachWhileInFrame target=\"1\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+}
+
 TEST_F(LeafTest, MarkPoppedMarksTheTarget) {
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1), Seen(Eigen::Vector3d(15.0, 24.0, 3.0), 2)});

@@ -276,5 +276,69 @@ TEST(WorldModel, RejectsBadParams) {
   EXPECT_THROW(WorldModel{params}, std::invalid_argument);
 }
 
+/// An estimate of track_id whose depth reading put it further off than its size does.
+perception::BalloonEstimate Refuted(const Eigen::Vector3d& p_WT, std::int64_t track_id) {
+  perception::BalloonEstimate estimate = At(p_WT, track_id);
+  estimate.depth_refuted = true;
+  return estimate;
+}
+
+TEST(WorldModel, DepthRefutedEstimatesMakeNoBelief) {
+  WorldModel model;
+  model.Update({Refuted(kA, 7)}, 0.0);
+  EXPECT_TRUE(model.balloons().empty());
+}
+
+TEST(WorldModel, ATrackTheDepthCameraRefutesIsClutterFromThenOn) {
+  // Given a belief of track 7, seen from beyond the depth camera's reach:
+  WorldModel model;
+  for (int frame = 0; frame < 3; ++frame) model.Update({At(kA, 7)}, 0.1 * frame);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  ASSERT_TRUE(model.NearestInView(3, 6).has_value());
+  // when the depth camera refutes two frames it still stands, out of view for them;
+  model.Update({Refuted(kA, 7)}, 0.3);
+  model.Update({Refuted(kA, 7)}, 0.4);
+  EXPECT_FALSE(model.balloons().front().refuted);
+  EXPECT_FALSE(model.balloons().front().in_view);
+  // at the third it is refuted: never engaged, not counted as standing;
+  model.Update({Refuted(kA, 7)}, 0.5);
+  EXPECT_TRUE(model.balloons().front().refuted);
+  EXPECT_EQ(model.RemainingCount(), 0);
+  EXPECT_TRUE(model.Standing_W().empty());
+  // and the same track seen from afar again (nothing refutes it there) brings no new belief.
+  for (int frame = 0; frame < 5; ++frame) {
+    model.Update({At(kA + Eigen::Vector3d(3.0, 0.0, 0.0), 7)}, 0.6 + 0.1 * frame);
+  }
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_FALSE(model.NearestInView(1, 6).has_value());
+}
+
+TEST(WorldModel, AgreeingDepthClearsARefutation) {
+  // A balloon refuted by a few misregistered depth images is one again once depth agrees.
+  WorldModel model;
+  model.Update({At(kA, 7)}, 0.0);
+  for (int frame = 1; frame <= 3; ++frame) model.Update({Refuted(kA, 7)}, 0.1 * frame);
+  ASSERT_TRUE(model.balloons().front().refuted);
+  perception::BalloonEstimate agreeing = At(kA, 7);
+  agreeing.depth_fused = true;
+  for (int frame = 4; frame <= 8; ++frame) model.Update({agreeing}, 0.1 * frame);
+  EXPECT_FALSE(model.balloons().front().refuted);
+  EXPECT_TRUE(model.balloons().front().in_view);
+  EXPECT_EQ(model.RemainingCount(), 1);
+}
+
+TEST(WorldModel, RefutationsOfOneTrackLeaveOtherBeliefsAlone) {
+  // Clutter seen past a balloon: its refuted sightings near the balloon's belief do not count
+  // against that belief, which holds another track.
+  WorldModel model;
+  model.Update({At(kA, 7)}, 0.0);
+  for (int frame = 1; frame <= 4; ++frame) {
+    model.Update({At(kA, 7), Refuted(kA + Eigen::Vector3d(0.3, 0.0, 0.0), 8)}, 0.1 * frame);
+  }
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_FALSE(model.balloons().front().refuted);
+  EXPECT_TRUE(model.balloons().front().in_view);
+}
+
 }  // namespace
 }  // namespace talon::nodes

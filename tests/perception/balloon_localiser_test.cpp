@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -214,23 +215,64 @@ TEST(BalloonLocaliser, TakesTheCameraMotionBetweenTheTwoExposuresOut) {
   EXPECT_NEAR(reading->depth_m, (p_CT.norm() - kRadius_m) * p_CT.normalized().z(), 0.03);
 }
 
-TEST(BalloonLocaliser, NoDepthReadingWithoutValidPixelsInTheCore) {
+TEST(BalloonLocaliser, ReadsACoreWithoutValidPixelsAsNothingWithinTheSpan) {
   const BalloonLocaliser localiser(Camera640(), {});
   const Eigen::Vector3d p_CT(0.5, 0.2, 4.0);
   RegisteredDepth depth;
   depth.intrinsics = testing::D435Depth();
   depth.depth_m = cv::Mat::zeros(120, 212, CV_32FC1);  // 0: invalid, RealSense's convention
-  EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0)).has_value());
-  // Beyond max_depth_m (10 m) is not trusted either: a balloon at 11 m gives no reading, one
-  // at 4 m before the same far background does.
+  const auto nothing = localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0));
+  ASSERT_TRUE(nothing.has_value());
+  EXPECT_TRUE(std::isinf(nothing->depth_m));
+  // Beyond max_depth_m (10 m) is not trusted either: a balloon at 11 m reads as nothing within
+  // the span, one at 4 m before the same far background reads its depth.
   const Eigen::Vector3d p_CT_far = p_CT * (11.0 / p_CT.norm());
   depth.depth_m = testing::SphereDepthImage(depth.intrinsics, p_CT_far, kRadius_m, 20.0);
-  EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT_far, 0)).has_value());
+  const auto far = localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT_far, 0));
+  ASSERT_TRUE(far.has_value());
+  EXPECT_TRUE(std::isinf(far->depth_m));
   depth.depth_m = testing::SphereDepthImage(depth.intrinsics, p_CT, kRadius_m, 20.0);
-  EXPECT_TRUE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0)).has_value());
+  const auto near = localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0));
+  ASSERT_TRUE(near.has_value());
+  EXPECT_TRUE(std::isfinite(near->depth_m));
   // An image of another size than its intrinsics is refused.
   depth.depth_m = cv::Mat(240, 320, CV_32FC1, cv::Scalar(4.0f));
   EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT, 0)).has_value());
+}
+
+TEST(BalloonLocaliser, NoDepthReadingForACoreMostlyOutsideTheDepthImage) {
+  // The colour camera sees wider than the depth camera: a balloon near the colour image's
+  // edge lies off the depth image, and its invalid pixels there say nothing.
+  const BalloonLocaliser localiser(Camera640(), {});
+  RegisteredDepth depth;
+  depth.intrinsics = testing::D435Depth();
+  depth.depth_m = cv::Mat::zeros(120, 212, CV_32FC1);
+  const Eigen::Vector3d p_CT_low(0.0, 3.2, 4.0);  // 39 degrees down; the depth image spans 29
+  EXPECT_FALSE(localiser.SampleDepth(depth, depth.X_WC, VisionEstimate(p_CT_low, 0)).has_value());
+}
+
+TEST(BalloonLocaliser, DepthFurtherThanTheSizeRefutesABalloon) {
+  // Given a round thing whose size puts it at 6 m on the axis:
+  const BalloonLocaliser localiser(Camera640(), {});
+  const BalloonEstimate vision = VisionEstimate(Eigen::Vector3d(0.0, 0.0, 6.0), 0);
+  DepthReading reading;
+  // a reading that agrees (the near surface at 6 - R) refutes nothing, nor one nearer (a net);
+  reading.depth_m = 6.0 - kRadius_m;
+  EXPECT_FALSE(localiser.RefutedByDepth(reading, vision));
+  reading.depth_m = 2.0;
+  EXPECT_FALSE(localiser.RefutedByDepth(reading, vision));
+  // one at 9 m (sigma 0.29 m) puts it at least 8.3 m off, more than 1.15 x 6 m: refuted;
+  reading.depth_m = 9.0;
+  EXPECT_TRUE(localiser.RefutedByDepth(reading, vision));
+  // nothing within the span (a board 20 m off) refutes it too; no reading at all does not.
+  reading.depth_m = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(localiser.RefutedByDepth(reading, vision));
+  reading.depth_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(localiser.RefutedByDepth(reading, vision));
+  // Nothing within 10 m says nothing of a balloon whose size puts it at 9 m.
+  reading.depth_m = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(
+      localiser.RefutedByDepth(reading, VisionEstimate(Eigen::Vector3d(0.0, 0.0, 9.0), 0)));
 }
 
 TEST(BalloonLocaliser, OrdersByDepthAndMovesToWorld) {
