@@ -14,6 +14,7 @@ add_library(talon_perception
   detection/non_max_suppression.cpp
   detection/yolo_decoder.cpp
   localisation/balloon_localiser.cpp
+  localisation/ray_triangulation.cpp
   localisation/sphere_cone_fit.cpp
   metrics/detection_metrics.cpp
   metrics/mot_metrics.cpp

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -19,9 +22,12 @@ double EstimateSigma_m(const perception::BalloonEstimate& estimate) {
 
 WorldModel::WorldModel(const Params& params) : params_(params) {
   if (!(params.gate_m > 0.0) || !(params.sigma_floor_m > 0.0) || !(params.popped_gate_m >= 0.0) ||
-      !(params.max_range_m > 0.0) || params.refuted_after < 1) {
+      !(params.max_range_m > 0.0) || params.refuted_after < 1 ||
+      !(params.parallax_min_span_deg > 0.0) || !(params.parallax_refute_ratio > 1.0) ||
+      !(params.parallax_forget_after_s > 0.0)) {
     throw std::invalid_argument(
-        "WorldModel: gate_m, sigma_floor_m, max_range_m and refuted_after must be positive, "
+        "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg "
+        "and parallax_forget_after_s must be positive, parallax_refute_ratio above 1, "
         "popped_gate_m not negative");
   }
 }
@@ -29,9 +35,15 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
 void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s) {
   for (BelievedBalloon& belief : balloons_)
     belief.in_view = false;
+  for (auto it = track_rays_.begin(); it != track_rays_.end();) {
+    it = time_s - it->second.last_seen_s > params_.parallax_forget_after_s ? track_rays_.erase(it)
+                                                                           : std::next(it);
+  }
   for (const perception::BalloonEstimate& estimate : estimates) {
-    if (!estimate.p_WT.allFinite() || estimate.range_m > params_.max_range_m) continue;
-    if (IsClutter(estimate)) continue;
+    if (!estimate.p_WT.allFinite()) continue;
+    const bool refuted_by_parallax = RefutedByParallax(estimate, time_s);
+    if (estimate.range_m > params_.max_range_m) continue;
+    if (IsClutter(estimate, refuted_by_parallax)) continue;
     BelievedBalloon* belief = Associate(estimate);
     if (belief == nullptr) {
       if (!estimate.confirmed) continue;
@@ -103,13 +115,37 @@ void WorldModel::MergeDuplicates() {
   }
 }
 
-bool WorldModel::IsClutter(const perception::BalloonEstimate& estimate) {
-  if (estimate.track_id < 0) return estimate.depth_refuted;
+bool WorldModel::RefutedByParallax(const perception::BalloonEstimate& estimate, double time_s) {
+  if (estimate.track_id < 0 || !estimate.p_WC.allFinite()) return false;
+  TrackRays& track = track_rays_[estimate.track_id];
+  const double vision_range_m =
+      estimate.vision_range_m > 0.0 ? estimate.vision_range_m : estimate.range_m;
+  // A track whose size jumps has moved to another thing (the tracker matches on image
+  // distance alone): its earlier rays are of that other thing.
+  if (track.rays.rays() > 0 && track.last_vision_range_m > 0.0 &&
+      std::abs(std::log(vision_range_m / track.last_vision_range_m)) > std::log(1.4)) {
+    track.rays = perception::RayTriangulation{};
+  }
+  track.rays.Add(estimate.p_WC, estimate.p_WT - estimate.p_WC);
+  track.last_seen_s = time_s;
+  track.last_vision_range_m = vision_range_m;
+  if (estimate.depth_fused || !(vision_range_m > 0.0)) return false;
+  const std::optional<Eigen::Vector3d> p_W =
+      track.rays.Point_W(params_.parallax_min_span_deg * std::numbers::pi / 180.0);
+  if (!p_W) return false;
+  const Eigen::Vector3d to_point_W = *p_W - estimate.p_WC;
+  if (to_point_W.dot(estimate.p_WT - estimate.p_WC) <= 0.0) return false;
+  return to_point_W.norm() > params_.parallax_refute_ratio * vision_range_m;
+}
+
+bool WorldModel::IsClutter(const perception::BalloonEstimate& estimate, bool refuted_by_parallax) {
+  const bool refuted_now = estimate.depth_refuted || refuted_by_parallax;
+  if (estimate.track_id < 0) return refuted_now;
   // Clutter keeps its track: once the depth camera has refuted a track, its sightings from
   // beyond the depth camera's reach (where nothing refutes them) are clutter's too, and give
   // no new belief to chase.
   const auto found = track_refutations_.find(estimate.track_id);
-  if (estimate.depth_refuted) {
+  if (refuted_now) {
     int& refutations = track_refutations_[estimate.track_id];
     refutations = std::min(refutations + 1, 2 * params_.refuted_after);
     if (refutations >= params_.refuted_after) {
@@ -231,8 +267,9 @@ void WorldModel::MarkPoppedElsewhere(const Eigen::Vector3d& p_W) {
 }
 
 int WorldModel::RemainingCount() const {
-  return static_cast<int>(std::count_if(balloons_.begin(), balloons_.end(),
-                                        [](const BelievedBalloon& b) { return !b.popped && !b.refuted; }));
+  return static_cast<int>(
+      std::count_if(balloons_.begin(), balloons_.end(),
+                    [](const BelievedBalloon& b) { return !b.popped && !b.refuted; }));
 }
 
 std::optional<int> WorldModel::NearestInView(

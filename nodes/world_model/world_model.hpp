@@ -9,6 +9,7 @@
 
 #include "nodes/world_model/believed_balloon.hpp"
 #include "perception/localisation/balloon_estimate.hpp"
+#include "perception/localisation/ray_triangulation.hpp"
 
 namespace talon::nodes {
 
@@ -40,6 +41,17 @@ class WorldModel {
     /// this many: a few frames, so that one misregistered depth image is not enough, and the
     /// clutter is known well before a course change comes within range of it.
     int refuted_after = 3;
+    /// Parallax: a track seen from places whose rays span at least this angle is
+    /// triangulated ...
+    double parallax_min_span_deg = 4.0;
+    /// ... and when that puts it further than this many times its size-based range, each
+    /// sighting refutes it as the depth camera would: a large thing far off (green clutter
+    /// beyond the depth camera's reach), not a balloon near. Balloons triangulate within a
+    /// fifth of their size-based range at that span (their sway and the pose's noise);
+    /// clutter taken for one is two to three times further than it looks.
+    double parallax_refute_ratio = 1.6;
+    /// A track's rays are forgotten once it has not been seen for this long.
+    double parallax_forget_after_s = 10.0;
   };
 
   WorldModel() : WorldModel(Params{}) {}
@@ -50,7 +62,9 @@ class WorldModel {
   /// camera refuted (depth_refuted) are never fused nor give a belief: they count against
   /// their track, and a track refuted refuted_after times (net of agreeing depth readings)
   /// is clutter's: its belief is refuted (BelievedBalloon::refuted) and its later sightings
-  /// are dropped.
+  /// are dropped. Each track's sightings, at any range, are also triangulated
+  /// (perception::RayTriangulation); a track that triangulates parallax_refute_ratio times
+  /// further than its size says is refuted the same way.
   void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
 
   /// Another UAV popped the balloon at p_W: the nearest belief within team_popped_gate_m is
@@ -71,9 +85,9 @@ class WorldModel {
   std::vector<Eigen::Vector3d> Standing_W() const;
   /// A belief within within_m of p_W.
   bool Knows(const Eigen::Vector3d& p_W, double within_m) const;
-  /// The nearest in-view belief not popped nor refuted, with fewer than max_attempts approaches and at
-  /// least min_consecutive frames in a row; nullopt when none.
-  /// eligible, when given, rules out more (another UAV's claim).
+  /// The nearest in-view belief not popped nor refuted, with fewer than max_attempts approaches and
+  /// at least min_consecutive frames in a row; nullopt when none. eligible, when given, rules out
+  /// more (another UAV's claim).
   std::optional<int> NearestInView(
       int min_consecutive, int max_attempts,
       const std::function<bool(const BelievedBalloon&)>& eligible = {}) const;
@@ -84,7 +98,10 @@ class WorldModel {
   /// Counts the estimate's depth verdict against its track; true when the estimate is
   /// clutter's (refuted now, or of a track refuted refuted_after times net of agreeing
   /// readings), and marks the belief holding such a track refuted.
-  bool IsClutter(const perception::BalloonEstimate& estimate);
+  bool IsClutter(const perception::BalloonEstimate& estimate, bool refuted_by_parallax);
+  /// Adds the estimate's ray to its track's bundle; true when the bundle puts the track
+  /// parallax_refute_ratio times further than the estimate's size-based range.
+  bool RefutedByParallax(const perception::BalloonEstimate& estimate, double time_s);
   void MergeDuplicates();
   void Fuse(BelievedBalloon& belief, const perception::BalloonEstimate& estimate,
             double time_s) const;
@@ -93,6 +110,12 @@ class WorldModel {
   std::vector<BelievedBalloon> balloons_;
   /// Per track: depth refutations less agreeing readings, for tracks refuted at least once.
   std::map<std::int64_t, int> track_refutations_;
+  struct TrackRays {
+    perception::RayTriangulation rays;
+    double last_seen_s = 0.0;
+    double last_vision_range_m = 0.0;
+  };
+  std::map<std::int64_t, TrackRays> track_rays_;
   /// (merged id, absorbing id), in merge order.
   std::vector<std::pair<int, int>> merged_into_;
   int next_id_ = 1;

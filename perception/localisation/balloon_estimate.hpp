@@ -14,6 +14,7 @@ struct BalloonEstimate {
   cv::Rect2d box_px;
   Eigen::Vector3d p_CT = Eigen::Vector3d::Zero();   ///< balloon centre from the camera, in C
   Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();   ///< balloon centre in W (after ToWorld)
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();   ///< the camera's centre in W (after ToWorld)
   Eigen::Vector3d o_CT = Eigen::Vector3d::UnitZ();  ///< unit ray to the centre, in C
   double range_m = 0;                               ///< |p_CT|
   double range_sigma_m = 0;                         ///< one standard deviation along the ray

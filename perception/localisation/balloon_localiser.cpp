@@ -208,6 +208,7 @@ bool BalloonLocaliser::RefutedByDepth(const DepthReading& depth,
 
 void BalloonLocaliser::ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate) {
   estimate.p_WT = X_WC * estimate.p_CT;
+  estimate.p_WC = X_WC.translation();
 }
 
 void BalloonLocaliser::OrderByDepth(std::vector<BalloonEstimate>& estimates) {

@@ -112,7 +112,7 @@ class BalloonLocaliser {
   /// net's cords or a pole in front).
   bool RefutedByDepth(const DepthReading& depth, const BalloonEstimate& estimate) const;
 
-  /// Fills p_WT = X_WC * p_CT.
+  /// Fills p_WT = X_WC * p_CT and the camera centre p_WC.
   static void ToWorld(const Eigen::Isometry3d& X_WC, BalloonEstimate& estimate);
 
   /// Sorts nearest first by depth (z in C), ties by track id, so "the nearest balloon" is

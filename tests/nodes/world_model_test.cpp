@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace talon::nodes {
@@ -292,7 +294,8 @@ TEST(WorldModel, DepthRefutedEstimatesMakeNoBelief) {
 TEST(WorldModel, ATrackTheDepthCameraRefutesIsClutterFromThenOn) {
   // Given a belief of track 7, seen from beyond the depth camera's reach:
   WorldModel model;
-  for (int frame = 0; frame < 3; ++frame) model.Update({At(kA, 7)}, 0.1 * frame);
+  for (int frame = 0; frame < 3; ++frame)
+    model.Update({At(kA, 7)}, 0.1 * frame);
   ASSERT_EQ(model.balloons().size(), 1u);
   ASSERT_TRUE(model.NearestInView(3, 6).has_value());
   // when the depth camera refutes two frames it still stands, out of view for them;
@@ -317,11 +320,13 @@ TEST(WorldModel, AgreeingDepthClearsARefutation) {
   // A balloon refuted by a few misregistered depth images is one again once depth agrees.
   WorldModel model;
   model.Update({At(kA, 7)}, 0.0);
-  for (int frame = 1; frame <= 3; ++frame) model.Update({Refuted(kA, 7)}, 0.1 * frame);
+  for (int frame = 1; frame <= 3; ++frame)
+    model.Update({Refuted(kA, 7)}, 0.1 * frame);
   ASSERT_TRUE(model.balloons().front().refuted);
   perception::BalloonEstimate agreeing = At(kA, 7);
   agreeing.depth_fused = true;
-  for (int frame = 4; frame <= 8; ++frame) model.Update({agreeing}, 0.1 * frame);
+  for (int frame = 4; frame <= 8; ++frame)
+    model.Update({agreeing}, 0.1 * frame);
   EXPECT_FALSE(model.balloons().front().refuted);
   EXPECT_TRUE(model.balloons().front().in_view);
   EXPECT_EQ(model.RemainingCount(), 1);
@@ -338,6 +343,67 @@ TEST(WorldModel, RefutationsOfOneTrackLeaveOtherBeliefsAlone) {
   ASSERT_EQ(model.balloons().size(), 1u);
   EXPECT_FALSE(model.balloons().front().refuted);
   EXPECT_TRUE(model.balloons().front().in_view);
+}
+
+/// A camera flying across the line of sight at 2 m/s, 30 frames a second, looking at
+/// something at p_W_object whose size says it is size_fraction of its true distance away:
+/// the confirmed estimate of one frame (track 9) as the localiser gives it.
+perception::BalloonEstimate SweepSighting(int frame, const Eigen::Vector3d& p_W_object,
+                                          double size_fraction) {
+  const Eigen::Vector3d p_WC(0.0, -3.0 + frame * (2.0 / 30.0), 4.0);
+  const Eigen::Vector3d to_object_W = p_W_object - p_WC;
+  const double vision_range_m = size_fraction * to_object_W.norm();
+  perception::BalloonEstimate estimate =
+      At(p_WC + to_object_W.normalized() * vision_range_m, 9, vision_range_m, 0.5);
+  estimate.p_WC = p_WC;
+  estimate.vision_range_m = vision_range_m;
+  return estimate;
+}
+
+TEST(WorldModel, ATrackThatTriangulatesFarBeyondItsSizeIsClutter) {
+  // Green clutter 22 m off whose outline passes for a balloon at 11 m (half its distance),
+  // beyond the depth camera's reach. Swept past, its rays span 4 degrees after about 1.6 m
+  // (22 m x 4 degrees, 24 frames); a few frames on it is refuted, never engaged.
+  const Eigen::Vector3d p_W_clutter(22.0, 0.0, 0.5);
+  WorldModel model;
+  int frame = 0;
+  for (; frame < 20; ++frame)
+    model.Update({SweepSighting(frame, p_W_clutter, 0.5)}, frame / 30.0);
+  ASSERT_FALSE(model.balloons().empty());
+  EXPECT_FALSE(model.balloons().front().refuted) << "refuted before the span allowed it";
+  for (; frame < 40; ++frame)
+    model.Update({SweepSighting(frame, p_W_clutter, 0.5)}, frame / 30.0);
+  const auto holding = std::find_if(model.balloons().begin(), model.balloons().end(),
+                                    [](const BelievedBalloon& b) { return b.track_id == 9; });
+  ASSERT_NE(holding, model.balloons().end());
+  EXPECT_TRUE(holding->refuted);
+  EXPECT_FALSE(model.NearestInView(1, 6).has_value());
+}
+
+TEST(WorldModel, ABalloonWhereItsSizeSaysIsNotRefutedByParallax) {
+  // The same sweep past a balloon 11 m off whose size says 11 m, and past one that sways:
+  // its estimates wander 0.2 m across the line of sight as the UAV passes.
+  WorldModel model;
+  const Eigen::Vector3d p_W_balloon(11.0, 0.0, 3.0);
+  for (int frame = 0; frame < 90; ++frame) {
+    const Eigen::Vector3d sway_W(0.0, 0.2 * std::sin(frame / 15.0), 0.0);
+    model.Update({SweepSighting(frame, p_W_balloon + sway_W, 1.0)}, frame / 30.0);
+  }
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_FALSE(model.balloons().front().refuted);
+  EXPECT_TRUE(model.NearestInView(1, 6).has_value());
+}
+
+TEST(WorldModel, RejectsBadParallaxParams) {
+  WorldModel::Params params;
+  params.parallax_refute_ratio = 1.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+  params = {};
+  params.parallax_min_span_deg = 0.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+  params = {};
+  params.parallax_forget_after_s = -1.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
 }
 
 }  // namespace

@@ -8,5 +8,6 @@ talon_add_test(NAME perception_tests
     hungarian_solver_test.cpp
     metrics_test.cpp
     pinhole_camera_test.cpp
+    ray_triangulation_test.cpp
     sphere_scene.cpp
   LIBS talon_perception)

@@ -63,6 +63,7 @@ nlohmann::json WorldRecord(const sim::World& world,
                          {"sigma_m", std::round(belief.sigma_m * 100.0) / 100.0},
                          {"attempts", belief.attempts},
                          {"popped", belief.popped},
+                         {"refuted", belief.refuted},
                          {"in_view", belief.in_view}});
     }
     for (const perception::BalloonEstimate& estimate : mission.estimates()) {
@@ -72,7 +73,9 @@ nlohmann::json WorldRecord(const sim::World& world,
            {"box",
             {std::round(estimate.box_px.x), std::round(estimate.box_px.y),
              std::round(estimate.box_px.width), std::round(estimate.box_px.height)}},
-           {"confirmed", estimate.confirmed}});
+           {"confirmed", estimate.confirmed},
+           {"depth_fused", estimate.depth_fused},
+           {"depth_refuted", estimate.depth_refuted}});
     }
     const control::VelocityCommand& command = runtimes[k]->last_command();
     uavs[k]["cmd"] = {std::round(command.v_WB.x() * 100.0) / 100.0,
