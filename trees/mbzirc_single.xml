@@ -91,6 +91,7 @@
     <Condition ID="BalloonInView">
       <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
       <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <input_port name="verify_beyond_m" type="double" default="9.0">a balloon further than this counts only once its place is verified: by the depth camera, or by sightings from places apart (parallax)</input_port>
       <description>A confirmed balloon, not believed popped, is in view.</description>
     </Condition>
     <Condition ID="BalloonsRemaining">
@@ -165,6 +166,7 @@
       <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
       <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
       <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <input_port name="verify_beyond_m" type="double" default="9.0">a balloon further than this counts only once its place is verified: by the depth camera, or by sightings from places apart (parallax)</input_port>
       <description>Write the nearest balloon in view, not believed popped, to target.</description>
     </Action>
     <Action ID="TakeOff">

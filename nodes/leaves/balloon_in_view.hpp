@@ -19,6 +19,7 @@ class BalloonInView : public bt::ConditionNode {
 
   bt::Input<int> min_consecutive_;
   bt::Input<int> max_attempts_;
+  bt::Input<double> verify_beyond_m_;
 };
 
 }  // namespace talon::nodes

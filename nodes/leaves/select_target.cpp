@@ -8,19 +8,25 @@ namespace talon::nodes {
 bt::PortList SelectTarget::Ports() {
   return {bt::OutputPort<int>("target", "the balloon chosen (its world-model id)"),
           bt::InputPort<int>("min_consecutive", "3", "frames a balloon must be seen in a row"),
-          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored")};
+          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored"),
+          bt::InputPort<double>("verify_beyond_m", "9.0",
+                                "a balloon further than this counts only once its place is "
+                                "verified: by the depth camera, or by sightings from places "
+                                "apart (parallax)")};
 }
 
 SelectTarget::SelectTarget(std::string name, const bt::NodeConfig& config)
     : SyncActionNode(std::move(name), config),
       target_(config, "target"),
       min_consecutive_(config, "min_consecutive"),
-      max_attempts_(config, "max_attempts") {}
+      max_attempts_(config, "max_attempts"),
+      verify_beyond_m_(config, "verify_beyond_m") {}
 
 bt::NodeStatus SelectTarget::OnTick() {
   MissionContext& mission = MissionOf(*this);
   const std::optional<int> nearest =
-      mission.EngageableInView(min_consecutive_.Get(), max_attempts_.Get());
+      mission.EngageableInView(min_consecutive_.Get(), max_attempts_.Get(),
+                               RequirePositive(verify_beyond_m_.Get(), "verify_beyond_m"));
   if (!nearest) {
     SetFailureReason("no balloon worth engaging in view");
     return bt::NodeStatus::kFailure;

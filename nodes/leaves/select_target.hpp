@@ -21,6 +21,7 @@ class SelectTarget : public bt::SyncActionNode {
   bt::Output<int> target_;
   bt::Input<int> min_consecutive_;
   bt::Input<int> max_attempts_;
+  bt::Input<double> verify_beyond_m_;
 };
 
 }  // namespace talon::nodes

@@ -60,11 +60,14 @@ control::VelocityCommand MissionContext::TakeCommand() {
   return command;
 }
 
-std::optional<int> MissionContext::EngageableInView(int min_consecutive, int max_attempts) const {
-  if (team_ == nullptr) return world_model_.NearestInView(min_consecutive, max_attempts);
-  return world_model_.NearestInView(
-      min_consecutive, max_attempts,
-      [this](const BelievedBalloon& belief) { return !team_->ClaimedByOther(belief.p_W); });
+std::optional<int> MissionContext::EngageableInView(int min_consecutive, int max_attempts,
+                                                    double verify_beyond_m) const {
+  return world_model_.NearestInView(min_consecutive, max_attempts,
+                                    [this, verify_beyond_m](const BelievedBalloon& belief) {
+                                      if (!belief.verified && belief.range_m > verify_beyond_m)
+                                        return false;
+                                      return team_ == nullptr || !team_->ClaimedByOther(belief.p_W);
+                                    });
 }
 
 }  // namespace talon::nodes

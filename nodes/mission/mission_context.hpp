@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -89,8 +90,11 @@ class MissionContext {
   TeamMember* team() const { return team_; }
   void set_team(TeamMember* team) { team_ = team; }
   /// The nearest balloon in view worth engaging (WorldModel::NearestInView), leaving out
-  /// those another UAV of the team has claimed.
-  std::optional<int> EngageableInView(int min_consecutive, int max_attempts) const;
+  /// those another UAV of the team has claimed and those further than verify_beyond_m whose
+  /// place is not yet verified (BelievedBalloon::verified).
+  std::optional<int> EngageableInView(
+      int min_consecutive, int max_attempts,
+      double verify_beyond_m = std::numeric_limits<double>::infinity()) const;
 
   /// For MissionRuntime: what came in this cycle, and the command the leaves asked for.
   void SetVehicle(const PoseEstimate& pose, const PlatformHealth& health);

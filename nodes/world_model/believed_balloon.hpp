@@ -25,6 +25,10 @@ struct BelievedBalloon {
   /// refuted_after), and no agreeing depth reading has been fused into it since. Never
   /// engaged, no pole is kept for it.
   bool refuted = false;
+  /// Its place has been checked: a depth reading agreed with its size, or sightings from
+  /// places far enough apart triangulated it where its size says (WorldModel::Params::
+  /// parallax_agree_ratio). A far sighting of clutter can pass for a balloon until then.
+  bool verified = false;
   int attempts = 0;     ///< Approaches flown at it.
   bool popped = false;  ///< Believed popped (MarkPopped), so never chased again.
   /// Believed popped because the team said so, not from this UAV's own attempt: it is not

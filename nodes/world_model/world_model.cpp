@@ -23,12 +23,15 @@ double EstimateSigma_m(const perception::BalloonEstimate& estimate) {
 WorldModel::WorldModel(const Params& params) : params_(params) {
   if (!(params.gate_m > 0.0) || !(params.sigma_floor_m > 0.0) || !(params.popped_gate_m >= 0.0) ||
       !(params.max_range_m > 0.0) || params.refuted_after < 1 ||
-      !(params.parallax_min_span_deg > 0.0) || !(params.parallax_refute_ratio > 1.0) ||
-      !(params.parallax_forget_after_s > 0.0)) {
+      !(params.parallax_min_span_deg > 0.0) || !(params.parallax_agree_ratio > 1.0) ||
+      !(params.parallax_refute_ratio >= params.parallax_agree_ratio) ||
+      !(params.parallax_forget_after_s > 0.0) || !(params.clutter_ray_tolerance_m >= 0.0) ||
+      !(params.clutter_ray_fraction >= 0.0)) {
     throw std::invalid_argument(
         "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg "
-        "and parallax_forget_after_s must be positive, parallax_refute_ratio above 1, "
-        "popped_gate_m not negative");
+        "and parallax_forget_after_s must be positive, parallax_agree_ratio above 1 and "
+        "parallax_refute_ratio not below it, "
+        "popped_gate_m, clutter_ray_tolerance_m and clutter_ray_fraction not negative");
   }
 }
 
@@ -41,7 +44,9 @@ void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimate
   }
   for (const perception::BalloonEstimate& estimate : estimates) {
     if (!estimate.p_WT.allFinite()) continue;
-    const bool refuted_by_parallax = RefutedByParallax(estimate, time_s);
+    const ParallaxVerdict parallax = Parallax(estimate, time_s);
+    const bool refuted_by_parallax =
+        parallax == ParallaxVerdict::kRefutes || (!estimate.depth_fused && OnAClutterRay(estimate));
     if (estimate.range_m > params_.max_range_m) continue;
     if (IsClutter(estimate, refuted_by_parallax)) continue;
     BelievedBalloon* belief = Associate(estimate);
@@ -62,6 +67,7 @@ void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimate
       // A depth reading that agrees with its size: a balloon after all.
       if (estimate.depth_fused) belief->refuted = false;
     }
+    if (estimate.depth_fused || parallax == ParallaxVerdict::kAgrees) belief->verified = true;
     belief->track_id = estimate.track_id;
     belief->last_seen_s = time_s;
     belief->in_view = true;
@@ -99,6 +105,7 @@ void WorldModel::MergeDuplicates() {
         keep.attempts = std::max(keep.attempts, other.attempts);
         // Clutter and a balloon close together: the balloon's evidence wins.
         keep.refuted = keep.refuted && other.refuted;
+        keep.verified = keep.verified || other.verified;
         if (other.in_view) {
           keep.in_view = true;
           keep.track_id = other.track_id;
@@ -115,8 +122,9 @@ void WorldModel::MergeDuplicates() {
   }
 }
 
-bool WorldModel::RefutedByParallax(const perception::BalloonEstimate& estimate, double time_s) {
-  if (estimate.track_id < 0 || !estimate.p_WC.allFinite()) return false;
+WorldModel::ParallaxVerdict WorldModel::Parallax(const perception::BalloonEstimate& estimate,
+                                                 double time_s) {
+  if (estimate.track_id < 0 || !estimate.p_WC.allFinite()) return ParallaxVerdict::kUnknown;
   TrackRays& track = track_rays_[estimate.track_id];
   const double vision_range_m =
       estimate.vision_range_m > 0.0 ? estimate.vision_range_m : estimate.range_m;
@@ -129,13 +137,59 @@ bool WorldModel::RefutedByParallax(const perception::BalloonEstimate& estimate, 
   track.rays.Add(estimate.p_WC, estimate.p_WT - estimate.p_WC);
   track.last_seen_s = time_s;
   track.last_vision_range_m = vision_range_m;
-  if (estimate.depth_fused || !(vision_range_m > 0.0)) return false;
+  if (!(vision_range_m > 0.0)) return ParallaxVerdict::kUnknown;
   const std::optional<Eigen::Vector3d> p_W =
       track.rays.Point_W(params_.parallax_min_span_deg * std::numbers::pi / 180.0);
-  if (!p_W) return false;
+  if (!p_W) return ParallaxVerdict::kUnknown;
   const Eigen::Vector3d to_point_W = *p_W - estimate.p_WC;
-  if (to_point_W.dot(estimate.p_WT - estimate.p_WC) <= 0.0) return false;
-  return to_point_W.norm() > params_.parallax_refute_ratio * vision_range_m;
+  if (to_point_W.dot(estimate.p_WT - estimate.p_WC) <= 0.0) return ParallaxVerdict::kUnknown;
+  const double ratio = to_point_W.norm() / vision_range_m;
+  // An agreeing depth reading outweighs the rays (a track's earlier rays may be of clutter).
+  if (ratio > params_.parallax_refute_ratio && !estimate.depth_fused) {
+    return ParallaxVerdict::kRefutes;
+  }
+  if (ratio <= params_.parallax_agree_ratio && ratio >= 1.0 / params_.parallax_agree_ratio) {
+    return ParallaxVerdict::kAgrees;
+  }
+  return ParallaxVerdict::kUnknown;
+}
+
+bool WorldModel::OnAClutterRay(const perception::BalloonEstimate& estimate) const {
+  const Eigen::Vector3d ray_W = estimate.p_WT - estimate.p_WC;
+  const double range_m = ray_W.norm();
+  if (!(range_m > 0.0) || !estimate.p_WC.allFinite()) return false;
+  const Eigen::Vector3d direction_W = ray_W / range_m;
+  for (const Eigen::Vector3d& p_W_clutter : clutter_W_) {
+    const Eigen::Vector3d to_clutter_W = p_W_clutter - estimate.p_WC;
+    const double along_m = to_clutter_W.dot(direction_W);
+    if (along_m <= params_.parallax_refute_ratio * range_m) continue;
+    const double off_m = (to_clutter_W - along_m * direction_W).norm();
+    if (off_m <=
+        std::max(params_.clutter_ray_tolerance_m, params_.clutter_ray_fraction * along_m)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void WorldModel::RememberClutter(const perception::BalloonEstimate& estimate) {
+  std::optional<Eigen::Vector3d> p_W;
+  if (const auto found = track_rays_.find(estimate.track_id); found != track_rays_.end()) {
+    p_W = found->second.rays.Point_W(params_.parallax_min_span_deg * std::numbers::pi / 180.0);
+  }
+  const Eigen::Vector3d ray_W = estimate.p_WT - estimate.p_WC;
+  if (!p_W && estimate.depth_refuted && std::isfinite(estimate.depth_refuting_range_m) &&
+      ray_W.norm() > 0.0) {
+    p_W = estimate.p_WC + ray_W.normalized() * estimate.depth_refuting_range_m;
+  }
+  if (!p_W || !p_W->allFinite()) return;
+  for (const Eigen::Vector3d& known_W : clutter_W_) {
+    if ((known_W - *p_W).norm() <= params_.clutter_ray_tolerance_m) return;
+  }
+  // Bounded: an arena holds a handful of clutter; the oldest goes first.
+  constexpr std::size_t kMaxClutter = 64;
+  if (clutter_W_.size() == kMaxClutter) clutter_W_.erase(clutter_W_.begin());
+  clutter_W_.push_back(*p_W);
 }
 
 bool WorldModel::IsClutter(const perception::BalloonEstimate& estimate, bool refuted_by_parallax) {
@@ -148,6 +202,7 @@ bool WorldModel::IsClutter(const perception::BalloonEstimate& estimate, bool ref
   if (refuted_now) {
     int& refutations = track_refutations_[estimate.track_id];
     refutations = std::min(refutations + 1, 2 * params_.refuted_after);
+    if (refutations == params_.refuted_after) RememberClutter(estimate);
     if (refutations >= params_.refuted_after) {
       for (BelievedBalloon& belief : balloons_) {
         if (belief.track_id == estimate.track_id && !belief.popped) belief.refuted = true;

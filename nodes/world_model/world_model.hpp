@@ -50,8 +50,19 @@ class WorldModel {
     /// fifth of their size-based range at that span (their sway and the pose's noise);
     /// clutter taken for one is two to three times further than it looks.
     double parallax_refute_ratio = 1.6;
+    /// ... and within this ratio of it either way, each sighting verifies it: the belief is
+    /// a balloon where its size says (BelievedBalloon::verified).
+    double parallax_agree_ratio = 1.25;
     /// A track's rays are forgotten once it has not been seen for this long.
     double parallax_forget_after_s = 10.0;
+    /// Where a refuted track really was (its rays' point, or the depth camera's surface) is
+    /// kept as clutter: a later track whose ray passes within this of it (or within
+    /// clutter_ray_fraction of its distance, if more), with the clutter further along than
+    /// the track's own range by more than parallax_refute_ratio - 1, is that clutter seen
+    /// again from elsewhere (its ghost lands in a new place each time), refuted frame by
+    /// frame as the first was.
+    double clutter_ray_tolerance_m = 1.0;
+    double clutter_ray_fraction = 0.04;
   };
 
   WorldModel() : WorldModel(Params{}) {}
@@ -92,6 +103,8 @@ class WorldModel {
       int min_consecutive, int max_attempts,
       const std::function<bool(const BelievedBalloon&)>& eligible = {}) const;
   const Params& params() const { return params_; }
+  /// Where refuted tracks' clutter stands (see Params::clutter_ray_tolerance_m).
+  const std::vector<Eigen::Vector3d>& clutter_W() const { return clutter_W_; }
 
  private:
   BelievedBalloon* Associate(const perception::BalloonEstimate& estimate);
@@ -99,9 +112,14 @@ class WorldModel {
   /// clutter's (refuted now, or of a track refuted refuted_after times net of agreeing
   /// readings), and marks the belief holding such a track refuted.
   bool IsClutter(const perception::BalloonEstimate& estimate, bool refuted_by_parallax);
-  /// Adds the estimate's ray to its track's bundle; true when the bundle puts the track
-  /// parallax_refute_ratio times further than the estimate's size-based range.
-  bool RefutedByParallax(const perception::BalloonEstimate& estimate, double time_s);
+  enum class ParallaxVerdict { kUnknown, kAgrees, kRefutes };
+  /// Adds the estimate's ray to its track's bundle and compares where the bundle puts the
+  /// track with the estimate's size-based range (parallax_agree_ratio, parallax_refute_ratio).
+  ParallaxVerdict Parallax(const perception::BalloonEstimate& estimate, double time_s);
+  /// Whether the estimate's ray runs through known clutter beyond it.
+  bool OnAClutterRay(const perception::BalloonEstimate& estimate) const;
+  /// Keeps where the estimate's track, just refuted, really is, when that is known.
+  void RememberClutter(const perception::BalloonEstimate& estimate);
   void MergeDuplicates();
   void Fuse(BelievedBalloon& belief, const perception::BalloonEstimate& estimate,
             double time_s) const;
@@ -116,6 +134,7 @@ class WorldModel {
     double last_vision_range_m = 0.0;
   };
   std::map<std::int64_t, TrackRays> track_rays_;
+  std::vector<Eigen::Vector3d> clutter_W_;
   /// (merged id, absorbing id), in merge order.
   std::vector<std::pair<int, int>> merged_into_;
   int next_id_ = 1;

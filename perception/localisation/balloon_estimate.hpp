@@ -25,6 +25,9 @@ struct BalloonEstimate {
   /// (BalloonLocaliser::RefutedByDepth): something larger than a balloon, not one. Its range
   /// stays the size-based one; no depth is fused.
   bool depth_refuted = false;
+  /// When depth_refuted: the range along the centre ray to the surface the depth camera saw
+  /// there (+infinity: nothing within its span), where the thing really is.
+  double depth_refuting_range_m = 0.0;
   int outline_points = 0;
 };
 

@@ -56,6 +56,7 @@ const std::vector<BalloonEstimate>& BalloonPipeline::Process(const cv::Mat& imag
       if (const auto reading = localiser_.SampleDepth(*depth, X_WC, *estimate)) {
         if (localiser_.RefutedByDepth(*reading, *estimate)) {
           estimate->depth_refuted = true;
+          estimate->depth_refuting_range_m = reading->depth_m / estimate->o_CT.z();
         } else {
           localiser_.FuseDepth(*reading, *estimate);
         }

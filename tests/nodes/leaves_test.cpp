@@ -193,7 +193,9 @@ TEST_F(LeafTest, SelectTargetSkipsABalloonApproachedTooOften) {
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1), Seen(Eigen::Vector3d(15.0, 19.0, 3.0), 2)});
   context().world_model().Find(2)->attempts = 2;
-  Load("<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"2\"/>");
+  Load(
+      "<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"2\" "
+      "verify_beyond_m=\"20\"/>");
   EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
   EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 1);
 }
@@ -203,9 +205,34 @@ TEST_F(LeafTest, SelectTargetSkipsABalloonTheDepthCameraRefuted) {
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1), Seen(Eigen::Vector3d(15.0, 19.0, 3.0), 2)});
   context().world_model().Find(2)->refuted = true;
-  Load("<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"6\"/>");
+  Load(
+      "<SelectTarget target=\"{target}\" min_consecutive=\"1\" max_attempts=\"6\" "
+      "verify_beyond_m=\"20\"/>");
   EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
   EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 1);
+}
+
+TEST_F(LeafTest, AFarBalloonCountsOnlyOnceItsPlaceIsVerified) {
+  // One balloon about 9 m off, seen from one place: beyond verify_beyond_m (8) and not yet
+  // verified, neither BalloonInView nor SelectTarget takes it; once its place is verified
+  // (the depth camera agreed, or parallax) both do, and within 8 m it counts unverified.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1)});
+  ASSERT_FALSE(Belief(1).verified);
+  Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"8\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  Load("<SelectTarget target=\"{target}\" min_consecutive=\"1\" verify_beyond_m=\"8\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  context().world_model().Find(1)->verified = true;
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"8\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  context().world_model().Find(1)->verified = false;
+  Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"10\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_TRUE(tree_->last_error().has_value());
 }
 
 TEST_F(LeafTest, ChangeCourseAndApproachFailAtOnceForARefutedTarget) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -380,6 +382,57 @@ TEST(WorldModel, ATrackThatTriangulatesFarBeyondItsSizeIsClutter) {
   EXPECT_FALSE(model.NearestInView(1, 6).has_value());
 }
 
+TEST(WorldModel, RefutedClutterSeenAgainFromElsewhereMakesNoBelief) {
+  // Clutter refuted by parallax is kept where it triangulated; seen later by a new track from
+  // another place, its ghost lands somewhere new (half way along the new ray) and gives no
+  // belief, while a balloon seen at the same time off that ray does.
+  const Eigen::Vector3d p_W_clutter(22.0, 0.0, 0.5);
+  WorldModel model;
+  for (int frame = 0; frame < 40; ++frame) {
+    model.Update({SweepSighting(frame, p_W_clutter, 0.5)}, frame / 30.0);
+  }
+  ASSERT_EQ(model.clutter_W().size(), 1u);
+  EXPECT_NEAR((model.clutter_W().front() - p_W_clutter).norm(), 0.0, 1e-6);
+
+  const Eigen::Vector3d p_WC(6.0, 12.0, 4.0);
+  const Eigen::Vector3d to_clutter_W = p_W_clutter - p_WC;
+  perception::BalloonEstimate ghost =
+      At(p_WC + 0.5 * to_clutter_W, 10, 0.5 * to_clutter_W.norm(), 0.5);
+  ghost.p_WC = p_WC;
+  ghost.vision_range_m = ghost.range_m;
+  const Eigen::Vector3d p_W_balloon(12.0, 6.0, 3.0);
+  perception::BalloonEstimate balloon = At(p_W_balloon, 11, (p_W_balloon - p_WC).norm(), 0.5);
+  balloon.p_WC = p_WC;
+  balloon.vision_range_m = balloon.range_m;
+  for (int frame = 0; frame < 10; ++frame)
+    model.Update({ghost, balloon}, 2.0 + frame / 30.0);
+  const std::optional<int> nearest = model.NearestInView(3, 6);
+  ASSERT_TRUE(nearest.has_value());
+  EXPECT_NEAR((model.Find(*nearest)->p_W - p_W_balloon).norm(), 0.0, 1e-6);
+  for (const BelievedBalloon& belief : model.balloons()) {
+    EXPECT_NE(belief.track_id, 10) << "the ghost made belief " << belief.id;
+  }
+}
+
+TEST(WorldModel, ADepthRefutedTrackIsKeptAsClutterWhereTheDepthCameraSawIt) {
+  WorldModel model;
+  perception::BalloonEstimate refuted = At(Eigen::Vector3d(5.0, 0.0, 4.0), 12, 5.0, 0.5);
+  refuted.p_WC = Eigen::Vector3d(0.0, 0.0, 4.0);
+  refuted.depth_refuted = true;
+  refuted.depth_refuting_range_m = 9.0;
+  for (int frame = 0; frame < 3; ++frame)
+    model.Update({refuted}, frame / 30.0);
+  ASSERT_EQ(model.clutter_W().size(), 1u);
+  EXPECT_NEAR((model.clutter_W().front() - Eigen::Vector3d(9.0, 0.0, 4.0)).norm(), 0.0, 1e-9);
+  // Nothing within the depth camera's span: where it is is not known, so nothing is kept.
+  refuted.track_id = 13;
+  refuted.p_WT = Eigen::Vector3d(0.0, 5.0, 4.0);
+  refuted.depth_refuting_range_m = std::numeric_limits<double>::infinity();
+  for (int frame = 3; frame < 6; ++frame)
+    model.Update({refuted}, frame / 30.0);
+  EXPECT_EQ(model.clutter_W().size(), 1u);
+}
+
 TEST(WorldModel, ABalloonWhereItsSizeSaysIsNotRefutedByParallax) {
   // The same sweep past a balloon 11 m off whose size says 11 m, and past one that sways:
   // its estimates wander 0.2 m across the line of sight as the UAV passes.
@@ -391,7 +444,23 @@ TEST(WorldModel, ABalloonWhereItsSizeSaysIsNotRefutedByParallax) {
   }
   ASSERT_EQ(model.balloons().size(), 1u);
   EXPECT_FALSE(model.balloons().front().refuted);
+  EXPECT_TRUE(model.balloons().front().verified);
   EXPECT_TRUE(model.NearestInView(1, 6).has_value());
+}
+
+TEST(WorldModel, ABeliefIsVerifiedByAgreeingDepthOrParallaxAndNotBySightingsFromOnePlace) {
+  WorldModel model;
+  perception::BalloonEstimate still = At(kA, 7, 12.0);
+  still.p_WC = kA - Eigen::Vector3d(12.0, 0.0, 0.0);
+  still.vision_range_m = 12.0;
+  for (int frame = 0; frame < 30; ++frame)
+    model.Update({still}, frame / 30.0);
+  ASSERT_EQ(model.balloons().size(), 1u);
+  EXPECT_FALSE(model.balloons().front().verified);
+  perception::BalloonEstimate agreeing = still;
+  agreeing.depth_fused = true;
+  model.Update({agreeing}, 1.0);
+  EXPECT_TRUE(model.balloons().front().verified);
 }
 
 TEST(WorldModel, RejectsBadParallaxParams) {
