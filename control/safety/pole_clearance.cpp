@@ -6,6 +6,13 @@
 #include "control/common/require.hpp"
 
 namespace talon::control {
+namespace {
+
+/// Above top + margin by this much or less, a vehicle over a pole may not sink at all: it
+/// would cross into the band where the pole counts as an obstacle to go round.
+constexpr double kOverflyBand_m = 0.1;
+
+}  // namespace
 
 PoleClearance::PoleClearance(const Params& params) : params_(params) {
   TALON_CONTROL_REQUIRE(params.clearance_m > 0.0 && params.overfly_margin_m >= 0.0 &&
@@ -21,9 +28,13 @@ PoleClearance::Result PoleClearance::Filter(const UavState& state, const Velocit
     const Eigen::Vector2d to_pole = pole.p_W - state.p_WB.head<2>();
     const double distance_m = to_pole.norm();
     if (state.p_WB.z() > pole.top_z_m + params_.overfly_margin_m) {
-      // Over it: no sinking onto it until past.
-      if (distance_m < params_.clearance_m && result.command.v_WB.z() < 0.0) {
-        result.command.v_WB.z() = 0.0;
+      // Over it: no sinking onto it until past. Down to a hand's breadth above top +
+      // margin it may sink (an approach over a pole toward a lower balloon), no further
+      // within the look-ahead.
+      const double floor_z_m = pole.top_z_m + params_.overfly_margin_m + kOverflyBand_m;
+      const double least_vz_m_s = -std::max(0.0, state.p_WB.z() - floor_z_m) / params_.lookahead_s;
+      if (distance_m < params_.clearance_m && result.command.v_WB.z() < least_vz_m_s) {
+        result.command.v_WB.z() = least_vz_m_s;
         result.acted = true;
       }
       continue;

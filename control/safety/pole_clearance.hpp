@@ -21,7 +21,9 @@ struct PoleObstacle {
 /// it) and, head on, a sideways step is added so it does not stall. Inside the clearance the
 /// command also pushes straight out at escape_speed_m_s. Poles close together can cancel the
 /// whole command (a dead end between them); when the filter takes away most of it, the
-/// command climbs at climb_speed_m_s, since above the poles' tops no pole counts.
+/// command climbs at climb_speed_m_s, since above the poles' tops no pole counts. Over a pole
+/// (above its top plus the margin, within the clearance) the command may descend no lower
+/// than 0.1 m above that height within the look-ahead.
 class PoleClearance {
  public:
   struct Params {

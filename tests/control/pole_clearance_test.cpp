@@ -128,6 +128,24 @@ TEST(PoleClearance, OverAPoleWithinTheClearanceItDoesNotSink) {
   EXPECT_DOUBLE_EQ(past.command.v_WB.z(), -0.5);
 }
 
+TEST(PoleClearance, HighOverAPoleItMaySinkDownToTheMarginButNotPast) {
+  // 1 m above top + margin + 0.1 m, over the pole: in the 1.5 s look-ahead it may sink that
+  // 1 m (0.67 m/s), no faster; a slower descent is left as it is.
+  const PoleClearance::Params params;
+  const PoleClearance filter(params);
+  const double high_m = kPoleTop_m + params.overfly_margin_m + 0.1 + 1.0;
+  const std::vector<PoleObstacle> poles{{Eigen::Vector2d(1.0, 0.0), kPoleTop_m}};
+  const PoleClearance::Result slow =
+      filter.Filter(At({0.0, 0.0, high_m}), Velocity(1.0, 0.0, -0.5), poles);
+  EXPECT_FALSE(slow.acted);
+  EXPECT_DOUBLE_EQ(slow.command.v_WB.z(), -0.5);
+  const PoleClearance::Result fast =
+      filter.Filter(At({0.0, 0.0, high_m}), Velocity(1.0, 0.0, -2.0), poles);
+  EXPECT_TRUE(fast.acted);
+  EXPECT_NEAR(fast.command.v_WB.z(), -1.0 / params.lookahead_s, 1e-12);
+  EXPECT_DOUBLE_EQ(fast.command.v_WB.x(), 1.0);
+}
+
 TEST(PoleClearance, InsideTheClearancePushesStraightOut) {
   // 1 m from a pole at +x with no command: pushed out at the escape speed, -0.5 m/s along x.
   const PoleClearance filter(PoleClearance::Params{});
