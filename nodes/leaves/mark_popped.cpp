@@ -14,7 +14,11 @@ MarkPopped::MarkPopped(std::string name, const bt::NodeConfig& config)
 
 bt::NodeStatus MarkPopped::OnTick() {
   MissionContext& mission = MissionOf(*this);
-  TargetOf(mission, target_.Get()).popped = true;
+  BelievedBalloon& target = TargetOf(mission, target_.Get());
+  target.popped = true;
+  // Its remains, or the background where it stood, may have refuted its last track (the
+  // depth camera sees further there now): it was a balloon, and its pole still stands.
+  target.refuted = false;
   mission.SetCurrentTarget(std::nullopt);
   return bt::NodeStatus::kSuccess;
 }

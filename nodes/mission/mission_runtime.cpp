@@ -190,7 +190,8 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
     // The approach must come close to its own target's pole; at any other time it is an
     // obstacle like the rest (after a pop the pole stands, and springs back upright).
     if (target && belief.id == *target && context_.approaching()) continue;
-    if (belief.refuted) continue;  // clutter further off than the belief: no pole stands there
+    // Clutter further off than the belief: no pole stands there. A popped one was a balloon.
+    if (belief.refuted && !belief.popped) continue;
     add_pole(belief.p_W, belief.popped);
   }
   if (!team_) return poles;

@@ -257,6 +257,18 @@ TEST_F(LeafTest, MarkPoppedMarksTheTarget) {
   EXPECT_EQ(context().world_model().RemainingCount(), 1);
 }
 
+TEST_F(LeafTest, APoppedTargetIsABalloonEvenIfItsLastTrackWasRefuted) {
+  // After the pop the depth camera sees the background where it stood, which can refute the
+  // track still on it; popped, it is a balloon (its bare pole stands), not clutter.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1)});
+  context().world_model().Find(1)->refuted = true;
+  Load("<MarkPopped target=\"1\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_TRUE(Belief(1).popped);
+  EXPECT_FALSE(Belief(1).refuted);
+}
+
 TEST_F(LeafTest, MarkPoppedOfAnUnknownIdIsAFaultNamingIt) {
   Load("<MarkPopped target=\"9\"/>");
   EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
