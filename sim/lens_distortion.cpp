@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "sim/check.hpp"
@@ -61,10 +62,10 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
       const Eigen::Vector2d xy = lens.PixelToNormalised({u, v});
       // Rounded to the nearest ideal pixel: the scene is drawn without anti-aliasing, so
       // bilinear weights would only soften its edges, at several times the cost.
-      const int x = std::clamp(static_cast<int>(std::lround(ideal.fx_px * xy.x() + ideal.cx_px)),
-                               0, ideal.width_px - 1);
-      const int y = std::clamp(static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px)),
-                               0, ideal.height_px - 1);
+      const int x = std::clamp(static_cast<int>(std::lround(ideal.fx_px * xy.x() + ideal.cx_px)), 0,
+                               ideal.width_px - 1);
+      const int y = std::clamp(static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px)), 0,
+                               ideal.height_px - 1);
       source_offset_[static_cast<std::size_t>(v) * k.width_px + u] = 3 * (y * ideal.width_px + x);
     }
   }
@@ -79,16 +80,23 @@ void LensDistortion::Apply(const cv::Mat& ideal_image, cv::Mat& image) const {
   image.create(height_px_, width_px_, CV_8UC3);
   // A gather OpenCV's remap does one pixel at a time with bounds checks; the offsets are
   // known in range, so a plain loop is three times faster.
+  // Each pixel but a row's last is copied as four bytes, one load and one store; the fourth
+  // byte lands on the next pixel, written right after. The ideal image's last pixel has no
+  // fourth byte to read, so a pixel taking it copies three.
   const std::uint8_t* source = ideal_image.ptr<std::uint8_t>(0);
+  const std::int32_t last_pixel = 3 * (ideal.width_px * ideal.height_px - 1);
   const std::int32_t* offset = source_offset_.data();
   for (int row = 0; row < height_px_; ++row) {
     std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
-    for (int col = 0; col < width_px_; ++col, pixel += 3, ++offset) {
-      const std::uint8_t* from = source + *offset;
-      pixel[0] = from[0];
-      pixel[1] = from[1];
-      pixel[2] = from[2];
+    for (int col = 0; col + 1 < width_px_; ++col, pixel += 3, ++offset) {
+      if (*offset != last_pixel) {
+        std::memcpy(pixel, source + *offset, 4);
+      } else {
+        std::memcpy(pixel, source + *offset, 3);
+      }
     }
+    std::memcpy(pixel, source + *offset, 3);
+    ++offset;
   }
 }
 

@@ -5,7 +5,28 @@
 
 #include "sim/check.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace talon::sim {
+namespace {
+
+#if defined(__SSE2__)
+// out[k] = table[index[k]] for the eight 16-bit indices.
+inline void LookUp8(const std::uint8_t* table, __m128i index, std::uint8_t* out) {
+  out[0] = table[_mm_extract_epi16(index, 0)];
+  out[1] = table[_mm_extract_epi16(index, 1)];
+  out[2] = table[_mm_extract_epi16(index, 2)];
+  out[3] = table[_mm_extract_epi16(index, 3)];
+  out[4] = table[_mm_extract_epi16(index, 4)];
+  out[5] = table[_mm_extract_epi16(index, 5)];
+  out[6] = table[_mm_extract_epi16(index, 6)];
+  out[7] = table[_mm_extract_epi16(index, 7)];
+}
+#endif
+
+}  // namespace
 
 SensorNoise::SensorNoise(double read_noise_std, double electrons_per_level, int width_px,
                          int height_px, std::mt19937_64 random)
@@ -55,7 +76,21 @@ void SensorNoise::Apply(double gain, cv::Mat& image) {
   for (int row = 0; row < height_px_; ++row) {
     std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
     const std::uint8_t* normal = tile_.ptr<std::uint8_t>(row + y0) + x0;
-    for (int i = 0; i < count; ++i)
+    int i = 0;
+#if defined(__SSE2__)
+    // Interleaving 16 normals with 16 levels makes the 16 table indices (level << 8 | normal)
+    // in one instruction each half; the loads stay scalar (a 64 KiB table has no vector
+    // lookup), but the work around them shrinks threefold.
+    for (; i + 16 <= count; i += 16) {
+      const __m128i level = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pixel + i));
+      const __m128i unit = _mm_loadu_si128(reinterpret_cast<const __m128i*>(normal + i));
+      const __m128i lo = _mm_unpacklo_epi8(unit, level);
+      const __m128i hi = _mm_unpackhi_epi8(unit, level);
+      LookUp8(table, lo, pixel + i);
+      LookUp8(table, hi, pixel + i + 8);
+    }
+#endif
+    for (; i < count; ++i)
       pixel[i] = table[(pixel[i] << 8) | normal[i]];
   }
 }
