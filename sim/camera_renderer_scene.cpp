@@ -2,7 +2,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "sim/camera_renderer.hpp"
 
@@ -38,6 +41,29 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 double Unit(std::uint64_t& state) {
   state = SplitMix64(state);
   return static_cast<double>(state >> 11) * 0x1.0p-53;
+}
+
+// [begin, end) of bytes holding every non-zero byte of bytes[0, count), found eight at a time
+// (so it may include a few zeros at either end); empty if all are zero.
+std::pair<int, int> NonZeroSpan(const std::uint8_t* bytes, int count) {
+  constexpr int kWord = 8;
+  auto zero = [&](int i) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, bytes + i, kWord);
+    return word == 0;
+  };
+  int begin = 0;
+  while (begin + kWord <= count && zero(begin))
+    begin += kWord;
+  while (begin < count && bytes[begin] == 0)
+    ++begin;
+  if (begin == count) return {0, 0};
+  int end = count;
+  while (end - kWord >= begin && zero(end - kWord))
+    end -= kWord;
+  while (bytes[end - 1] == 0)
+    --end;
+  return {begin, end};
 }
 
 }  // namespace
@@ -182,9 +208,12 @@ void CameraRenderer::DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec&
   const double W = arena_.width_m;
   const double H = arena_.height_m;
   const Eigen::Vector3d corners[4] = {{0, 0, 0}, {L, 0, 0}, {L, W, 0}, {0, W, 0}};
-  // The alpha has a byte per channel so the blend below runs over plain bytes.
-  net_alpha_.create(image.rows, image.cols, CV_8UC3);
-  net_alpha_.setTo(cv::Scalar::all(0));
+  // The alpha has a byte per channel so the blend below runs over plain bytes. It is zero
+  // between frames: the blend clears what it used.
+  if (net_alpha_.size() != image.size()) {
+    net_alpha_.create(image.rows, image.cols, CV_8UC3);
+    net_alpha_.setTo(cv::Scalar::all(0));
+  }
   for (int side = 0; side < 4; ++side)
     DrawNetSide(X_CW, corners[side], corners[(side + 1) % 4], net_alpha_);
   // image += (cord - image) * alpha / 256: the mesh lets the scene behind show through. The
@@ -194,18 +223,15 @@ void CameraRenderer::DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec&
   const int cord = cv::saturate_cast<int>(Shade(kNetAlbedo, irradiance)[1]);
   const int count = 3 * image.cols;
   for (int row = 0; row < image.rows; ++row) {
-    const std::uint8_t* alpha = net_alpha_.ptr<std::uint8_t>(row);
-    const std::uint8_t* end = alpha + count;
-    const std::uint8_t* first = std::find_if(alpha, end, [](std::uint8_t a) { return a != 0; });
-    if (first == end) continue;
-    int i1 = count;
-    while (alpha[i1 - 1] == 0)
-      --i1;
+    std::uint8_t* alpha = net_alpha_.ptr<std::uint8_t>(row);
+    const auto [i0, i1] = NonZeroSpan(alpha, count);
+    if (i0 == i1) continue;
     std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
-    for (int i = static_cast<int>(first - alpha); i < i1; ++i) {
+    for (int i = i0; i < i1; ++i) {
       const int p = pixel[i];
       pixel[i] = static_cast<std::uint8_t>(p + (((cord - p) * alpha[i]) >> 8));
     }
+    std::fill(alpha + i0, alpha + i1, std::uint8_t{0});
   }
   // The posts that hold the nets every 10 m, and the ropes along their tops and middles.
   const cv::Scalar post = Shade(kPostAlbedo, irradiance);
