@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -56,7 +57,6 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
   const CameraIntrinsics& ideal = ideal_.intrinsics();
   TALON_SIM_CHECK(static_cast<std::int64_t>(ideal.width_px) * ideal.height_px * 3 <
                   std::numeric_limits<std::int32_t>::max());
-  source_offset_.resize(static_cast<std::size_t>(k.width_px) * k.height_px);
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
       const Eigen::Vector2d xy = lens.PixelToNormalised({u, v});
@@ -66,7 +66,12 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
                                ideal.width_px - 1);
       const int y = std::clamp(static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px)), 0,
                                ideal.height_px - 1);
-      source_offset_[static_cast<std::size_t>(v) * k.width_px + u] = 3 * (y * ideal.width_px + x);
+      const std::int32_t source = 3 * (y * ideal.width_px + x);
+      if (u > 0 && source == runs_.back().source + 3 * runs_.back().pixels) {
+        ++runs_.back().pixels;
+      } else {
+        runs_.push_back({source, 1});
+      }
     }
   }
   width_px_ = k.width_px;
@@ -78,25 +83,30 @@ void LensDistortion::Apply(const cv::Mat& ideal_image, cv::Mat& image) const {
   TALON_SIM_CHECK(ideal_image.type() == CV_8UC3 && ideal_image.cols == ideal.width_px &&
                   ideal_image.rows == ideal.height_px && ideal_image.isContinuous());
   image.create(height_px_, width_px_, CV_8UC3);
-  // A gather OpenCV's remap does one pixel at a time with bounds checks; the offsets are
-  // known in range, so a plain loop is three times faster.
-  // Each pixel but a row's last is copied as four bytes, one load and one store; the fourth
-  // byte lands on the next pixel, written right after. The ideal image's last pixel has no
-  // fourth byte to read, so a pixel taking it copies three.
+  TALON_SIM_CHECK(image.isContinuous());
+  // OpenCV's remap gathers one pixel at a time with bounds checks; the map is known in range
+  // and mostly runs of consecutive pixels, so runs are copied. Runs are a few pixels long (more
+  // near the centre, where the lens barely distorts), too short for memcpy's set-up to pay: each is
+  // copied in blocks of kBlock bytes, the last one spilling over the run's end onto pixels the next
+  // runs overwrite. Near either image's end, where a block would leave the buffer, the copy is
+  // exact.
+  constexpr int kBlock = 32;
   const std::uint8_t* source = ideal_image.ptr<std::uint8_t>(0);
-  const std::int32_t last_pixel = 3 * (ideal.width_px * ideal.height_px - 1);
-  const std::int32_t* offset = source_offset_.data();
-  for (int row = 0; row < height_px_; ++row) {
-    std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
-    for (int col = 0; col + 1 < width_px_; ++col, pixel += 3, ++offset) {
-      if (*offset != last_pixel) {
-        std::memcpy(pixel, source + *offset, 4);
-      } else {
-        std::memcpy(pixel, source + *offset, 3);
-      }
+  const std::ptrdiff_t source_bytes = ideal_image.datalimit - source;
+  std::uint8_t* pixel = image.ptr<std::uint8_t>(0);
+  std::ptrdiff_t written = 0;
+  const std::ptrdiff_t image_bytes = image.datalimit - pixel;
+  for (const Run& run : runs_) {
+    const std::uint8_t* from = source + run.source;
+    const int bytes = 3 * run.pixels;
+    if (run.source + bytes + kBlock > source_bytes || written + bytes + kBlock > image_bytes) {
+      std::memcpy(pixel, from, static_cast<std::size_t>(bytes));
+    } else {
+      for (int done = 0; done < bytes; done += kBlock)
+        std::memcpy(pixel + done, from + done, kBlock);
     }
-    std::memcpy(pixel, source + *offset, 3);
-    ++offset;
+    written += bytes;
+    pixel += bytes;
   }
 }
 

@@ -25,8 +25,13 @@ class LensDistortion {
 
  private:
   perception::PinholeCamera ideal_;
-  /// Per lens pixel, row by row: the byte offset of the ideal pixel it takes.
-  std::vector<std::int32_t> source_offset_;
+  /// The lens pixels, row by row, in runs that take consecutive ideal pixels: a run of
+  /// `pixels` lens pixels starts at the ideal image's byte `source`.
+  struct Run {
+    std::int32_t source = 0;
+    std::int32_t pixels = 0;
+  };
+  std::vector<Run> runs_;
   int width_px_ = 0;
   int height_px_ = 0;
 };

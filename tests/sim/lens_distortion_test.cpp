@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -57,6 +58,32 @@ TEST(LensDistortion, IdealImageCoversEveryPixelOfTheLens) {
     const Eigen::Vector3d ray_C = lens.PixelToRay_C(corner);
     EXPECT_TRUE(ideal.IsInImage(*ideal.ProjectToPixel(ray_C)));
   }
+}
+
+TEST(LensDistortion, EveryPixelTakesTheIdealPixelNearestItsRay) {
+  // given an ideal image of random levels, so every pixel is told apart
+  const perception::PinholeCamera lens = DefaultLens();
+  const LensDistortion distortion(lens);
+  const perception::CameraIntrinsics& ideal = distortion.ideal().intrinsics();
+  cv::Mat ideal_image(ideal.height_px, ideal.width_px, CV_8UC3);
+  cv::randu(ideal_image, cv::Scalar::all(0), cv::Scalar::all(256));
+  // when it is distorted (twice, over a dirty image: every byte must be written)
+  cv::Mat image(lens.intrinsics().height_px, lens.intrinsics().width_px, CV_8UC3,
+                cv::Scalar::all(7));
+  distortion.Apply(ideal_image, image);
+  distortion.Apply(ideal_image, image);
+  // then each lens pixel holds the ideal pixel nearest to where its ray meets the ideal image
+  int wrong = 0;
+  for (int v = 0; v < image.rows; ++v) {
+    for (int u = 0; u < image.cols; ++u) {
+      const Eigen::Vector2d xy = lens.PixelToNormalised({u, v});
+      const int x = static_cast<int>(std::lround(ideal.fx_px * xy.x() + ideal.cx_px));
+      const int y = static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px));
+      ASSERT_TRUE(x >= 0 && x < ideal.width_px && y >= 0 && y < ideal.height_px) << u << "," << v;
+      wrong += image.at<cv::Vec3b>(v, u) != ideal_image.at<cv::Vec3b>(y, x);
+    }
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(LensDistortion, BalloonIsRenderedWhereOpenCvProjectsIt) {
