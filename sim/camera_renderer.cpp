@@ -157,10 +157,17 @@ void CameraRenderer::FillPolygon_W(const Eigen::Isometry3d& X_CW,
   polygon.clear();
   for (const Eigen::Vector3d& p : p_W)
     polygon.push_back(X_CW * p);
-  ClipAgainst(Eigen::Vector3d::UnitZ(), -kNear_m, polygon, scratch);
+  // A plane every vertex is on the inner side of clips nothing (most polygons in view).
+  const auto inside = [&](const Eigen::Vector3d& n, double d) {
+    return std::all_of(polygon.begin(), polygon.end(),
+                       [&](const Eigen::Vector3d& p) { return n.dot(p) + d >= 0; });
+  };
+  if (!inside(Eigen::Vector3d::UnitZ(), -kNear_m)) {
+    ClipAgainst(Eigen::Vector3d::UnitZ(), -kNear_m, polygon, scratch);
+  }
   for (const Eigen::Vector3d& n : frustum_normals_C_) {
     if (polygon.size() < 3) return;
-    ClipAgainst(n, 0.0, polygon, scratch);
+    if (!inside(n, 0.0)) ClipAgainst(n, 0.0, polygon, scratch);
   }
   if (polygon.size() < 3) return;
   points.clear();
