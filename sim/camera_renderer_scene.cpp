@@ -43,24 +43,24 @@ double Unit(std::uint64_t& state) {
   return static_cast<double>(state >> 11) * 0x1.0p-53;
 }
 
-// [begin, end) of bytes holding every non-zero byte of bytes[0, count), found eight at a time
-// (so it may include a few zeros at either end); empty if all are zero.
+// [begin, end) of bytes holding every non-zero byte of bytes[0, count), found a block of 32
+// at a time, then a byte at a time; empty if all are zero.
 std::pair<int, int> NonZeroSpan(const std::uint8_t* bytes, int count) {
-  constexpr int kWord = 8;
+  constexpr int kBlock = 32;
   auto zero = [&](int i) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, bytes + i, kWord);
-    return word == 0;
+    std::uint64_t word[4];
+    std::memcpy(word, bytes + i, kBlock);
+    return (word[0] | word[1] | word[2] | word[3]) == 0;
   };
   int begin = 0;
-  while (begin + kWord <= count && zero(begin))
-    begin += kWord;
+  while (begin + kBlock <= count && zero(begin))
+    begin += kBlock;
   while (begin < count && bytes[begin] == 0)
     ++begin;
   if (begin == count) return {0, 0};
   int end = count;
-  while (end - kWord >= begin && zero(end - kWord))
-    end -= kWord;
+  while (end - kBlock >= begin && zero(end - kBlock))
+    end -= kBlock;
   while (bytes[end - 1] == 0)
     --end;
   return {begin, end};
