@@ -7,6 +7,10 @@
 
 #include "sim/check.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace talon::sim {
 namespace {
 
@@ -38,23 +42,39 @@ void ApplyMotionBlur(const Eigen::Vector2d& blur_px, cv::Mat& image, cv::Mat& sc
   }
   cv::copyMakeBorder(image, scratch, reach, reach, reach, reach, cv::BORDER_REPLICATE);
   const int count = 3 * image.cols;
-  std::vector<std::uint16_t> sum(count);
-  // sum / taps as a multiply and a shift, which vectorises (exact to a level).
-  const std::uint32_t reciprocal = (65536U + taps - 1) / taps;
+  // sum / taps as a multiply and a shift (exact to a level). Both fit in 16 bits (taps >= 3,
+  // sum <= 41 * 255), so the multiply is SSE2's high half of 16 x 16 bits.
+  const auto reciprocal = static_cast<std::uint16_t>((65536U + taps - 1) / taps);
+  const auto rounding = static_cast<std::uint16_t>(taps / 2);  // rounds the mean
   std::vector<const std::uint8_t*> rows(taps);
   for (int row = 0; row < image.rows; ++row) {
     for (int k = 0; k < taps; ++k) {
       rows[k] = scratch.ptr<std::uint8_t>(row + reach + shifts[k].y) + 3 * (reach + shifts[k].x);
     }
-    std::fill(sum.begin(), sum.end(), static_cast<std::uint16_t>(taps / 2));  // rounds the mean
-    for (int k = 0; k < taps; ++k) {
-      const std::uint8_t* source = rows[k];
-      for (int i = 0; i < count; ++i)
-        sum[i] = static_cast<std::uint16_t>(sum[i] + source[i]);
-    }
     std::uint8_t* out = image.ptr<std::uint8_t>(row);
-    for (int i = 0; i < count; ++i)
-      out[i] = static_cast<std::uint8_t>((sum[i] * reciprocal) >> 16);
+    int i = 0;
+#if defined(__SSE2__)
+    // Sixteen bytes at a time, their sums kept in registers over the taps.
+    const __m128i factor = _mm_set1_epi16(static_cast<std::int16_t>(reciprocal));
+    const __m128i zero = _mm_setzero_si128();
+    for (; i + 16 <= count; i += 16) {
+      __m128i lo = _mm_set1_epi16(static_cast<std::int16_t>(rounding));
+      __m128i hi = lo;
+      for (int k = 0; k < taps; ++k) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[k] + i));
+        lo = _mm_add_epi16(lo, _mm_unpacklo_epi8(v, zero));
+        hi = _mm_add_epi16(hi, _mm_unpackhi_epi8(v, zero));
+      }
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
+                       _mm_packus_epi16(_mm_mulhi_epu16(lo, factor), _mm_mulhi_epu16(hi, factor)));
+    }
+#endif
+    for (; i < count; ++i) {
+      std::uint32_t sum = rounding;
+      for (int k = 0; k < taps; ++k)
+        sum += rows[k][i];
+      out[i] = static_cast<std::uint8_t>((sum * reciprocal) >> 16);
+    }
   }
 }
 

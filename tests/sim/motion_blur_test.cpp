@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "sim/camera_renderer.hpp"
 #include "sim/seeding.hpp"
@@ -43,6 +45,43 @@ TEST(MotionBlur, APointIsSmearedOverTheBlurLength) {
   }
   EXPECT_EQ(lit, 9);
   EXPECT_EQ(cv::countNonZero(image.reshape(1)), 9 * 3);
+}
+
+TEST(MotionBlur, EachPixelIsTheRoundedMeanOfItsShiftedCopies) {
+  // given random levels in an image whose rows are no whole number of 16-byte blocks
+  cv::Mat original(37, 101, CV_8UC3);
+  cv::randu(original, cv::Scalar::all(0), cv::Scalar::all(256));
+  for (const Eigen::Vector2d& blur_px : {Eigen::Vector2d(8.0, 0.0), Eigen::Vector2d(3.3, -2.1),
+                                         Eigen::Vector2d(-12.0, 7.5), Eigen::Vector2d(60.0, 1.0)}) {
+    // when it is blurred
+    cv::Mat image = original.clone();
+    cv::Mat scratch;
+    ApplyMotionBlur(blur_px, image, scratch);
+    // then each level is the mean of n = ceil(length) + 1 copies shifted evenly along the blur
+    // (at most 40 px), to the nearest pixel, the edge extended: (sum + n / 2) / n, divided as
+    // a multiply by ceil(65536 / n) and a shift
+    const Eigen::Vector2d blur = blur_px * (std::min(blur_px.norm(), 40.0) / blur_px.norm());
+    const int taps = static_cast<int>(std::ceil(blur.norm())) + 1;
+    int wrong = 0;
+    for (int v = 0; v < image.rows; ++v) {
+      for (int u = 0; u < image.cols; ++u) {
+        for (int c = 0; c < 3; ++c) {
+          std::uint32_t sum = taps / 2;
+          for (int k = 0; k < taps; ++k) {
+            const Eigen::Vector2d shift = blur * (static_cast<double>(k) / (taps - 1) - 0.5);
+            const int x =
+                std::clamp(u + static_cast<int>(std::lround(shift.x())), 0, image.cols - 1);
+            const int y =
+                std::clamp(v + static_cast<int>(std::lround(shift.y())), 0, image.rows - 1);
+            sum += original.at<cv::Vec3b>(y, x)[c];
+          }
+          const std::uint32_t want = (sum * ((65536U + taps - 1) / taps)) >> 16;
+          wrong += image.at<cv::Vec3b>(v, u)[c] != want;
+        }
+      }
+    }
+    EXPECT_EQ(wrong, 0) << blur_px.transpose();
+  }
 }
 
 TEST(MotionBlur, UnderAPixelNothingHappens) {
