@@ -5,24 +5,27 @@
 
 #include "sim/check.hpp"
 
-#if defined(__SSE2__)
+#if defined(__SSE2__) && defined(__x86_64__)
 #include <emmintrin.h>
 #endif
 
 namespace talon::sim {
 namespace {
 
-#if defined(__SSE2__)
-// out[k] = table[index[k]] for the eight 16-bit indices.
+#if defined(__SSE2__) && defined(__x86_64__)
+// out[k] = table[index[k]] for the eight 16-bit indices. They are read four at a time through a
+// 64-bit register (pextrw, one at a time, would be the loop's bottleneck).
 inline void LookUp8(const std::uint8_t* table, __m128i index, std::uint8_t* out) {
-  out[0] = table[_mm_extract_epi16(index, 0)];
-  out[1] = table[_mm_extract_epi16(index, 1)];
-  out[2] = table[_mm_extract_epi16(index, 2)];
-  out[3] = table[_mm_extract_epi16(index, 3)];
-  out[4] = table[_mm_extract_epi16(index, 4)];
-  out[5] = table[_mm_extract_epi16(index, 5)];
-  out[6] = table[_mm_extract_epi16(index, 6)];
-  out[7] = table[_mm_extract_epi16(index, 7)];
+  const auto lo = static_cast<std::uint64_t>(_mm_cvtsi128_si64(index));
+  const auto hi = static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(index, index)));
+  out[0] = table[lo & 0xffff];
+  out[1] = table[(lo >> 16) & 0xffff];
+  out[2] = table[(lo >> 32) & 0xffff];
+  out[3] = table[lo >> 48];
+  out[4] = table[hi & 0xffff];
+  out[5] = table[(hi >> 16) & 0xffff];
+  out[6] = table[(hi >> 32) & 0xffff];
+  out[7] = table[hi >> 48];
 }
 #endif
 
@@ -77,7 +80,7 @@ void SensorNoise::Apply(double gain, cv::Mat& image) {
     std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
     const std::uint8_t* normal = tile_.ptr<std::uint8_t>(row + y0) + x0;
     int i = 0;
-#if defined(__SSE2__)
+#if defined(__SSE2__) && defined(__x86_64__)
     // Interleaving 16 normals with 16 levels makes the 16 table indices (level << 8 | normal)
     // in one instruction each half; the loads stay scalar (a 64 KiB table has no vector
     // lookup), but the work around them shrinks threefold.
