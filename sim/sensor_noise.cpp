@@ -5,7 +5,31 @@
 
 #include "sim/check.hpp"
 
+#if defined(__SSE2__) && defined(__x86_64__)
+#include <emmintrin.h>
+#endif
+
 namespace talon::sim {
+namespace {
+
+#if defined(__SSE2__) && defined(__x86_64__)
+// out[k] = table[index[k]] for the eight 16-bit indices. They are read four at a time through a
+// 64-bit register (pextrw, one at a time, would be the loop's bottleneck).
+inline void LookUp8(const std::uint8_t* table, __m128i index, std::uint8_t* out) {
+  const auto lo = static_cast<std::uint64_t>(_mm_cvtsi128_si64(index));
+  const auto hi = static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(index, index)));
+  out[0] = table[lo & 0xffff];
+  out[1] = table[(lo >> 16) & 0xffff];
+  out[2] = table[(lo >> 32) & 0xffff];
+  out[3] = table[lo >> 48];
+  out[4] = table[hi & 0xffff];
+  out[5] = table[(hi >> 16) & 0xffff];
+  out[6] = table[(hi >> 32) & 0xffff];
+  out[7] = table[hi >> 48];
+}
+#endif
+
+}  // namespace
 
 SensorNoise::SensorNoise(double read_noise_std, double electrons_per_level, int width_px,
                          int height_px, std::mt19937_64 random)
@@ -55,7 +79,21 @@ void SensorNoise::Apply(double gain, cv::Mat& image) {
   for (int row = 0; row < height_px_; ++row) {
     std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
     const std::uint8_t* normal = tile_.ptr<std::uint8_t>(row + y0) + x0;
-    for (int i = 0; i < count; ++i)
+    int i = 0;
+#if defined(__SSE2__) && defined(__x86_64__)
+    // Interleaving 16 normals with 16 levels makes the 16 table indices (level << 8 | normal)
+    // in one instruction each half; the loads stay scalar (a 64 KiB table has no vector
+    // lookup), but the work around them shrinks threefold.
+    for (; i + 16 <= count; i += 16) {
+      const __m128i level = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pixel + i));
+      const __m128i unit = _mm_loadu_si128(reinterpret_cast<const __m128i*>(normal + i));
+      const __m128i lo = _mm_unpacklo_epi8(unit, level);
+      const __m128i hi = _mm_unpackhi_epi8(unit, level);
+      LookUp8(table, lo, pixel + i);
+      LookUp8(table, hi, pixel + i + 8);
+    }
+#endif
+    for (; i < count; ++i)
       pixel[i] = table[(pixel[i] << 8) | normal[i]];
   }
 }
