@@ -56,6 +56,11 @@ add_dependencies(campaign_tests talon)
 talon_add_test(NAME team_run_tests SOURCES team_run_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(team_run_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The mission configuration's world model reaches the runtime and the trace.
+talon_add_test(NAME mission_world_model_tests SOURCES mission_world_model_test.cpp
+               LIBS talon_mission_tools)
+target_compile_definitions(mission_world_model_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # What the team is told: balloon colours and count (tools/mission/mission_config.cpp).
 talon_add_test(NAME mission_config_tests SOURCES mission_config_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(mission_config_tests PRIVATE TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")

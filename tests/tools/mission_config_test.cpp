@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "tools/mission/world_model_config.hpp"
 
 namespace talon::tools {
 namespace {
@@ -53,8 +56,8 @@ TEST(MissionConfig, BadInputIsAnErrorNamingTheFileAndTheProblem) {
       {"{\n  \"balloon_count\": 5,\n}", "m.json:3:1: not JSON"},
       {"[1, 2]", "m.json: expected a JSON object"},
       {R"({"balloon_colors": ["red"]})",
-       "unknown key 'balloon_colors'; expected balloon_colours "
-       "or balloon_count; did you mean 'balloon_colours'?"},
+       "unknown key 'balloon_colors'; expected balloon_colours, balloon_count "
+       "or world_model; did you mean 'balloon_colours'?"},
       {R"({"balloons": 5})", "unknown key 'balloons'"},
       {R"({"balloon_colours": []})", "balloon_colours must be a non-empty list"},
       {R"({"balloon_colours": "red"})", "balloon_colours must be a non-empty list"},
@@ -69,6 +72,58 @@ TEST(MissionConfig, BadInputIsAnErrorNamingTheFileAndTheProblem) {
     EXPECT_NE(error.find(c.message), std::string::npos) << c.text << " -> " << error;
   }
   EXPECT_NE(ErrorOf("").find("not JSON"), std::string::npos);
+}
+
+TEST(MissionConfig, WorldModelParametersOverrideTheirDefaultsOneByOne) {
+  const nodes::WorldModel::Params defaults;
+  const MissionConfig config = ParseMissionConfig(
+      R"({"world_model": {"parallax_refute_ratio": 1.9, "refuted_after": 5, "max_range_m": 12}})",
+      "m.json");
+  EXPECT_DOUBLE_EQ(config.world_model.parallax_refute_ratio, 1.9);
+  EXPECT_EQ(config.world_model.refuted_after, 5);
+  EXPECT_DOUBLE_EQ(config.world_model.max_range_m, 12.0);
+  EXPECT_DOUBLE_EQ(config.world_model.gate_m, defaults.gate_m);
+  EXPECT_DOUBLE_EQ(config.world_model.parallax_agree_ratio, defaults.parallax_agree_ratio);
+  EXPECT_EQ(config.balloon_count, 5);
+}
+
+TEST(MissionConfig, EveryWorldModelKeyReadsBackWhatWasWritten) {
+  // Each key written with a value of its own (a tenth more than the default, or one more) must come
+  // back on that key: a table row pointing at the wrong field would swap two of them.
+  const nlohmann::json defaults = WorldModelParamsJson(nodes::WorldModel::Params{});
+  ASSERT_EQ(defaults.size(), WorldModelParamKeys().size());
+  for (const std::string& key : WorldModelParamKeys()) {
+    nlohmann::json changed = defaults;
+    changed[key] = defaults[key].is_number_integer()
+                       ? nlohmann::json(defaults[key].get<int>() + 1)
+                       : nlohmann::json(defaults[key].get<double>() * 1.1);
+    const nlohmann::json text = {{"world_model", {{key, changed[key]}}}};
+    const MissionConfig config = ParseMissionConfig(text.dump(), "m.json");
+    EXPECT_EQ(WorldModelParamsJson(config.world_model), changed) << key;
+  }
+}
+
+TEST(MissionConfig, BadWorldModelParametersAreErrorsNamingTheKey) {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {R"({"world_model": 3})", "m.json: world_model: expected an object of parameters"},
+      {R"({"world_model": {"paralax_refute_ratio": 2}})",
+       "unknown parameter 'paralax_refute_ratio'; did you mean 'parallax_refute_ratio'?"},
+      {R"({"world_model": {"gate_m": "wide"}})", "gate_m must be a finite number, not \"wide\""},
+      {R"({"world_model": {"refuted_after": 2.5}})", "refuted_after must be a whole number"},
+      {R"({"world_model": {"refuted_after": 99999999999}})",
+       "refuted_after must be a whole number"},
+      {R"({"world_model": {"refuted_after": 0}})", "m.json: world_model: WorldModel: "},
+      {R"({"world_model": {"parallax_agree_ratio": 0.9}})", "parallax_agree_ratio above 1"},
+      {R"({"world_model": {"gate_m": -1}})", "must be positive"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(c.text);
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.text << " -> " << error;
+  }
 }
 
 TEST(MissionConfig, AMissingFileIsAnError) {

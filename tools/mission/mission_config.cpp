@@ -5,13 +5,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bt/core/errors.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
+#include "tools/mission/world_model_config.hpp"
 
 namespace talon::tools {
 namespace {
 
 constexpr const char* kColours = "balloon_colours";
 constexpr const char* kCount = "balloon_count";
+constexpr const char* kWorldModel = "world_model";
 
 [[noreturn]] void Fail(const std::string& source, const std::string& what) {
   throw std::invalid_argument(source + ": " + what);
@@ -47,10 +50,9 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   MissionConfig config;
   config.source_path = source_name;
   for (const auto& [key, value] : json.items()) {
-    if (key != kColours && key != kCount) {
-      const bool count_like = key.find("count") != std::string::npos;
-      Fail(source_name, "unknown key '" + key + "'; expected " + kColours + " or " + kCount +
-                            "; did you mean '" + (count_like ? kCount : kColours) + "'?");
+    if (key != kColours && key != kCount && key != kWorldModel) {
+      Fail(source_name, "unknown key '" + key + "'; expected " + kColours + ", " + kCount + " or " +
+                            kWorldModel + bt::DidYouMean(key, {kColours, kCount, kWorldModel}));
     }
   }
   if (json.contains(kColours)) {
@@ -76,6 +78,9 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
            std::string(kCount) + " must be a whole number from 0 to 100, not " + count.dump());
     }
     config.balloon_count = count.get<int>();
+  }
+  if (json.contains(kWorldModel)) {
+    config.world_model = ParseWorldModelParams(json[kWorldModel], source_name);
   }
   return config;
 }

@@ -19,6 +19,7 @@
 #include "tools/mission/node_catalogue.hpp"
 #include "tools/mission/sim_platform.hpp"
 #include "tools/mission/sim_team.hpp"
+#include "tools/mission/world_model_config.hpp"
 #include "tools/mission/world_record.hpp"
 
 namespace talon::tools {
@@ -76,6 +77,7 @@ nlohmann::json DrawsJson(const sim::Scenario& scenario) {
 nlohmann::json MissionJson(const MissionConfig& mission) {
   return {{"balloon_colours", mission.balloon_colours},
           {"balloon_count", mission.balloon_count},
+          {"world_model", WorldModelParamsJson(mission.world_model)},
           {"file", mission.source_path}};
 }
 
@@ -104,6 +106,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   const auto summary_out = OpenOutput(request.summary_path, "summary");
 
   nodes::MissionParams params = request.params;
+  params.world_model = request.mission.world_model;
   const std::vector<std::string>& colours = request.mission.balloon_colours;
   try {
     params.perception.detector = perception::ColourAndShapeDetectorParams::ForColours(colours);

@@ -30,7 +30,8 @@ struct MissionRunRequest {
   std::string video_path;          ///< Forward-camera video (MP4); empty: none.
   bool realtime = false;           ///< Pace the simulation to the wall clock.
   double snapshot_period_s = 0.2;  ///< World snapshots in the trace, in mission time.
-  /// What the team is told: the balloons' colours and count (never read from the scenario).
+  /// What the team is told: the balloons' colours and count (never read from the scenario);
+  /// its world_model replaces params.world_model.
   MissionConfig mission;
   nodes::MissionParams params;
   /// Called about once per mission second (progress lines).
