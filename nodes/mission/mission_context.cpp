@@ -38,6 +38,11 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
   health_ = health;
 }
 
+void MissionContext::LoseSight() {
+  estimates_.clear();
+  world_model_.LoseSight();
+}
+
 void MissionContext::SetFrame(std::vector<perception::BalloonEstimate> estimates, double time_s,
                               const Eigen::Isometry3d& X_WC) {
   estimates_ = std::move(estimates);

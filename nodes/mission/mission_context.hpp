@@ -98,6 +98,9 @@ class MissionContext {
 
   /// For MissionRuntime: what came in this cycle, and the command the leaves asked for.
   void SetVehicle(const PoseEstimate& pose, const PlatformHealth& health);
+  /// No frame has come for too long: the last frame's estimates and everything in view lapse
+  /// (not counted as a frame, so a look that saw nothing is not mistaken for one).
+  void LoseSight();
   void SetFrame(std::vector<perception::BalloonEstimate> estimates, double time_s,
                 const Eigen::Isometry3d& X_WC);
   /// The command asked for since the last call (hold still when none), and forgets it.

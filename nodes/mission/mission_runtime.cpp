@@ -47,6 +47,9 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
   if (!(params.tick_period_s > 0.0) || !std::isfinite(params.tick_period_s)) {
     throw std::invalid_argument("MissionParams: tick_period_s must be positive");
   }
+  if (!(params.max_view_age_s > 0.0)) {
+    throw std::invalid_argument("MissionParams: max_view_age_s must be positive");
+  }
   if (!(params.depth_pairing_s >= 0.0) || !std::isfinite(params.depth_pairing_s)) {
     throw std::invalid_argument("MissionParams: depth_pairing_s must be finite and >= 0");
   }
@@ -90,6 +93,9 @@ void MissionRuntime::ProcessImages() {
     }
     context_.SetFrame(std::move(estimates), image.time_s, image.X_WC);
     ++counters_.frames;
+  }
+  if (last_image_s_ >= 0.0 && platform_.time_s() - last_image_s_ > params_.max_view_age_s) {
+    context_.LoseSight();
   }
 }
 

@@ -30,6 +30,11 @@ struct MissionParams {
   /// image pairs even when the simultaneous one is still in flight; the two images' estimated
   /// poses take out the vehicle's motion between them.
   double depth_pairing_s = 0.1;
+  /// A view older than this is no view: with nothing newer from the camera, everything
+  /// believed in view lapses, so that a leaf flying on a sighting (the approach) notices the
+  /// camera has stopped instead of flying on the last pixel. A 30 Hz frame delivered 40 ms late
+  /// is at most 73 ms old, 107 ms after a lost one.
+  double max_view_age_s = 0.25;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
   control::PoleClearance::Params poles = {.clearance_m = 2.0};
   /// In a team: distance kept from the other UAVs, and how they report.

@@ -35,6 +35,11 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
   }
 }
 
+void WorldModel::LoseSight() {
+  for (BelievedBalloon& belief : balloons_)
+    belief.in_view = false;
+}
+
 void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s) {
   for (BelievedBalloon& belief : balloons_)
     belief.in_view = false;

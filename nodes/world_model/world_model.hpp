@@ -78,6 +78,10 @@ class WorldModel {
   /// further than its size says is refuted the same way.
   void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
 
+  /// The camera has stopped (a dropout, a stalled driver): nothing is in view until a frame
+  /// says so again. Beliefs are otherwise untouched.
+  void LoseSight();
+
   /// Another UAV popped the balloon at p_W: the nearest belief within team_popped_gate_m is
   /// believed popped, or, when this UAV never saw it, a popped belief is added there (so it
   /// counts among the balloons down and its remains are not chased). Idempotent.

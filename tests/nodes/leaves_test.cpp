@@ -124,6 +124,37 @@ TEST(MissionRuntimeWithFakePlatform, FusesTheDepthImageNearestInTimeWithinTheWin
   EXPECT_LT(std::abs(estimate.range_m - 5.0), std::abs(estimate.vision_range_m - 5.0));
 }
 
+TEST(MissionRuntimeWithFakePlatform, WhenTheCameraStopsNothingStaysInViewPastMaxViewAge) {
+  MissionHarness mission("<TakeOff altitude_m=\"4\"/>");
+  FakePlatform& platform = mission.platform();
+  platform.SetPose({10.0, 20.0, 3.0});
+  double t_s = 1.0;
+  for (int k = 0; k < 12; ++k, t_s += 1.0 / 30.0) {
+    platform.SetTime(t_s);
+    platform.QueueImage(RedBalloonAhead());
+    mission.runtime().Update();
+  }
+  const auto in_view = [&] {
+    int count = 0;
+    for (const BelievedBalloon& belief : mission.runtime().context().world_model().balloons())
+      count += belief.in_view ? 1 : 0;
+    return count;
+  };
+  ASSERT_EQ(in_view(), 1) << "the balloon is believed and in view";
+  const double last_frame_s = t_s - 1.0 / 30.0;
+  const std::int64_t frames = mission.runtime().context().frame_count();
+  // then, the camera silent, the view holds for max_view_age_s (0.25 s) and lapses after it
+  platform.SetTime(last_frame_s + 0.2);
+  mission.runtime().Update();
+  EXPECT_EQ(in_view(), 1);
+  platform.SetTime(last_frame_s + 0.3);
+  mission.runtime().Update();
+  EXPECT_EQ(in_view(), 0);
+  EXPECT_TRUE(mission.runtime().context().estimates().empty());
+  EXPECT_EQ(mission.runtime().context().world_model().balloons().size(), 1u) << "still believed";
+  EXPECT_EQ(mission.runtime().context().frame_count(), frames) << "no frame was made up";
+}
+
 // ------------------------------------------------------------- hand-filled context ----
 
 class LeafTest : public MissionContextTest {};
