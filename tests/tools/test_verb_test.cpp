@@ -117,8 +117,8 @@ TEST(TalonTest, ABadMissionConfigurationIsBadInputNamingTheFile) {
 
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_TRUE(Contains(run.output, mission + ": unknown key 'balloon_colors'; expected "
-                                             "balloon_colours or balloon_count; did you mean "
-                                             "'balloon_colours'?"))
+                                             "balloon_colours, balloon_count or world_model; "
+                                             "did you mean 'balloon_colours'?"))
       << run.output;
 }
 
