@@ -201,7 +201,9 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
     if (target && belief.id == *target && context_.approaching()) continue;
     // Clutter further off than the belief: no pole stands there. A popped one was a balloon.
     if (belief.refuted && !belief.popped) continue;
-    add_pole(belief.p_W, belief.popped);
+    // Once approached it may have been popped unknown to the UAV (the pass and the look back
+    // cannot always tell): its pole may already stand bare.
+    add_pole(belief.p_W, belief.popped || belief.attempts > 0);
   }
   if (!team_) return poles;
   // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
