@@ -3,8 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "nodes/mission/bare_pole_places.hpp"
-
 namespace talon::nodes {
 namespace {
 
@@ -183,15 +181,14 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
   const auto add_pole = [&](const Eigen::Vector3d& p_W_balloon, bool may_stand_bare) {
     const double top_z_m = p_W_balloon.z() + balloon_radius_m;
-    if (!may_stand_bare) {
-      poles.push_back({p_W_balloon.head<2>(), top_z_m});
-      return;
-    }
-    // Cover the line upwind as far as a strong wind leans a pole, each place as tall as the
-    // pole would stand there.
-    for (const control::PoleObstacle& place : BarePolePlaces(
-             p_W_balloon.head<2>(), top_z_m, downwind_W, kPoleLeanStep_m, kMaxPoleLean_m)) {
-      poles.push_back(place);
+    poles.push_back({p_W_balloon.head<2>(), top_z_m});
+    // A balloon is seen where the wind has blown it; its pole stands upwind of that, and
+    // once popped springs upright there. Cover the line upwind as far as a strong wind leans
+    // a pole.
+    if (!may_stand_bare || !downwind_W) return;
+    for (double upwind_m = kPoleLeanStep_m; upwind_m <= kMaxPoleLean_m + 1e-9;
+         upwind_m += kPoleLeanStep_m) {
+      poles.push_back({p_W_balloon.head<2>() - *downwind_W * upwind_m, top_z_m});
     }
   };
   const WorldModel& world = context_.world_model();
@@ -201,9 +198,7 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
     if (target && belief.id == *target && context_.approaching()) continue;
     // Clutter further off than the belief: no pole stands there. A popped one was a balloon.
     if (belief.refuted && !belief.popped) continue;
-    // Once approached it may have been popped unknown to the UAV (the pass and the look back
-    // cannot always tell): its pole may already stand bare.
-    add_pole(belief.p_W, belief.popped || belief.attempts > 0);
+    add_pole(belief.p_W, belief.popped);
   }
   if (!team_) return poles;
   // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
