@@ -16,7 +16,6 @@ add_library(talon_sim
   camera_renderer_scene.cpp
   camera_spec.cpp
   gnss_receiver.cpp
-  rangefinder.cpp
   depth_camera_spec.cpp
   depth_ray_casts.cpp
   depth_renderer.cpp

@@ -3,7 +3,6 @@
 #include "sim/gnss_params.hpp"
 #include "sim/imu_params.hpp"
 #include "sim/navigation_filter_params.hpp"
-#include "sim/rangefinder_params.hpp"
 
 namespace talon::sim {
 
@@ -16,8 +15,6 @@ struct EstimatorParams {
   GnssParams gnss;
   ImuParams imu;
   NavigationFilterParams filter;
-  /// The height sensor the filter fuses with the GNSS's (on unless disabled).
-  RangefinderParams rangefinder;
   /// Multiplies every GNSS error (a degraded-GNSS fault).
   double gnss_noise_scale = 1.0;
 };

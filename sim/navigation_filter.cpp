@@ -1,6 +1,5 @@
 #include "sim/navigation_filter.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -138,22 +137,6 @@ void NavigationFilter::Correct(const GnssFix& fix) {
     P = (Eigen::Matrix2d::Identity() - K) * P;
     P(1, 0) = P(0, 1) = 0.5 * (P(0, 1) + P(1, 0));
   }
-}
-
-bool NavigationFilter::CorrectHeight(double range_m, double noise_std_m, double max_tilt_rad) {
-  TALON_SIM_CHECK(initialised_);
-  const double cos_tilt = (estimate_.q_WB * Eigen::Vector3d::UnitZ()).z();
-  if (!std::isfinite(range_m) || cos_tilt < std::cos(max_tilt_rad)) return false;
-  const double std_m = std::max(noise_std_m, kMinMeasurementStd);
-  Eigen::Matrix2d& P = covariance_[1];
-  const double innovation_variance = P(0, 0) + std_m * std_m;
-  const Eigen::Vector2d K = P.col(0) / innovation_variance;
-  const double innovation_m = range_m * cos_tilt - estimate_.p_WB.z();
-  estimate_.p_WB.z() += K(0) * innovation_m;
-  estimate_.v_WB.z() += K(1) * innovation_m;
-  P -= K * P.row(0);
-  P(1, 0) = P(0, 1) = 0.5 * (P(0, 1) + P(1, 0));
-  return true;
 }
 
 }  // namespace talon::sim

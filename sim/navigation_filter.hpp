@@ -25,9 +25,7 @@ namespace talon::sim {
 ///     sample with a = R_WB * f_B - g (F = [1 dt; 0 1], Q = s^2 [dt^2/2; dt][dt^2/2; dt]^T,
 ///     s = params.accel_noise_std_m_s2); correct at each fix with z = [p, v], H = I,
 ///     R = diag(GNSS position noise^2, velocity noise^2) from the receiver's datasheet.
-///     The GNSS bias is not observable: the estimate follows it, as a real one does,
-///     horizontally; in height a downward rangefinder (CorrectHeight), far less noisy and
-///     unbiased over the flat floor, outweighs it.
+///     The GNSS bias is not observable: the estimate follows it, as a real one does.
 class NavigationFilter {
  public:
   NavigationFilter(const NavigationFilterParams& params, const GnssParams& gnss_datasheet);
@@ -39,11 +37,6 @@ class NavigationFilter {
   void Predict(const ImuSample& imu);
   /// Corrects with a fix taken at the time of the last prediction.
   void Correct(const GnssFix& fix);
-  /// Corrects the height with a downward rangefinder's reading taken at the time of the last
-  /// prediction: z = range_m cos(tilt), tilt the estimated one, H = [1 0] on the vertical
-  /// [p, v], R = noise_std_m^2. A reading taken tilted past max_tilt_rad is ignored (its beam's
-  /// footprint is no longer under the vehicle). Returns whether it was used.
-  bool CorrectHeight(double range_m, double noise_std_m, double max_tilt_rad);
 
   bool initialised() const { return initialised_; }
   /// The estimate as of the last sample; w_WB_B is the gyro's reading less the learnt bias

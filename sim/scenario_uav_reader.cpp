@@ -79,12 +79,7 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
                           "tilt_gain_per_s",
                           "yaw_gain_per_s",
                           "accel_reference_time_constant_s",
-                          "filter_accel_noise_std_m_s2",
-                          "rangefinder",
-                          "rangefinder_rate_hz",
-                          "rangefinder_noise_std_m",
-                          "rangefinder_max_range_m",
-                          "rangefinder_max_tilt_deg"});
+                          "filter_accel_noise_std_m_s2"});
   p.rate_hz = xml.Number(e, "rate_hz", p.rate_hz, 1.0, 1000.0);
   p.latency_s = 1e-3 * xml.Number(e, "latency_ms", 1e3 * p.latency_s, 0.0, 500.0);
   p.gnss_noise_scale = xml.Number(e, "gnss_noise_scale", p.gnss_noise_scale, 0.0, 100.0);
@@ -109,12 +104,6 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
       kDeg * xml.Number(e, "yaw_bias_std_deg", i.compass_bias_std_rad / kDeg, 0.0, 90.0);
   i.compass_noise_std_rad =
       kDeg * xml.Number(e, "compass_noise_std_deg", i.compass_noise_std_rad / kDeg, 0.0, 90.0);
-  RangefinderParams& r = p.rangefinder;
-  r.enabled = xml.Boolean(e, "rangefinder", r.enabled);
-  r.rate_hz = xml.Number(e, "rangefinder_rate_hz", r.rate_hz, 1.0, 1000.0);
-  r.noise_std_m = xml.Number(e, "rangefinder_noise_std_m", r.noise_std_m, 0.0, 5.0);
-  r.max_range_m = xml.Number(e, "rangefinder_max_range_m", r.max_range_m, 1.0, 1000.0);
-  r.max_tilt_deg = xml.Number(e, "rangefinder_max_tilt_deg", r.max_tilt_deg, 1.0, 80.0);
   NavigationFilterParams& f = p.filter;
   f.tilt_gain_per_s = xml.Number(e, "tilt_gain_per_s", f.tilt_gain_per_s, 0.0, 10.0);
   f.yaw_gain_per_s = xml.Number(e, "yaw_gain_per_s", f.yaw_gain_per_s, 0.0, 10.0);

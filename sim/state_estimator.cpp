@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <optional>
 
 #include "sim/check.hpp"
 
@@ -12,7 +10,6 @@ namespace {
 
 // Sample times k / rate and step times n * step agree to rounding only.
 constexpr double kTimeTolerance_s = 1e-9;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 EstimatedState Interpolate(const EstimatedState& a, const EstimatedState& b, double time_s) {
   const double s = (time_s - a.time_s) / (b.time_s - a.time_s);
@@ -33,11 +30,10 @@ double EstimatedState::Yaw_rad() const {
 }
 
 StateEstimator::StateEstimator(const EstimatorParams& params, std::mt19937_64 gnss_noise,
-                               std::mt19937_64 imu_noise, std::mt19937_64 rangefinder_noise)
+                               std::mt19937_64 imu_noise)
     : params_(params),
       gnss_(params.gnss, std::move(gnss_noise)),
       imu_(params.imu, std::move(imu_noise)),
-      rangefinder_(params.rangefinder, std::move(rangefinder_noise)),
       filter_(params.filter, params.gnss) {
   TALON_SIM_CHECK(params.rate_hz > 0.0 && params.latency_s >= 0.0);
   gnss_.SetNoiseScale(params.gnss_noise_scale);
@@ -57,14 +53,6 @@ void StateEstimator::Update(const MultirotorState& truth, double time_s) {
     if (fix_due) {
       ++next_fix_;
       filter_.Correct(gnss_.Measure(truth, time_s));
-    }
-    const RangefinderParams& range = params_.rangefinder;
-    if (range.enabled &&
-        static_cast<double>(next_range_) / range.rate_hz <= time_s + kTimeTolerance_s) {
-      ++next_range_;
-      if (const std::optional<double> range_m = rangefinder_.Measure(truth)) {
-        filter_.CorrectHeight(*range_m, range.noise_std_m, range.max_tilt_deg * kRadPerDeg);
-      }
     }
   }
   history_.push_back(filter_.estimate());

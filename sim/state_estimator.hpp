@@ -10,20 +10,18 @@
 #include "sim/imu.hpp"
 #include "sim/multirotor_state.hpp"
 #include "sim/navigation_filter.hpp"
-#include "sim/rangefinder.hpp"
 
 namespace talon::sim {
 
-/// A vehicle's navigation: its GNSS receiver, IMU and downward rangefinder measure the truth,
-/// its NavigationFilter fuses them every physics step. The autopilot flies on flight_estimate() (on
-/// board, no delay); the mission sees estimate(), published at params.rate_hz, each estimate
-/// arriving params.latency_s after the instant it describes (its time_s). A short history answers
+/// A vehicle's navigation: its GNSS receiver and IMU measure the truth, its NavigationFilter
+/// fuses them every physics step. The autopilot flies on flight_estimate() (on board, no
+/// delay); the mission sees estimate(), published at params.rate_hz, each estimate arriving
+/// params.latency_s after the instant it describes (its time_s). A short history answers
 /// EstimateAt(t), for stamping a camera frame with the pose at its exposure.
 class StateEstimator {
  public:
   StateEstimator(const EstimatorParams& params, std::mt19937_64 gnss_noise,
-                 std::mt19937_64 imu_noise,
-                 std::mt19937_64 rangefinder_noise = std::mt19937_64(0x72616e6765ULL));
+                 std::mt19937_64 imu_noise);
 
   /// Stage "estimate": call every physics step with the truth (for the sensors only).
   void Update(const MultirotorState& truth, double time_s);
@@ -45,10 +43,8 @@ class StateEstimator {
   EstimatorParams params_;
   GnssReceiver gnss_;
   Imu imu_;
-  Rangefinder rangefinder_;
   NavigationFilter filter_;
   std::int64_t next_fix_ = 0;
-  std::int64_t next_range_ = 0;
   std::int64_t next_publish_ = 0;
   std::deque<EstimatedState> history_;
   EstimatedState published_;

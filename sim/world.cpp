@@ -44,8 +44,7 @@ SimulatedUav::SimulatedUav(dWorldID world, const UavSpec& uav_spec, int uav_inde
           uav_spec.p_WB.z() > 0.5 * uav_spec.multirotor.collision_box_m.z() + 0.05)),
       autopilot(uav_spec.multirotor, uav_spec.autopilot),
       estimator(uav_spec.estimator, MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "gnss")),
-                MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "imu")),
-                MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "rangefinder"))),
+                MakeNoiseSource(scenario_seed, UavNoiseName(uav_index, "imu"))),
       next_frame_(uav_spec.cameras.size(), 0),
       streaming(uav_spec.cameras.size(), 1) {
   for (std::size_t c = 0; c < uav_spec.cameras.size(); ++c) {

@@ -17,10 +17,9 @@
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
     <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"
             x_m="0.75" y_m="0" z_m="0.06" stabilised="false"/>
-    <!-- A competition M600: GNSS with decimetres of noise, a bias of a few decimetres that
-         walks (0.6 m more over 15 minutes); a downward laser rangefinder for height (the
-         <estimator> defaults of sim/SCENARIO_FORMAT.md); the pose reaches the mission 30 ms
-         late, as DJI's OSDK delivers it. -->
+    <!-- A competition M600: GNSS with decimetres of noise (barometer-grade in height), a
+         bias of a few decimetres that walks (0.6 m more over 15 minutes); the pose reaches
+         the mission 30 ms late, as DJI's OSDK delivers it. -->
     <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
                gnss_bias_std_m="0.3" gnss_bias_random_walk_m_sqrt_s="0.02" latency_ms="30"/>
     <!-- A RealSense D435 registered to the forward camera (sim/SCENARIO_FORMAT.md). -->

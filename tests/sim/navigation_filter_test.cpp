@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "sim/gnss_receiver.hpp"
 #include "sim/seeding.hpp"
 #include "sim/state_estimator.hpp"
 #include "sim/world.hpp"
@@ -161,42 +160,6 @@ TEST(NavigationFilter, HoverWithATiltBiasStaysWithinTheFiltersOwnErrorAndDoesNot
   // and the vehicle does not run away: unaided, the bias would carry it b_a t^2 / 2 (over a
   // kilometre in 120 s); aided, it wanders only as the GNSS noise moves the estimate.
   EXPECT_LT(drift_m, 3.0 * std::sqrt(claimed_p / samples) + 0.5);
-}
-
-TEST(NavigationFilter, WithTheRangefinderTheHeightDoesNotFollowTheGnssVerticalBias) {
-  // given a vehicle at rest 4 m up whose GNSS height has a constant bias b, flown once on the
-  // GNSS alone and once with the downward rangefinder (noise 2 cm, 50 Hz)
-  EstimatorParams params = testing::PerfectNavigation();
-  params.gnss.bias_std_m = 3.0;
-  params.gnss.vertical_noise_std_m = 0.1;
-  params.gnss.horizontal_noise_std_m = 0.1;
-  MultirotorState truth;
-  truth.p_WB = Eigen::Vector3d(10.0, 10.0, 4.0);
-  const auto mean_height_error_m = [&](bool rangefinder) {
-    EstimatorParams flown = params;
-    flown.rangefinder.enabled = rangefinder;
-    StateEstimator estimator(flown, MakeNoiseSource(7, "gnss"), MakeNoiseSource(7, "imu"),
-                             MakeNoiseSource(7, "rangefinder"));
-    double sum_m = 0.0;
-    int samples = 0;
-    for (int n = 0; n * kStep_s <= 60.0; ++n) {
-      estimator.Update(truth, n * kStep_s);
-      if (n * kStep_s < 30.0) continue;
-      sum_m += estimator.flight_estimate().p_WB.z() - truth.p_WB.z();
-      ++samples;
-    }
-    return sum_m / samples;
-  };
-  const double bias_m =
-      GnssReceiver(params.gnss, MakeNoiseSource(7, "gnss")).Measure(truth, 0.0).p_WB.z() -
-      truth.p_WB.z();
-  ASSERT_GT(std::abs(bias_m), 0.3) << "the seed should give a bias worth testing";
-  // then on the GNSS alone the height is off by the bias (the white noise averages out over
-  // 300 fixes to 0.1 / sqrt(300) = 6 mm) ...
-  EXPECT_NEAR(mean_height_error_m(false), bias_m, 0.05);
-  // ... and with the rangefinder by the bias weighted by the GNSS's share of the information
-  // per second, (10 / 0.1^2) / (10 / 0.1^2 + 50 / 0.02^2) = 0.8 %, a few millimetres.
-  EXPECT_NEAR(mean_height_error_m(true), 0.008 * bias_m, 0.02);
 }
 
 }  // namespace

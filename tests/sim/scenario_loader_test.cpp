@@ -228,31 +228,3 @@ TEST(ScenarioLoader, LightingAndDistractorShapes) {
 
 }  // namespace
 }  // namespace talon::sim
-
-namespace talon::sim {
-namespace {
-
-TEST(ScenarioLoader, TheRangefinderIsOnByDefaultAndReadsItsAttributes) {
-  const Scenario by_default = ParseScenario("<scenario><uav/></scenario>", "test.xml");
-  EXPECT_TRUE(by_default.uavs.front().estimator.rangefinder.enabled);
-  const Scenario given = ParseScenario(
-      "<scenario><uav><estimator rangefinder=\"false\" rangefinder_rate_hz=\"100\" "
-      "rangefinder_noise_std_m=\"0.05\" rangefinder_max_range_m=\"12\" "
-      "rangefinder_max_tilt_deg=\"20\"/></uav></scenario>",
-      "test.xml");
-  const RangefinderParams& r = given.uavs.front().estimator.rangefinder;
-  EXPECT_FALSE(r.enabled);
-  EXPECT_DOUBLE_EQ(r.rate_hz, 100.0);
-  EXPECT_DOUBLE_EQ(r.noise_std_m, 0.05);
-  EXPECT_DOUBLE_EQ(r.max_range_m, 12.0);
-  EXPECT_DOUBLE_EQ(r.max_tilt_deg, 20.0);
-  EXPECT_NE(ErrorOf("<scenario><uav><estimator rangefinder_rate_hz=\"0\"/></uav></scenario>")
-                .find("rangefinder_rate_hz"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("<scenario><uav><estimator rangefinder=\"maybe\"/></uav></scenario>")
-                .find("rangefinder"),
-            std::string::npos);
-}
-
-}  // namespace
-}  // namespace talon::sim

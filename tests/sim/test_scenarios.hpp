@@ -23,8 +23,6 @@ inline EstimatorParams PerfectNavigation() {
   params.imu.gyro_bias_std_rad_s = 0.0;
   params.imu.compass_bias_std_rad = 0.0;
   params.imu.compass_noise_std_rad = 0.0;
-  // Navigation on the GNSS alone: the filters' closed forms are written for it.
-  params.rangefinder.enabled = false;
   return params;
 }
 

@@ -19,8 +19,8 @@
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
     <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"
             x_m="0.75" y_m="0" z_m="0.06" stabilised="false"/>
-    <!-- GNSS and a downward rangefinder for height, as a competition M600 flies: decimetres
-         of noise, a bias of a few decimetres that drifts over minutes. -->
+    <!-- GNSS with a barometer for height, as a competition M600 flies: decimetres of noise,
+         a bias of a few decimetres that drifts over minutes. -->
     <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
                gnss_bias_std_m="0.3"/>
     <depth_camera camera="forward"/>
