@@ -41,8 +41,7 @@ void WorldModel::LoseSight() {
 }
 
 void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s) {
-  for (BelievedBalloon& belief : balloons_)
-    belief.in_view = false;
+  LoseSight();  // each frame says afresh what is in view
   for (auto it = track_rays_.begin(); it != track_rays_.end();) {
     it = time_s - it->second.last_seen_s > params_.parallax_forget_after_s ? track_rays_.erase(it)
                                                                            : std::next(it);
