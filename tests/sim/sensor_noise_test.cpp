@@ -64,6 +64,27 @@ TEST(SensorNoise, SuccessiveFramesDrawDifferentNoiseAndSeedsRepeat) {
   EXPECT_GT(cv::norm(a1, frame(other), cv::NORM_L1), 1e5);
 }
 
+TEST(SensorNoise, EveryMachineDrawsTheSameNoise) {
+  // given two sources of the same seed, one held to the scalar path (no AVX2)
+  SensorNoise vector(1.5, 40.0, kWidth_px + 7, kHeight_px, MakeNoiseSource(6, "noise"));
+  SensorNoise scalar(1.5, 40.0, kWidth_px + 7, kHeight_px, MakeNoiseSource(6, "noise"));
+  scalar.UseScalarPath();
+  // when both noise a ramp over every level (and a width that leaves a ragged row end)
+  cv::Mat ramp(kHeight_px, kWidth_px + 7, CV_8UC3);
+  for (int row = 0; row < ramp.rows; ++row)
+    for (int i = 0; i < 3 * ramp.cols; ++i)
+      ramp.ptr<std::uint8_t>(row)[i] = static_cast<std::uint8_t>((row * 31 + i) % 256);
+  for (const double gain : {1.0, 3.7, 40.0}) {
+    cv::Mat a = ramp.clone();
+    cv::Mat b = ramp.clone();
+    vector.Apply(gain, a);
+    scalar.Apply(gain, b);
+    // then the frames agree to the bit
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "gain " << gain;
+    EXPECT_GT(cv::norm(a, ramp, cv::NORM_L1), 1e4) << "gain " << gain;
+  }
+}
+
 TEST(SensorNoise, NoneLeavesTheImageAlone) {
   SensorNoise noise(0.0, 0.0, kWidth_px, kHeight_px, MakeNoiseSource(7, "noise"));
   EXPECT_FALSE(noise.enabled());

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/scenario_loader.hpp"
+#include "sim/sensor_noise.hpp"
 #include "sim/seeding.hpp"
 #include "sim/state_estimator.hpp"
 #include "sim/world.hpp"
@@ -118,6 +119,20 @@ void BM_RenderForwardFrame(benchmark::State& state) {
   cv::setNumThreads(-1);
 }
 BENCHMARK(BM_RenderForwardFrame)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// The default camera's sensor noise on one 640x480 frame, at gain 2, applied over and over
+// to the same image (its levels wander; the cost does not depend on them).
+void BM_SensorNoise(benchmark::State& state) {
+  const CameraSpec camera;
+  SensorNoise noise(camera.read_noise_std, camera.electrons_per_level, 640, 480,
+                    std::mt19937_64(1));
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar::all(128));
+  for (auto _ : state) {
+    noise.Apply(2.0, image);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_SensorNoise)->Unit(benchmark::kMicrosecond);
 
 // The navigation (IMU and GNSS sampling, the filter, the history, publishing) of one UAV
 // over one simulated second at the default scenario's 2 ms step, on a steady climb: its cost
