@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.hpp"
+#include "sim/convex_fill.hpp"
 #include "sim/motion_blur.hpp"
 
 namespace talon::sim {
@@ -153,7 +154,7 @@ void CameraRenderer::FillPolygon_W(const Eigen::Isometry3d& X_CW,
                                    const cv::Scalar& colour, cv::Mat& image) const {
   thread_local std::vector<Eigen::Vector3d> polygon;
   thread_local std::vector<Eigen::Vector3d> scratch;
-  thread_local std::vector<cv::Point> points;
+  thread_local std::vector<Eigen::Vector2d> points_px;
   polygon.clear();
   for (const Eigen::Vector3d& p : p_W)
     polygon.push_back(X_CW * p);
@@ -170,12 +171,10 @@ void CameraRenderer::FillPolygon_W(const Eigen::Isometry3d& X_CW,
     if (!inside(n, 0.0)) ClipAgainst(n, 0.0, polygon, scratch);
   }
   if (polygon.size() < 3) return;
-  points.clear();
+  points_px.clear();
   for (const Eigen::Vector3d& p_C : polygon)
-    points.push_back(ToFixed(*render_camera().ProjectToPixel(p_C)));
-  const cv::Point* data = points.data();
-  const int count = static_cast<int>(points.size());
-  cv::fillPoly(image, &data, &count, 1, colour, cv::LINE_8, kShift);
+    points_px.push_back(*render_camera().ProjectToPixel(p_C));
+  FillConvexPolygon(image, points_px, colour);
 }
 
 void CameraRenderer::DrawSegment_W(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,

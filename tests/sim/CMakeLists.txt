@@ -19,6 +19,7 @@ talon_add_test(NAME sim_tests
     scenario_distributions_test.cpp
     spike_pop_test.cpp
     sensor_noise_test.cpp
+    convex_fill_test.cpp
     state_estimator_test.cpp
     wind_field_test.cpp
     world_events_test.cpp

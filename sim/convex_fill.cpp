@@ -1,0 +1,77 @@
+#include "sim/convex_fill.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "sim/check.hpp"
+
+namespace talon::sim {
+namespace {
+
+// Rows are filled by copies from a strip of the colour this many pixels long.
+constexpr int kPatternPixels = 16;
+// Far-off vertices are clamped so the row and column arithmetic stays in int.
+constexpr double kLimit_px = 1e6;
+
+// pixels copies of the pattern's first pixel from pixel on. Every copy has a fixed size, so it
+// compiles to a few vector moves (a variable-length memcpy becomes a rep movs, which costs more to
+// start than these spans take to fill).
+void FillSpan(const std::uint8_t* pattern, int pixels, std::uint8_t* pixel) {
+  for (; pixels >= kPatternPixels; pixels -= kPatternPixels, pixel += 3 * kPatternPixels)
+    std::memcpy(pixel, pattern, 3 * kPatternPixels);
+  for (int chunk = kPatternPixels / 2; chunk >= 1; chunk /= 2) {
+    if (pixels < chunk) continue;
+    std::memcpy(pixel, pattern, static_cast<std::size_t>(3 * chunk));
+    pixel += 3 * chunk;
+    pixels -= chunk;
+  }
+}
+
+}  // namespace
+
+void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px,
+                       const cv::Scalar& colour) {
+  TALON_SIM_CHECK(image.type() == CV_8UC3);
+  const std::size_t count = vertices_px.size();
+  if (count < 3) return;
+  double y_min = kLimit_px;
+  double y_max = -kLimit_px;
+  for (const Eigen::Vector2d& p : vertices_px) {
+    TALON_SIM_CHECK(p.allFinite());
+    y_min = std::min(y_min, p.y());
+    y_max = std::max(y_max, p.y());
+  }
+  // Rows whose centre v has y_min <= v < y_max.
+  const int v_begin = std::max(0, static_cast<int>(std::ceil(std::max(y_min, -kLimit_px))));
+  const int v_end = std::min(image.rows, static_cast<int>(std::ceil(std::min(y_max, kLimit_px))));
+  if (v_begin >= v_end) return;
+
+  std::array<std::uint8_t, 3 * kPatternPixels> pattern;
+  for (int i = 0; i < kPatternPixels; ++i) {
+    for (int c = 0; c < 3; ++c)
+      pattern[3 * i + c] = cv::saturate_cast<std::uint8_t>(colour[c]);
+  }
+  for (int v = v_begin; v < v_end; ++v) {
+    // A convex polygon's row crosses two edges; the half-open test counts a vertex once.
+    double x_lo = kLimit_px;
+    double x_hi = -kLimit_px;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Eigen::Vector2d& a = vertices_px[i];
+      const Eigen::Vector2d& b = vertices_px[(i + 1) % count];
+      if ((a.y() <= v) == (b.y() <= v)) continue;
+      const double x = a.x() + (v - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+    }
+    // Columns whose centre u has x_lo <= u < x_hi.
+    const int u_begin = std::max(0, static_cast<int>(std::ceil(std::max(x_lo, -kLimit_px))));
+    const int u_end = std::min(image.cols, static_cast<int>(std::ceil(std::min(x_hi, kLimit_px))));
+    if (u_begin >= u_end) continue;
+    FillSpan(pattern.data(), u_end - u_begin, image.ptr<std::uint8_t>(v) + 3 * u_begin);
+  }
+}
+
+}  // namespace talon::sim
