@@ -149,13 +149,13 @@ cv::Scalar CameraRenderer::Shade(const Colour& albedo, double irradiance) const 
   return cv::Scalar(albedo.b * k, albedo.g * k, albedo.r * k);
 }
 
-void CameraRenderer::FillPolygon_W(const Eigen::Isometry3d& X_CW,
-                                   const std::vector<Eigen::Vector3d>& p_W,
-                                   const cv::Scalar& colour, cv::Mat& image) const {
+const std::vector<Eigen::Vector2d>& CameraRenderer::ClipAndProject_px(
+    const Eigen::Isometry3d& X_CW, const std::vector<Eigen::Vector3d>& p_W) const {
   thread_local std::vector<Eigen::Vector3d> polygon;
   thread_local std::vector<Eigen::Vector3d> scratch;
   thread_local std::vector<Eigen::Vector2d> points_px;
   polygon.clear();
+  points_px.clear();
   for (const Eigen::Vector3d& p : p_W)
     polygon.push_back(X_CW * p);
   // A plane every vertex is on the inner side of clips nothing (most polygons in view).
@@ -167,14 +167,25 @@ void CameraRenderer::FillPolygon_W(const Eigen::Isometry3d& X_CW,
     ClipAgainst(Eigen::Vector3d::UnitZ(), -kNear_m, polygon, scratch);
   }
   for (const Eigen::Vector3d& n : frustum_normals_C_) {
-    if (polygon.size() < 3) return;
+    if (polygon.size() < 3) return points_px;
     if (!inside(n, 0.0)) ClipAgainst(n, 0.0, polygon, scratch);
   }
-  if (polygon.size() < 3) return;
-  points_px.clear();
+  if (polygon.size() < 3) return points_px;
   for (const Eigen::Vector3d& p_C : polygon)
     points_px.push_back(*render_camera().ProjectToPixel(p_C));
-  FillConvexPolygon(image, points_px, colour);
+  return points_px;
+}
+
+void CameraRenderer::FillPolygon_W(const Eigen::Isometry3d& X_CW,
+                                   const std::vector<Eigen::Vector3d>& p_W,
+                                   const cv::Scalar& colour, cv::Mat& image) const {
+  FillConvexPolygon(image, ClipAndProject_px(X_CW, p_W), colour);
+}
+
+void CameraRenderer::BlendPolygon_W(const Eigen::Isometry3d& X_CW,
+                                    const std::vector<Eigen::Vector3d>& p_W, int level, int alpha,
+                                    cv::Mat& image) const {
+  BlendConvexPolygon(image, ClipAndProject_px(X_CW, p_W), level, alpha);
 }
 
 void CameraRenderer::DrawSegment_W(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,

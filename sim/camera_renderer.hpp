@@ -74,8 +74,12 @@ class CameraRenderer {
   void DrawGroundCells(const Eigen::Isometry3d& X_CW, const cv::Scalar& lit_ground,
                        cv::Mat& image) const;
   void DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec& lighting, cv::Mat& image);
-  void DrawNetSide(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,
-                   const Eigen::Vector3d& b_W, cv::Mat& alpha) const;
+  /// One side's net: where its cords are too fine to resolve, the image is darkened towards
+  /// cord_level by the mesh's coverage; near the camera its cords go into alpha. Returns
+  /// whether any did.
+  bool DrawNetSide(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,
+                   const Eigen::Vector3d& b_W, int cord_level, cv::Mat& image,
+                   cv::Mat& alpha) const;
   /// Things outside the arena (behind the nets) or inside it, far to near.
   void DrawObjects(const Eigen::Isometry3d& X_CW, const SceneView& scene, int skip_uav_index,
                    bool outside_arena, cv::Mat& image) const;
@@ -95,9 +99,16 @@ class CameraRenderer {
   /// BGR levels of a surface of this albedo under this irradiance (see LightingSpec), at the
   /// frame's exposure.
   cv::Scalar Shade(const Colour& albedo, double irradiance) const;
+  /// A convex polygon (world points) clipped to the view frustum, in render-camera pixels
+  /// (fewer than three when nothing is in view); valid until the next call.
+  const std::vector<Eigen::Vector2d>& ClipAndProject_px(
+      const Eigen::Isometry3d& X_CW, const std::vector<Eigen::Vector3d>& p_W) const;
   /// Clips a convex polygon (world points) to the view frustum and fills its image.
   void FillPolygon_W(const Eigen::Isometry3d& X_CW, const std::vector<Eigen::Vector3d>& p_W,
                      const cv::Scalar& colour, cv::Mat& image) const;
+  /// As FillPolygon_W, but moves the pixels towards level by alpha / 256 (BlendConvexPolygon).
+  void BlendPolygon_W(const Eigen::Isometry3d& X_CW, const std::vector<Eigen::Vector3d>& p_W,
+                      int level, int alpha, cv::Mat& image) const;
   /// A segment width_m wide; with coverage, a segment thinner than a pixel is drawn a pixel
   /// wide with its colour scaled by the fraction of the pixel it covers.
   void DrawSegment_W(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,

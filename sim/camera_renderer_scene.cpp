@@ -226,15 +226,18 @@ void CameraRenderer::DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec&
     net_alpha_.create(image.rows, image.cols, CV_8UC3);
     net_alpha_.setTo(cv::Scalar::all(0));
   }
-  for (int side = 0; side < 4; ++side)
-    DrawNetSide(X_CW, corners[side], corners[(side + 1) % 4], net_alpha_);
-  // image += (cord - image) * alpha / 256: the mesh lets the scene behind show through. The
-  // nets' albedo is grey under white light, so one level serves the three channels.
+  // The nets' albedo is grey under white light, so one level serves the three channels.
   const double irradiance =
       lighting.ambient + 0.5 * lighting.sun_intensity * std::cos(lighting.sun_elevation_rad);
   const int cord = cv::saturate_cast<int>(Shade(kNetAlbedo, irradiance)[1]);
+  bool cords = false;
+  for (int side = 0; side < 4; ++side)
+    cords =
+        DrawNetSide(X_CW, corners[side], corners[(side + 1) % 4], cord, image, net_alpha_) || cords;
+  // image += (cord - image) * alpha / 256 where cords were drawn: the mesh lets the scene behind
+  // show through.
   const int count = 3 * image.cols;
-  for (int row = 0; row < image.rows; ++row) {
+  for (int row = 0; cords && row < image.rows; ++row) {
     std::uint8_t* alpha = net_alpha_.ptr<std::uint8_t>(row);
     const auto [i0, i1] = NonZeroSpan(alpha, count);
     if (i0 == i1) continue;
@@ -258,8 +261,9 @@ void CameraRenderer::DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec&
   }
 }
 
-void CameraRenderer::DrawNetSide(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,
-                                 const Eigen::Vector3d& b_W, cv::Mat& alpha) const {
+bool CameraRenderer::DrawNetSide(const Eigen::Isometry3d& X_CW, const Eigen::Vector3d& a_W,
+                                 const Eigen::Vector3d& b_W, int cord_level, cv::Mat& image,
+                                 cv::Mat& alpha) const {
   const double H = arena_.height_m;
   const double mesh_m = arena_.net_mesh_m;
   const double cord_m = arena_.net_cord_m;
@@ -271,18 +275,20 @@ void CameraRenderer::DrawNetSide(const Eigen::Isometry3d& X_CW, const Eigen::Vec
   const double off_m = (p_WC - a_W - s_camera * along).head<2>().norm();
   // A square mesh of cords c thick every m covers 1 - (1 - c / m)^2 of the net.
   const double open = 1.0 - cord_m / mesh_m;
-  const cv::Scalar coverage = cv::Scalar::all(255.0 * (1.0 - open * open));
+  const int coverage = cv::saturate_cast<std::uint8_t>(255.0 * (1.0 - open * open));
+  // The even part blends straight into the image. From inside the arena a ray leaves through
+  // one side only; one from outside that crosses two is darkened by both, as its light is.
   auto fill = [&](double s0, double s1, double z0, double z1) {
     if (s1 - s0 <= 1e-9 || z1 - z0 <= 1e-9) return;
-    FillPolygon_W(X_CW,
-                  {a_W + s0 * along + z0 * up, a_W + s1 * along + z0 * up,
-                   a_W + s1 * along + z1 * up, a_W + s0 * along + z1 * up},
-                  coverage, alpha);
+    BlendPolygon_W(X_CW,
+                   {a_W + s0 * along + z0 * up, a_W + s1 * along + z0 * up,
+                    a_W + s1 * along + z1 * up, a_W + s0 * along + z1 * up},
+                   cord_level, coverage, image);
   };
   const double resolved_m = render_camera().intrinsics().fx_px * mesh_m / kMinResolvedMesh_px;
   if (off_m >= resolved_m) {
     fill(0.0, length_m, 0.0, H);
-    return;
+    return false;
   }
   // Within resolved_m of the camera (a square about its nearest point on the net) the cords
   // are drawn; the rest of the net is the even darkening.
@@ -304,6 +310,7 @@ void CameraRenderer::DrawNetSide(const Eigen::Isometry3d& X_CW, const Eigen::Vec
     DrawSegment_W(X_CW, a_W + s0 * along + z * up, a_W + s1 * along + z * up, cord_m, opaque, alpha,
                   /*coverage=*/true);
   }
+  return true;
 }
 
 }  // namespace talon::sim

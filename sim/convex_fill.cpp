@@ -30,10 +30,20 @@ void FillSpan(const std::uint8_t* pattern, int pixels, std::uint8_t* pixel) {
   }
 }
 
-}  // namespace
+// bytes[i] += (level - bytes[i]) * alpha / 256. Integer arithmetic, so the AVX2 clone (twice
+// the default's SSE2 width) gives the same bytes.
+__attribute__((target_clones("avx2", "default"))) void BlendBytes(int level, int alpha,
+                                                                  std::uint8_t* bytes, int count) {
+  for (int i = 0; i < count; ++i) {
+    const int p = bytes[i];
+    bytes[i] = static_cast<std::uint8_t>(p + (((level - p) * alpha) >> 8));
+  }
+}
 
-void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px,
-                       const cv::Scalar& colour) {
+// Calls span(row, u_begin, u_end) for each row of the image, with the columns [u_begin, u_end)
+// whose pixel centres the convex polygon holds.
+template <class Span>
+void ForEachSpan(const cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px, Span span) {
   TALON_SIM_CHECK(image.type() == CV_8UC3);
   const std::size_t count = vertices_px.size();
   if (count < 3) return;
@@ -47,13 +57,6 @@ void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices
   // Rows whose centre v has y_min <= v < y_max.
   const int v_begin = std::max(0, static_cast<int>(std::ceil(std::max(y_min, -kLimit_px))));
   const int v_end = std::min(image.rows, static_cast<int>(std::ceil(std::min(y_max, kLimit_px))));
-  if (v_begin >= v_end) return;
-
-  std::array<std::uint8_t, 3 * kPatternPixels> pattern;
-  for (int i = 0; i < kPatternPixels; ++i) {
-    for (int c = 0; c < 3; ++c)
-      pattern[3 * i + c] = cv::saturate_cast<std::uint8_t>(colour[c]);
-  }
   for (int v = v_begin; v < v_end; ++v) {
     // A convex polygon's row crosses two edges; the half-open test counts a vertex once.
     double x_lo = kLimit_px;
@@ -69,9 +72,30 @@ void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices
     // Columns whose centre u has x_lo <= u < x_hi.
     const int u_begin = std::max(0, static_cast<int>(std::ceil(std::max(x_lo, -kLimit_px))));
     const int u_end = std::min(image.cols, static_cast<int>(std::ceil(std::min(x_hi, kLimit_px))));
-    if (u_begin >= u_end) continue;
-    FillSpan(pattern.data(), u_end - u_begin, image.ptr<std::uint8_t>(v) + 3 * u_begin);
+    if (u_begin < u_end) span(v, u_begin, u_end);
   }
+}
+
+}  // namespace
+
+void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px,
+                       const cv::Scalar& colour) {
+  std::array<std::uint8_t, 3 * kPatternPixels> pattern;
+  for (int i = 0; i < kPatternPixels; ++i) {
+    for (int c = 0; c < 3; ++c)
+      pattern[3 * i + c] = cv::saturate_cast<std::uint8_t>(colour[c]);
+  }
+  ForEachSpan(image, vertices_px, [&](int v, int u_begin, int u_end) {
+    FillSpan(pattern.data(), u_end - u_begin, image.ptr<std::uint8_t>(v) + 3 * u_begin);
+  });
+}
+
+void BlendConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px, int level,
+                        int alpha) {
+  TALON_SIM_CHECK(level >= 0 && level <= 255 && alpha >= 0 && alpha <= 256);
+  ForEachSpan(image, vertices_px, [&](int v, int u_begin, int u_end) {
+    BlendBytes(level, alpha, image.ptr<std::uint8_t>(v) + 3 * u_begin, 3 * (u_end - u_begin));
+  });
 }
 
 }  // namespace talon::sim

@@ -15,4 +15,10 @@ namespace talon::sim {
 void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px,
                        const cv::Scalar& colour);
 
+/// The same pixels as FillConvexPolygon, each channel moved towards level by alpha / 256:
+/// p += (level - p) * alpha / 256 (rounded down), what a see-through mesh of that coverage
+/// does to the scene behind it.
+void BlendConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px, int level,
+                        int alpha);
+
 }  // namespace talon::sim
