@@ -57,15 +57,29 @@ void ForEachSpan(const cv::Mat& image, std::span<const Eigen::Vector2d> vertices
   // Rows whose centre v has y_min <= v < y_max.
   const int v_begin = std::max(0, static_cast<int>(std::ceil(std::max(y_min, -kLimit_px))));
   const int v_end = std::min(image.rows, static_cast<int>(std::ceil(std::min(y_max, kLimit_px))));
+  // Each edge that is not flat, as the rows it crosses and its x on row v: x0 + v * slope.
+  struct Edge {
+    double y_lo, y_hi, x0, slope;
+  };
+  std::array<Edge, 32> edges;
+  std::size_t edge_count = 0;
+  for (std::size_t i = 0; i < count && edge_count < edges.size(); ++i) {
+    const Eigen::Vector2d& a = vertices_px[i];
+    const Eigen::Vector2d& b = vertices_px[(i + 1) % count];
+    if (a.y() == b.y()) continue;
+    const double slope = (b.x() - a.x()) / (b.y() - a.y());
+    edges[edge_count++] = {std::min(a.y(), b.y()), std::max(a.y(), b.y()), a.x() - a.y() * slope,
+                           slope};
+  }
+  TALON_SIM_CHECK(edge_count < edges.size());
   for (int v = v_begin; v < v_end; ++v) {
     // A convex polygon's row crosses two edges; the half-open test counts a vertex once.
     double x_lo = kLimit_px;
     double x_hi = -kLimit_px;
-    for (std::size_t i = 0; i < count; ++i) {
-      const Eigen::Vector2d& a = vertices_px[i];
-      const Eigen::Vector2d& b = vertices_px[(i + 1) % count];
-      if ((a.y() <= v) == (b.y() <= v)) continue;
-      const double x = a.x() + (v - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+    for (std::size_t i = 0; i < edge_count; ++i) {
+      const Edge& e = edges[i];
+      if (v < e.y_lo || v >= e.y_hi) continue;
+      const double x = e.x0 + v * e.slope;
       x_lo = std::min(x_lo, x);
       x_hi = std::max(x_hi, x);
     }
