@@ -2,25 +2,32 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace talon::nodes {
-namespace {
 
-/// Images more than this apart restart the tracker's motion model rather than predict
-/// across the gap (a camera dropout).
-constexpr double kMaxImageGap_s = 0.5;
-/// How far upwind of where its balloon was seen a pole may stand (a 3 m pole leaning 45
-/// degrees in a gust), and the spacing of the points that stand for that line.
-constexpr double kMaxPoleLean_m = 2.25;
-constexpr double kPoleLeanStep_m = 0.75;
-/// Two UAVs' estimates of one balloon differ by up to 5 m (seen from 10 m or more): a
-/// teammate's sighting that close to a belief here is that balloon, not another pole. A
-/// narrower gate put a second pole beside the UAV's own target and kept it from revisiting.
-constexpr double kSameBalloonAcrossUavs_m = 5.0;
-/// Depth images kept for pairing: a few periods of a 15 Hz camera.
-constexpr std::size_t kKeptDepthImages = 4;
-
-}  // namespace
+void MissionParams::Validate() const {
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("MissionParams: ") + what);
+  };
+  const auto positive = [](double x) { return x > 0.0 && std::isfinite(x); };
+  require(positive(tick_period_s), "tick_period_s must be positive");
+  require(positive(fence_decel_m_s2), "fence_decel_m_s2 must be positive");
+  require(fence_reaction_s >= 0.0 && std::isfinite(fence_reaction_s),
+          "fence_reaction_s must be finite and >= 0");
+  require(depth_pairing_s >= 0.0 && std::isfinite(depth_pairing_s),
+          "depth_pairing_s must be finite and >= 0");
+  require(positive(max_view_age_s), "max_view_age_s must be positive");
+  require(positive(max_image_gap_s), "max_image_gap_s must be positive");
+  require(kept_depth_images >= 1 && kept_depth_images <= 64, "kept_depth_images must be in 1..64");
+  require(max_pole_lean_m >= 0.0 && std::isfinite(max_pole_lean_m),
+          "max_pole_lean_m must be finite and >= 0");
+  require(positive(pole_lean_step_m), "pole_lean_step_m must be positive");
+  require(max_pole_lean_m / pole_lean_step_m <= 100.0,
+          "max_pole_lean_m / pole_lean_step_m must be at most 100 (points per sighting)");
+  require(same_balloon_across_uavs_m >= 0.0 && std::isfinite(same_balloon_across_uavs_m),
+          "same_balloon_across_uavs_m must be finite and >= 0");
+}
 
 control::Geofence::Params MissionRuntime::FenceFor(const MissionSetup& setup,
                                                    const MissionParams& params) {
@@ -37,20 +44,11 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
                                const MissionParams& params, std::optional<TeamMembership> team)
     : platform_(platform),
       tree_(tree),
-      params_(params),
+      params_((params.Validate(), params)),
       context_(setup, platform.description(), FenceFor(setup, params), params.world_model),
       pipeline_(platform.description().forward_camera, params.perception),
       pole_clearance_(params.poles),
       separation_(params.separation) {
-  if (!(params.tick_period_s > 0.0) || !std::isfinite(params.tick_period_s)) {
-    throw std::invalid_argument("MissionParams: tick_period_s must be positive");
-  }
-  if (!(params.max_view_age_s > 0.0)) {
-    throw std::invalid_argument("MissionParams: max_view_age_s must be positive");
-  }
-  if (!(params.depth_pairing_s >= 0.0) || !std::isfinite(params.depth_pairing_s)) {
-    throw std::invalid_argument("MissionParams: depth_pairing_s must be finite and >= 0");
-  }
   context_.set_tick_period_s(params.tick_period_s);
   if (team) {
     if (team->link == nullptr) throw std::invalid_argument("MissionRuntime: a team needs a link");
@@ -74,11 +72,12 @@ bt::NodeStatus MissionRuntime::Update() {
 void MissionRuntime::ProcessImages() {
   for (DepthImage& depth : platform_.TakeDepthImages()) {
     depth_images_.push_back(std::move(depth));
-    if (depth_images_.size() > kKeptDepthImages) depth_images_.pop_front();
+    if (depth_images_.size() > static_cast<std::size_t>(params_.kept_depth_images))
+      depth_images_.pop_front();
   }
   for (const CameraImage& image : platform_.TakeCameraImages()) {
     double dt_s = last_image_s_ < 0.0 ? 0.0 : image.time_s - last_image_s_;
-    if (dt_s > kMaxImageGap_s) dt_s = 0.0;
+    if (dt_s > params_.max_image_gap_s) dt_s = 0.0;
     last_image_s_ = image.time_s;
     std::optional<perception::RegisteredDepth> registered;
     if (const DepthImage* depth = NearestDepth(image.time_s)) {
@@ -186,8 +185,8 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
     // once popped springs upright there. Cover the line upwind as far as a strong wind leans
     // a pole.
     if (!may_stand_bare || !downwind_W) return;
-    for (double upwind_m = kPoleLeanStep_m; upwind_m <= kMaxPoleLean_m + 1e-9;
-         upwind_m += kPoleLeanStep_m) {
+    for (double upwind_m = params_.pole_lean_step_m; upwind_m <= params_.max_pole_lean_m + 1e-9;
+         upwind_m += params_.pole_lean_step_m) {
       poles.push_back({p_W_balloon.head<2>() - *downwind_W * upwind_m, top_z_m});
     }
   };
@@ -208,7 +207,7 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   // its look back.
   const BelievedBalloon* target_belief = target ? world.Find(*target) : nullptr;
   for (const Eigen::Vector3d& p_W_sighted : team_->TeamSighted_W()) {
-    if (world.Knows(p_W_sighted, kSameBalloonAcrossUavs_m)) continue;
+    if (world.Knows(p_W_sighted, params_.same_balloon_across_uavs_m)) continue;
     if (target_belief && (target_belief->p_W - p_W_sighted).norm() <= team_->claim_radius_m()) {
       continue;
     }

@@ -35,11 +35,27 @@ struct MissionParams {
   /// camera has stopped instead of flying on the last pixel. A 30 Hz frame delivered 40 ms late
   /// is at most 73 ms old, 107 ms after a lost one.
   double max_view_age_s = 0.25;
+  /// Images more than this apart restart the tracker's motion model rather than predict
+  /// across the gap (a camera dropout).
+  double max_image_gap_s = 0.5;
+  /// Depth images kept for pairing: a few periods of a 15 Hz camera.
+  int kept_depth_images = 4;
+  /// How far upwind of where its balloon was seen a pole may stand (a 3 m pole leaning 45
+  /// degrees in a gust), and the spacing of the points that stand for that line.
+  double max_pole_lean_m = 2.25;
+  double pole_lean_step_m = 0.75;
+  /// Two UAVs' estimates of one balloon differ by up to 5 m (seen from 10 m or more): a
+  /// teammate's sighting that close to a belief here is that balloon, not another pole.
+  double same_balloon_across_uavs_m = 5.0;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
   control::PoleClearance::Params poles = {.clearance_m = 2.0};
   /// In a team: distance kept from the other UAVs, and how they report.
   control::SeparationFilter::Params separation;
   TeamMember::Params team;
+
+  /// Throws std::invalid_argument naming the first field out of its range (the loop's own
+  /// fields; perception, the world model and the filters check theirs when built).
+  void Validate() const;
 };
 
 /// A UAV flying in a team: its number (the task manager's member id) and its radio.

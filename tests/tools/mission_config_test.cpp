@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/mission/runtime_config.hpp"
 #include "tools/mission/world_model_config.hpp"
 
 namespace talon::tools {
@@ -56,8 +57,8 @@ TEST(MissionConfig, BadInputIsAnErrorNamingTheFileAndTheProblem) {
       {"{\n  \"balloon_count\": 5,\n}", "m.json:3:1: not JSON"},
       {"[1, 2]", "m.json: expected a JSON object"},
       {R"({"balloon_colors": ["red"]})",
-       "unknown key 'balloon_colors'; expected balloon_colours, balloon_count "
-       "or world_model; did you mean 'balloon_colours'?"},
+       "unknown key 'balloon_colors'; expected balloon_colours, balloon_count, world_model, "
+       "runtime or pole_clearance; did you mean 'balloon_colours'?"},
       {R"({"balloons": 5})", "unknown key 'balloons'"},
       {R"({"balloon_colours": []})", "balloon_colours must be a non-empty list"},
       {R"({"balloon_colours": "red"})", "balloon_colours must be a non-empty list"},
@@ -119,6 +120,65 @@ TEST(MissionConfig, BadWorldModelParametersAreErrorsNamingTheKey) {
       {R"({"world_model": {"refuted_after": 0}})", "m.json: world_model: WorldModel: "},
       {R"({"world_model": {"parallax_agree_ratio": 0.9}})", "parallax_agree_ratio above 1"},
       {R"({"world_model": {"gate_m": -1}})", "must be positive"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(c.text);
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.text << " -> " << error;
+  }
+}
+
+// Each key of a section written with a value of its own (a tenth more than the default, or one
+// more) must come back on that key: a table row pointing at the wrong field would swap two.
+void ExpectEveryKeyReadsBack(const char* section, const nlohmann::json& defaults,
+                             const std::vector<std::string>& keys,
+                             nlohmann::json (*read_back)(const MissionConfig&)) {
+  ASSERT_EQ(defaults.size(), keys.size()) << section;
+  for (const std::string& key : keys) {
+    nlohmann::json changed = defaults;
+    changed[key] = defaults[key].is_number_integer()
+                       ? nlohmann::json(defaults[key].get<int>() + 1)
+                       : nlohmann::json(defaults[key].get<double>() * 1.1 + 0.01);
+    const nlohmann::json text = {{section, {{key, changed[key]}}}};
+    const MissionConfig config = ParseMissionConfig(text.dump(), "m.json");
+    EXPECT_EQ(read_back(config), changed) << section << "." << key;
+  }
+}
+
+TEST(MissionConfig, EveryRuntimeAndPoleClearanceKeyReadsBackWhatWasWritten) {
+  const nodes::MissionParams defaults;
+  ExpectEveryKeyReadsBack("runtime", RuntimeParamsJson(defaults), RuntimeParamKeys(),
+                          [](const MissionConfig& c) { return RuntimeParamsJson(c.runtime); });
+  ExpectEveryKeyReadsBack(
+      "pole_clearance", PoleClearanceParamsJson(defaults), PoleClearanceParamKeys(),
+      [](const MissionConfig& c) { return PoleClearanceParamsJson(c.runtime); });
+}
+
+TEST(MissionConfig, RuntimeDefaultsAreMissionParamsDefaults) {
+  const MissionConfig config = ParseMissionConfig("{}", "m.json");
+  EXPECT_EQ(RuntimeParamsJson(config.runtime), RuntimeParamsJson(nodes::MissionParams{}));
+  EXPECT_DOUBLE_EQ(config.runtime.max_pole_lean_m, 2.25);
+  EXPECT_EQ(config.runtime.kept_depth_images, 4);
+  EXPECT_DOUBLE_EQ(config.runtime.poles.clearance_m, 2.0);
+}
+
+TEST(MissionConfig, BadRuntimeAndPoleClearanceParametersAreErrorsNamingTheKey) {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {R"({"runtime": []})", "m.json: runtime: expected an object of parameters"},
+      {R"({"runtime": {"max_pole_lean": 3}})",
+       "unknown parameter 'max_pole_lean'; did you mean 'max_pole_lean_m'?"},
+      {R"({"runtime": {"tick_period_s": 0}})", "m.json: runtime: MissionParams: tick_period_s"},
+      {R"({"runtime": {"kept_depth_images": 0}})", "kept_depth_images must be in 1..64"},
+      {R"({"runtime": {"kept_depth_images": 1.5}})", "kept_depth_images must be a whole number"},
+      {R"({"runtime": {"pole_lean_step_m": 0.001}})", "at most 100"},
+      {R"({"runtime": {"max_view_age_s": "soon"}})", "max_view_age_s must be a finite number"},
+      {R"({"pole_clearance": {"clearance_m": -1}})",
+       "m.json: pole_clearance: control/safety/pole_clearance.cpp"},
+      {R"({"pole_clearance": {"clearence_m": 2}})", "did you mean 'clearance_m'?"},
+      {R"({"pole_clerance": {}})", "unknown key 'pole_clerance'"},
   };
   for (const Case& c : cases) {
     const std::string error = ErrorOf(c.text);

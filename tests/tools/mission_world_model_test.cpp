@@ -1,4 +1,4 @@
-// The mission configuration's world_model reaches the UAV's world model and the trace
+// The mission configuration's world_model, runtime and pole_clearance reach the UAV and the trace
 // (tools/mission/mission_run.cpp).
 #include <gtest/gtest.h>
 
@@ -48,6 +48,41 @@ TEST(MissionWorldModel, TheMissionsWorldModelIsTheOneTheUavBuilds) {
   MissionRunRequest request;
   request.tree_path = kSource + "/trees/mbzirc_single.xml";
   request.mission.world_model.gate_m = -1.0;
+  EXPECT_THROW(RunMission(request, ShortDefaultScenario()), std::invalid_argument);
+}
+
+TEST(MissionWorldModel, TheTraceHeaderRecordsTheRuntimeAndPoleClearanceFlown) {
+  const std::filesystem::path trace =
+      std::filesystem::temp_directory_path() / "talon_mission_runtime_test.jsonl";
+  MissionRunRequest request;
+  request.tree_path = kSource + "/trees/mbzirc_single.xml";
+  request.trace_path = trace.string();
+  request.mission.runtime.max_pole_lean_m = 3.0;
+  request.mission.runtime.tick_period_s = 0.1;
+  request.mission.runtime.poles.clearance_m = 2.5;
+  const MissionSummary summary = RunMission(request, ShortDefaultScenario());
+
+  std::ifstream in(trace);
+  std::string first_line;
+  ASSERT_TRUE(std::getline(in, first_line));
+  const nlohmann::json mission = nlohmann::json::parse(first_line).at("run").at("mission");
+  EXPECT_DOUBLE_EQ(mission.at("runtime").at("max_pole_lean_m").get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(mission.at("runtime").at("tick_period_s").get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(mission.at("pole_clearance").at("clearance_m").get<double>(), 2.5);
+  EXPECT_EQ(mission.at("runtime").at("kept_depth_images").get<int>(), 4);
+  // The tick period flown is the one given: a second of mission at 10 Hz, not 20.
+  std::int64_t ticks = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (nlohmann::json::parse(line).contains("tick")) ++ticks;
+  }
+  EXPECT_GE(ticks, 9);
+  EXPECT_LE(ticks, 11);
+}
+
+TEST(MissionWorldModel, ARuntimeTheLoopRefusesFailsTheRunBeforeTakeOff) {
+  MissionRunRequest request;
+  request.tree_path = kSource + "/trees/mbzirc_single.xml";
+  request.mission.runtime.kept_depth_images = 0;
   EXPECT_THROW(RunMission(request, ShortDefaultScenario()), std::invalid_argument);
 }
 

@@ -116,9 +116,11 @@ TEST(TalonTest, ABadMissionConfigurationIsBadInputNamingTheFile) {
       Talon(WithTree(Data("test_verb/quiet_flight.xml") + " --mission " + mission));
 
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(Contains(run.output, mission + ": unknown key 'balloon_colors'; expected "
-                                             "balloon_colours, balloon_count or world_model; "
-                                             "did you mean 'balloon_colours'?"))
+  EXPECT_TRUE(Contains(
+      run.output, mission +
+                      ": unknown key 'balloon_colors'; expected "
+                      "balloon_colours, balloon_count, world_model, runtime or pole_clearance; "
+                      "did you mean 'balloon_colours'?"))
       << run.output;
 }
 

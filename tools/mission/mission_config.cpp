@@ -1,5 +1,6 @@
 #include "tools/mission/mission_config.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -7,6 +8,7 @@
 
 #include "bt/core/errors.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
+#include "tools/mission/runtime_config.hpp"
 #include "tools/mission/world_model_config.hpp"
 
 namespace talon::tools {
@@ -15,6 +17,8 @@ namespace {
 constexpr const char* kColours = "balloon_colours";
 constexpr const char* kCount = "balloon_count";
 constexpr const char* kWorldModel = "world_model";
+constexpr const char* kRuntime = "runtime";
+constexpr const char* kPoleClearance = "pole_clearance";
 
 [[noreturn]] void Fail(const std::string& source, const std::string& what) {
   throw std::invalid_argument(source + ": " + what);
@@ -49,10 +53,12 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   if (!json.is_object()) Fail(source_name, "expected a JSON object");
   MissionConfig config;
   config.source_path = source_name;
+  const std::vector<std::string> keys = {kColours, kCount, kWorldModel, kRuntime, kPoleClearance};
   for (const auto& [key, value] : json.items()) {
-    if (key != kColours && key != kCount && key != kWorldModel) {
-      Fail(source_name, "unknown key '" + key + "'; expected " + kColours + ", " + kCount + " or " +
-                            kWorldModel + bt::DidYouMean(key, {kColours, kCount, kWorldModel}));
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      Fail(source_name, "unknown key '" + key + "'; expected " + kColours + ", " + kCount + ", " +
+                            kWorldModel + ", " + kRuntime + " or " + kPoleClearance +
+                            bt::DidYouMean(key, keys));
     }
   }
   if (json.contains(kColours)) {
@@ -81,6 +87,10 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   }
   if (json.contains(kWorldModel)) {
     config.world_model = ParseWorldModelParams(json[kWorldModel], source_name);
+  }
+  if (json.contains(kRuntime)) ApplyRuntimeParams(json[kRuntime], source_name, config.runtime);
+  if (json.contains(kPoleClearance)) {
+    ApplyPoleClearanceParams(json[kPoleClearance], source_name, config.runtime);
   }
   return config;
 }

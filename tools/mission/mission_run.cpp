@@ -17,6 +17,7 @@
 #include "tools/mission/mission_scorer.hpp"
 #include "tools/mission/mission_setup_from_scenario.hpp"
 #include "tools/mission/node_catalogue.hpp"
+#include "tools/mission/runtime_config.hpp"
 #include "tools/mission/sim_platform.hpp"
 #include "tools/mission/sim_team.hpp"
 #include "tools/mission/world_model_config.hpp"
@@ -78,6 +79,8 @@ nlohmann::json MissionJson(const MissionConfig& mission) {
   return {{"balloon_colours", mission.balloon_colours},
           {"balloon_count", mission.balloon_count},
           {"world_model", WorldModelParamsJson(mission.world_model)},
+          {"runtime", RuntimeParamsJson(mission.runtime)},
+          {"pole_clearance", PoleClearanceParamsJson(mission.runtime)},
           {"file", mission.source_path}};
 }
 
@@ -105,7 +108,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   const auto trace_out = OpenOutput(request.trace_path, "trace");
   const auto summary_out = OpenOutput(request.summary_path, "summary");
 
-  nodes::MissionParams params = request.params;
+  nodes::MissionParams params = request.mission.runtime;
   params.world_model = request.mission.world_model;
   const std::vector<std::string>& colours = request.mission.balloon_colours;
   try {

@@ -30,10 +30,9 @@ struct MissionRunRequest {
   std::string video_path;          ///< Forward-camera video (MP4); empty: none.
   bool realtime = false;           ///< Pace the simulation to the wall clock.
   double snapshot_period_s = 0.2;  ///< World snapshots in the trace, in mission time.
-  /// What the team is told: the balloons' colours and count (never read from the scenario);
-  /// its world_model replaces params.world_model.
+  /// What the team is told: the balloons' colours and count (never read from the scenario),
+  /// and the mission's tunables (its runtime, with its world_model and the colours' detector).
   MissionConfig mission;
-  nodes::MissionParams params;
   /// Called about once per mission second (progress lines).
   std::function<void(double time_s, int popped, int total)> on_progress;
 };

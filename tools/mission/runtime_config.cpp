@@ -1,0 +1,83 @@
+#include "tools/mission/runtime_config.hpp"
+
+#include <stdexcept>
+
+#include "control/safety/pole_clearance.hpp"
+#include "tools/mission/param_section.hpp"
+
+namespace talon::tools {
+namespace {
+
+using Params = nodes::MissionParams;
+using PoleParams = control::PoleClearance::Params;
+
+// One row per scalar MissionParams field: a new field without a row here cannot be configured.
+const std::vector<ParamField<Params>>& RuntimeFields() {
+  static const std::vector<ParamField<Params>> fields = {
+      {"tick_period_s", &Params::tick_period_s},
+      {"fence_decel_m_s2", &Params::fence_decel_m_s2},
+      {"fence_reaction_s", &Params::fence_reaction_s},
+      {"depth_pairing_s", &Params::depth_pairing_s},
+      {"max_view_age_s", &Params::max_view_age_s},
+      {"max_image_gap_s", &Params::max_image_gap_s},
+      {"kept_depth_images", &Params::kept_depth_images},
+      {"max_pole_lean_m", &Params::max_pole_lean_m},
+      {"pole_lean_step_m", &Params::pole_lean_step_m},
+      {"same_balloon_across_uavs_m", &Params::same_balloon_across_uavs_m},
+  };
+  return fields;
+}
+
+const std::vector<ParamField<PoleParams>>& PoleFields() {
+  static const std::vector<ParamField<PoleParams>> fields = {
+      {"clearance_m", &PoleParams::clearance_m},
+      {"overfly_margin_m", &PoleParams::overfly_margin_m},
+      {"lookahead_s", &PoleParams::lookahead_s},
+      {"escape_speed_m_s", &PoleParams::escape_speed_m_s},
+      {"climb_speed_m_s", &PoleParams::climb_speed_m_s},
+  };
+  return fields;
+}
+
+}  // namespace
+
+void ApplyRuntimeParams(const nlohmann::json& section, const std::string& source,
+                        nodes::MissionParams& params) {
+  Params changed = params;
+  ApplyParamSection(section, source, "runtime", RuntimeFields(), changed);
+  try {
+    changed.Validate();
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(source + ": runtime: " + error.what());
+  }
+  params = changed;
+}
+
+void ApplyPoleClearanceParams(const nlohmann::json& section, const std::string& source,
+                              nodes::MissionParams& params) {
+  PoleParams changed = params.poles;
+  ApplyParamSection(section, source, "pole_clearance", PoleFields(), changed);
+  try {
+    const control::PoleClearance accepts(changed);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument(source + ": pole_clearance: " + error.what());
+  }
+  params.poles = changed;
+}
+
+nlohmann::json RuntimeParamsJson(const nodes::MissionParams& params) {
+  return ParamSectionJson(RuntimeFields(), params);
+}
+
+nlohmann::json PoleClearanceParamsJson(const nodes::MissionParams& params) {
+  return ParamSectionJson(PoleFields(), params.poles);
+}
+
+std::vector<std::string> RuntimeParamKeys() {
+  return ParamKeys(RuntimeFields());
+}
+std::vector<std::string> PoleClearanceParamKeys() {
+  return ParamKeys(PoleFields());
+}
+
+}  // namespace talon::tools

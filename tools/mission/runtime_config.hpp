@@ -1,0 +1,33 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "nodes/mission/mission_runtime.hpp"
+
+namespace talon::tools {
+
+/// The "runtime" section of a mission configuration: the mission loop's own tunables, a key
+/// per scalar field of nodes::MissionParams (documented there with its default), e.g.
+/// {"tick_period_s": 0.1, "max_pole_lean_m": 3}. Applied over `params`; an absent key keeps
+/// its value. Throws std::invalid_argument naming `source` and the key: an unknown key (with
+/// the nearest known one), a value of the wrong type, or one MissionParams::Validate refuses.
+void ApplyRuntimeParams(const nlohmann::json& section, const std::string& source,
+                        nodes::MissionParams& params);
+
+/// The "pole_clearance" section: control::PoleClearance::Params by key (clearance_m,
+/// overfly_margin_m, lookahead_s, escape_speed_m_s, climb_speed_m_s), applied over
+/// params.poles and checked as PoleClearance checks them.
+void ApplyPoleClearanceParams(const nlohmann::json& section, const std::string& source,
+                              nodes::MissionParams& params);
+
+/// Both sections' fields with their values, for traces and summaries.
+nlohmann::json RuntimeParamsJson(const nodes::MissionParams& params);
+nlohmann::json PoleClearanceParamsJson(const nodes::MissionParams& params);
+
+/// The keys each section knows, in declaration order.
+std::vector<std::string> RuntimeParamKeys();
+std::vector<std::string> PoleClearanceParamKeys();
+
+}  // namespace talon::tools
