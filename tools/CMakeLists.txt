@@ -11,6 +11,7 @@ add_library(talon_mission_tools
   mission/mission_config.cpp
   mission/world_model_config.cpp
   mission/runtime_config.cpp
+  mission/perception_config.cpp
   mission/mission_setup_from_scenario.cpp
   mission/mission_summary.cpp
   mission/node_catalogue.cpp

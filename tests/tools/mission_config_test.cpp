@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/mission/perception_config.hpp"
 #include "tools/mission/runtime_config.hpp"
 #include "tools/mission/world_model_config.hpp"
 
@@ -58,7 +59,8 @@ TEST(MissionConfig, BadInputIsAnErrorNamingTheFileAndTheProblem) {
       {"[1, 2]", "m.json: expected a JSON object"},
       {R"({"balloon_colors": ["red"]})",
        "unknown key 'balloon_colors'; expected balloon_colours, balloon_count, world_model, "
-       "runtime or pole_clearance; did you mean 'balloon_colours'?"},
+       "runtime, pole_clearance, detector, tracker, box_filter or localiser; did you mean "
+       "'balloon_colours'?"},
       {R"({"balloons": 5})", "unknown key 'balloons'"},
       {R"({"balloon_colours": []})", "balloon_colours must be a non-empty list"},
       {R"({"balloon_colours": "red"})", "balloon_colours must be a non-empty list"},
@@ -179,6 +181,48 @@ TEST(MissionConfig, BadRuntimeAndPoleClearanceParametersAreErrorsNamingTheKey) {
        "m.json: pole_clearance: control/safety/pole_clearance.cpp"},
       {R"({"pole_clearance": {"clearence_m": 2}})", "did you mean 'clearance_m'?"},
       {R"({"pole_clerance": {}})", "unknown key 'pole_clerance'"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(c.text);
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.text << " -> " << error;
+  }
+}
+
+TEST(MissionConfig, EveryPerceptionKeyReadsBackWhatWasWritten) {
+  const nlohmann::json defaults = PerceptionParamsJson(perception::BalloonPipelineParams{});
+  for (const std::string& section : PerceptionSectionNames()) {
+    const std::vector<std::string> keys = PerceptionParamKeys(section);
+    ASSERT_EQ(defaults.at(section).size(), keys.size()) << section;
+    for (const std::string& key : keys) {
+      nlohmann::json changed = defaults.at(section);
+      const nlohmann::json& was = changed[key];
+      changed[key] = was.is_boolean()          ? nlohmann::json(!was.get<bool>())
+                     : was.is_number_integer() ? nlohmann::json(was.get<int>() + 1)
+                                               : nlohmann::json(was.get<double>() * 1.01);
+      const nlohmann::json text = {{section, {{key, changed[key]}}}};
+      const MissionConfig config = ParseMissionConfig(text.dump(), "m.json");
+      EXPECT_EQ(PerceptionParamsJson(config.runtime.perception).at(section), changed)
+          << section << "." << key;
+    }
+  }
+}
+
+TEST(MissionConfig, BadPerceptionParametersAreErrorsNamingTheSectionAndKey) {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {R"({"tracker": {"min_hit": 2}})",
+       "m.json: tracker: unknown parameter 'min_hit'; did you "
+       "mean 'min_hits'?"},
+      {R"({"tracker": {"match_class": 1}})", "match_class must be true or false, not 1"},
+      {R"({"detector": {"coarse_stride": 9}})",
+       "m.json: detector: ColourAndShapeDetectorParams: "
+       "coarse_stride must be in 0 (auto)..8"},
+      {R"({"localiser": {"diameter_m": 0}})", "m.json: localiser: "},
+      {R"({"box_filter": {"centre_measurement_std_px": -1}})", "m.json: box_filter: "},
+      {R"({"localizer": {}})", "did you mean 'localiser'?"},
   };
   for (const Case& c : cases) {
     const std::string error = ErrorOf(c.text);

@@ -51,7 +51,7 @@ TEST(MissionWorldModel, TheMissionsWorldModelIsTheOneTheUavBuilds) {
   EXPECT_THROW(RunMission(request, ShortDefaultScenario()), std::invalid_argument);
 }
 
-TEST(MissionWorldModel, TheTraceHeaderRecordsTheRuntimeAndPoleClearanceFlown) {
+TEST(MissionWorldModel, TheTraceHeaderRecordsTheRuntimePoleClearanceAndPerceptionFlown) {
   const std::filesystem::path trace =
       std::filesystem::temp_directory_path() / "talon_mission_runtime_test.jsonl";
   MissionRunRequest request;
@@ -60,6 +60,8 @@ TEST(MissionWorldModel, TheTraceHeaderRecordsTheRuntimeAndPoleClearanceFlown) {
   request.mission.runtime.max_pole_lean_m = 3.0;
   request.mission.runtime.tick_period_s = 0.1;
   request.mission.runtime.poles.clearance_m = 2.5;
+  request.mission.runtime.perception.tracker.min_hits = 2;
+  request.mission.runtime.perception.localiser.diameter_m = 0.5;
   const MissionSummary summary = RunMission(request, ShortDefaultScenario());
 
   std::ifstream in(trace);
@@ -70,6 +72,8 @@ TEST(MissionWorldModel, TheTraceHeaderRecordsTheRuntimeAndPoleClearanceFlown) {
   EXPECT_DOUBLE_EQ(mission.at("runtime").at("tick_period_s").get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(mission.at("pole_clearance").at("clearance_m").get<double>(), 2.5);
   EXPECT_EQ(mission.at("runtime").at("kept_depth_images").get<int>(), 4);
+  EXPECT_EQ(mission.at("perception").at("tracker").at("min_hits").get<int>(), 2);
+  EXPECT_DOUBLE_EQ(mission.at("perception").at("localiser").at("diameter_m").get<double>(), 0.5);
   // The tick period flown is the one given: a second of mission at 10 Hz, not 20.
   std::int64_t ticks = 0;
   for (std::string line; std::getline(in, line);) {

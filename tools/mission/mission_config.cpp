@@ -8,6 +8,7 @@
 
 #include "bt/core/errors.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
+#include "tools/mission/perception_config.hpp"
 #include "tools/mission/runtime_config.hpp"
 #include "tools/mission/world_model_config.hpp"
 
@@ -53,12 +54,15 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   if (!json.is_object()) Fail(source_name, "expected a JSON object");
   MissionConfig config;
   config.source_path = source_name;
-  const std::vector<std::string> keys = {kColours, kCount, kWorldModel, kRuntime, kPoleClearance};
+  std::vector<std::string> keys = {kColours, kCount, kWorldModel, kRuntime, kPoleClearance};
+  keys.insert(keys.end(), PerceptionSectionNames().begin(), PerceptionSectionNames().end());
   for (const auto& [key, value] : json.items()) {
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      Fail(source_name, "unknown key '" + key + "'; expected " + kColours + ", " + kCount + ", " +
-                            kWorldModel + ", " + kRuntime + " or " + kPoleClearance +
-                            bt::DidYouMean(key, keys));
+      std::string expected;
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        expected += (i == 0 ? "" : i + 1 == keys.size() ? " or " : ", ") + keys[i];
+      Fail(source_name,
+           "unknown key '" + key + "'; expected " + expected + bt::DidYouMean(key, keys));
     }
   }
   if (json.contains(kColours)) {
@@ -91,6 +95,11 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   if (json.contains(kRuntime)) ApplyRuntimeParams(json[kRuntime], source_name, config.runtime);
   if (json.contains(kPoleClearance)) {
     ApplyPoleClearanceParams(json[kPoleClearance], source_name, config.runtime);
+  }
+  for (const std::string& section : PerceptionSectionNames()) {
+    if (json.contains(section)) {
+      ApplyPerceptionSection(section, json[section], source_name, config.runtime.perception);
+    }
   }
   return config;
 }

@@ -17,6 +17,7 @@
 #include "tools/mission/mission_scorer.hpp"
 #include "tools/mission/mission_setup_from_scenario.hpp"
 #include "tools/mission/node_catalogue.hpp"
+#include "tools/mission/perception_config.hpp"
 #include "tools/mission/runtime_config.hpp"
 #include "tools/mission/sim_platform.hpp"
 #include "tools/mission/sim_team.hpp"
@@ -81,6 +82,7 @@ nlohmann::json MissionJson(const MissionConfig& mission) {
           {"world_model", WorldModelParamsJson(mission.world_model)},
           {"runtime", RuntimeParamsJson(mission.runtime)},
           {"pole_clearance", PoleClearanceParamsJson(mission.runtime)},
+          {"perception", PerceptionParamsJson(mission.runtime.perception)},
           {"file", mission.source_path}};
 }
 
@@ -112,7 +114,8 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   params.world_model = request.mission.world_model;
   const std::vector<std::string>& colours = request.mission.balloon_colours;
   try {
-    params.perception.detector = perception::ColourAndShapeDetectorParams::ForColours(colours);
+    params.perception.detector.colours =
+        perception::ColourAndShapeDetectorParams::ForColours(colours).colours;
   } catch (const std::invalid_argument& error) {
     throw MissionSetupError(std::string("balloon colour: ") + error.what());
   }

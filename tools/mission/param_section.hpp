@@ -17,7 +17,7 @@ namespace talon::tools {
 template <class Params>
 struct ParamField {
   const char* key;
-  std::variant<double Params::*, int Params::*> member;
+  std::variant<double Params::*, int Params::*, bool Params::*> member;
 };
 
 /// The keys of a section, in the table's order.
@@ -31,8 +31,8 @@ std::vector<std::string> ParamKeys(const std::vector<ParamField<Params>>& fields
 
 /// Sets the fields of params the section's keys name (an absent key keeps its value). Throws
 /// std::invalid_argument "<source>: <section_name>: ..." for a section that is not an object,
-/// an unknown key (naming the nearest known one), or a value that is not a finite number (for
-/// a whole-number field, not a whole number that fits an int). Range checks are the caller's:
+/// an unknown key (naming the nearest known one), or a value of the wrong kind: a finite number,
+/// a whole number that fits an int, or true/false, as the field is. Range checks are the caller's:
 /// the code that uses the parameters knows them.
 template <class Params>
 void ApplyParamSection(const nlohmann::json& section, const std::string& source,
@@ -55,6 +55,9 @@ void ApplyParamSection(const nlohmann::json& section, const std::string& source,
         fail(key + " must be a finite number, not " + value.dump());
       }
       params.** real = value.get<double>();
+    } else if (const auto* flag = std::get_if<bool Params::*>(&row->member)) {
+      if (!value.is_boolean()) fail(key + " must be true or false, not " + value.dump());
+      params.** flag = value.get<bool>();
     } else {
       if (!value.is_number_integer() || value.get<long long>() > std::numeric_limits<int>::max() ||
           value.get<long long>() < std::numeric_limits<int>::min()) {
