@@ -1,5 +1,7 @@
 #include "bt/core/node_factory.hpp"
 
+#include <stdexcept>
+
 #include "bt/builtin_nodes.hpp"
 
 namespace talon::bt {
@@ -16,6 +18,12 @@ const NodeFactory::ManifestMap& NodeFactory::Builtins() {
 NodeFactory::NodeFactory() : builtins_(&Builtins()) {}
 
 void NodeFactory::RegisterManifest(NodeManifest manifest) {
+  for (const PortInfo& port : manifest.ports) {
+    if (std::string problem = DefaultViolation(port); !problem.empty()) {
+      throw std::logic_error("node type '" + manifest.registration_id + "', port '" + port.name +
+                             "': " + problem);
+    }
+  }
   std::string id = manifest.registration_id;
   manifests_.insert_or_assign(std::move(id), std::move(manifest));
 }

@@ -1,8 +1,57 @@
 #include "bt/core/port_info.hpp"
 
+#include <stdexcept>
+
 #include "bt/blackboard/text_conversion.hpp"
 
 namespace talon::bt {
+namespace {
+
+// A constraint that cannot apply is a mistake in a node type's Ports(), found the first time
+// the type is registered.
+void RequireConstrainable(const PortInfo& port, bool numeric) {
+  const auto fail = [&](const std::string& why) {
+    throw std::logic_error("port '" + port.name + "': " + why);
+  };
+  if (port.direction == PortDirection::kOutput) fail("an output port takes no constraint");
+  if (!numeric) return;
+  const bool is_number = port.type != nullptr && (port.type->kind == ValueKind::kInteger ||
+                                                  port.type->kind == ValueKind::kReal);
+  if (!is_number) fail("a bound needs a numeric port, not '" + port.type_name + "'");
+}
+
+}  // namespace
+
+PortInfo PortInfo::AtLeast(double minimum) && {
+  RequireConstrainable(*this, true);
+  constraint.minimum = PortConstraint::Bound{minimum, false};
+  return std::move(*this);
+}
+
+PortInfo PortInfo::Above(double minimum) && {
+  RequireConstrainable(*this, true);
+  constraint.minimum = PortConstraint::Bound{minimum, true};
+  return std::move(*this);
+}
+
+PortInfo PortInfo::AtMost(double maximum) && {
+  RequireConstrainable(*this, true);
+  constraint.maximum = PortConstraint::Bound{maximum, false};
+  return std::move(*this);
+}
+
+PortInfo PortInfo::Below(double maximum) && {
+  RequireConstrainable(*this, true);
+  constraint.maximum = PortConstraint::Bound{maximum, true};
+  return std::move(*this);
+}
+
+PortInfo PortInfo::OneOf(std::initializer_list<std::string_view> values) && {
+  RequireConstrainable(*this, false);
+  for (std::string_view value : values)
+    constraint.allowed.emplace_back(value);
+  return std::move(*this);
+}
 
 std::string_view ToModelElement(PortDirection direction) {
   switch (direction) {
@@ -14,6 +63,18 @@ std::string_view ToModelElement(PortDirection direction) {
       return "inout_port";
   }
   return "input_port";
+}
+
+std::string DefaultViolation(const PortInfo& port) {
+  if (port.constraint.empty() || !port.default_text || port.type == nullptr ||
+      IsBlackboardReference(*port.default_text)) {
+    return "";
+  }
+  std::string error;
+  const Value value = Value::Parse(*port.type, *port.default_text, error);
+  if (value.empty()) return "default '" + *port.default_text + "' does not parse: " + error;
+  if (port.constraint.Admits(value)) return "";
+  return "default " + port.constraint.Violation(value);
 }
 
 bool IsBlackboardReference(std::string_view text) {

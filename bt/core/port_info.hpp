@@ -1,11 +1,13 @@
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "bt/blackboard/type_info.hpp"
+#include "bt/core/port_constraint.hpp"
 
 namespace talon::bt {
 
@@ -27,6 +29,21 @@ struct PortInfo {
   std::string description;
   /// Ports declared in a TreeNodesModel are never required.
   bool optional = false;
+  /// Values the port accepts beyond its type; empty for most ports.
+  PortConstraint constraint;
+
+  /// Constraints, chained on a declaration; each is a logic_error on a port it cannot apply
+  /// to (a bound on a text port, any constraint on an output):
+  ///   InputPort<double>(kSpeed, "2.0", "cruise speed").Positive()
+  ///   InputPort<double>(kOff, "100", "...").AtLeast(0.0).AtMost(180.0)
+  ///   InputPort<std::string>(kMode, "lanes", "...").OneOf({"lanes", "spiral"})
+  PortInfo AtLeast(double minimum) &&;
+  PortInfo Above(double minimum) &&;
+  PortInfo AtMost(double maximum) &&;
+  PortInfo Below(double maximum) &&;
+  PortInfo Positive() && { return std::move(*this).Above(0.0); }
+  PortInfo NonNegative() && { return std::move(*this).AtLeast(0.0); }
+  PortInfo OneOf(std::initializer_list<std::string_view> values) &&;
 
   /// Inputs without a default must be given in the XML.
   bool required() const {
@@ -91,6 +108,11 @@ PortInfo InOutPort(std::string_view name, std::string_view default_text,
                    std::string_view description) {
   return MakePort<T>(PortDirection::kInOut, name, default_text, description);
 }
+
+/// "" when the port has no constraint, no default, a `{key}` default or one its constraint
+/// admits; otherwise what is wrong with it. A default its own constraint rejects is a mistake
+/// in the node type's Ports(): NodeFactory refuses to register it.
+std::string DefaultViolation(const PortInfo& port);
 
 /// True for "{key}" and "{=}": the port names a blackboard entry rather than a literal.
 bool IsBlackboardReference(std::string_view text);

@@ -285,6 +285,13 @@ void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attr
   if (binding.literal.empty()) {
     Report(location(), "port '" + port.name + "' of " + type_id + " expects " +
                            std::string(port.type->name) + ": " + error);
+    return;
+  }
+  // Defaults need no check here: NodeFactory refuses a type whose default breaks its own
+  // constraint. A `{key}` is checked when the node reads it (Input<T>), with the same words.
+  if (attribute != nullptr && !port.constraint.Admits(binding.literal)) {
+    Report(location(), "port '" + port.name + "' of " + type_id + " '" + std::string(config.path) +
+                           "' " + port.constraint.Violation(binding.literal));
   }
 }
 
