@@ -29,6 +29,29 @@ std::string EscapeXml(std::string_view text) {
   return out;
 }
 
+std::string ConstraintMetadataKey(std::string_view port_name) {
+  return std::string(kConstraintMetadataPrefix) + std::string(port_name);
+}
+
+namespace {
+
+// BehaviorTree.CPP 4.10's addNodeModelToXML writes a manifest's metadata as
+// <MetadataFields><Metadata key="value"/>...</MetadataFields>, one attribute per element,
+// and its tree loader reads nothing of a TreeNodesModel but SubTree ports; Groot2 shows the
+// fields as the node's metadata. An extra port attribute, by contrast, is not in its format.
+std::string ConstraintMetadata(const NodeManifest& manifest) {
+  std::string fields;
+  for (const PortInfo& port : manifest.ports) {
+    if (port.constraint.empty()) continue;
+    fields += "        <Metadata " + ConstraintMetadataKey(port.name) + "=\"" +
+              EscapeXml(port.constraint.ToString()) + "\"/>\n";
+  }
+  if (fields.empty()) return "";
+  return "      <MetadataFields>\n" + fields + "      </MetadataFields>\n";
+}
+
+}  // namespace
+
 std::string WritePalette(const NodeFactory& factory, bool include_builtins) {
   const NodeFactory builtins;
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\">\n";
@@ -56,6 +79,7 @@ std::string WritePalette(const NodeFactory& factory, bool include_builtins) {
       // BehaviorTree.CPP's writeTreeNodesModelXML puts the description in its own element.
       xml += "      <description>" + EscapeXml(manifest->description) + "</description>\n";
     }
+    xml += ConstraintMetadata(*manifest);
     xml += "    </" + kind + ">\n";
   }
   xml += "  </TreeNodesModel>\n</root>\n";

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "bt/xml/palette_writer.hpp"
+
 namespace talon::bt {
 namespace {
 
@@ -17,6 +19,35 @@ std::string Attribute(const XmlDocument& document, const XmlElement& element,
                       std::string_view name) {
   const XmlAttribute* attribute = document.FindAttribute(element, name);
   return attribute ? std::string(attribute->value) : std::string();
+}
+
+// `constraint_speed_mps="&gt; 0"` from a palette's MetadataFields, put on its port.
+void ReadConstraint(const XmlDocument& document, const XmlAttribute& attribute,
+                    NodeManifest& manifest, std::vector<Diagnostic>& problems) {
+  const std::string port_name(attribute.name.substr(kConstraintMetadataPrefix.size()));
+  PortInfo* port = nullptr;
+  for (PortInfo& candidate : manifest.ports) {
+    if (candidate.name == port_name) port = &candidate;
+  }
+  if (port == nullptr) {
+    problems.push_back(
+        {document.LocationOf(attribute),
+         "constraint for unknown port '" + port_name + "' of '" + manifest.registration_id + "'"});
+    return;
+  }
+  std::string error;
+  if (!PortConstraint::Parse(attribute.value, port->constraint, error)) {
+    problems.push_back(
+        {document.LocationOf(attribute),
+         "constraint of port '" + port_name + "' of '" + manifest.registration_id + "': " + error});
+    return;
+  }
+  if (std::string problem = DefaultViolation(*port); !problem.empty()) {
+    problems.push_back(
+        {document.LocationOf(attribute),
+         "port '" + port_name + "' of '" + manifest.registration_id + "': " + problem});
+    port->constraint = PortConstraint{};
+  }
 }
 
 }  // namespace
@@ -208,6 +239,7 @@ void TreeDocument::ReadModel(const XmlDocument& document, const XmlElement& mode
     manifest.declared_at = SourceLocation{document.file(), 0, 0};
     manifest.description = std::string(entry.text);
     SetDefaultChildCounts(manifest);
+    std::vector<const XmlAttribute*> constraints;
     document.ForEachChild(entry, [&](const XmlElement& port_element) {
       PortInfo port;
       if (port_element.name == "input_port") {
@@ -217,6 +249,14 @@ void TreeDocument::ReadModel(const XmlDocument& document, const XmlElement& mode
       } else if (port_element.name == "inout_port") {
         port.direction = PortDirection::kInOut;
       } else if (port_element.name == "MetadataFields") {
+        // Read once the ports are known: a palette may list its metadata first.
+        document.ForEachChild(port_element, [&](const XmlElement& field) {
+          for (const XmlAttribute& attribute : document.attributes(field)) {
+            if (attribute.name.starts_with(kConstraintMetadataPrefix)) {
+              constraints.push_back(&attribute);
+            }
+          }
+        });
         return;
       } else if (port_element.name == "description") {
         manifest.description = std::string(port_element.text);
@@ -244,6 +284,9 @@ void TreeDocument::ReadModel(const XmlDocument& document, const XmlElement& mode
       port.optional = true;
       manifest.ports.push_back(std::move(port));
     });
+    for (const XmlAttribute* attribute : constraints) {
+      ReadConstraint(document, *attribute, manifest, problems);
+    }
     // A model of a type this program implements adds nothing (palettes list built-ins too).
     if (factory.Find(id) == nullptr || *kind == NodeKind::kSubTree) {
       models_.insert_or_assign(id, std::move(manifest));

@@ -17,8 +17,8 @@ class PopBalloon : public SyncActionNode {
  public:
   static constexpr std::string_view kDescription = "Flies through the balloon <id> & \"pops\" it.";
   static PortList Ports() {
-    return {InputPort<int>("id", "balloon to pop"),
-            InputPort<double>("speed", "1.5", "approach speed, m/s"),
+    return {InputPort<int>("id", "balloon to pop").AtLeast(1),
+            InputPort<double>("speed", "1.5", "approach speed, m/s").Positive(),
             OutputPort<bool>("popped", "{popped}", "whether it popped"),
             InOutPort<std::string>("log", "appended to")};
   }
@@ -74,7 +74,9 @@ TEST_F(PaletteTest, WrittenPaletteLoadsBackWithKindsPortsAndDescriptions) {
     EXPECT_EQ(pop->ports[i].type, original_ports[i].type);
     EXPECT_EQ(pop->ports[i].default_text, original_ports[i].default_text);
     EXPECT_EQ(pop->ports[i].description, original_ports[i].description);
+    EXPECT_EQ(pop->ports[i].constraint.ToString(), original_ports[i].constraint.ToString());
   }
+  EXPECT_EQ(pop->FindPort("speed")->constraint.ToString(), "> 0");
   const NodeManifest* in_view = other.Find("BalloonInView");
   ASSERT_NE(in_view, nullptr);
   EXPECT_EQ(in_view->kind, NodeKind::kCondition);
@@ -111,6 +113,11 @@ TEST_F(PaletteTest, TreesUsingPaletteTypesAreCheckedAndRunAsStubs) {
   ASSERT_FALSE(typo.diagnostics().empty());
   EXPECT_NE(typo.diagnostics()[0].message.find("did you mean 'speed'?"), std::string::npos)
       << typo.what();
+  // so is a literal its constraint (read back from the palette's metadata) rejects,
+  const LoadError slow =
+      test::LoadErrorOf(other, test::MainTree(R"(<PopBalloon name="pop" speed="-1"/>)"));
+  ASSERT_FALSE(slow.diagnostics().empty());
+  EXPECT_EQ(slow.diagnostics()[0].message, "port 'speed' of PopBalloon 'pop' must be > 0, got -1");
   // a palette type cannot run without an implementation,
   const LoadError unimplemented = test::LoadErrorOf(other, xml);
   ASSERT_FALSE(unimplemented.diagnostics().empty());
@@ -136,6 +143,41 @@ TEST_F(PaletteTest, PaletteIsWellFormedTreeNodesModelXml) {
       << xml;
   EXPECT_NE(xml.find("<inout_port name=\"log\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("&lt;id&gt; &amp; &quot;pops&quot;"), std::string::npos) << xml;
+  // Constraints go where BehaviorTree.CPP 4.10's own model export puts a node's metadata
+  // (one attribute per <Metadata>, after the ports), which its loader does not act on.
+  EXPECT_NE(xml.find("      <MetadataFields>\n"
+                     "        <Metadata constraint_id=\"&gt;= 1\"/>\n"
+                     "        <Metadata constraint_speed=\"&gt; 0\"/>\n"
+                     "      </MetadataFields>\n"
+                     "    </Action>"),
+            std::string::npos)
+      << xml;
+  // A type without constraints has no MetadataFields.
+  EXPECT_EQ(xml.find("<MetadataFields>"), xml.rfind("<MetadataFields>")) << xml;
+}
+
+TEST_F(PaletteTest, AMalformedConstraintInAPaletteIsALoadErrorAtItsAttribute) {
+  const std::filesystem::path bad =
+      std::filesystem::path(::testing::TempDir()) / "talon_palette_bad_constraint.xml";
+  std::ofstream(bad) << R"(<root BTCPP_format="4"><TreeNodesModel>
+<Action ID="Hover"><input_port name="height_m" type="double" default="2"/>
+<MetadataFields><Metadata constraint_height_m="&gt;= 3"/><Metadata constraint_speed="&gt; 0"/>
+<Metadata constraint_height_m="about 2"/></MetadataFields></Action>
+</TreeNodesModel></root>)";
+  NodeFactory other;
+  try {
+    LoadPalette(bad.string(), other);
+    ADD_FAILURE() << "loaded";
+  } catch (const LoadError& error) {
+    ASSERT_EQ(error.diagnostics().size(), 3u) << error.what();
+    EXPECT_EQ(error.diagnostics()[0].message,
+              "port 'height_m' of 'Hover': default must be >= 3, got 2");
+    EXPECT_EQ(error.diagnostics()[0].location.line, 3);
+    EXPECT_EQ(error.diagnostics()[1].message, "constraint for unknown port 'speed' of 'Hover'");
+    EXPECT_NE(error.diagnostics()[2].message.find("constraint of port 'height_m' of 'Hover': "),
+              std::string::npos)
+        << error.diagnostics()[2].message;
+  }
 }
 
 }  // namespace
