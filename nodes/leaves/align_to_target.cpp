@@ -12,8 +12,8 @@ namespace talon::nodes {
 
 bt::PortList AlignToTarget::Ports() {
   return {bt::InputPort<int>("target", "the balloon to face"),
-          bt::InputPort<double>("tolerance_deg", "5.0", "bearing error to accept"),
-          bt::InputPort<double>("timeout_s", "10", "fail if not aligned by then")};
+          bt::InputPort<double>("tolerance_deg", "5.0", "bearing error to accept").NonNegative(),
+          bt::InputPort<double>("timeout_s", "10", "fail if not aligned by then").Positive()};
 }
 
 AlignToTarget::AlignToTarget(std::string name, const bt::NodeConfig& config)
@@ -23,7 +23,7 @@ AlignToTarget::AlignToTarget(std::string name, const bt::NodeConfig& config)
       timeout_s_(config, "timeout_s") {}
 
 bt::NodeStatus AlignToTarget::OnStart() {
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   MissionOf(*this).SetCurrentTarget(target_.Get());
   return OnRunning();
 }
@@ -43,7 +43,7 @@ bt::NodeStatus AlignToTarget::OnRunning() {
     const Eigen::Vector3d to_target = target.p_W - state.p_WB;
     bearing_error_rad = control::WrapAngle(std::atan2(to_target.y(), to_target.x()) - yaw_rad);
   }
-  const double tolerance_rad = ToleranceRad(tolerance_deg_.Get(), "tolerance_deg");
+  const double tolerance_rad = control::DegToRad(tolerance_deg_.Get());
   if (target.in_view && std::abs(bearing_error_rad) <= tolerance_rad) {
     return bt::NodeStatus::kSuccess;
   }

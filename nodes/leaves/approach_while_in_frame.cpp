@@ -19,23 +19,29 @@ constexpr double kUpwindCheckRange_m = 4.0;
 }  // namespace
 
 bt::PortList ApproachWhileInFrame::Ports() {
-  return {bt::InputPort<int>("target", "the balloon to intercept"),
-          bt::InputPort<double>("speed_mps", "2.0", "approach speed"),
-          bt::InputPort<double>("terminal_speed_mps", "0.8", "speed over the last metres"),
-          bt::InputPort<double>("close_range_m", "2.5",
-                                "losing the target closer than this ends the approach"),
-          bt::InputPort<double>("pass_range_m", "1.5",
-                                "camera-to-balloon range at which the spike has reached it"),
-          bt::InputPort<double>("aim_above_m", "0.12",
-                                "aim the spike this far above the balloon's centre, so the body "
-                                "passes over the pole's top"),
-          bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost"),
-          bt::InputPort<double>("max_off_downwind_deg", "100",
-                                "in a strong wind, fail rather than close in from further round "
-                                "toward upwind than this (the freed pole springs upwind)"),
-          bt::InputPort<double>("strong_wind_mps", "4.5",
-                                "estimated wind from which max_off_downwind_deg applies"),
-          bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer")};
+  return {
+      bt::InputPort<int>("target", "the balloon to intercept"),
+      bt::InputPort<double>("speed_mps", "2.0", "approach speed").Positive(),
+      bt::InputPort<double>("terminal_speed_mps", "0.8", "speed over the last metres").Positive(),
+      bt::InputPort<double>("close_range_m", "2.5",
+                            "losing the target closer than this ends the approach")
+          .Positive(),
+      bt::InputPort<double>("pass_range_m", "1.5",
+                            "camera-to-balloon range at which the spike has reached it")
+          .Positive(),
+      bt::InputPort<double>("aim_above_m", "0.12",
+                            "aim the spike this far above the balloon's centre, so the body "
+                            "passes over the pole's top"),
+      bt::InputPort<double>("lost_timeout_s", "0.3", "out of frame this long is lost").Positive(),
+      bt::InputPort<double>("max_off_downwind_deg", "100",
+                            "in a strong wind, fail rather than close in from further round "
+                            "toward upwind than this (the freed pole springs upwind)")
+          .AtLeast(0.0)
+          .AtMost(180.0),
+      bt::InputPort<double>("strong_wind_mps", "4.5",
+                            "estimated wind from which max_off_downwind_deg applies")
+          .NonNegative(),
+      bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer").Positive()};
 }
 
 ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfig& config)
@@ -84,7 +90,7 @@ bt::NodeStatus ApproachWhileInFrame::OnStart() {
   ++target.attempts;
   mission.RecordApproach(target.id, target.p_W);
   mission.SetCurrentTarget(target.id);
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   last_range_m_ = target.range_m;
   last_command_ = {};
   return OnRunning();
@@ -93,7 +99,7 @@ bt::NodeStatus ApproachWhileInFrame::OnStart() {
 bt::NodeStatus ApproachWhileInFrame::OnRunning() {
   MissionContext& mission = MissionOf(*this);
   const BelievedBalloon& target = TargetOf(mission, target_.Get());
-  const double close_range_m = RequirePositive(close_range_m_.Get(), "close_range_m");
+  const double close_range_m = close_range_m_.Get();
   if (target.refuted) {
     SetFailureReason("the depth camera found the target further off than a balloon: clutter");
     return bt::NodeStatus::kFailure;
@@ -112,9 +118,8 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     const perception::CameraIntrinsics& camera = mission.camera().intrinsics();
     params.focal_length_px = camera.fx_px;
     params.principal_point_px = Eigen::Vector2d(camera.cx_px, camera.cy_px);
-    params.cruise_speed_m_s = RequirePositive(speed_mps_.Get(), "speed_mps");
-    params.terminal_speed_m_s = std::min(
-        RequirePositive(terminal_speed_mps_.Get(), "terminal_speed_mps"), params.cruise_speed_m_s);
+    params.cruise_speed_m_s = speed_mps_.Get();
+    params.terminal_speed_m_s = std::min(terminal_speed_mps_.Get(), params.cruise_speed_m_s);
     params.terminal_range_m = pass_range_m_.Get() + 0.5;
     params.slow_down_range_m = std::max(params.slow_down_range_m, params.terminal_range_m);
     params.p_BC = mission.description().p_BC;

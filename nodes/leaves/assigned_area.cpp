@@ -10,7 +10,8 @@ namespace talon::nodes {
 bt::PortList AssignedArea::Ports() {
   return {bt::OutputPort<std::string>("area", "the area, as polygon text for SearchArea"),
           bt::OutputPort<int>("area_id", "its id, for AreaSearched"),
-          bt::InputPort<double>("timeout_s", "10", "fail if the task manager gives none by then")};
+          bt::InputPort<double>("timeout_s", "10", "fail if the task manager gives none by then")
+              .Positive()};
 }
 
 AssignedArea::AssignedArea(std::string name, const bt::NodeConfig& config)
@@ -20,7 +21,7 @@ AssignedArea::AssignedArea(std::string name, const bt::NodeConfig& config)
       timeout_s_(config, "timeout_s") {}
 
 bt::NodeStatus AssignedArea::OnStart() {
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   return OnRunning();
 }
 

@@ -6,12 +6,15 @@
 namespace talon::nodes {
 
 bt::PortList BalloonInView::Ports() {
-  return {bt::InputPort<int>("min_consecutive", "3", "frames a balloon must be seen in a row"),
-          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored"),
+  return {bt::InputPort<int>("min_consecutive", "3", "frames a balloon must be seen in a row")
+              .AtLeast(1),
+          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored")
+              .AtLeast(1),
           bt::InputPort<double>("verify_beyond_m", "9.0",
                                 "a balloon further than this counts only once its place is "
                                 "verified: by the depth camera, or by sightings from places "
-                                "apart (parallax)")};
+                                "apart (parallax)")
+              .Positive()};
 }
 
 BalloonInView::BalloonInView(std::string name, const bt::NodeConfig& config)
@@ -22,8 +25,7 @@ BalloonInView::BalloonInView(std::string name, const bt::NodeConfig& config)
 
 bool BalloonInView::Check() {
   return MissionOf(*this)
-      .EngageableInView(min_consecutive_.Get(), max_attempts_.Get(),
-                        RequirePositive(verify_beyond_m_.Get(), "verify_beyond_m"))
+      .EngageableInView(min_consecutive_.Get(), max_attempts_.Get(), verify_beyond_m_.Get())
       .has_value();
 }
 

@@ -87,9 +87,11 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(const Miss
 
 bt::PortList ChangeCourse::Ports() {
   return {bt::InputPort<int>("target", "the balloon to fly toward"),
-          bt::InputPort<double>("range_m", "8.0", "succeed once it is in view within this range"),
-          bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
-          bt::InputPort<double>("timeout_s", "30", "fail if it is not in view in range by then"),
+          bt::InputPort<double>("range_m", "8.0", "succeed once it is in view within this range")
+              .Positive(),
+          bt::InputPort<double>("speed_mps", "2.0", "cruise speed").Positive(),
+          bt::InputPort<double>("timeout_s", "30", "fail if it is not in view in range by then")
+              .Positive(),
           bt::InputPort<bool>("from_downwind", "true",
                               "come at it from downwind when the wind is known, so that its pole, "
                               "freed by the pop, springs away from the vehicle")};
@@ -104,7 +106,7 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
       from_downwind_(config, "from_downwind") {}
 
 bt::NodeStatus ChangeCourse::OnStart() {
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   MissionOf(*this).SetCurrentTarget(target_.Get());
   return OnRunning();
 }
@@ -120,7 +122,7 @@ bt::NodeStatus ChangeCourse::OnRunning() {
     SetFailureReason("the depth camera found the target further off than a balloon: clutter");
     return bt::NodeStatus::kFailure;
   }
-  const double range_m = RequirePositive(range_m_.Get(), "range_m");
+  const double range_m = range_m_.Get();
   const control::UavState state = mission.state();
   const Eigen::Vector3d to_target = target.p_W - state.p_WB;
   const Eigen::Vector2d from_target_xy = -to_target.head<2>();
@@ -164,8 +166,7 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   p_W_goal.head<2>() += side_W * standoff_m;
   p_W_goal.z() = std::clamp(target.p_W.z(), 1.0, mission.geofence().params().z_max_m);
   control::VelocityCommand command;
-  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal,
-                                              RequirePositive(speed_mps_.Get(), "speed_mps"), 1.0);
+  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal, speed_mps_.Get(), 1.0);
   command.yaw_rate_rad_s = control::YawController{}.Command(
       control::Attitude::YawOf(state.R_WB), std::atan2(to_target.y(), to_target.x()));
   mission.Command(command);

@@ -9,7 +9,8 @@ namespace talon::nodes {
 bt::PortList ClaimTarget::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon to claim"),
-      bt::InputPort<double>("timeout_s", "3", "fail if the task manager has not answered by then")};
+      bt::InputPort<double>("timeout_s", "3", "fail if the task manager has not answered by then")
+          .Positive()};
 }
 
 ClaimTarget::ClaimTarget(std::string name, const bt::NodeConfig& config)
@@ -30,7 +31,7 @@ bt::NodeStatus ClaimTarget::OnStart() {
       team->claim_status() == TeamMember::ClaimStatus::kRefused) {
     team->Claim(target_id, target.p_W);
   }
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   return OnRunning();
 }
 

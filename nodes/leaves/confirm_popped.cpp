@@ -12,12 +12,15 @@ namespace talon::nodes {
 
 bt::PortList ConfirmPopped::Ports() {
   return {bt::InputPort<int>("target", "the balloon to look for"),
-          bt::InputPort<int>("frames", "15", "frames with the spot in view to decide"),
+          bt::InputPort<int>("frames", "15", "frames with the spot in view to decide").AtLeast(1),
           bt::InputPort<int>("max_seen_frames", "2",
-                             "a balloon seen in more of them than this has survived"),
+                             "a balloon seen in more of them than this has survived")
+              .NonNegative(),
           bt::InputPort<double>("gate_m", "1.0",
-                                "a balloon this close to the recorded spot is the target"),
-          bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")};
+                                "a balloon this close to the recorded spot is the target")
+              .NonNegative(),
+          bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")
+              .Positive()};
 }
 
 ConfirmPopped::ConfirmPopped(std::string name, const bt::NodeConfig& config)
@@ -33,7 +36,7 @@ bt::NodeStatus ConfirmPopped::OnStart() {
   last_frame_ = mission.frame_count();
   looked_ = 0;
   seen_ = 0;
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   mission.SetCurrentTarget(target_.Get());
   return OnRunning();
 }

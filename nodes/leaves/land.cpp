@@ -9,11 +9,13 @@
 namespace talon::nodes {
 
 bt::PortList Land::Ports() {
-  return {bt::InputPort<double>("descent_mps", "0.6", "vertical speed down"),
+  return {bt::InputPort<double>("descent_mps", "0.6", "vertical speed down").Positive(),
           bt::InputPort<double>("touchdown_height_m", "1.5",
-                                "highest the estimate may read on the ground (GNSS error)"),
-          bt::InputPort<double>("settle_s", "1.0", "time standing still that counts as landed"),
-          bt::InputPort<double>("timeout_s", "60", "fail if not landed by then")};
+                                "highest the estimate may read on the ground (GNSS error)")
+              .Positive(),
+          bt::InputPort<double>("settle_s", "1.0", "time standing still that counts as landed")
+              .NonNegative(),
+          bt::InputPort<double>("timeout_s", "60", "fail if not landed by then").Positive()};
 }
 
 Land::Land(std::string name, const bt::NodeConfig& config)
@@ -25,7 +27,7 @@ Land::Land(std::string name, const bt::NodeConfig& config)
 
 bt::NodeStatus Land::OnStart() {
   still_since_s_ = -1.0;
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   return OnRunning();
 }
 
@@ -55,7 +57,7 @@ bt::NodeStatus Land::OnRunning() {
     return bt::NodeStatus::kFailure;
   }
   control::VelocityCommand command;
-  const double descent_mps = RequirePositive(descent_mps_.Get(), "descent_mps");
+  const double descent_mps = descent_mps_.Get();
   // Slow for the last metre so the touchdown is gentle.
   command.v_WB.z() = -std::min(descent_mps, std::max(0.5 * pose.p_WB.z(), 0.3));
   mission.Command(command);

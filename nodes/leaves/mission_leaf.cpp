@@ -1,8 +1,5 @@
 #include "nodes/leaves/mission_leaf.hpp"
 
-#include <cmath>
-#include <numbers>
-
 #include "bt/core/errors.hpp"
 
 namespace talon::nodes {
@@ -25,23 +22,6 @@ BelievedBalloon& TargetOf(MissionContext& mission, int target_id) {
                            " in the world model (SelectTarget writes a valid one)");
   }
   return *belief;
-}
-
-double ToleranceRad(double degrees, const char* port_name) {
-  if (!std::isfinite(degrees) || degrees < 0.0) {
-    throw bt::RuntimeError(std::string("port '") + port_name +
-                           "' must be a finite, non-negative angle in degrees, got " +
-                           std::to_string(degrees));
-  }
-  return degrees * std::numbers::pi / 180.0;
-}
-
-double RequirePositive(double value, const char* port_name) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw bt::RuntimeError(std::string("port '") + port_name + "' must be positive, got " +
-                           std::to_string(value));
-  }
-  return value;
 }
 
 }  // namespace talon::nodes

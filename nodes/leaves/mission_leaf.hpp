@@ -14,10 +14,4 @@ MissionContext& MissionOf(const bt::TreeNode& node);
 /// The belief a target port names; a bt::RuntimeError naming the id when there is none.
 BelievedBalloon& TargetOf(MissionContext& mission, int target_id);
 
-/// Degrees typed in a port, checked finite and not negative, in radians.
-double ToleranceRad(double degrees, const char* port_name);
-
-/// A port value that must be positive (speeds, ranges, timeouts); RuntimeError otherwise.
-double RequirePositive(double value, const char* port_name);
-
 }  // namespace talon::nodes

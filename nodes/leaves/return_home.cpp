@@ -10,9 +10,9 @@ namespace talon::nodes {
 
 bt::PortList ReturnHome::Ports() {
   return {bt::InputPort<double>("altitude_m", "4.0", "height to fly home at"),
-          bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
-          bt::InputPort<double>("tolerance_m", "0.5", "succeed this close to home"),
-          bt::InputPort<double>("timeout_s", "120", "fail if not home by then")};
+          bt::InputPort<double>("speed_mps", "2.0", "cruise speed").Positive(),
+          bt::InputPort<double>("tolerance_m", "0.5", "succeed this close to home").Positive(),
+          bt::InputPort<double>("timeout_s", "120", "fail if not home by then").Positive()};
 }
 
 ReturnHome::ReturnHome(std::string name, const bt::NodeConfig& config)
@@ -24,7 +24,7 @@ ReturnHome::ReturnHome(std::string name, const bt::NodeConfig& config)
 
 bt::NodeStatus ReturnHome::OnStart() {
   MissionOf(*this).geofence().RequireAltitudeInside(altitude_m_.Get());
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   MissionOf(*this).SetCurrentTarget(std::nullopt);
   return OnRunning();
 }
@@ -41,8 +41,7 @@ bt::NodeStatus ReturnHome::OnRunning() {
     return bt::NodeStatus::kFailure;
   }
   control::VelocityCommand command;
-  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal,
-                                              RequirePositive(speed_mps_.Get(), "speed_mps"), 1.0);
+  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal, speed_mps_.Get(), 1.0);
   if (to_goal.head<2>().norm() > 1.0) {
     command.yaw_rate_rad_s = control::YawController{}.Command(control::Attitude::YawOf(state.R_WB),
                                                               std::atan2(to_goal.y(), to_goal.x()));

@@ -10,12 +10,13 @@
 namespace talon::nodes {
 
 bt::PortList Revisit::Ports() {
-  return {bt::InputPort<int>("target", "the balloon whose spot to look at again"),
-          bt::InputPort<double>("standoff_m", "4.0", "viewing distance"),
-          bt::InputPort<double>("speed_mps", "2.0", "cruise speed"),
-          bt::InputPort<double>("height_above_m", "0.5",
-                                "look from this much above the balloon, clear of its pole"),
-          bt::InputPort<double>("timeout_s", "25", "fail if not at the viewpoint by then")};
+  return {
+      bt::InputPort<int>("target", "the balloon whose spot to look at again"),
+      bt::InputPort<double>("standoff_m", "4.0", "viewing distance").Positive(),
+      bt::InputPort<double>("speed_mps", "2.0", "cruise speed").Positive(),
+      bt::InputPort<double>("height_above_m", "0.5",
+                            "look from this much above the balloon, clear of its pole"),
+      bt::InputPort<double>("timeout_s", "25", "fail if not at the viewpoint by then").Positive()};
 }
 
 Revisit::Revisit(std::string name, const bt::NodeConfig& config)
@@ -30,8 +31,8 @@ bt::NodeStatus Revisit::OnStart() {
   MissionContext& mission = MissionOf(*this);
   const BelievedBalloon& target = TargetOf(mission, target_.Get());
   control::RevisitPlanner::Params params;
-  params.standoff_m = RequirePositive(standoff_m_.Get(), "standoff_m");
-  params.speed_max_m_s = RequirePositive(speed_mps_.Get(), "speed_mps");
+  params.standoff_m = standoff_m_.Get();
+  params.speed_max_m_s = speed_mps_.Get();
   params.altitude_m =
       std::clamp(target.p_W.z() + height_above_m_.Get(), 1.0, mission.geofence().params().z_max_m);
   try {
@@ -47,7 +48,7 @@ bt::NodeStatus Revisit::OnStart() {
   }
   viewpoint_ = *viewpoint;
   mission.SetCurrentTarget(target.id);
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   return OnRunning();
 }
 

@@ -12,9 +12,10 @@ namespace talon::nodes {
 
 bt::PortList SearchArea::Ports() {
   return {bt::InputPort<double>("altitude_m", "4.0", "search altitude"),
-          bt::InputPort<double>("speed_mps", "2.0", "search speed"),
+          bt::InputPort<double>("speed_mps", "2.0", "search speed").Positive(),
           bt::InputPort<double>("detection_range_m", "10.0",
-                                "range out to which the camera finds a balloon; sets the lanes"),
+                                "range out to which the camera finds a balloon; sets the lanes")
+              .Positive(),
           bt::InputPort<std::string>("area", "",
                                      "polygon 'x,y; x,y; ...' in metres; empty: the arena less "
                                      "the search margin")};
@@ -48,8 +49,8 @@ void SearchArea::Plan() {
   request.camera.width_px = camera.width_px;
   request.camera.height_px = camera.height_px;
   request.camera.hfov_rad = camera.HorizontalFov_rad();
-  request.camera.detection_range_m = RequirePositive(detection_range_m_.Get(), "detection_range_m");
-  request.follower.speed_max_m_s = RequirePositive(speed_mps_.Get(), "speed_mps");
+  request.camera.detection_range_m = detection_range_m_.Get();
+  request.follower.speed_max_m_s = speed_mps_.Get();
   request.p_W_start = mission.pose().p_WB.head<2>();
   request.coverage_cell_m = 1.0;  // the figures are for `talon plan`; a leaf needs the path
   try {

@@ -9,7 +9,8 @@ namespace talon::nodes {
 
 bt::PortList SelectRouteTarget::Ports() {
   return {bt::OutputPort<int>("target", "the balloon to fly to next (its world-model id)"),
-          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are skipped")};
+          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are skipped")
+              .AtLeast(1)};
 }
 
 SelectRouteTarget::SelectRouteTarget(std::string name, const bt::NodeConfig& config)

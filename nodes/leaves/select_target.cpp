@@ -7,12 +7,15 @@ namespace talon::nodes {
 
 bt::PortList SelectTarget::Ports() {
   return {bt::OutputPort<int>("target", "the balloon chosen (its world-model id)"),
-          bt::InputPort<int>("min_consecutive", "3", "frames a balloon must be seen in a row"),
-          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored"),
+          bt::InputPort<int>("min_consecutive", "3", "frames a balloon must be seen in a row")
+              .AtLeast(1),
+          bt::InputPort<int>("max_attempts", "6", "balloons approached this often are ignored")
+              .AtLeast(1),
           bt::InputPort<double>("verify_beyond_m", "9.0",
                                 "a balloon further than this counts only once its place is "
                                 "verified: by the depth camera, or by sightings from places "
-                                "apart (parallax)")};
+                                "apart (parallax)")
+              .Positive()};
 }
 
 SelectTarget::SelectTarget(std::string name, const bt::NodeConfig& config)
@@ -25,8 +28,7 @@ SelectTarget::SelectTarget(std::string name, const bt::NodeConfig& config)
 bt::NodeStatus SelectTarget::OnTick() {
   MissionContext& mission = MissionOf(*this);
   const std::optional<int> nearest =
-      mission.EngageableInView(min_consecutive_.Get(), max_attempts_.Get(),
-                               RequirePositive(verify_beyond_m_.Get(), "verify_beyond_m"));
+      mission.EngageableInView(min_consecutive_.Get(), max_attempts_.Get(), verify_beyond_m_.Get());
   if (!nearest) {
     SetFailureReason("no balloon worth engaging in view");
     return bt::NodeStatus::kFailure;

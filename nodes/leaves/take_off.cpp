@@ -9,10 +9,11 @@
 namespace talon::nodes {
 
 bt::PortList TakeOff::Ports() {
-  return {bt::InputPort<double>("altitude_m", "4.0", "climb to this height above the ground"),
-          bt::InputPort<double>("climb_speed_mps", "1.0", "vertical speed"),
-          bt::InputPort<double>("tolerance_m", "0.2", "succeed this close to the altitude"),
-          bt::InputPort<double>("timeout_s", "30", "fail if not there by then")};
+  return {
+      bt::InputPort<double>("altitude_m", "4.0", "climb to this height above the ground"),
+      bt::InputPort<double>("climb_speed_mps", "1.0", "vertical speed").Positive(),
+      bt::InputPort<double>("tolerance_m", "0.2", "succeed this close to the altitude").Positive(),
+      bt::InputPort<double>("timeout_s", "30", "fail if not there by then").Positive()};
 }
 
 TakeOff::TakeOff(std::string name, const bt::NodeConfig& config)
@@ -26,7 +27,7 @@ bt::NodeStatus TakeOff::OnStart() {
   const MissionContext& mission = MissionOf(*this);
   mission.geofence().RequireAltitudeInside(altitude_m_.Get());
   p_W_start_ = mission.pose().p_WB;
-  give_up_s_ = now_s() + RequirePositive(timeout_s_.Get(), "timeout_s");
+  give_up_s_ = now_s() + timeout_s_.Get();
   return OnRunning();
 }
 
@@ -39,7 +40,7 @@ bt::NodeStatus TakeOff::OnRunning() {
     SetFailureReason("not at the altitude by the timeout");
     return bt::NodeStatus::kFailure;
   }
-  const double climb_mps = RequirePositive(climb_speed_mps_.Get(), "climb_speed_mps");
+  const double climb_mps = climb_speed_mps_.Get();
   control::VelocityCommand command;
   // Proportional on the remaining height so the climb ends without overshoot; the
   // horizontal term holds the take-off spot against wind.

@@ -6,7 +6,8 @@
 namespace talon::nodes {
 
 bt::PortList TimeRemaining::Ports() {
-  return {bt::InputPort<double>("min_remaining_s", "30", "mission time that must remain")};
+  return {bt::InputPort<double>("min_remaining_s", "30", "mission time that must remain")
+              .NonNegative()};
 }
 
 TimeRemaining::TimeRemaining(std::string name, const bt::NodeConfig& config)

@@ -261,9 +261,15 @@ TEST_F(LeafTest, AFarBalloonCountsOnlyOnceItsPlaceIsVerified) {
   context().world_model().Find(1)->verified = false;
   Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"10\"/>");
   EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
-  Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"0\"/>");
+  // A range that is not positive is refused: written in the tree, while it loads; read from
+  // the blackboard, when ticked (the tree reports the fault and fails).
+  EXPECT_THROW(Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"0\"/>"), bt::LoadError);
+  Load("<BalloonInView min_consecutive=\"1\" verify_beyond_m=\"{verify_beyond_m}\"/>");
+  tree_->root_blackboard().Set("verify_beyond_m", 0.0);
   EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
-  EXPECT_TRUE(tree_->last_error().has_value());
+  ASSERT_TRUE(tree_->last_error().has_value());
+  EXPECT_NE(tree_->last_error()->message.find("must be > 0, got 0"), std::string::npos)
+      << tree_->last_error()->message;
 }
 
 TEST_F(LeafTest, ChangeCourseAndApproachFailAtOnceForARefutedTarget) {
