@@ -43,6 +43,24 @@ TEST(TalonCheck, ReportsEachProblemAsFileLineColumnAndExitsOne) {
   EXPECT_NE(run.output.find("script syntax error"), std::string::npos) << run.output;
 }
 
+TEST(TalonCheck, ReportsLiteralsOutsideTheirPortsConstraintButNotBlackboardReferences) {
+  // Given a tree with two literals the leaves' ports refuse and a timeout from the blackboard,
+  const CommandResult run = Talon("check " + Data("out_of_range_tree.xml"));
+  // then check names both literals, with file:line:col, node, port, value and constraint,
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("out_of_range_tree.xml:4:53: error: port 'speed_mps' of ChangeCourse "
+                            "'toward' must be > 0, got -2"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("out_of_range_tree.xml:5:52: error: port 'tolerance_deg' of "
+                            "AlignToTarget 'face' must be >= 0, got -5"),
+            std::string::npos)
+      << run.output;
+  // and leaves the reference alone: its value is checked when the leaf reads it.
+  EXPECT_EQ(run.output.find("timeout_s"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("2 problems"), std::string::npos) << run.output;
+}
+
 TEST(TalonCheck, UsesAPaletteForNodeTypesOfOtherPlugins) {
   EXPECT_EQ(Talon("check " + Data("plugin_tree.xml")).exit_code, 1);
   const CommandResult run =
@@ -142,12 +160,18 @@ TEST(TalonNodes, ListsPortsAndWritesAPaletteThatLoadsBack) {
   const CommandResult list = Talon("nodes RetryUntilSuccessful");
   EXPECT_EQ(list.exit_code, 0);
   EXPECT_NE(list.output.find("in num_attempts: int"), std::string::npos) << list.output;
+  // A constrained port shows its constraint.
+  const CommandResult leaf = Talon("nodes ChangeCourse");
+  EXPECT_NE(leaf.output.find("in speed_mps: double = \"2.0\" [> 0] - cruise speed"),
+            std::string::npos)
+      << leaf.output;
   const std::string palette = TempPath("palette.xml");
   ASSERT_EQ(Talon("nodes --include-builtins --palette " + palette).exit_code, 0);
   std::ifstream file(palette);
   std::stringstream text;
   text << file.rdbuf();
   EXPECT_NE(text.str().find("<Decorator ID=\"RetryUntilSuccessful\">"), std::string::npos);
+  EXPECT_NE(text.str().find("<Metadata constraint_speed_mps=\"&gt; 0\"/>"), std::string::npos);
   EXPECT_EQ(Talon("check " + Data("plugin_tree.xml") + " --palette " + palette).exit_code, 1);
 }
 

@@ -36,6 +36,7 @@ void PrintManifest(const bt::NodeManifest& manifest) {
               << (port.type_name.empty() ? "any" : port.type_name);
     if (port.default_text) std::cout << " = \"" << *port.default_text << '"';
     if (port.required()) std::cout << " (required)";
+    if (!port.constraint.empty()) std::cout << " [" << port.constraint.ToString() << ']';
     if (!port.description.empty()) std::cout << " - " << port.description;
     std::cout << '\n';
   }
