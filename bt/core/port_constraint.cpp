@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bt/blackboard/text_conversion.hpp"
+#include "bt/core/errors.hpp"
 
 namespace talon::bt {
 
@@ -57,8 +58,11 @@ std::string PortConstraint::Violation(const Value& value) const {
   // Said apart from the bounds, since "must be > 0, got inf" would read as a contradiction.
   const bool infinite_or_nan = has_bounds() && value.ToDouble(number) && !std::isfinite(number);
   const std::string* text = value.TryGet<std::string>();
-  return "must be " + std::string(infinite_or_nan ? "a finite number " : "") + ToString() +
-         ", got " + (text != nullptr ? "'" + *text + "'" : value.ToText());
+  std::string message = "must be " + std::string(infinite_or_nan ? "a finite number " : "") +
+                        ToString() + ", got " +
+                        (text != nullptr ? "'" + *text + "'" : value.ToText());
+  if (text != nullptr && !allowed.empty()) message += DidYouMean(*text, allowed);
+  return message;
 }
 
 bool PortConstraint::Parse(std::string_view text, PortConstraint& out, std::string& error) {

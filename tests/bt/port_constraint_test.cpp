@@ -78,7 +78,9 @@ const LiteralCase kLiteralCases[] = {
     {"limit_deg", "180.5", "must be <= 180, got 180.5"},
     {"mode", "spiral", ""},
     {"mode", "zigzag", "must be one of 'lanes', 'spiral', got 'zigzag'"},
-    {"mode", "Lanes", "must be one of 'lanes', 'spiral', got 'Lanes'"},
+    {"mode", "spirl", "must be one of 'lanes', 'spiral', got 'spirl'; did you mean 'spiral'?"},
+    // Compared exactly: the case matters.
+    {"mode", "Lanes", "must be one of 'lanes', 'spiral', got 'Lanes'; did you mean 'lanes'?"},
     // A reference is not a literal: it is checked when read.
     {"speed_m_s", "{speed}", ""},
     {"mode", "{=}", ""},
