@@ -20,30 +20,26 @@ void RequireConstrainable(const PortInfo& port, bool numeric) {
   if (!is_number) fail("a bound needs a numeric port, not '" + port.type_name + "'");
 }
 
+PortInfo WithBound(PortInfo&& port, std::optional<PortConstraint::Bound> PortConstraint::*side,
+                   PortConstraint::Bound bound) {
+  RequireConstrainable(port, true);
+  port.constraint.*side = bound;
+  return std::move(port);
+}
+
 }  // namespace
 
 PortInfo PortInfo::AtLeast(double minimum) && {
-  RequireConstrainable(*this, true);
-  constraint.minimum = PortConstraint::Bound{minimum, false};
-  return std::move(*this);
+  return WithBound(std::move(*this), &PortConstraint::minimum, {minimum, false});
 }
-
 PortInfo PortInfo::Above(double minimum) && {
-  RequireConstrainable(*this, true);
-  constraint.minimum = PortConstraint::Bound{minimum, true};
-  return std::move(*this);
+  return WithBound(std::move(*this), &PortConstraint::minimum, {minimum, true});
 }
-
 PortInfo PortInfo::AtMost(double maximum) && {
-  RequireConstrainable(*this, true);
-  constraint.maximum = PortConstraint::Bound{maximum, false};
-  return std::move(*this);
+  return WithBound(std::move(*this), &PortConstraint::maximum, {maximum, false});
 }
-
 PortInfo PortInfo::Below(double maximum) && {
-  RequireConstrainable(*this, true);
-  constraint.maximum = PortConstraint::Bound{maximum, true};
-  return std::move(*this);
+  return WithBound(std::move(*this), &PortConstraint::maximum, {maximum, true});
 }
 
 PortInfo PortInfo::OneOf(std::initializer_list<std::string_view> values) && {
