@@ -64,6 +64,10 @@
       <input_port name="tolerance_deg" type="double" default="5.0">bearing error to accept</input_port>
       <input_port name="timeout_s" type="double" default="10">fail if not aligned by then</input_port>
       <description>Yaw toward the target until the bearing error is under tolerance_deg.</description>
+      <MetadataFields>
+        <Metadata constraint_tolerance_deg="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="ApproachWhileInFrame">
       <input_port name="target" type="int">the balloon to intercept</input_port>
@@ -75,8 +79,26 @@
       <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
       <input_port name="max_off_downwind_deg" type="double" default="100">in a strong wind, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
       <input_port name="strong_wind_mps" type="double" default="4.5">estimated wind from which max_off_downwind_deg applies</input_port>
+      <input_port name="upwind_check_range_m" type="double" default="4.0">horizontal range to the balloon inside which the side it is closed from is checked (the spike&apos;s tip is 1.75 m ahead of the body: the pop is a second or two away)</input_port>
+      <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_mps applies from pass_range_m plus this</input_port>
+      <input_port name="retreat_speed_m_s" type="double" default="0.5">backing away from a pole the approach would hit, this fast</input_port>
+      <input_port name="retreat_climb_m_s" type="double" default="1.0">... and climbing this fast</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
       <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
+      <MetadataFields>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_terminal_speed_mps="&gt; 0"/>
+        <Metadata constraint_close_range_m="&gt; 0"/>
+        <Metadata constraint_pass_range_m="&gt; 0"/>
+        <Metadata constraint_lost_timeout_s="&gt; 0"/>
+        <Metadata constraint_max_off_downwind_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_strong_wind_mps="&gt;= 0"/>
+        <Metadata constraint_upwind_check_range_m="&gt; 0"/>
+        <Metadata constraint_terminal_margin_m="&gt;= 0"/>
+        <Metadata constraint_retreat_speed_m_s="&gt;= 0"/>
+        <Metadata constraint_retreat_climb_m_s="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="AreaSearched">
       <input_port name="area_id" type="int">the id AssignedArea wrote</input_port>
@@ -87,12 +109,20 @@
       <output_port name="area_id" type="int">its id, for AreaSearched</output_port>
       <input_port name="timeout_s" type="double" default="10">fail if the task manager gives none by then</input_port>
       <description>Write the area the task manager has given this UAV to search.</description>
+      <MetadataFields>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Condition ID="BalloonInView">
       <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
       <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
       <input_port name="verify_beyond_m" type="double" default="9.0">a balloon further than this counts only once its place is verified: by the depth camera, or by sightings from places apart (parallax)</input_port>
       <description>A confirmed balloon, not believed popped, is in view.</description>
+      <MetadataFields>
+        <Metadata constraint_min_consecutive="&gt;= 1"/>
+        <Metadata constraint_max_attempts="&gt;= 1"/>
+        <Metadata constraint_verify_beyond_m="&gt; 0"/>
+      </MetadataFields>
     </Condition>
     <Condition ID="BalloonsRemaining">
       <description>Fewer balloons believed popped than the arena holds.</description>
@@ -103,12 +133,44 @@
       <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
       <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
       <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
+      <input_port name="standoff_fraction" type="double" default="0.7">stand this fraction of range_m from the balloon</input_port>
+      <input_port name="stand_tolerance_m" type="double" default="1.5">within this of the stand-off point counts as standing there</input_port>
+      <input_port name="fence_margin_m" type="double" default="1.0">a side whose stand-off point is not this far inside the fence is skipped</input_port>
+      <input_port name="side_waived_after" type="double" default="0.5">past this fraction of timeout_s any side will do</input_port>
+      <input_port name="ghost_after_s" type="double" default="4.0">standing there this long with nothing in view makes the belief a ghost</input_port>
+      <input_port name="ghost_penalty_attempts" type="int" default="3">approaches a ghost is charged, so that BalloonInView and SelectTarget give up on it</input_port>
+      <input_port name="moderate_wind_m_s" type="double" default="4.0">up to this estimated wind the moderate cone applies</input_port>
+      <input_port name="strong_wind_m_s" type="double" default="6.0">from this estimated wind the strong cone applies (between the two, the cone is interpolated)</input_port>
+      <input_port name="moderate_side_deg" type="double" default="75">in a moderate wind, an approach may start this far round from the preferred side</input_port>
+      <input_port name="moderate_aim_turn_deg" type="double" default="70">in a moderate wind, the aim point turns this far from the preferred side toward the vehicle</input_port>
+      <input_port name="strong_side_deg" type="double" default="45">in a strong wind, the approach starts within this of the preferred side</input_port>
+      <input_port name="strong_aim_turn_deg" type="double" default="0">in a strong wind, the aim point&apos;s turn toward the vehicle</input_port>
       <description>Fly toward the target until it is in view within range_m.</description>
+      <MetadataFields>
+        <Metadata constraint_range_m="&gt; 0"/>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+        <Metadata constraint_standoff_fraction="&gt; 0 and &lt;= 1"/>
+        <Metadata constraint_stand_tolerance_m="&gt; 0"/>
+        <Metadata constraint_fence_margin_m="&gt;= 0"/>
+        <Metadata constraint_side_waived_after="&gt;= 0 and &lt;= 1"/>
+        <Metadata constraint_ghost_after_s="&gt; 0"/>
+        <Metadata constraint_ghost_penalty_attempts="&gt;= 0"/>
+        <Metadata constraint_moderate_wind_m_s="&gt;= 0"/>
+        <Metadata constraint_strong_wind_m_s="&gt;= 0"/>
+        <Metadata constraint_moderate_side_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_moderate_aim_turn_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_strong_side_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_strong_aim_turn_deg="&gt;= 0 and &lt;= 180"/>
+      </MetadataFields>
     </Action>
     <Action ID="ClaimTarget">
       <input_port name="target" type="int">the balloon to claim</input_port>
       <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then</input_port>
       <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
+      <MetadataFields>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="ConfirmPopped">
       <input_port name="target" type="int">the balloon to look for</input_port>
@@ -117,6 +179,12 @@
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
       <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
+      <MetadataFields>
+        <Metadata constraint_frames="&gt;= 1"/>
+        <Metadata constraint_max_seen_frames="&gt;= 0"/>
+        <Metadata constraint_gate_m="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Condition ID="GeofenceOK">
       <description>The vehicle is inside the geofence.</description>
@@ -127,6 +195,12 @@
       <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
       <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
       <description>Descend in place; SUCCESS once settled on the ground.</description>
+      <MetadataFields>
+        <Metadata constraint_descent_mps="&gt; 0"/>
+        <Metadata constraint_touchdown_height_m="&gt; 0"/>
+        <Metadata constraint_settle_s="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="MarkPopped">
       <input_port name="target" type="int">the balloon to mark as popped</input_port>
@@ -141,6 +215,11 @@
       <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
       <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
       <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
+      <MetadataFields>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_tolerance_m="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="Revisit">
       <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
@@ -149,6 +228,11 @@
       <input_port name="height_above_m" type="double" default="0.5">look from this much above the balloon, clear of its pole</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
       <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
+      <MetadataFields>
+        <Metadata constraint_standoff_m="&gt; 0"/>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="SearchArea">
       <input_port name="altitude_m" type="double" default="4.0">search altitude</input_port>
@@ -156,11 +240,18 @@
       <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
       <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
       <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
+      <MetadataFields>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_detection_range_m="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="SelectRouteTarget">
       <output_port name="target" type="int">the balloon to fly to next (its world-model id)</output_port>
       <input_port name="max_attempts" type="int" default="6">balloons approached this often are skipped</input_port>
       <description>Write the nearest believed balloon not popped to target: the next stop of the route.</description>
+      <MetadataFields>
+        <Metadata constraint_max_attempts="&gt;= 1"/>
+      </MetadataFields>
     </Action>
     <Action ID="SelectTarget">
       <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
@@ -168,6 +259,11 @@
       <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
       <input_port name="verify_beyond_m" type="double" default="9.0">a balloon further than this counts only once its place is verified: by the depth camera, or by sightings from places apart (parallax)</input_port>
       <description>Write the nearest balloon in view, not believed popped, to target.</description>
+      <MetadataFields>
+        <Metadata constraint_min_consecutive="&gt;= 1"/>
+        <Metadata constraint_max_attempts="&gt;= 1"/>
+        <Metadata constraint_verify_beyond_m="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Action ID="TakeOff">
       <input_port name="altitude_m" type="double" default="4.0">climb to this height above the ground</input_port>
@@ -175,10 +271,19 @@
       <input_port name="tolerance_m" type="double" default="0.2">succeed this close to the altitude</input_port>
       <input_port name="timeout_s" type="double" default="30">fail if not there by then</input_port>
       <description>Climb straight up to altitude_m; SUCCESS within tolerance_m of it.</description>
+      <MetadataFields>
+        <Metadata constraint_climb_speed_mps="&gt; 0"/>
+        <Metadata constraint_tolerance_m="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
     </Action>
     <Condition ID="TimeRemaining">
       <input_port name="min_remaining_s" type="double" default="30">mission time that must remain</input_port>
       <description>At least min_remaining_s of mission time is left.</description>
+      <MetadataFields>
+        <Metadata constraint_min_remaining_s="&gt;= 0"/>
+      </MetadataFields>
     </Condition>
+  
   </TreeNodesModel>
 </root>

@@ -10,13 +10,6 @@
 #include "nodes/leaves/mission_leaf.hpp"
 
 namespace talon::nodes {
-namespace {
-
-/// Horizontal distance to the balloon inside which the side it is closed from is checked:
-/// the spike's tip is 1.75 m ahead of the body, so by then the pop is a second or two away.
-constexpr double kUpwindCheckRange_m = 4.0;
-
-}  // namespace
 
 bt::PortList ApproachWhileInFrame::Ports() {
   return {
@@ -41,6 +34,18 @@ bt::PortList ApproachWhileInFrame::Ports() {
       bt::InputPort<double>("strong_wind_mps", "4.5",
                             "estimated wind from which max_off_downwind_deg applies")
           .NonNegative(),
+      bt::InputPort<double>("upwind_check_range_m", "4.0",
+                            "horizontal range to the balloon inside which the side it is closed "
+                            "from is checked (the spike's tip is 1.75 m ahead of the body: the "
+                            "pop is a second or two away)")
+          .Positive(),
+      bt::InputPort<double>("terminal_margin_m", "0.5",
+                            "terminal_speed_mps applies from pass_range_m plus this")
+          .NonNegative(),
+      bt::InputPort<double>("retreat_speed_m_s", "0.5",
+                            "backing away from a pole the approach would hit, this fast")
+          .NonNegative(),
+      bt::InputPort<double>("retreat_climb_m_s", "1.0", "... and climbing this fast").NonNegative(),
       bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer").Positive()};
 }
 
@@ -55,14 +60,18 @@ ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfi
       lost_timeout_s_(config, "lost_timeout_s"),
       max_off_downwind_deg_(config, "max_off_downwind_deg"),
       strong_wind_mps_(config, "strong_wind_mps"),
+      upwind_check_range_m_(config, "upwind_check_range_m"),
+      terminal_margin_m_(config, "terminal_margin_m"),
+      retreat_speed_m_s_(config, "retreat_speed_m_s"),
+      retreat_climb_m_s_(config, "retreat_climb_m_s"),
       timeout_s_(config, "timeout_s") {}
 
 void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
   control::VelocityCommand command;
   const Eigen::Vector3d& v_WB = mission.pose().v_WB;
   const Eigen::Vector2d v_xy = v_WB.head<2>();
-  if (v_xy.norm() > 1e-3) command.v_WB.head<2>() = -0.5 * v_xy.normalized();
-  command.v_WB.z() = 1.0;
+  if (v_xy.norm() > 1e-3) command.v_WB.head<2>() = -retreat_speed_m_s_.Get() * v_xy.normalized();
+  command.v_WB.z() = retreat_climb_m_s_.Get();
   mission.Command(command);
 }
 
@@ -75,7 +84,7 @@ bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
   // Only close in: further out the pixel law still has room to swing the vehicle back round.
   const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();
   const double horizontal_m = from_target_W.norm();
-  if (horizontal_m > kUpwindCheckRange_m || horizontal_m < 1e-6) return false;
+  if (horizontal_m > upwind_check_range_m_.Get() || horizontal_m < 1e-6) return false;
   const double max_off_rad = max_off_downwind_deg_.Get() * std::numbers::pi / 180.0;
   return from_target_W.dot(*downwind_W) < std::cos(max_off_rad) * horizontal_m;
 }
@@ -120,7 +129,7 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     params.principal_point_px = Eigen::Vector2d(camera.cx_px, camera.cy_px);
     params.cruise_speed_m_s = speed_mps_.Get();
     params.terminal_speed_m_s = std::min(terminal_speed_mps_.Get(), params.cruise_speed_m_s);
-    params.terminal_range_m = pass_range_m_.Get() + 0.5;
+    params.terminal_range_m = pass_range_m_.Get() + terminal_margin_m_.Get();
     params.slow_down_range_m = std::max(params.slow_down_range_m, params.terminal_range_m);
     params.p_BC = mission.description().p_BC;
     // Guidance puts p_BS on the balloon's centre; a tip offset that much lower in the body

@@ -38,6 +38,10 @@ class ApproachWhileInFrame : public bt::StatefulActionNode {
   bt::Input<double> lost_timeout_s_;
   bt::Input<double> max_off_downwind_deg_;
   bt::Input<double> strong_wind_mps_;
+  bt::Input<double> upwind_check_range_m_;
+  bt::Input<double> terminal_margin_m_;
+  bt::Input<double> retreat_speed_m_s_;
+  bt::Input<double> retreat_climb_m_s_;
   bt::Input<double> timeout_s_;
   double give_up_s_ = 0.0;
   double last_range_m_ = 0.0;

@@ -15,29 +15,6 @@
 namespace talon::nodes {
 namespace {
 
-/// Seconds at the stand-off point without a sighting that make a belief a ghost, and the
-/// approaches it is then charged, so that BalloonInView and SelectTarget give up on it.
-constexpr double kGhostAfter_s = 4.0;
-constexpr int kGhostPenaltyAttempts = 3;
-/// How far from the preferred side an approach may start, and how far toward the vehicle
-/// the aim point turns from it, by the wind's estimated speed. The body stands 1.75 m
-/// behind the spike's tip: out of the line upwind of the balloon that its freed pole sweeps
-/// it is clear. In a moderate wind, starting within 75 degrees keeps it out with 15 to
-/// spare for the estimate's error and the approach's drift, and the aim turns 70 (reaching
-/// it counts). In a strong wind the balloon, blown about, drags the approach round by 60
-/// degrees or more: it starts within 45 degrees, aimed straight downwind (a 6 m/s gusty
-/// sweep crashed 2 times in 50 runs with the moderate cone throughout, 5 with the narrow
-/// side but the turned aim; ApproachWhileInFrame's upwind guard catches the rest).
-struct ApproachCone {
-  double on_side_rad;
-  double aim_turn_rad;
-};
-constexpr ApproachCone kModerateWindCone{75.0 * std::numbers::pi / 180.0,
-                                         70.0 * std::numbers::pi / 180.0};
-constexpr ApproachCone kStrongWindCone{45.0 * std::numbers::pi / 180.0, 0.0};
-constexpr double kModerateWind_mps = 4.0;
-constexpr double kStrongWind_mps = 6.0;
-
 /// The direction turned toward toward_W by at most max_turn_rad.
 Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Vector2d& toward_W,
                              double max_turn_rad) {
@@ -46,17 +23,6 @@ Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Ve
       direction_W.x() * toward_W.y() - direction_W.y() * toward_W.x(), direction_W.dot(toward_W));
   const double clamped_rad = std::clamp(turn_rad, -max_turn_rad, max_turn_rad);
   return Eigen::Rotation2Dd(clamped_rad) * direction_W;
-}
-
-ApproachCone ConeFor(const MissionContext& mission) {
-  const double wind_mps = mission.wind().wind_W_mps().norm();
-  const double strength =
-      std::clamp((wind_mps - kModerateWind_mps) / (kStrongWind_mps - kModerateWind_mps), 0.0, 1.0);
-  const auto between = [strength](double moderate, double strong) {
-    return moderate + strength * (strong - moderate);
-  };
-  return {between(kModerateWindCone.on_side_rad, kStrongWindCone.on_side_rad),
-          between(kModerateWindCone.aim_turn_rad, kStrongWindCone.aim_turn_rad)};
 }
 
 }  // namespace
@@ -73,12 +39,12 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(const Miss
   const Eigen::Vector2d to_vehicle_W = mission.pose().p_WB.head<2>() - p_WT.head<2>();
   const Eigen::Vector2d near_across_W = to_vehicle_W.dot(across_W) >= 0.0 ? across_W : -across_W;
   const auto inside_fence = [&](const Eigen::Vector2d& side_W) {
-    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * 0.7 * range_m;
-    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= 1.0;
+    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * standoff_fraction_.Get() * range_m;
+    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m_.Get();
   };
   for (const Eigen::Vector2d& side_W :
        {*downwind_W, near_across_W, Eigen::Vector2d(-near_across_W)}) {
-    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, ConeFor(mission).aim_turn_rad);
+    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, Cone(mission).aim_turn_rad);
     if (inside_fence(aim_W)) return ApproachSide{side_W, aim_W};
     if (inside_fence(side_W)) return ApproachSide{side_W, side_W};
   }
@@ -94,7 +60,72 @@ bt::PortList ChangeCourse::Ports() {
               .Positive(),
           bt::InputPort<bool>("from_downwind", "true",
                               "come at it from downwind when the wind is known, so that its pole, "
-                              "freed by the pop, springs away from the vehicle")};
+                              "freed by the pop, springs away from the vehicle"),
+          bt::InputPort<double>("standoff_fraction", "0.7",
+                                "stand this fraction of range_m from the balloon")
+              .Above(0.0)
+              .AtMost(1.0),
+          bt::InputPort<double>("stand_tolerance_m", "1.5",
+                                "within this of the stand-off point counts as standing there")
+              .Positive(),
+          bt::InputPort<double>("fence_margin_m", "1.0",
+                                "a side whose stand-off point is not this far inside the fence "
+                                "is skipped")
+              .NonNegative(),
+          bt::InputPort<double>("side_waived_after", "0.5",
+                                "past this fraction of timeout_s any side will do")
+              .AtLeast(0.0)
+              .AtMost(1.0),
+          bt::InputPort<double>("ghost_after_s", "4.0",
+                                "standing there this long with nothing in view makes the belief "
+                                "a ghost")
+              .Positive(),
+          bt::InputPort<int>("ghost_penalty_attempts", "3",
+                             "approaches a ghost is charged, so that BalloonInView and "
+                             "SelectTarget give up on it")
+              .NonNegative(),
+          bt::InputPort<double>("moderate_wind_m_s", "4.0",
+                                "up to this estimated wind the moderate cone applies")
+              .NonNegative(),
+          bt::InputPort<double>("strong_wind_m_s", "6.0",
+                                "from this estimated wind the strong cone applies (between the "
+                                "two, the cone is interpolated)")
+              .NonNegative(),
+          bt::InputPort<double>("moderate_side_deg", "75",
+                                "in a moderate wind, an approach may start this far round from "
+                                "the preferred side")
+              .AtLeast(0.0)
+              .AtMost(180.0),
+          bt::InputPort<double>("moderate_aim_turn_deg", "70",
+                                "in a moderate wind, the aim point turns this far from the "
+                                "preferred side toward the vehicle")
+              .AtLeast(0.0)
+              .AtMost(180.0),
+          bt::InputPort<double>("strong_side_deg", "45",
+                                "in a strong wind, the approach starts within this of the "
+                                "preferred side")
+              .AtLeast(0.0)
+              .AtMost(180.0),
+          bt::InputPort<double>("strong_aim_turn_deg", "0",
+                                "in a strong wind, the aim point's turn toward the vehicle")
+              .AtLeast(0.0)
+              .AtMost(180.0)};
+}
+
+ChangeCourse::ApproachCone ChangeCourse::Cone(const MissionContext& mission) const {
+  const double wind_m_s = mission.wind().wind_W_mps().norm();
+  const double moderate_m_s = moderate_wind_m_s_.Get();
+  const double strong_m_s = strong_wind_m_s_.Get();
+  // A strong threshold at or below the moderate one is a step at the strong one.
+  const double strength =
+      strong_m_s > moderate_m_s
+          ? std::clamp((wind_m_s - moderate_m_s) / (strong_m_s - moderate_m_s), 0.0, 1.0)
+          : (wind_m_s >= strong_m_s ? 1.0 : 0.0);
+  const auto between = [strength](double moderate_deg, double strong_deg) {
+    return (moderate_deg + strength * (strong_deg - moderate_deg)) * std::numbers::pi / 180.0;
+  };
+  return {between(moderate_side_deg_.Get(), strong_side_deg_.Get()),
+          between(moderate_aim_turn_deg_.Get(), strong_aim_turn_deg_.Get())};
 }
 
 ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
@@ -103,7 +134,19 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
       range_m_(config, "range_m"),
       speed_mps_(config, "speed_mps"),
       timeout_s_(config, "timeout_s"),
-      from_downwind_(config, "from_downwind") {}
+      from_downwind_(config, "from_downwind"),
+      standoff_fraction_(config, "standoff_fraction"),
+      stand_tolerance_m_(config, "stand_tolerance_m"),
+      fence_margin_m_(config, "fence_margin_m"),
+      side_waived_after_(config, "side_waived_after"),
+      ghost_after_s_(config, "ghost_after_s"),
+      ghost_penalty_attempts_(config, "ghost_penalty_attempts"),
+      moderate_wind_m_s_(config, "moderate_wind_m_s"),
+      strong_wind_m_s_(config, "strong_wind_m_s"),
+      moderate_side_deg_(config, "moderate_side_deg"),
+      moderate_aim_turn_deg_(config, "moderate_aim_turn_deg"),
+      strong_side_deg_(config, "strong_side_deg"),
+      strong_aim_turn_deg_(config, "strong_aim_turn_deg") {}
 
 bt::NodeStatus ChangeCourse::OnStart() {
   give_up_s_ = now_s() + timeout_s_.Get();
@@ -127,34 +170,36 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   const Eigen::Vector3d to_target = target.p_W - state.p_WB;
   const Eigen::Vector2d from_target_xy = -to_target.head<2>();
   const double horizontal_m = from_target_xy.norm();
-  double standoff_m = std::min(0.7 * range_m, horizontal_m);
+  const double standoff_fraction = standoff_fraction_.Get();
+  double standoff_m = std::min(standoff_fraction * range_m, horizontal_m);
   // Where to stand: downwind of the balloon when the wind is known, else on the line to it.
   Eigen::Vector2d side_W = horizontal_m > 1e-6 ? Eigen::Vector2d(from_target_xy / horizontal_m)
                                                : Eigen::Vector2d::UnitX();
   bool on_the_right_side = true;
   if (const std::optional<ApproachSide> side = PreferredSide(mission, target.p_W, range_m)) {
     side_W = side->aim_W;
-    standoff_m = 0.7 * range_m;
+    standoff_m = standoff_fraction * range_m;
     on_the_right_side =
-        horizontal_m > 1e-6 && from_target_xy.dot(side->preferred_W) >=
-                                   std::cos(ConeFor(mission).on_side_rad) * horizontal_m;
+        horizontal_m > 1e-6 &&
+        from_target_xy.dot(side->preferred_W) >= std::cos(Cone(mission).on_side_rad) * horizontal_m;
     if (!on_the_right_side) {
       const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
-      on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;
+      on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= stand_tolerance_m_.Get();
     }
   }
-  // The side is a preference: past half the timeout (the spot downwind unreachable, the
+  // The side is a preference: late in the timeout (the spot downwind unreachable, the
   // balloon hidden from there) any side will do.
-  const bool side_waived = now_s() >= give_up_s_ - 0.5 * timeout_s_.Get();
+  const bool side_waived =
+      now_s() >= give_up_s_ - (1.0 - side_waived_after_.Get()) * timeout_s_.Get();
   if (target.in_view && target.range_m <= range_m && (on_the_right_side || side_waived)) {
     return bt::NodeStatus::kSuccess;
   }
   // Standing where it should be seen, facing it, with nothing in view for a while: the
   // belief is a ghost (a mislocated or false detection). Retrying would find nothing again.
   const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
-  const bool at_stand = (p_W_stand - state.p_WB.head<2>()).norm() <= 1.5;
-  if (at_stand && !target.in_view && now_s() - target.last_seen_s > kGhostAfter_s) {
-    TargetOf(mission, target_.Get()).attempts += kGhostPenaltyAttempts;
+  const bool at_stand = (p_W_stand - state.p_WB.head<2>()).norm() <= stand_tolerance_m_.Get();
+  if (at_stand && !target.in_view && now_s() - target.last_seen_s > ghost_after_s_.Get()) {
+    TargetOf(mission, target_.Get()).attempts += ghost_penalty_attempts_.Get();
     SetFailureReason("nothing in view at the balloon's believed spot");
     return bt::NodeStatus::kFailure;
   }

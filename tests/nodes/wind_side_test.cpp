@@ -39,11 +39,12 @@ class InWind : public MissionContextTest {
   }
 
   /// From p_WB, facing the balloon at p_WT and seeing it: the direction ChangeCourse flies.
-  Eigen::Vector2d HeadingFrom(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WT) {
+  Eigen::Vector2d HeadingFrom(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WT,
+                              const std::string& extra_ports = "") {
     const Eigen::Vector3d to_target = p_WT - p_WB;
     SetPose(p_WB, std::atan2(to_target.y(), to_target.x()), now_s_);
     Frame({Seen(p_WT, 1)});
-    Load("<ChangeCourse target=\"1\" range_m=\"8.0\"/>");
+    Load("<ChangeCourse target=\"1\" range_m=\"8.0\"" + extra_ports + "/>");
     EXPECT_EQ(Tick(now_s_), NodeStatus::kRunning);
     return context().TakeCommand().v_WB.head<2>().normalized();
   }
@@ -91,6 +92,18 @@ TEST_F(InWind,
   const Eigen::Vector2d aim_W =
       p_WT.head<2>() + 5.6 * Eigen::Vector2d(-std::sin(70 * kDeg), std::cos(70 * kDeg));
   const Eigen::Vector2d heading = HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT);
+  EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
+}
+
+TEST_F(InWind, ChangeCourseTheConeAndStandOffArePorts) {
+  // As above, with the aim turned 30 degrees (not 70) and the stand-off at half of range_m
+  // (4 m, not 5.6): the aim point is (-sin 30, cos 30) * 4 m from the balloon.
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d aim_W =
+      p_WT.head<2>() + 4.0 * Eigen::Vector2d(-std::sin(30 * kDeg), std::cos(30 * kDeg));
+  const Eigen::Vector2d heading =
+      HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT,
+                  " moderate_aim_turn_deg=\"30\" standoff_fraction=\"0.5\"");
   EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
 }
 
@@ -142,6 +155,19 @@ TEST_F(InStrongWind, ApproachClosesInFromTheDownwindSideAndGivesUpFromUpwind) {
   // The ports widen it, or raise the wind it takes.
   EXPECT_EQ(ApproachFrom(120.0, " max_off_downwind_deg=\"130\""), NodeStatus::kRunning);
   EXPECT_EQ(ApproachFrom(120.0, " strong_wind_mps=\"10\""), NodeStatus::kRunning);
+  // 3 m off is outside a 2 m check range: not checked yet.
+  EXPECT_EQ(ApproachFrom(120.0, " upwind_check_range_m=\"2\""), NodeStatus::kRunning);
+}
+
+TEST_F(InStrongWind, ChangeCourseTheWindThatCountsAsStrongIsAPort) {
+  // With the strong cone only from 20 m/s, the 7.6 m/s wind is moderate: the aim turns 70
+  // degrees toward the vehicle again, as in InWind.
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d aim_W =
+      p_WT.head<2>() + 5.6 * Eigen::Vector2d(-std::sin(70 * kDeg), std::cos(70 * kDeg));
+  const Eigen::Vector2d heading = HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT,
+                                              " moderate_wind_m_s=\"19\" strong_wind_m_s=\"20\"");
+  EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
 }
 
 TEST_F(InWind, ApproachInAModerateWindClosesInFromAnySide) {
