@@ -206,12 +206,14 @@
     <Action ID="Land">
       <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
       <input_port name="touchdown_height_m" type="double" default="1.5">highest the estimate may read on the ground (GNSS error)</input_port>
+      <input_port name="touchdown_rise_m" type="double" default="1.2">when the mission started on the ground (its first estimate no higher than touchdown_height_m), the estimate may also read up to this above that first reading on the ground: the GNSS bias walks less than that in a mission, but may exceed touchdown_height_m outright</input_port>
       <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
       <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
       <description>Descend in place; SUCCESS once settled on the ground.</description>
       <MetadataFields>
         <Metadata constraint_descent_mps="&gt; 0"/>
         <Metadata constraint_touchdown_height_m="&gt; 0"/>
+        <Metadata constraint_touchdown_rise_m="&gt;= 0"/>
         <Metadata constraint_settle_s="&gt;= 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>

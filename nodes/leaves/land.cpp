@@ -13,6 +13,13 @@ bt::PortList Land::Ports() {
           bt::InputPort<double>("touchdown_height_m", "1.5",
                                 "highest the estimate may read on the ground (GNSS error)")
               .Positive(),
+          bt::InputPort<double>("touchdown_rise_m", "1.2",
+                                "when the mission started on the ground (its first estimate no "
+                                "higher than touchdown_height_m), the estimate may also read up "
+                                "to this above that first reading on the ground: the GNSS bias "
+                                "walks less than that in a mission, but may exceed "
+                                "touchdown_height_m outright")
+              .NonNegative(),
           bt::InputPort<double>("settle_s", "1.0", "time standing still that counts as landed")
               .NonNegative(),
           bt::InputPort<double>("timeout_s", "60", "fail if not landed by then").Positive()};
@@ -22,6 +29,7 @@ Land::Land(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       descent_mps_(config, "descent_mps"),
       touchdown_height_m_(config, "touchdown_height_m"),
+      touchdown_rise_m_(config, "touchdown_rise_m"),
       settle_s_(config, "settle_s"),
       timeout_s_(config, "timeout_s") {}
 
@@ -40,8 +48,13 @@ bt::NodeStatus Land::OnRunning() {
   // and the estimated height has moved by less than kStillHeight_m since the window began.
   constexpr double kStillHeight_m = 0.15;
   constexpr double kStillSpeed_m_s = 0.25;
-  const bool low =
-      pose.p_WB.z() <= touchdown_height_m_.Get() && std::abs(pose.v_WB.z()) < kStillSpeed_m_s;
+  const double touchdown_height_m = touchdown_height_m_.Get();
+  const std::optional<PoseEstimate>& start = mission.start_pose();
+  const bool started_on_ground = start && start->p_WB.z() <= touchdown_height_m;
+  const bool near_ground =
+      pose.p_WB.z() <= touchdown_height_m ||
+      (started_on_ground && pose.p_WB.z() - start->p_WB.z() <= touchdown_rise_m_.Get());
+  const bool low = near_ground && std::abs(pose.v_WB.z()) < kStillSpeed_m_s;
   if (!low || (still_since_s_ >= 0.0 && std::abs(pose.p_WB.z() - still_z_m_) > kStillHeight_m)) {
     still_since_s_ = -1.0;
   }

@@ -6,8 +6,9 @@
 namespace talon::nodes {
 
 /// Descends where it is at descent_mps; SUCCESS once a commanded descent has not moved the
-/// vehicle for settle_s while its estimated height is below touchdown_height_m (on the
-/// ground, its motors idle).
+/// vehicle for settle_s while its estimated height is below touchdown_height_m, or within
+/// touchdown_rise_m of where it read on the ground at the mission's start (on the ground, its
+/// motors idle).
 class Land : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =
@@ -22,6 +23,7 @@ class Land : public bt::StatefulActionNode {
 
   bt::Input<double> descent_mps_;
   bt::Input<double> touchdown_height_m_;
+  bt::Input<double> touchdown_rise_m_;
   bt::Input<double> settle_s_;
   bt::Input<double> timeout_s_;
   double still_since_s_ = -1.0;

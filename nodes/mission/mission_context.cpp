@@ -34,6 +34,7 @@ void MissionContext::RecordApproach(int target_id, const Eigen::Vector3d& p_W_ta
 
 void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& health) {
   wind_.Update(pose);
+  if (!start_pose_) start_pose_ = pose;
   pose_ = pose;
   health_ = health;
 }

@@ -47,6 +47,9 @@ class MissionContext {
   double tick_period_s() const { return tick_period_s_; }
   void set_tick_period_s(double period_s) { tick_period_s_ = period_s; }
   const PoseEstimate& pose() const { return pose_; }
+  /// The first pose the mission was given: in a real mission, the vehicle standing in the
+  /// take-off zone, so its height is the estimate's reading on the ground then.
+  const std::optional<PoseEstimate>& start_pose() const { return start_pose_; }
   /// The pose as guidance takes it.
   control::UavState state() const;
   const PlatformHealth& health() const { return health_; }
@@ -112,6 +115,7 @@ class MissionContext {
   perception::PinholeCamera camera_;
   control::Geofence geofence_;
   PoseEstimate pose_;
+  std::optional<PoseEstimate> start_pose_;
   PlatformHealth health_;
   WorldModel world_model_;
   TiltWindEstimate wind_;

@@ -203,6 +203,36 @@ TEST_F(LeafTest, LandDoesNotSucceedHoveringAboveTouchdownHeight) {
   EXPECT_EQ(Tick(5.0), NodeStatus::kRunning);
 }
 
+TEST_F(LeafTest, LandOnTheGroundCountsWhenTheGnssBiasHasLiftedTheEstimatePastTouchdown) {
+  // given a mission that started on the ground with the estimate reading 0.9 m there, whose
+  // GNSS bias has since walked up by 0.9 m: on the ground again it reads 1.8 m, above the
+  // 1.5 m touchdown_height_m but within touchdown_rise_m 1.2 of its first reading
+  pose_ = LevelPose(Eigen::Vector3d(5.0, 20.0, 0.9), 0.0, 0.0);
+  UseSetup(MissionSetup{});  // a new mission, starting there
+  SetPose(Eigen::Vector3d(7.0, 20.0, 1.8), 0.0, 0.0);
+  Load("<Land touchdown_height_m=\"1.5\" touchdown_rise_m=\"1.2\" settle_s=\"1.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kSuccess);
+  // and with no allowance for the walk it would have waited on
+  pose_ = LevelPose(Eigen::Vector3d(5.0, 20.0, 0.9), 0.0, 0.0);
+  UseSetup(MissionSetup{});  // a new mission, starting there
+  SetPose(Eigen::Vector3d(7.0, 20.0, 1.8), 0.0, 0.0);
+  Load("<Land touchdown_height_m=\"1.5\" touchdown_rise_m=\"0\" settle_s=\"1.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(5.0), NodeStatus::kRunning);
+}
+
+TEST_F(LeafTest, LandStillInTheAirIsNotLandedWhateverTheStart) {
+  // given a mission that started on the ground at 0.3 m, hovering still at 3 m (a descent
+  // that does not take, say blocked): 2.7 m above its start is not the ground
+  pose_ = LevelPose(Eigen::Vector3d(5.0, 20.0, 0.3), 0.0, 0.0);
+  UseSetup(MissionSetup{});  // a new mission, starting there
+  SetPose(Eigen::Vector3d(7.0, 20.0, 3.0), 0.0, 0.0);
+  Load("<Land touchdown_height_m=\"1.5\" settle_s=\"1.0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(5.0), NodeStatus::kRunning);
+}
+
 TEST_F(LeafTest, SelectTargetWritesTheNearestInViewAndFailsWithNone) {
   // Two balloons ahead: the first seen at about 9 m, the second at about 5.1 m.
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
