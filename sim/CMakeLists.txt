@@ -15,6 +15,7 @@ add_library(talon_sim
   camera_renderer_objects.cpp
   camera_renderer_scene.cpp
   convex_fill.cpp
+  level_blend.cpp
   camera_spec.cpp
   gnss_receiver.cpp
   depth_camera_spec.cpp

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "sim/camera_renderer.hpp"
+#include "sim/level_blend.hpp"
 
 namespace talon::sim {
 namespace {
@@ -45,18 +46,6 @@ double Unit(std::uint64_t& state) {
 
 // [begin, end) of bytes holding every non-zero byte of bytes[0, count), found a block of 32
 // at a time, then a byte at a time; empty if all are zero.
-// pixel[i] += (level - pixel[i]) * alpha[i] / 256. Integer arithmetic, so the AVX2 clone (twice
-// the default's SSE2 width) gives the same bytes.
-__attribute__((target_clones("avx2", "default"))) void BlendTowards(int level,
-                                                                    const std::uint8_t* alpha,
-                                                                    std::uint8_t* pixel,
-                                                                    int count) {
-  for (int i = 0; i < count; ++i) {
-    const int p = pixel[i];
-    pixel[i] = static_cast<std::uint8_t>(p + (((level - p) * alpha[i]) >> 8));
-  }
-}
-
 std::pair<int, int> NonZeroSpan(const std::uint8_t* bytes, int count) {
   constexpr int kBlock = 32;
   auto zero = [&](int i) {
@@ -241,7 +230,7 @@ void CameraRenderer::DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec&
     std::uint8_t* alpha = net_alpha_.ptr<std::uint8_t>(row);
     const auto [i0, i1] = NonZeroSpan(alpha, count);
     if (i0 == i1) continue;
-    BlendTowards(cord, alpha + i0, image.ptr<std::uint8_t>(row) + i0, i1 - i0);
+    BlendTowardsLevel(cord, alpha + i0, image.ptr<std::uint8_t>(row) + i0, i1 - i0);
     std::fill(alpha + i0, alpha + i1, std::uint8_t{0});
   }
   // The posts that hold the nets every 10 m, and the ropes along their tops and middles.

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/check.hpp"
+#include "sim/level_blend.hpp"
 
 namespace talon::sim {
 namespace {
@@ -27,16 +28,6 @@ void FillSpan(const std::uint8_t* pattern, int pixels, std::uint8_t* pixel) {
     std::memcpy(pixel, pattern, static_cast<std::size_t>(3 * chunk));
     pixel += 3 * chunk;
     pixels -= chunk;
-  }
-}
-
-// bytes[i] += (level - bytes[i]) * alpha / 256. Integer arithmetic, so the AVX2 clone (twice
-// the default's SSE2 width) gives the same bytes.
-__attribute__((target_clones("avx2", "default"))) void BlendBytes(int level, int alpha,
-                                                                  std::uint8_t* bytes, int count) {
-  for (int i = 0; i < count; ++i) {
-    const int p = bytes[i];
-    bytes[i] = static_cast<std::uint8_t>(p + (((level - p) * alpha) >> 8));
   }
 }
 
@@ -108,7 +99,8 @@ void BlendConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertice
                         int alpha) {
   TALON_SIM_CHECK(level >= 0 && level <= 255 && alpha >= 0 && alpha <= 256);
   ForEachSpan(image, vertices_px, [&](int v, int u_begin, int u_end) {
-    BlendBytes(level, alpha, image.ptr<std::uint8_t>(v) + 3 * u_begin, 3 * (u_end - u_begin));
+    BlendTowardsLevel(level, alpha, image.ptr<std::uint8_t>(v) + 3 * u_begin,
+                      3 * (u_end - u_begin));
   });
 }
 

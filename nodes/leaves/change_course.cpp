@@ -27,9 +27,9 @@ Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Ve
 
 }  // namespace
 
-std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(const MissionContext& mission,
-                                                                      const Eigen::Vector3d& p_WT,
-                                                                      double range_m) const {
+std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(
+    const MissionContext& mission, const Eigen::Vector3d& p_WT, double range_m,
+    const ApproachCone& cone) const {
   const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
   if (!downwind_W || !from_downwind_.Get()) return std::nullopt;
   // Downwind first: a pole freed by the pop springs upwind, away. Across the wind next (it
@@ -38,13 +38,15 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(const Miss
   const Eigen::Vector2d across_W(-downwind_W->y(), downwind_W->x());
   const Eigen::Vector2d to_vehicle_W = mission.pose().p_WB.head<2>() - p_WT.head<2>();
   const Eigen::Vector2d near_across_W = to_vehicle_W.dot(across_W) >= 0.0 ? across_W : -across_W;
+  const double standoff_m = standoff_fraction_.Get() * range_m;
+  const double fence_margin_m = fence_margin_m_.Get();
   const auto inside_fence = [&](const Eigen::Vector2d& side_W) {
-    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * standoff_fraction_.Get() * range_m;
-    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m_.Get();
+    const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * standoff_m;
+    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m;
   };
   for (const Eigen::Vector2d& side_W :
        {*downwind_W, near_across_W, Eigen::Vector2d(-near_across_W)}) {
-    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, Cone(mission).aim_turn_rad);
+    const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, cone.aim_turn_rad);
     if (inside_fence(aim_W)) return ApproachSide{side_W, aim_W};
     if (inside_fence(side_W)) return ApproachSide{side_W, side_W};
   }
@@ -176,12 +178,12 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   Eigen::Vector2d side_W = horizontal_m > 1e-6 ? Eigen::Vector2d(from_target_xy / horizontal_m)
                                                : Eigen::Vector2d::UnitX();
   bool on_the_right_side = true;
-  if (const std::optional<ApproachSide> side = PreferredSide(mission, target.p_W, range_m)) {
+  const ApproachCone cone = Cone(mission);
+  if (const std::optional<ApproachSide> side = PreferredSide(mission, target.p_W, range_m, cone)) {
     side_W = side->aim_W;
     standoff_m = standoff_fraction * range_m;
-    on_the_right_side =
-        horizontal_m > 1e-6 &&
-        from_target_xy.dot(side->preferred_W) >= std::cos(Cone(mission).on_side_rad) * horizontal_m;
+    on_the_right_side = horizontal_m > 1e-6 && from_target_xy.dot(side->preferred_W) >=
+                                                   std::cos(cone.on_side_rad) * horizontal_m;
     if (!on_the_right_side) {
       const Eigen::Vector2d p_W_stand = target.p_W.head<2>() + side_W * standoff_m;
       on_the_right_side = (p_W_stand - state.p_WB.head<2>()).norm() <= stand_tolerance_m_.Get();

@@ -47,7 +47,8 @@ class ChangeCourse : public bt::StatefulActionNode {
   };
   /// nullopt: straight from here.
   std::optional<ApproachSide> PreferredSide(const MissionContext& mission,
-                                            const Eigen::Vector3d& p_WT, double range_m) const;
+                                            const Eigen::Vector3d& p_WT, double range_m,
+                                            const ApproachCone& cone) const;
 
   bt::Input<int> target_;
   bt::Input<double> range_m_;

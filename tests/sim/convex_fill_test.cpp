@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "sim/level_blend.hpp"
+
 namespace talon::sim {
 namespace {
 
@@ -106,6 +108,29 @@ TEST(FillConvexPolygon, FarOffAndDegeneratePolygonsStayInsideTheImage) {
   EXPECT_EQ(FilledCount(Filled({{1, 1}, {30, 30}})), 0);
   EXPECT_EQ(FilledCount(Filled({{1, 5}, {30, 5}, {50, 5}})), 0);
   EXPECT_EQ(FilledCount(Filled({{100, 100}, {120, 100}, {120, 130}})), 0);
+}
+
+TEST(BlendConvexPolygon, MovesThePixelsItCoversTowardTheLevelByAlphaOver256) {
+  // given a grey 200 image and the rectangle of the first test blended toward 100 at alpha 128
+  cv::Mat image(48, 64, CV_8UC3, cv::Scalar::all(200));
+  const Polygon rectangle = {{1.5, 2.5}, {10.5, 2.5}, {10.5, 7.5}, {1.5, 7.5}};
+  BlendConvexPolygon(image, rectangle, 100, 128);
+  // then its pixels read 200 + (100 - 200) * 128 / 256 = 150, every other pixel 200
+  EXPECT_EQ(image.at<cv::Vec3b>(3, 2), cv::Vec3b(150, 150, 150));
+  EXPECT_EQ(image.at<cv::Vec3b>(7, 10), cv::Vec3b(150, 150, 150));
+  EXPECT_EQ(image.at<cv::Vec3b>(3, 1), cv::Vec3b(200, 200, 200));
+  EXPECT_EQ(cv::countNonZero(image.reshape(1) == 150), 9 * 5 * 3);
+}
+
+TEST(BlendTowardsLevel, EachByteByItsOwnAlphaRoundedDown) {
+  // 0 keeps the byte, 256 takes the level, and a step down rounds toward minus infinity
+  std::uint8_t bytes[4] = {10, 10, 250, 7};
+  const std::uint8_t alpha[4] = {0, 255, 64, 128};
+  BlendTowardsLevel(0, alpha, bytes, 4);
+  EXPECT_EQ(bytes[0], 10);
+  EXPECT_EQ(bytes[1], 10 + ((0 - 10) * 255 >> 8));  // 10 - 10 = 0
+  EXPECT_EQ(bytes[2], 250 - 63);                    // (-250 * 64) >> 8 = -62.5 -> -63
+  EXPECT_EQ(bytes[3], 3);                           // (-7 * 128) >> 8 = -3.5 -> -4
 }
 
 TEST(FillConvexPolygon, RejectsAnImageThatIsNotThreeChannelBytes) {
