@@ -26,17 +26,27 @@ RevisitPlanner::RevisitPlanner(const Params& params) : params_(params) {
                         "arrive and yaw tolerances must be positive");
   TALON_CONTROL_REQUIRE(std::isfinite(p.fence_margin_m) && p.fence_margin_m >= 0.0,
                         "fence_margin_m must be >= 0, got " << p.fence_margin_m);
+  TALON_CONTROL_REQUIRE(std::isfinite(p.pole_clearance_m) && p.pole_clearance_m >= 0.0,
+                        "pole_clearance_m must be >= 0, got " << p.pole_clearance_m);
   p.yaw.Validate();
 }
 
 std::optional<RevisitPlanner::Viewpoint> RevisitPlanner::ComputeViewpoint(
-    const Eigen::Vector3d& p_WT, const Eigen::Vector3d& p_WB, const Geofence* fence) const {
+    const Eigen::Vector3d& p_WT, const Eigen::Vector3d& p_WB, const Geofence* fence,
+    const std::vector<PoleObstacle>& poles) const {
   TALON_CONTROL_REQUIRE(p_WT.allFinite() && p_WB.allFinite(),
                         "balloon and vehicle positions must be finite");
   Eigen::Vector2d away = (p_WB - p_WT).head<2>();
   // Directly above or below the balloon any side will do; take east for determinism.
   const double base_rad = away.norm() > 1e-6 ? std::atan2(away.y(), away.x()) : 0.0;
   const double z_m = params_.altitude_m ? *params_.altitude_m : p_WT.z();
+  const auto clear_of_poles = [&](const Eigen::Vector3d& p_WG) {
+    for (const PoleObstacle& pole : poles) {
+      if ((pole.p_W - p_WG.head<2>()).norm() < params_.pole_clearance_m) return false;
+    }
+    return true;
+  };
+  std::optional<Viewpoint> first_inside;
   constexpr int kSteps = 18;  // 10 degrees each way, to the far side
   for (int step = 0; step <= 2 * kSteps; ++step) {
     const int k = (step + 1) / 2 * (step % 2 == 1 ? 1 : -1);
@@ -45,13 +55,17 @@ std::optional<RevisitPlanner::Viewpoint> RevisitPlanner::ComputeViewpoint(
     vp.p_WG = Eigen::Vector3d(p_WT.x() + params_.standoff_m * std::cos(bearing_rad),
                               p_WT.y() + params_.standoff_m * std::sin(bearing_rad), z_m);
     vp.yaw_WG_rad = WrapAngle(bearing_rad + std::numbers::pi);
-    if (!fence) return vp;
-    const Geofence::Params& f = fence->params();
-    const bool inside = f.area.SignedDistance_m(vp.p_WG.head<2>()) >= params_.fence_margin_m &&
-                        z_m >= f.z_min_m && z_m <= f.z_max_m;
-    if (inside) return vp;
+    bool inside = true;
+    if (fence) {
+      const Geofence::Params& f = fence->params();
+      inside = f.area.SignedDistance_m(vp.p_WG.head<2>()) >= params_.fence_margin_m &&
+               z_m >= f.z_min_m && z_m <= f.z_max_m;
+    }
+    if (!inside) continue;
+    if (clear_of_poles(vp.p_WG)) return vp;
+    if (!first_inside) first_inside = vp;
   }
-  return std::nullopt;
+  return first_inside;
 }
 
 RevisitPlanner::Output RevisitPlanner::Command(const UavState& state,

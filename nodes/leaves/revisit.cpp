@@ -33,6 +33,7 @@ bt::NodeStatus Revisit::OnStart() {
   control::RevisitPlanner::Params params;
   params.standoff_m = standoff_m_.Get();
   params.speed_max_m_s = speed_mps_.Get();
+  params.pole_clearance_m = mission.pole_clearance_m();
   params.altitude_m =
       std::clamp(target.p_W.z() + height_above_m_.Get(), 1.0, mission.geofence().params().z_max_m);
   try {
@@ -40,8 +41,8 @@ bt::NodeStatus Revisit::OnStart() {
   } catch (const std::invalid_argument& error) {
     throw bt::RuntimeError(error.what());
   }
-  const auto viewpoint =
-      planner_->ComputeViewpoint(target.p_W, mission.pose().p_WB, &mission.geofence());
+  const auto viewpoint = planner_->ComputeViewpoint(target.p_W, mission.pose().p_WB,
+                                                    &mission.geofence(), mission.known_poles());
   if (!viewpoint) {
     SetFailureReason("no viewpoint at the stand-off lies inside the geofence");
     return bt::NodeStatus::kFailure;

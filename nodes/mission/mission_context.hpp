@@ -4,12 +4,14 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "control/common/uav_state.hpp"
 #include "control/common/velocity_command.hpp"
 #include "control/frames/rotation.hpp"
 #include "control/safety/geofence.hpp"
+#include "control/safety/pole_clearance.hpp"
 #include "nodes/mission/mission_setup.hpp"
 #include "nodes/mission/tilt_wind_estimate.hpp"
 #include "nodes/platform/platform.hpp"
@@ -96,6 +98,15 @@ class MissionContext {
   /// The UAV's side of its team, or nullptr when it flies alone.
   TeamMember* team() const { return team_; }
   void set_team(TeamMember* team) { team_ = team; }
+
+  /// The poles the clearance filter kept the vehicle from at the last tick, and how far: a
+  /// leaf choosing where to fly (a viewpoint) keeps out of their way.
+  void SetKnownPoles(std::vector<control::PoleObstacle> poles, double clearance_m) {
+    known_poles_ = std::move(poles);
+    pole_clearance_m_ = clearance_m;
+  }
+  const std::vector<control::PoleObstacle>& known_poles() const { return known_poles_; }
+  double pole_clearance_m() const { return pole_clearance_m_; }
   /// The nearest balloon in view worth engaging (WorldModel::NearestInView), leaving out
   /// those another UAV of the team has claimed and those further than verify_beyond_m whose
   /// place is not yet verified (BelievedBalloon::verified).
@@ -131,6 +142,8 @@ class MissionContext {
   Eigen::Isometry3d X_WC_ = Eigen::Isometry3d::Identity();
   std::optional<control::VelocityCommand> command_;
   std::optional<int> current_target_;
+  std::vector<control::PoleObstacle> known_poles_;
+  double pole_clearance_m_ = 0.0;
   bool approaching_ = false;
   bool searching_ = false;
   TeamMember* team_ = nullptr;

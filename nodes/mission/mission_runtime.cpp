@@ -122,9 +122,10 @@ void MissionRuntime::Tick() {
     finished_ = status_ == bt::NodeStatus::kSuccess || status_ == bt::NodeStatus::kFailure;
     command = context_.TakeCommand();
   }
-  const std::vector<control::PoleObstacle> poles = KnownPoles();
+  std::vector<control::PoleObstacle> poles = KnownPoles();
   const control::PoleClearance::Result clear =
       pole_clearance_.Filter(context_.state(), command, poles);
+  context_.SetKnownPoles(std::move(poles), params_.poles.clearance_m);
   if (clear.acted) ++counters_.pole_interventions;
   command = clear.command;
   if (team_) {
