@@ -18,13 +18,6 @@ const std::vector<Entry*>& WriteLog::Drain() {
   return drained_;
 }
 
-std::string Entry::declared_by() const {
-  if (declared_by_port_ == nullptr) return "nothing";
-  return "port '" + *declared_by_port_ + "' of " +
-         (declared_by_type_ ? *declared_by_type_ : std::string("a node")) + " '" +
-         std::string(declared_by_node_) + "'";
-}
-
 bool Entry::GetSlow(const TypeInfo& type, void* out, std::string& error) const {
   if (value_.empty()) {
     error = "blackboard entry '" + key_ + "' was never written";

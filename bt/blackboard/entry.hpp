@@ -38,19 +38,11 @@ class Entry {
   const std::string& key() const { return key_; }
   Blackboard& owner() const { return *owner_; }
 
-  /// The type the ports using this key agreed on; nullptr while any type is allowed.
+  /// The type of the first typed, non-string port bound to this key, which scripts and
+  /// SetBlackboard convert into; nullptr while any type is allowed. Whether the ports agree
+  /// is the loader's check (xml/blackboard_type_check.hpp).
   const TypeInfo* declared_type() const { return declared_type_; }
-  /// Which port of which node declared the type first, for clash messages. The strings
-  /// belong to the tree (port list, node path), so declaring copies nothing.
-  /// "port 'out' of PortWriter 'phase00/p_w'".
-  std::string declared_by() const;
-  void Declare(const TypeInfo& type, const std::string& port_name, const std::string& node_type,
-               std::string_view node_path) {
-    declared_type_ = &type;
-    declared_by_port_ = &port_name;
-    declared_by_type_ = &node_type;
-    declared_by_node_ = node_path;
-  }
+  void Declare(const TypeInfo& type) { declared_type_ = &type; }
 
   bool has_value() const { return !value_.empty(); }
   const Value& value() const { return value_; }
@@ -99,9 +91,6 @@ class Entry {
   std::string key_;
   Blackboard* owner_ = nullptr;
   const TypeInfo* declared_type_ = nullptr;
-  const std::string* declared_by_port_ = nullptr;
-  const std::string* declared_by_type_ = nullptr;
-  std::string_view declared_by_node_;
   std::uint64_t version_ = 0;
   bool in_write_log_ = false;
 };

@@ -224,6 +224,11 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
     }
     if (index < kMaxPorts) given[index] = &attribute;
   }
+  // A node named after its type is known by its type alone; a name is the end of its path
+  // (the path lives in the tree's arena, the name is moved into the node).
+  const std::string_view node_name = name == manifest.registration_id
+                                         ? std::string_view()
+                                         : config.path.substr(config.path.size() - name.size());
   for (std::size_t index = 0; index < port_count; ++index) {
     const PortInfo& port = manifest.ports[index];
     PortBinding& binding = config.ports[index];
@@ -238,11 +243,12 @@ void TreeBuilder::BindPorts(const XmlDocument& document, const XmlElement& eleme
       }
       continue;
     }
-    BindPort(document, attribute, binding, config);
+    BindPort(document, element, attribute, node_name, binding, config);
   }
 }
 
-void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attribute,
+void TreeBuilder::BindPort(const XmlDocument& document, const XmlElement& element,
+                           const XmlAttribute* attribute, std::string_view node_name,
                            PortBinding& binding, NodeConfig& config) {
   const PortInfo& port = *binding.port;
   // The document goes with the load (decoded values included), the arena stays with the tree.
@@ -256,18 +262,21 @@ void TreeBuilder::BindPort(const XmlDocument& document, const XmlAttribute* attr
     const std::string_view key = ReferencedKey(binding.text, port.name);
     Entry& entry = config.blackboard->Resolve(key);
     binding.entry = &entry;
-    // String ports read any value through its text form, so they constrain nothing (as in
+    const KeyUse use{&port,
+                     type_id,
+                     node_name,
+                     binding.text,
+                     attribute == nullptr,
+                     &document,
+                     attribute ? attribute->name_offset : element.offset};
+    if (std::optional<Diagnostic> clash = key_types_.Use(entry, use)) {
+      diagnostics_.push_back(std::move(*clash));
+    }
+    // Scripts and SetBlackboard convert what they write into the first typed port's type.
+    // String ports read any value through its text form, so they declare nothing (as in
     // BehaviorTree.CPP, where a script may still make the entry an integer).
     if (port.type == nullptr || port.type == &TypeOf<std::string>()) return;
-    if (entry.declared_type() == nullptr) {
-      entry.Declare(*port.type, port.name, type_id, config.path);
-    } else if (entry.declared_type() != port.type) {
-      Report(location(), "type clash on blackboard key '" + std::string(key) + "': port '" +
-                             port.name + "' of " + type_id + " '" + std::string(config.path) +
-                             "' is " + std::string(port.type->name) + ", but " +
-                             entry.declared_by() + " made it " +
-                             std::string(entry.declared_type()->name));
-    }
+    if (entry.declared_type() == nullptr) entry.Declare(*port.type);
     return;
   }
   if (port.direction == PortDirection::kOutput) {
@@ -579,9 +588,13 @@ void TreeBuilder::RemapSubTreePorts(const XmlDocument& document, const XmlElemen
                                                    error);
         continue;
       }
-      child.Resolve(key).SetValue(std::move(value));
+      Entry& entry = child.Resolve(key);
+      entry.SetValue(std::move(value));
+      key_types_.GiveLiteral(entry);
     } else {
-      child.Resolve(key).SetValue(InferLiteral(attribute.value));
+      Entry& entry = child.Resolve(key);
+      entry.SetValue(InferLiteral(attribute.value));
+      key_types_.GiveLiteral(entry);
     }
   }
   if (model != nullptr) AddModelDefaults(document, element, *model, child);
@@ -600,8 +613,9 @@ void TreeBuilder::AddModelDefaults(const XmlDocument& document, const XmlElement
     } else {
       std::string error;
       Value value = port.type ? Value::Parse(*port.type, *port.default_text, error) : Value();
-      child.Resolve(port.name).SetValue(value.empty() ? InferLiteral(*port.default_text)
-                                                      : std::move(value));
+      Entry& entry = child.Resolve(port.name);
+      entry.SetValue(value.empty() ? InferLiteral(*port.default_text) : std::move(value));
+      key_types_.GiveLiteral(entry);
     }
   }
 }

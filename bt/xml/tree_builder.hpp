@@ -6,6 +6,7 @@
 
 #include "bt/core/node_factory.hpp"
 #include "bt/core/tree.hpp"
+#include "bt/xml/blackboard_type_check.hpp"
 #include "bt/xml/load_options.hpp"
 #include "bt/xml/tree_document.hpp"
 
@@ -42,7 +43,8 @@ class TreeBuilder {
                         const NodeManifest& manifest, const Scope& scope, std::string& name);
   void BindPorts(const XmlDocument& document, const XmlElement& element,
                  const NodeManifest& manifest, NodeConfig& config, const std::string& name);
-  void BindPort(const XmlDocument& document, const XmlAttribute* attribute, PortBinding& binding,
+  void BindPort(const XmlDocument& document, const XmlElement& element,
+                const XmlAttribute* attribute, std::string_view node_name, PortBinding& binding,
                 NodeConfig& config);
   void CompileConditions(const XmlDocument& document, const XmlElement& element,
                          NodeConfig& config);
@@ -64,6 +66,7 @@ class TreeBuilder {
   Tree tree_;
   std::vector<std::string> subtree_stack_;
   std::vector<Diagnostic> diagnostics_;
+  BlackboardTypeCheck key_types_;
   std::vector<std::pair<std::string_view, const NodeManifest*>> type_cache_;
   /// Found once: every SubTree instance needs it.
   const NodeManifest* subtree_manifest_ = nullptr;

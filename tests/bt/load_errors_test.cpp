@@ -196,8 +196,8 @@ TEST_F(LoadErrorsTest, SubTreeCycle) {
 TEST_F(LoadErrorsTest, TypeClashOnASharedKey) {
   // Repeat's num_cycles is an int, Sleep's msec an unsigned.
   ExpectError(Tree3("<Repeat num_cycles=\"{k}\">\n  <Sleep msec=\"{k}\"/>\n</Repeat>"),
-              "type clash on blackboard key 'k': port 'msec' of Sleep 'Sleep::2' is unsigned, but "
-              "port 'num_cycles' of Repeat 'Repeat::1' made it int",
+              "blackboard key 'k' is an unsigned here (Sleep.msec), but mission.xml:3:9 reads it "
+              "as int (Repeat.num_cycles)",
               4, 10);
 }
 

@@ -312,9 +312,9 @@ TEST_F(PortsTest, TwoPortsOfDifferentTypesOnOneKeyAreALoadError) {
   // then the second is the clash, naming both ports.
   ASSERT_FALSE(error.diagnostics().empty());
   const Diagnostic& d = error.diagnostics()[0];
-  EXPECT_NE(d.message.find("type clash on blackboard key 'k'"), std::string::npos) << d.message;
-  EXPECT_NE(d.message.find("port 'speed' of Probe 'b' is double"), std::string::npos) << d.message;
-  EXPECT_NE(d.message.find("port 'count' of Probe 'a'"), std::string::npos) << d.message;
+  EXPECT_EQ(d.message,
+            "blackboard key 'k' is a double here (b: Probe.speed), but test.xml:4:21 reads it as "
+            "int (a: Probe.count)");
   EXPECT_EQ(d.location.line, 5);
   EXPECT_EQ(d.location.column, 31);
   // A string port on the same key is no clash (strings read any value as text).

@@ -11,9 +11,6 @@
 namespace talon::bt {
 namespace {
 
-// A port name that outlives the entries that point at it.
-const std::string kDeclaringPort = "speed";
-
 class ScriptValues : public ::testing::Test {
  protected:
   Value Run(std::string_view code) { return Script::Compile(code, *board_, enums_).Execute(); }
@@ -164,14 +161,11 @@ TEST_F(ScriptValues, EntriesOfPortTypesKeepTheirType) {
 }
 
 TEST_F(ScriptValues, AnEmptyEntryWithADeclaredTypeTakesThatType) {
-  board_->Resolve("speed").Declare(TypeOf<int>(), kDeclaringPort, kDeclaringPort,
-                                   "Fly.speed at test.xml:3:5");
-  board_->Resolve("gain").Declare(TypeOf<double>(), kDeclaringPort, kDeclaringPort, "Fly.gain");
-  board_->Resolve("label").Declare(TypeOf<std::string>(), kDeclaringPort, kDeclaringPort,
-                                   "Fly.label");
-  board_->Resolve("armed").Declare(TypeOf<bool>(), kDeclaringPort, kDeclaringPort, "Fly.armed");
-  board_->Resolve("offsets").Declare(TypeOf<std::vector<double>>(), kDeclaringPort, kDeclaringPort,
-                                     "Fly.offsets");
+  board_->Resolve("speed").Declare(TypeOf<int>());
+  board_->Resolve("gain").Declare(TypeOf<double>());
+  board_->Resolve("label").Declare(TypeOf<std::string>());
+  board_->Resolve("armed").Declare(TypeOf<bool>());
+  board_->Resolve("offsets").Declare(TypeOf<std::vector<double>>());
   Run("speed := 2 * 3; gain := 2; label := 5; armed := 'true'; offsets := '1;2.5'");
   ASSERT_NE(Stored("speed").TryGet<int>(), nullptr);
   EXPECT_EQ(*Stored("speed").TryGet<int>(), 6);
@@ -186,7 +180,7 @@ TEST_F(ScriptValues, AnEmptyEntryWithADeclaredTypeTakesThatType) {
 }
 
 TEST_F(ScriptValues, ADeclaredIntegerEntryRefusesAFraction) {
-  board_->Resolve("speed").Declare(TypeOf<int>(), kDeclaringPort, kDeclaringPort, "Fly.speed");
+  board_->Resolve("speed").Declare(TypeOf<int>());
   try {
     Run("speed := 2.5");
     FAIL() << "expected a RuntimeError";
@@ -200,7 +194,7 @@ TEST_F(ScriptValues, ADeclaredIntegerEntryRefusesAFraction) {
 
 TEST_F(ScriptValues, PlainAssignWorksOnADeclaredButUnwrittenEntry) {
   // A typed port created the entry, as in BT.CPP, so '=' may write it.
-  board_->Resolve("speed").Declare(TypeOf<int>(), kDeclaringPort, kDeclaringPort, "Fly.speed");
+  board_->Resolve("speed").Declare(TypeOf<int>());
   Run("speed = 4");
   ASSERT_NE(Stored("speed").TryGet<int>(), nullptr);
   EXPECT_EQ(*Stored("speed").TryGet<int>(), 4);

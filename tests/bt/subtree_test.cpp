@@ -365,7 +365,9 @@ TEST_F(SubTreeTest, TypeClashIsFoundThroughARemap) {
   <BehaviorTree ID="S"><Repeat num_cycles="{d}"><AlwaysSuccess/></Repeat></BehaviorTree>
 </root>)");
   ASSERT_FALSE(error.diagnostics().empty());
-  EXPECT_NE(error.diagnostics()[0].message.find("type clash"), std::string::npos) << error.what();
+  EXPECT_NE(error.diagnostics()[0].message.find("blackboard key 'd' is an int here"),
+            std::string::npos)
+      << error.what();
   EXPECT_EQ(error.diagnostics()[0].location.line, 3);
 }
 
