@@ -61,6 +61,21 @@ TEST(TalonCheck, ReportsLiteralsOutsideTheirPortsConstraintButNotBlackboardRefer
   EXPECT_NE(run.output.find("2 problems"), std::string::npos) << run.output;
 }
 
+TEST(TalonCheck, ReportsPortsThatDisagreeOnABlackboardKeysTypeNamingBoth) {
+  // Given a tree whose leaf reads the balloon id SelectTarget writes (an int) as a range,
+  const std::string tree = Data("key_type_clash_tree.xml");
+  const CommandResult run = Talon("check " + tree);
+  // then check fails at the reading port, naming the writing port and where it is.
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find(tree +
+                            ":5:53: error: blackboard key 'target' is a double here "
+                            "(toward: ChangeCourse.range_m), but " +
+                            tree + ":4:36 writes it as int (nearest: SelectTarget.target)"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("1 problem"), std::string::npos) << run.output;
+}
+
 TEST(TalonCheck, UsesAPaletteForNodeTypesOfOtherPlugins) {
   EXPECT_EQ(Talon("check " + Data("plugin_tree.xml")).exit_code, 1);
   const CommandResult run =
