@@ -142,6 +142,7 @@
       <input_port name="standoff_fraction" type="double" default="0.7">stand this fraction of range_m from the balloon</input_port>
       <input_port name="stand_tolerance_m" type="double" default="1.5">within this of the stand-off point counts as standing there</input_port>
       <input_port name="fence_margin_m" type="double" default="1.0">a side whose stand-off point is not this far inside the fence is skipped</input_port>
+      <input_port name="side_step_deg" type="double" default="15">when the fence leaves no stand downwind, the sides tried next step round from downwind by this much, up to across the wind</input_port>
       <input_port name="side_waived_after" type="double" default="0.5">past this fraction of timeout_s any side will do</input_port>
       <input_port name="ghost_after_s" type="double" default="4.0">standing there this long with nothing in view makes the belief a ghost</input_port>
       <input_port name="ghost_penalty_attempts" type="int" default="3">approaches a ghost is charged, so that BalloonInView and SelectTarget give up on it</input_port>
@@ -159,6 +160,7 @@
         <Metadata constraint_standoff_fraction="&gt; 0 and &lt;= 1"/>
         <Metadata constraint_stand_tolerance_m="&gt; 0"/>
         <Metadata constraint_fence_margin_m="&gt;= 0"/>
+        <Metadata constraint_side_step_deg="&gt; 0 and &lt;= 90"/>
         <Metadata constraint_side_waived_after="&gt;= 0 and &lt;= 1"/>
         <Metadata constraint_ghost_after_s="&gt; 0"/>
         <Metadata constraint_ghost_penalty_attempts="&gt;= 0"/>
@@ -292,6 +294,5 @@
         <Metadata constraint_min_remaining_s="&gt;= 0"/>
       </MetadataFields>
     </Condition>
-  
   </TreeNodesModel>
 </root>

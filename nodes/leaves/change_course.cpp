@@ -32,23 +32,36 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(
     const ApproachCone& cone) const {
   const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
   if (!downwind_W || !from_downwind_.Get()) return std::nullopt;
-  // Downwind first: a pole freed by the pop springs upwind, away. Across the wind next (it
-  // swings along the wind's line, past the vehicle's side), the one nearer the vehicle
-  // first. A spot by the nets is no use: the fence would stop the vehicle short of it.
+  // Downwind first: a pole freed by the pop springs upwind, away. Then round from downwind in
+  // side_step_deg steps to across the wind (the freed pole swings along the wind's line, past
+  // the vehicle's side), at each step the side nearer the vehicle first: by the nets, the side
+  // furthest downwind that the fence leaves. A spot by the nets is no use: the fence would stop
+  // the vehicle short of it.
   const Eigen::Vector2d across_W(-downwind_W->y(), downwind_W->x());
   const Eigen::Vector2d to_vehicle_W = mission.pose().p_WB.head<2>() - p_WT.head<2>();
-  const Eigen::Vector2d near_across_W = to_vehicle_W.dot(across_W) >= 0.0 ? across_W : -across_W;
+  const double near_sign = to_vehicle_W.dot(across_W) >= 0.0 ? 1.0 : -1.0;
   const double standoff_m = standoff_fraction_.Get() * range_m;
   const double fence_margin_m = fence_margin_m_.Get();
   const auto inside_fence = [&](const Eigen::Vector2d& side_W) {
     const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * standoff_m;
     return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m;
   };
-  for (const Eigen::Vector2d& side_W :
-       {*downwind_W, near_across_W, Eigen::Vector2d(-near_across_W)}) {
+  const auto try_side = [&](const Eigen::Vector2d& side_W) -> std::optional<ApproachSide> {
     const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, cone.aim_turn_rad);
     if (inside_fence(aim_W)) return ApproachSide{side_W, aim_W};
     if (inside_fence(side_W)) return ApproachSide{side_W, side_W};
+    return std::nullopt;
+  };
+  if (const std::optional<ApproachSide> side = try_side(*downwind_W)) return side;
+  const double step_rad = side_step_deg_.Get() * std::numbers::pi / 180.0;
+  constexpr double kAcross_rad = 0.5 * std::numbers::pi;
+  for (double off_rad = std::min(step_rad, kAcross_rad);;
+       off_rad = std::min(off_rad + step_rad, kAcross_rad)) {
+    for (const double sign : {near_sign, -near_sign}) {
+      const Eigen::Vector2d side_W = Eigen::Rotation2Dd(sign * off_rad) * *downwind_W;
+      if (const std::optional<ApproachSide> side = try_side(side_W)) return side;
+    }
+    if (off_rad >= kAcross_rad) break;
   }
   return std::nullopt;
 }
@@ -74,6 +87,11 @@ bt::PortList ChangeCourse::Ports() {
                                 "a side whose stand-off point is not this far inside the fence "
                                 "is skipped")
               .NonNegative(),
+          bt::InputPort<double>("side_step_deg", "15",
+                                "when the fence leaves no stand downwind, the sides tried next "
+                                "step round from downwind by this much, up to across the wind")
+              .Above(0.0)
+              .AtMost(90.0),
           bt::InputPort<double>("side_waived_after", "0.5",
                                 "past this fraction of timeout_s any side will do")
               .AtLeast(0.0)
@@ -140,6 +158,7 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
       standoff_fraction_(config, "standoff_fraction"),
       stand_tolerance_m_(config, "stand_tolerance_m"),
       fence_margin_m_(config, "fence_margin_m"),
+      side_step_deg_(config, "side_step_deg"),
       side_waived_after_(config, "side_waived_after"),
       ghost_after_s_(config, "ghost_after_s"),
       ghost_penalty_attempts_(config, "ghost_penalty_attempts"),

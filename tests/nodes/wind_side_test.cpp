@@ -138,6 +138,24 @@ TEST_F(InStrongWind, ChangeCourseTheSideNarrowsTo45DegreesAimedStraightDownwind)
   EXPECT_GT(DegreesBetween(HeadingFrom(p_WB, p_WT), -from_target), 5.0);
 }
 
+TEST_F(InStrongWind, ChangeCourseByTheDownwindNetStandsAsFarDownwindAsTheFenceLeaves) {
+  // The balloon 3.5 m inside the north net's fence line (y 38.5), the wind toward the net: the
+  // stand straight downwind (5.6 m north) is outside. Stepping 15 degrees round from downwind
+  // toward the vehicle (west), the first stand 1 m inside the fence, y <= 37.5, is 75 degrees
+  // round (35 + 5.6 cos 60 = 37.8 is not; 35 + 5.6 cos 75 = 36.4 is). Strong wind: no aim turn.
+  const Eigen::Vector3d p_WT(30.0, 35.0, 4.0);
+  const Eigen::Vector3d p_WB(20.0, 35.0, 4.0);
+  const auto stand_at = [&](double off_deg) {
+    return Eigen::Vector2d(p_WT.head<2>() + 5.6 * Eigen::Vector2d(-std::sin(off_deg * kDeg),
+                                                                  std::cos(off_deg * kDeg)));
+  };
+  EXPECT_LT(DegreesBetween(HeadingFrom(p_WB, p_WT), stand_at(75.0) - p_WB.head<2>()), 1.0);
+  // In steps of 90 degrees the only sides are downwind and across: the stand is straight west.
+  EXPECT_LT(DegreesBetween(HeadingFrom(p_WB, p_WT, " side_step_deg=\"90\""),
+                           stand_at(90.0) - p_WB.head<2>()),
+            1.0);
+}
+
 TEST_F(InWind, ChangeCourseWithFromDownwindOffTheCourseIsStraightEvenAcrossTheWind) {
   const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
   SetPose(Eigen::Vector3d(20.0, 20.0, 4.0), 0.0, now_s_);
