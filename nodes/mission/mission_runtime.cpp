@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "nodes/mission/known_poles.hpp"
+
 namespace talon::nodes {
 
 void MissionParams::Validate() const {
@@ -27,6 +29,8 @@ void MissionParams::Validate() const {
           "max_pole_lean_m / pole_lean_step_m must be at most 100 (points per sighting)");
   require(same_balloon_across_uavs_m >= 0.0 && std::isfinite(same_balloon_across_uavs_m),
           "same_balloon_across_uavs_m must be finite and >= 0");
+  require(same_balloon_as_target_m >= 0.0 && std::isfinite(same_balloon_as_target_m),
+          "same_balloon_as_target_m must be finite and >= 0");
 }
 
 control::Geofence::Params MissionRuntime::FenceFor(const MissionSetup& setup,
@@ -175,46 +179,21 @@ void MissionRuntime::ReportToTeam() {
 }
 
 std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
-  std::vector<control::PoleObstacle> poles;
-  const std::optional<int> target = context_.current_target();
-  const std::optional<Eigen::Vector2d> downwind_W = context_.downwind_W();
-  const double balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
-  const auto add_pole = [&](const Eigen::Vector3d& p_W_balloon, bool may_stand_bare) {
-    const double top_z_m = p_W_balloon.z() + balloon_radius_m;
-    poles.push_back({p_W_balloon.head<2>(), top_z_m});
-    // A balloon is seen where the wind has blown it; its pole stands upwind of that, and
-    // once popped springs upright there. Cover the line upwind as far as a strong wind leans
-    // a pole.
-    if (!may_stand_bare || !downwind_W) return;
-    for (double upwind_m = params_.pole_lean_step_m; upwind_m <= params_.max_pole_lean_m + 1e-9;
-         upwind_m += params_.pole_lean_step_m) {
-      poles.push_back({p_W_balloon.head<2>() - *downwind_W * upwind_m, top_z_m});
-    }
-  };
-  const WorldModel& world = context_.world_model();
-  for (const BelievedBalloon& belief : world.balloons()) {
-    // The approach must come close to its own target's pole; at any other time it is an
-    // obstacle like the rest (after a pop the pole stands, and springs back upright).
-    if (target && belief.id == *target && context_.approaching()) continue;
-    // Clutter further off than the belief: no pole stands there. A popped one was a balloon.
-    if (belief.refuted && !belief.popped) continue;
-    add_pole(belief.p_W, belief.popped);
+  KnownPolesInput input;
+  input.world = &context_.world_model();
+  input.target = context_.current_target();
+  input.approaching = context_.approaching();
+  input.downwind_W = context_.downwind_W();
+  input.balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
+  input.max_pole_lean_m = params_.max_pole_lean_m;
+  input.pole_lean_step_m = params_.pole_lean_step_m;
+  input.same_balloon_across_uavs_m = params_.same_balloon_across_uavs_m;
+  input.same_balloon_as_target_m = params_.same_balloon_as_target_m;
+  if (team_) {
+    input.team_sighted_W = team_->TeamSighted_W();
+    input.claim_radius_m = team_->claim_radius_m();
   }
-  if (!team_) return poles;
-  // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
-  // failed before it could confirm), so its pole may stand bare anywhere upwind of it. Near
-  // this UAV's own target, what the others saw is that balloon, seen from elsewhere (their
-  // estimates differ by metres): a pole there would stand in the way of its approach and
-  // its look back.
-  const BelievedBalloon* target_belief = target ? world.Find(*target) : nullptr;
-  for (const Eigen::Vector3d& p_W_sighted : team_->TeamSighted_W()) {
-    if (world.Knows(p_W_sighted, params_.same_balloon_across_uavs_m)) continue;
-    if (target_belief && (target_belief->p_W - p_W_sighted).norm() <= team_->claim_radius_m()) {
-      continue;
-    }
-    add_pole(p_W_sighted, true);
-  }
-  return poles;
+  return nodes::KnownPoles(input);
 }
 
 }  // namespace talon::nodes

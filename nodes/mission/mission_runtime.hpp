@@ -47,6 +47,10 @@ struct MissionParams {
   /// Two UAVs' estimates of one balloon differ by up to 5 m (seen from 10 m or more): a
   /// teammate's sighting that close to a belief here is that balloon, not another pole.
   double same_balloon_across_uavs_m = 5.0;
+  /// While approaching, a belief not popped this close to the target (horizontally) is taken
+  /// for the target itself, seen once with a range error: its pole is not kept from (a phantom
+  /// pole under the vehicle would stop its descent to a low balloon).
+  double same_balloon_as_target_m = 3.0;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
   control::PoleClearance::Params poles = {.clearance_m = 2.0};
   /// In a team: distance kept from the other UAVs, and how they report.

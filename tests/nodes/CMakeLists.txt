@@ -10,6 +10,7 @@ talon_add_test(NAME nodes_tests
     team_test.cpp
     world_model_test.cpp
     ground_reference_test.cpp
+    known_poles_test.cpp
     tilt_wind_estimate_test.cpp
   LIBS talon_nodes)
 target_compile_definitions(nodes_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

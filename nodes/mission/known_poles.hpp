@@ -1,0 +1,35 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "control/safety/pole_clearance.hpp"
+#include "nodes/world_model/world_model.hpp"
+
+namespace talon::nodes {
+
+/// What the pole clearance filter keeps the vehicle from: the poles of the balloons it
+/// believes in, and of those only teammates saw.
+struct KnownPolesInput {
+  const WorldModel* world = nullptr;
+  /// The target the leaves work on, and whether an approach flies at it this tick.
+  std::optional<int> target;
+  bool approaching = false;
+  std::optional<Eigen::Vector2d> downwind_W;
+  double balloon_radius_m = 0.225;
+  /// See MissionParams: max_pole_lean_m, pole_lean_step_m, same_balloon_across_uavs_m,
+  /// same_balloon_as_target_m.
+  double max_pole_lean_m = 2.25;
+  double pole_lean_step_m = 0.75;
+  double same_balloon_across_uavs_m = 5.0;
+  double same_balloon_as_target_m = 3.0;
+  /// Teammates' sightings (empty alone), and within what distance of its own target one is
+  /// that target.
+  std::vector<Eigen::Vector3d> team_sighted_W;
+  double claim_radius_m = 0.0;
+};
+
+std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input);
+
+}  // namespace talon::nodes
