@@ -70,3 +70,9 @@ target_compile_definitions(mission_config_tests PRIVATE TALON_TREES_DIR="${PROJE
 talon_add_test(NAME platform_truth_tests SOURCES platform_truth_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(platform_truth_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The referee's false approaches, judged where the vehicle really flies (its estimate's frame
+# moved by its error).
+talon_add_test(NAME mission_scorer_tests SOURCES mission_scorer_test.cpp LIBS talon_mission_tools)
+target_compile_definitions(mission_scorer_tests PRIVATE
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

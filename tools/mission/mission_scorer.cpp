@@ -42,13 +42,18 @@ void MissionScorer::Observe(const sim::World& world) {
 void MissionScorer::ScoreApproaches(const sim::World& world, int uav_index,
                                     const std::vector<nodes::ApproachRecord>& approaches) {
   std::size_t& scored = approaches_scored_.at(uav_index);
+  // The aim point is in the vehicle's estimate, whose whole frame is off by the estimate's
+  // error (a GNSS bias of a metre moves every belief with it): moved by that error it is
+  // where the vehicle flies to in the world.
+  const Eigen::Vector3d estimate_error_W =
+      world.true_state(uav_index).p_WB - world.estimated_state(uav_index).p_WB;
   for (; scored < approaches.size(); ++scored) {
     const nodes::ApproachRecord& approach = approaches[scored];
+    const Eigen::Vector3d p_W_aim = approach.p_W_target + estimate_error_W;
     bool at_a_balloon = false;
     for (int k = 0; k < world.balloon_count(); ++k) {
       const sim::Balloon& balloon = world.balloon(k);
-      if (!balloon.popped() &&
-          (balloon.p_WT() - approach.p_W_target).norm() <= kFalseApproachGate_m) {
+      if (!balloon.popped() && (balloon.p_WT() - p_W_aim).norm() <= kFalseApproachGate_m) {
         at_a_balloon = true;
       }
     }
@@ -57,7 +62,7 @@ void MissionScorer::ScoreApproaches(const sim::World& world, int uav_index,
     ++false_approaches_[uav_index];
     for (const sim::DistractorSpec& distractor : world.scenario().distractors) {
       const double reach_m = kFalseApproachGate_m + 0.5 * distractor.size_m;
-      if ((distractor.p_W - approach.p_W_target).norm() <= reach_m) {
+      if ((distractor.p_W - p_W_aim).norm() <= reach_m) {
         ++distractor_approaches_;
         break;
       }

@@ -14,8 +14,9 @@ namespace talon::tools {
 
 /// Scores a mission against the simulator's truth, as a referee would: pops and crashes from
 /// the world's events, geofence violations from where the UAVs really were (each exit from
-/// the fence counts once), and false approaches from approaches whose aim point had no balloon
-/// within kFalseApproachGate_m when the approach began. With several UAVs also: the least
+/// the fence counts once), and false approaches from approaches whose aim point (moved by the
+/// vehicle's estimation error, to where it really flies) had no balloon within
+/// kFalseApproachGate_m when the approach began. With several UAVs also: the least
 /// distance between two of them (a UAV whose failure the scenario injects is out from then
 /// on, and its fall is no crash), and claim conflicts: episodes of two UAVs flying the
 /// terminal approach at one real balloon at once.
