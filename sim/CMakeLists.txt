@@ -11,6 +11,7 @@ add_library(talon_sim
   auto_exposure.cpp
   autopilot.cpp
   balloon.cpp
+  byte_gather.cpp
   camera_renderer.cpp
   camera_renderer_objects.cpp
   camera_renderer_scene.cpp

@@ -57,6 +57,7 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
   const CameraIntrinsics& ideal = ideal_.intrinsics();
   TALON_SIM_CHECK(static_cast<std::int64_t>(ideal.width_px) * ideal.height_px * 3 <
                   std::numeric_limits<std::int32_t>::max());
+  std::vector<std::int32_t> bytes;
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
       const Eigen::Vector2d xy = lens.PixelToNormalised({u, v});
@@ -67,6 +68,8 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
       const int y = std::clamp(static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px)), 0,
                                ideal.height_px - 1);
       const std::int32_t source = 3 * (y * ideal.width_px + x);
+      for (int c = 0; c < 3; ++c)
+        bytes.push_back(source + c);
       if (u > 0 && source == runs_.back().source + 3 * runs_.back().pixels) {
         ++runs_.back().pixels;
       } else {
@@ -76,6 +79,8 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
   }
   width_px_ = k.width_px;
   height_px_ = k.height_px;
+  const std::int32_t ideal_bytes = 3 * ideal.width_px * ideal.height_px;
+  if (ByteGather::Supported() && ideal_bytes >= 64) gather_.emplace(bytes, ideal_bytes);
 }
 
 void LensDistortion::Apply(const cv::Mat& ideal_image, cv::Mat& image) const {
@@ -84,6 +89,10 @@ void LensDistortion::Apply(const cv::Mat& ideal_image, cv::Mat& image) const {
                   ideal_image.rows == ideal.height_px && ideal_image.isContinuous());
   image.create(height_px_, width_px_, CV_8UC3);
   TALON_SIM_CHECK(image.isContinuous());
+  if (gather_) {
+    gather_->Apply(ideal_image.ptr<std::uint8_t>(0), image.ptr<std::uint8_t>(0));
+    return;
+  }
   // OpenCV's remap gathers one pixel at a time with bounds checks; the map is known in range
   // and mostly runs of consecutive pixels, so runs are copied. Runs are a few pixels long (more
   // near the centre, where the lens barely distorts), too short for memcpy's set-up to pay: each is

@@ -4,6 +4,7 @@ talon_add_test(NAME sim_tests
     auto_exposure_test.cpp
     autopilot_test.cpp
     balloon_test.cpp
+    byte_gather_test.cpp
     camera_delivery_test.cpp
     camera_renderer_test.cpp
     depth_renderer_test.cpp

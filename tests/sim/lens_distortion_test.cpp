@@ -86,6 +86,25 @@ TEST(LensDistortion, EveryPixelTakesTheIdealPixelNearestItsRay) {
   EXPECT_EQ(wrong, 0);
 }
 
+TEST(LensDistortion, BytePermutesGiveTheRunsPathsImage) {
+  if (!ByteGather::Supported()) GTEST_SKIP() << "no AVX-512 VBMI on this machine";
+  // given an ideal image of random levels and the lens both ways
+  const perception::PinholeCamera lens = DefaultLens();
+  const LensDistortion permutes(lens);
+  LensDistortion runs(lens);
+  runs.UseRunsPath();
+  const perception::CameraIntrinsics& ideal = permutes.ideal().intrinsics();
+  cv::Mat ideal_image(ideal.height_px, ideal.width_px, CV_8UC3);
+  cv::randu(ideal_image, cv::Scalar::all(0), cv::Scalar::all(256));
+  // when each distorts it
+  cv::Mat by_permutes;
+  cv::Mat by_runs;
+  permutes.Apply(ideal_image, by_permutes);
+  runs.Apply(ideal_image, by_runs);
+  // then the images are the same to the bit
+  EXPECT_EQ(cv::norm(by_permutes, by_runs, cv::NORM_INF), 0.0);
+}
+
 TEST(LensDistortion, BalloonIsRenderedWhereOpenCvProjectsIt) {
   // given a lens-only camera (no noise, blur or exposure control) and a balloon near the
   // image's corner, where the lens moves it most

@@ -9,9 +9,10 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "sim/lens_distortion.hpp"
 #include "sim/scenario_loader.hpp"
-#include "sim/sensor_noise.hpp"
 #include "sim/seeding.hpp"
+#include "sim/sensor_noise.hpp"
 #include "sim/state_estimator.hpp"
 #include "sim/world.hpp"
 
@@ -133,6 +134,27 @@ void BM_SensorNoise(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SensorNoise)->Unit(benchmark::kMicrosecond);
+
+// The default lens's distortion of one ideal image into a 640x480 frame: 0 copying runs of
+// pixels (any machine), 1 by byte permutes (ByteGather, where the machine has AVX-512 VBMI).
+void BM_LensDistortion(benchmark::State& state) {
+  const CameraSpec spec;
+  perception::CameraIntrinsics k =
+      perception::CameraIntrinsics::FromHorizontalFov(spec.width_px, spec.height_px, spec.hfov_rad);
+  k.distortion = spec.distortion;
+  LensDistortion lens{perception::PinholeCamera(k)};
+  if (state.range(0) == 0) lens.UseRunsPath();
+  if (state.range(0) == 1 && !ByteGather::Supported()) state.SkipWithError("no AVX-512 VBMI");
+  const perception::CameraIntrinsics& ideal = lens.ideal().intrinsics();
+  cv::Mat ideal_image(ideal.height_px, ideal.width_px, CV_8UC3);
+  cv::randu(ideal_image, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::Mat image;
+  for (auto _ : state) {
+    lens.Apply(ideal_image, image);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_LensDistortion)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 // The navigation (IMU and GNSS sampling, the filter, the history, publishing) of one UAV
 // over one simulated second at the default scenario's 2 ms step, on a steady climb: its cost
