@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "perception/detection/class_lookup_avx512.hpp"
+
 namespace talon::perception {
 namespace {
 
@@ -102,7 +104,9 @@ double SubPixelEdgeOffset(const cv::Mat& image_bgr, const cv::Mat& filled, const
 }  // namespace
 
 ColourSegmenter::ColourSegmenter(std::vector<ColourClassSpec> classes)
-    : classes_(std::move(classes)), lut_(1 << 18, 0) {
+    : classes_(std::move(classes)),
+      lut_((1 << 18) + 3, 0),
+      vector_lookup_(ClassLookupAvx512Supported()) {
   if (classes_.empty() || static_cast<int>(classes_.size()) > kMaxClasses) {
     throw std::invalid_argument("ColourSegmenter: needs 1 to 8 colour classes, got " +
                                 std::to_string(classes_.size()));
@@ -136,7 +140,9 @@ void ColourSegmenter::ClassifySubsampled(const cv::Mat& image_bgr, int stride,
   for (int row = 0; row < rows; ++row) {
     const auto* src = image_bgr.ptr<cv::Vec3b>(row * stride);
     auto* dst = bits.ptr<std::uint8_t>(row);
-    for (int col = 0; col < cols; ++col)
+    const int done =
+        vector_lookup_ ? LookUpClassesAvx512(lut_.data(), src[0].val, stride, cols, dst) : 0;
+    for (int col = done; col < cols; ++col)
       dst[col] = ClassBits(src[col * stride]);
   }
 }

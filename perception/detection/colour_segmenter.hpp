@@ -55,8 +55,13 @@ class ColourSegmenter {
   }
 
   /// Class bits of every stride-th pixel (rows and columns), into a CV_8UC1 image of
-  /// ceil(rows / stride) x ceil(cols / stride).
+  /// ceil(rows / stride) x ceil(cols / stride). With AVX-512 VBMI, strides 1 and 2 look up
+  /// sixteen pixels at a time (class_lookup_avx512.hpp), the same bits.
   void ClassifySubsampled(const cv::Mat& image_bgr, int stride, cv::Mat& bits) const;
+
+  /// From now on, one pixel at a time, as on a machine without AVX-512 (a test compares the
+  /// two).
+  void UseScalarPath() { vector_lookup_ = false; }
 
   /// 255 where the pixel in `region` belongs to class_id, else 0 (CV_8UC1, region's size).
   void ClassifyRegion(const cv::Mat& image_bgr, const cv::Rect& region, int class_id,
@@ -72,7 +77,9 @@ class ColourSegmenter {
 
  private:
   std::vector<ColourClassSpec> classes_;
+  /// 2^18 classes and three bytes of padding, for the vector path's four-byte reads.
   std::vector<std::uint8_t> lut_;
+  bool vector_lookup_ = false;
 };
 
 }  // namespace talon::perception

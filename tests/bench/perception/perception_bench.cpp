@@ -9,7 +9,9 @@
 #include <random>
 #include <string>
 
+#include "perception/detection/class_lookup_avx512.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
+#include "perception/detection/colour_segmenter.hpp"
 #include "perception/localisation/balloon_localiser.hpp"
 #include "perception/pipeline/balloon_pipeline.hpp"
 #include "perception/tracking/box_tracker.hpp"
@@ -75,6 +77,24 @@ void BM_Detect(benchmark::State& state) {
     benchmark::DoNotOptimize(detector.Detect(image));
 }
 BENCHMARK(BM_Detect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMicrosecond);
+
+// The detector's first pass: the colour classes of every second pixel of a 640x480 frame of
+// noisy colours (red, green and white classes). 0: a pixel at a time (any machine); 1: sixteen
+// at a time (AVX-512 VBMI).
+void BM_ClassifySubsampled(benchmark::State& state) {
+  cv::Mat image(480, 640, CV_8UC3);
+  cv::randu(image, cv::Scalar(60, 90, 60), cv::Scalar(200, 220, 200));
+  ColourSegmenter segmenter({ColourClassSpec::Preset("red"), ColourClassSpec::Preset("green"),
+                             ColourClassSpec::Preset("white")});
+  if (state.range(0) == 0) segmenter.UseScalarPath();
+  if (state.range(0) == 1 && !ClassLookupAvx512Supported()) state.SkipWithError("no AVX-512");
+  cv::Mat bits;
+  for (auto _ : state) {
+    segmenter.ClassifySubsampled(image, 2, bits);
+    benchmark::DoNotOptimize(bits.data);
+  }
+}
+BENCHMARK(BM_ClassifySubsampled)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 void BM_TrackerStep20x20(benchmark::State& state) {
   // 20 balloons on a grid drifting slowly, so every step matches all 20.
