@@ -9,11 +9,17 @@
 #include "sim/check.hpp"
 #include "sim/level_blend.hpp"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace talon::sim {
 namespace {
 
 // Rows are filled by copies from a strip of the colour this many pixels long.
 constexpr int kPatternPixels = 16;
+// Spans this long or longer are filled with AVX-512 stores, shorter ones inline.
+constexpr int kLongSpan_px = 32;
 // Far-off vertices are clamped so the row and column arithmetic stays in int.
 constexpr double kLimit_px = 1e6;
 
@@ -30,6 +36,45 @@ void FillSpan(const std::uint8_t* pattern, int pixels, std::uint8_t* pixel) {
     pixels -= chunk;
   }
 }
+
+#if defined(__x86_64__)
+// FillSpan with AVX-512: 64 pixels of the pattern are three 64-byte registers, permuted from its
+// first pixel; a span is their stores, the last ones masked to its end.
+__attribute__((target("avx512f,avx512bw,avx512vbmi"))) void FillSpanAvx512(
+    const std::uint8_t* pattern, int pixels, std::uint8_t* pixel) {
+  alignas(64) static constexpr auto kChannel = [] {
+    std::array<std::uint8_t, 3 * 64> channel{};
+    for (std::size_t i = 0; i < channel.size(); ++i)
+      channel[i] = static_cast<std::uint8_t>(i % 3);
+    return channel;
+  }();
+  const __m512i colour = _mm512_maskz_loadu_epi8(0x7, pattern);
+  const __m512i p0 =
+      _mm512_maskz_permutexvar_epi8(~__mmask64{0}, _mm512_load_si512(kChannel.data()), colour);
+  const __m512i p1 =
+      _mm512_maskz_permutexvar_epi8(~__mmask64{0}, _mm512_load_si512(kChannel.data() + 64), colour);
+  const __m512i p2 = _mm512_maskz_permutexvar_epi8(
+      ~__mmask64{0}, _mm512_load_si512(kChannel.data() + 128), colour);
+  int bytes = 3 * pixels;
+  for (; bytes >= 192; bytes -= 192, pixel += 192) {
+    _mm512_storeu_si512(pixel, p0);
+    _mm512_storeu_si512(pixel + 64, p1);
+    _mm512_storeu_si512(pixel + 128, p2);
+  }
+  const auto first = [](int n) -> __mmask64 {
+    return n >= 64 ? ~__mmask64{0} : n <= 0 ? 0 : (__mmask64{1} << n) - 1;
+  };
+  _mm512_mask_storeu_epi8(pixel, first(bytes), p0);
+  if (bytes > 64) _mm512_mask_storeu_epi8(pixel + 64, first(bytes - 64), p1);
+  if (bytes > 128) _mm512_mask_storeu_epi8(pixel + 128, first(bytes - 128), p2);
+}
+
+bool HasAvx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                          __builtin_cpu_supports("avx512vbmi");
+  return has;
+}
+#endif
 
 // Calls span(row, u_begin, u_end) for each row of the image, with the columns [u_begin, u_end)
 // whose pixel centres the convex polygon holds.
@@ -85,11 +130,28 @@ void ForEachSpan(const cv::Mat& image, std::span<const Eigen::Vector2d> vertices
 
 void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices_px,
                        const cv::Scalar& colour) {
+  // The colour once, then doubled: a conversion a byte costs more than a small polygon's fill.
+  static_assert(kPatternPixels == 16);
   std::array<std::uint8_t, 3 * kPatternPixels> pattern;
-  for (int i = 0; i < kPatternPixels; ++i) {
-    for (int c = 0; c < 3; ++c)
-      pattern[3 * i + c] = cv::saturate_cast<std::uint8_t>(colour[c]);
+  for (int c = 0; c < 3; ++c)
+    pattern[c] = cv::saturate_cast<std::uint8_t>(colour[c]);
+  std::memcpy(pattern.data() + 3, pattern.data(), 3);
+  std::memcpy(pattern.data() + 6, pattern.data(), 6);
+  std::memcpy(pattern.data() + 12, pattern.data(), 12);
+  std::memcpy(pattern.data() + 24, pattern.data(), 24);
+#if defined(__x86_64__)
+  if (HasAvx512()) {
+    ForEachSpan(image, vertices_px, [&](int v, int u_begin, int u_end) {
+      std::uint8_t* pixel = image.ptr<std::uint8_t>(v) + 3 * u_begin;
+      if (u_end - u_begin < kLongSpan_px) {
+        FillSpan(pattern.data(), u_end - u_begin, pixel);
+      } else {
+        FillSpanAvx512(pattern.data(), u_end - u_begin, pixel);
+      }
+    });
+    return;
   }
+#endif
   ForEachSpan(image, vertices_px, [&](int v, int u_begin, int u_end) {
     FillSpan(pattern.data(), u_end - u_begin, image.ptr<std::uint8_t>(v) + 3 * u_begin);
   });

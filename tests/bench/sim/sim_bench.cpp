@@ -7,9 +7,13 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <random>
 #include <string>
+#include <vector>
 
+#include "sim/convex_fill.hpp"
 #include "sim/lens_distortion.hpp"
+#include "sim/level_blend.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/seeding.hpp"
 #include "sim/sensor_noise.hpp"
@@ -155,6 +159,38 @@ void BM_LensDistortion(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LensDistortion)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
+// The renderer's polygon fills on the default lens's 732x551 ideal image: 0 the ground, a
+// quadrilateral over the image's lower 55 %; 1 two hundred pentagons of 2 to 20 px (ground
+// cells and far patches); 2 the nets' see-through blend over the ground's quadrilateral.
+void BM_FillConvexPolygon(benchmark::State& state) {
+  cv::Mat image(551, 732, CV_8UC3, cv::Scalar::all(0));
+  const std::vector<Eigen::Vector2d> ground = {
+      {-1.5, 246.7}, {733.5, 251.2}, {733.5, 552.5}, {-1.5, 552.5}};
+  std::vector<std::vector<Eigen::Vector2d>> pentagons;
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d centre(10 + 700 * unit(random), 250 + 290 * unit(random));
+    const double radius_px = 1.0 + 9.0 * unit(random);
+    std::vector<Eigen::Vector2d> pentagon;
+    for (int k = 0; k < 5; ++k) {
+      const double a = 1.2566370614359172 * (k + 0.3 * unit(random));
+      pentagon.push_back(centre + radius_px * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    pentagons.push_back(pentagon);
+  }
+  for (auto _ : state) {
+    if (state.range(0) == 0) FillConvexPolygon(image, ground, cv::Scalar(120, 110, 80));
+    if (state.range(0) == 1) {
+      for (const auto& pentagon : pentagons)
+        FillConvexPolygon(image, pentagon, cv::Scalar(100, 90, 70));
+    }
+    if (state.range(0) == 2) BlendConvexPolygon(image, ground, 40, 30);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_FillConvexPolygon)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 // The navigation (IMU and GNSS sampling, the filter, the history, publishing) of one UAV
 // over one simulated second at the default scenario's 2 ms step, on a steady climb: its cost
