@@ -91,12 +91,8 @@ void DepthRenderer::CastGroundAndNets(const Eigen::Isometry3d& X_WC) {
   // One pixel's step across and down, in W: what a pixel's footprint on a net is made of.
   const Eigen::Vector3d step_u_W = R_WC.col(0) / camera_.intrinsics().fx_px;
   const Eigen::Vector3d step_v_W = R_WC.col(1) / camera_.intrinsics().fy_px;
-  const double planes_m[4] = {0.0, arena_.length_m, 0.0, arena_.width_m};
-  bool any_near = false;
-  for (int i = 0; i < 4; ++i) {
-    net_near_[i] = std::abs(planes_m[i] - p_WC[i / 2]) <= net_opaque_range_m_;
-    any_near = any_near || net_near_[i];
-  }
+  for (int net = 0; net < 4; ++net)
+    net_near_[net] = std::abs(NetPlane_m(net) - p_WC[net / 2]) <= net_opaque_range_m_;
   for (std::size_t v = 0; v < y_n_.size(); ++v) {
     const Eigen::Vector3d row_W = R_WC.col(1) * y_n_[v] + R_WC.col(2);
     float* out = &ideal_m_[v * width];
@@ -104,53 +100,89 @@ void DepthRenderer::CastGroundAndNets(const Eigen::Isometry3d& X_WC) {
       const Eigen::Vector3d d_W = row_W + R_WC.col(0) * x_n_[u];
       float z = kNoSurface;
       if (d_W.z() < 0.0 && p_WC.z() > 0.0) z = static_cast<float>(-p_WC.z() / d_W.z());
-      out[u] = any_near ? NetDepth(p_WC, d_W, step_u_W, step_v_W, z) : z;
+      out[u] = z;
+    }
+    // A pixel sees the nearest of the ground and the opaque nets, whatever the order they are
+    // cast in: net by net, each over the columns that can meet it within its opaque range.
+    for (int net = 0; net < 4; ++net) {
+      if (!net_near_[net]) continue;
+      const auto [u0, u1] =
+          cull_nets_ ? ColumnsInNetRange(net, p_WC, R_WC, row_W) : std::pair<int, int>{0, width};
+      for (int u = u0; u < u1; ++u) {
+        const Eigen::Vector3d d_W = row_W + R_WC.col(0) * x_n_[u];
+        out[u] = NetDepth(net, p_WC, d_W, step_u_W, step_v_W, out[u]);
+      }
     }
   }
 }
 
-float DepthRenderer::NetDepth(const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W,
+double DepthRenderer::NetPlane_m(int net) const {
+  // The planes x = 0, x = L (the mesh runs along y) and y = 0, y = W (along x).
+  const double planes_m[4] = {0.0, arena_.length_m, 0.0, arena_.width_m};
+  return planes_m[net];
+}
+
+std::pair<int, int> DepthRenderer::ColumnsInNetRange(int net, const Eigen::Vector3d& p_WC,
+                                                     const Eigen::Matrix3d& R_WC,
+                                                     const Eigen::Vector3d& row_W) const {
+  // A ray d_W = row_W + x_n[u] R_WC.col(0) meets the net's plane at depth z = delta / d_n,
+  // which NetDepth counts only for 0 < z <= range: s d_n >= |delta| / range with s the sign of
+  // delta. s d_n = a + k x_n[u] is linear in x_n, which rises with u, so the columns are one
+  // side of a threshold; two columns of margin keep every pixel NetDepth would take.
+  const int width = static_cast<int>(x_n_.size());
+  const int normal = net / 2;
+  const double delta_m = NetPlane_m(net) - p_WC[normal];
+  if (delta_m == 0.0) return {0, 0};
+  const double s = delta_m > 0.0 ? 1.0 : -1.0;
+  const double least = std::abs(delta_m) / net_opaque_range_m_;
+  const double a = s * row_W[normal];
+  const double k = s * R_WC(normal, 0);
+  if (k == 0.0) return a >= 0.5 * least ? std::pair<int, int>{0, width} : std::pair<int, int>{0, 0};
+  const perception::CameraIntrinsics& intrinsics = camera_.intrinsics();
+  const double u_threshold = std::clamp(intrinsics.cx_px + intrinsics.fx_px * (least - a) / k, -4.0,
+                                        static_cast<double>(width) + 4.0);
+  constexpr int kMargin_px = 2;
+  if (k > 0.0) {
+    return {std::clamp(static_cast<int>(std::floor(u_threshold)) - kMargin_px, 0, width), width};
+  }
+  return {0, std::clamp(static_cast<int>(std::ceil(u_threshold)) + kMargin_px + 1, 0, width)};
+}
+
+float DepthRenderer::NetDepth(int net, const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W,
                               const Eigen::Vector3d& step_u_W, const Eigen::Vector3d& step_v_W,
                               float nearest_m) const {
   const CordMesh mesh{arena_.net_mesh_m, arena_.net_cord_m};
   const double cord_per_mesh = arena_.net_cord_m / arena_.net_mesh_m;
-  float best = nearest_m;
-  // The planes x = 0, x = L (the mesh runs along y) and y = 0, y = W (along x).
-  for (int normal = 0; normal < 2; ++normal) {
-    const int along = 1 - normal;
-    const double extent_m = normal == 0 ? arena_.width_m : arena_.length_m;
-    if (std::abs(d_W[normal]) < 1e-12) continue;
-    for (int side = 0; side < 2; ++side) {
-      if (!net_near_[2 * normal + side]) continue;
-      const double plane_m = side == 0 ? 0.0 : (normal == 0 ? arena_.length_m : arena_.width_m);
-      if ((plane_m - p_WC[normal]) * d_W[normal] <= 0.0) continue;  // behind
-      const double inv_d_n = 1.0 / d_W[normal];
-      const double z = (plane_m - p_WC[normal]) * inv_d_n;
-      // The range is at least the depth: beyond the opaque range no net counts.
-      if (!(z > 0.0) || z >= best || z > net_opaque_range_m_) continue;
-      const Eigen::Vector3d q_W = p_WC + z * d_W;
-      if (q_W[along] < 0.0 || q_W[along] > extent_m || q_W.z() < 0.0 || q_W.z() > arena_.height_m) {
-        continue;
-      }
-      // The pixel's footprint on the net: its image steps moved along the ray onto the plane.
-      const Eigen::Vector3d du_W = z * (step_u_W - d_W * (step_u_W[normal] * inv_d_n));
-      const Eigen::Vector3d dv_W = z * (step_v_W - d_W * (step_v_W[normal] * inv_d_n));
-      const double span_along_m = std::abs(du_W[along]) + std::abs(dv_W[along]);
-      const double span_up_m = std::abs(du_W.z()) + std::abs(dv_W.z());
-      const double inv_along = 1.0 / span_along_m;
-      const double inv_up = 1.0 / span_up_m;
-      // A span s meets at most s / mesh + 1 cords, so covers at most cord / mesh + cord / s of
-      // itself: far away (wide footprints) that bound already says "see-through".
-      const double most_along = std::min(1.0, cord_per_mesh + mesh.cord_m * inv_along);
-      const double most_up = std::min(1.0, cord_per_mesh + mesh.cord_m * inv_up);
-      if (1.0 - (1.0 - most_along) * (1.0 - most_up) < spec_.net_coverage_min) continue;
-      const double open_along =
-          1.0 - mesh.Coverage(q_W[along] - 0.5 * span_along_m, span_along_m, inv_along);
-      const double open_up = 1.0 - mesh.Coverage(q_W.z() - 0.5 * span_up_m, span_up_m, inv_up);
-      if (1.0 - open_along * open_up >= spec_.net_coverage_min) best = static_cast<float>(z);
-    }
+  const int normal = net / 2;
+  const int along = 1 - normal;
+  const double extent_m = normal == 0 ? arena_.width_m : arena_.length_m;
+  if (std::abs(d_W[normal]) < 1e-12) return nearest_m;
+  const double plane_m = NetPlane_m(net);
+  if ((plane_m - p_WC[normal]) * d_W[normal] <= 0.0) return nearest_m;  // behind
+  const double inv_d_n = 1.0 / d_W[normal];
+  const double z = (plane_m - p_WC[normal]) * inv_d_n;
+  // The range is at least the depth: beyond the opaque range no net counts.
+  if (!(z > 0.0) || z >= nearest_m || z > net_opaque_range_m_) return nearest_m;
+  const Eigen::Vector3d q_W = p_WC + z * d_W;
+  if (q_W[along] < 0.0 || q_W[along] > extent_m || q_W.z() < 0.0 || q_W.z() > arena_.height_m) {
+    return nearest_m;
   }
-  return best;
+  // The pixel's footprint on the net: its image steps moved along the ray onto the plane.
+  const Eigen::Vector3d du_W = z * (step_u_W - d_W * (step_u_W[normal] * inv_d_n));
+  const Eigen::Vector3d dv_W = z * (step_v_W - d_W * (step_v_W[normal] * inv_d_n));
+  const double span_along_m = std::abs(du_W[along]) + std::abs(dv_W[along]);
+  const double span_up_m = std::abs(du_W.z()) + std::abs(dv_W.z());
+  const double inv_along = 1.0 / span_along_m;
+  const double inv_up = 1.0 / span_up_m;
+  // A span s meets at most s / mesh + 1 cords, so covers at most cord / mesh + cord / s of
+  // itself: far away (wide footprints) that bound already says "see-through".
+  const double most_along = std::min(1.0, cord_per_mesh + mesh.cord_m * inv_along);
+  const double most_up = std::min(1.0, cord_per_mesh + mesh.cord_m * inv_up);
+  if (1.0 - (1.0 - most_along) * (1.0 - most_up) < spec_.net_coverage_min) return nearest_m;
+  const double open_along =
+      1.0 - mesh.Coverage(q_W[along] - 0.5 * span_along_m, span_along_m, inv_along);
+  const double open_up = 1.0 - mesh.Coverage(q_W.z() - 0.5 * span_up_m, span_up_m, inv_up);
+  return 1.0 - open_along * open_up >= spec_.net_coverage_min ? static_cast<float>(z) : nearest_m;
 }
 
 void DepthRenderer::Measure(cv::Mat& depth_m) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "perception/camera/pinhole_camera.hpp"
@@ -16,7 +17,8 @@ namespace talon::sim {
 
 /// Renders a depth camera's image by casting one ray per pixel centre into the scene, then
 /// measuring it as stereo would (DepthCameraSpec's noise and invalid pixels). The ground
-/// (z = 0) and the four nets are cast analytically at every pixel; every other object is
+/// (z = 0) and the four nets are cast analytically at every pixel (a net, row by row, over the
+/// columns whose rays can meet it within the range it can be opaque at); every other object is
 /// a primitive that only the rays in its projected bounding rectangle test: balloons
 /// (spheres), poles and the nets' posts (capsules), distractors (spheres, boxes) and the
 /// other UAVs (boxes). A net is a square mesh of cords: at a pixel whose ray meets a net
@@ -38,6 +40,9 @@ class DepthRenderer {
   const std::vector<float>& ideal_depth_m() const { return ideal_m_; }
   const perception::PinholeCamera& camera() const { return camera_; }
   const DepthCameraSpec& spec() const { return spec_; }
+  /// From now on, every pixel tests every net within range, as the columns the renderer
+  /// culls to must agree with (a test compares the two).
+  void UseUnculledNets() { cull_nets_ = false; }
 
  private:
   struct Primitive {
@@ -51,9 +56,16 @@ class DepthRenderer {
     PixelRect rect;
   };
   void CastGroundAndNets(const Eigen::Isometry3d& X_WC);
-  /// The nearest of nearest_m and an opaque net on the ray d_W; step_u_W and step_v_W are
-  /// the ray's change from one pixel to the next across and down.
-  float NetDepth(const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W,
+  /// Where net 0..3 lies: the planes x = 0, x = L, y = 0, y = W.
+  double NetPlane_m(int net) const;
+  /// The columns [first, last) of the image row whose rays are row_W + x_n[u] R_WC.col(0) that
+  /// may meet the net within its opaque range (a superset of those NetDepth counts).
+  std::pair<int, int> ColumnsInNetRange(int net, const Eigen::Vector3d& p_WC,
+                                        const Eigen::Matrix3d& R_WC,
+                                        const Eigen::Vector3d& row_W) const;
+  /// The nearest of nearest_m and the net, if opaque there, on the ray d_W; step_u_W and
+  /// step_v_W are the ray's change from one pixel to the next across and down.
+  float NetDepth(int net, const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W,
                  const Eigen::Vector3d& step_u_W, const Eigen::Vector3d& step_v_W,
                  float nearest_m) const;
   void CollectPrimitives(const Eigen::Isometry3d& X_CW, const SceneView& scene, int skip_uav_index);
@@ -78,6 +90,7 @@ class DepthRenderer {
   double net_opaque_range_m_ = 0.0;
   /// Per frame: which of the nets x = 0, x = L, y = 0, y = W are within that range.
   std::array<bool, 4> net_near_ = {false, false, false, false};
+  bool cull_nets_ = true;
 };
 
 }  // namespace talon::sim

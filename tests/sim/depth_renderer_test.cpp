@@ -167,6 +167,38 @@ TEST(DepthRenderer, NetAheadIsSeenWhereItsCordsCoverEnoughOfThePixel) {
   EXPECT_TRUE(std::isinf(At(near, 105, 60)));
 }
 
+TEST(DepthRenderer, CullingNetsByColumnChangesNoDepth) {
+  // given the default arena and cameras near its nets and corners, at any heading, rolled and
+  // pitched
+  const ArenaSpec arena;
+  DepthRenderer culled(DepthCameraSpec{}, arena, MakeNoiseSource(1, "depth"));
+  DepthRenderer unculled(DepthCameraSpec{}, arena, MakeNoiseSource(1, "depth"));
+  unculled.UseUnculledNets();
+  int poses = 0;
+  for (const Eigen::Vector3d& p_WC :
+       {Eigen::Vector3d(3, 20, 5), Eigen::Vector3d(97, 37, 2), Eigen::Vector3d(50, 1.5, 12),
+        Eigen::Vector3d(6, 5, 19), Eigen::Vector3d(90, 20, 0.5)}) {
+    for (double yaw_deg = 0; yaw_deg < 360; yaw_deg += 37) {
+      for (const double tilt_deg : {-20.0, 0.0, 35.0}) {
+        Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+        X_WC.linear() = (Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(tilt_deg * kDeg, Eigen::Vector3d(1, 1, 0).normalized()))
+                            .toRotationMatrix() *
+                        LookingAlongX({0, 0, 0}).linear();
+        X_WC.translation() = p_WC;
+        // when each renders the pose
+        cv::Mat depth;
+        culled.Render(X_WC, Scene(arena), -1, depth);
+        unculled.Render(X_WC, Scene(arena), -1, depth);
+        // then their depths before measurement are the same
+        ASSERT_EQ(culled.ideal_depth_m(), unculled.ideal_depth_m()) << p_WC.transpose();
+        ++poses;
+      }
+    }
+  }
+  EXPECT_EQ(poses, 150);
+}
+
 TEST(DepthRenderer, NoiseSpreadMatchesTheStereoFormula) {
   for (const double z_m : {3.0, 8.0}) {
     DepthCameraSpec spec = Noiseless();
