@@ -80,6 +80,48 @@ __attribute__((target("avx2"))) void AddNoiseAvx2(const std::array<std::int16_t,
       pixel[i] = SensorNoise::NoisyLevel(pixel[i], normal[i], sigma_q8[pixel[i] >> 3]);
   }
 }
+
+// The same as AddNoiseAvx2, 64 channels per step: AVX-512 VBMI's byte permute looks a bin's
+// sigma bytes up in one 64-entry table each (the 32 bins and their copy), so no blends. The
+// masked forms, all lanes on, because the plain ones make g++ 12 warn (-Wmaybe-uninitialized).
+__attribute__((target("avx512f,avx512bw,avx512vbmi"))) void AddNoiseAvx512(
+    const std::array<std::int16_t, 32>& sigma_q8, const cv::Mat& tile, int x0, int y0,
+    cv::Mat& image) {
+  alignas(64) std::uint8_t bytes[2][64];
+  for (int bin = 0; bin < 64; ++bin) {
+    const auto sigma = static_cast<std::uint16_t>(sigma_q8[bin % 32]);
+    bytes[0][bin] = static_cast<std::uint8_t>(sigma & 0xff);
+    bytes[1][bin] = static_cast<std::uint8_t>(sigma >> 8);
+  }
+  const __m512i low = _mm512_load_si512(bytes[0]);
+  const __m512i high = _mm512_load_si512(bytes[1]);
+  const __m512i bin_mask = _mm512_set1_epi8(0x1f);
+  const __m512i zero = _mm512_setzero_si512();
+  const int count = 3 * image.cols;
+  for (int row = 0; row < image.rows; ++row) {
+    std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
+    const std::int8_t* normal = tile.ptr<std::int8_t>(row + y0) + x0;
+    int i = 0;
+    for (; i + 64 <= count; i += 64) {
+      const __m512i level = _mm512_loadu_si512(pixel + i);
+      const __m512i unit = _mm512_loadu_si512(normal + i);
+      const __m512i bin = _mm512_and_si512(_mm512_srli_epi16(level, 3), bin_mask);
+      const __m512i sigma_low = _mm512_maskz_permutexvar_epi8(~__mmask64{0}, bin, low);
+      const __m512i sigma_high = _mm512_maskz_permutexvar_epi8(~__mmask64{0}, bin, high);
+      const __m512i unit_lo = _mm512_srai_epi16(_mm512_unpacklo_epi8(zero, unit), 5);
+      const __m512i unit_hi = _mm512_srai_epi16(_mm512_unpackhi_epi8(zero, unit), 5);
+      const __m512i noisy_lo = _mm512_add_epi16(
+          _mm512_unpacklo_epi8(level, zero),
+          _mm512_mulhrs_epi16(unit_lo, _mm512_unpacklo_epi8(sigma_low, sigma_high)));
+      const __m512i noisy_hi = _mm512_add_epi16(
+          _mm512_unpackhi_epi8(level, zero),
+          _mm512_mulhrs_epi16(unit_hi, _mm512_unpackhi_epi8(sigma_low, sigma_high)));
+      _mm512_storeu_si512(pixel + i, _mm512_packus_epi16(noisy_lo, noisy_hi));
+    }
+    for (; i < count; ++i)
+      pixel[i] = SensorNoise::NoisyLevel(pixel[i], normal[i], sigma_q8[pixel[i] >> 3]);
+  }
+}
 #endif
 
 }  // namespace
@@ -95,6 +137,8 @@ SensorNoise::SensorNoise(double read_noise_std, double electrons_per_level, int 
   if (!enabled()) return;
 #if defined(__x86_64__)
   use_avx2_ = __builtin_cpu_supports("avx2");
+  use_avx512_ = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                __builtin_cpu_supports("avx512vbmi");
 #endif
   cv::Mat normals(height_px + kPad_px, (width_px + kPad_px) * 3, CV_32FC1);
   cv::RNG rng(random_());
@@ -135,6 +179,10 @@ void SensorNoise::Apply(double gain, cv::Mat& image) {
   const int x0 = dx(random_);
   const int y0 = dy(random_);
 #if defined(__x86_64__)
+  if (use_avx512_) {
+    AddNoiseAvx512(sigma_q8_, tile_, x0, y0, image);
+    return;
+  }
   if (use_avx2_) {
     AddNoiseAvx2(sigma_q8_, tile_, x0, y0, image);
     return;

@@ -16,7 +16,8 @@ namespace talon::sim {
 /// Drawing 900k normals a frame would cost more than rendering it, so a tile of quantised unit
 /// normals a little larger than the image is drawn once and read at a random offset each frame.
 /// A pixel's noise is n * sigma in 16-bit fixed point (NoisyLevel), exactly the same on every
-/// machine: with AVX2, 32 channels at a time, the bin's sigma looked up by byte shuffles;
+/// machine: with AVX2, 32 channels at a time, the bin's sigma looked up by byte shuffles (64 and
+/// byte permutes with AVX-512 VBMI);
 /// without it, from a table of (level, normal) built for the frame's gain.
 /// Neighbouring frames' noise is independent; a frame repeats one of 49k patterns, which
 /// nothing downstream can exploit.
@@ -37,8 +38,11 @@ class SensorNoise {
   /// From now on, the scalar path, as on a machine without AVX2 (a test compares the two).
   void UseScalarPath() {
     use_avx2_ = false;
+    use_avx512_ = false;
     table_gain_ = 0.0;
   }
+  /// From now on, AVX2 at most, as on a machine without AVX-512.
+  void UseAvx2Path() { use_avx512_ = false; }
 
   /// The noisy value of level for the quantised unit normal (kScale * n) given the bin's
   /// sigma in 1/256 levels: level + round(n * sigma), saturated to 0..255, in the arithmetic
@@ -69,6 +73,7 @@ class SensorNoise {
   /// noisy_[level * 256 + (normal & 0xff)]: the noisy level, for table_gain_ (scalar path).
   std::vector<std::uint8_t> noisy_;
   bool use_avx2_ = false;
+  bool use_avx512_ = false;
   double table_gain_ = 0.0;
 };
 

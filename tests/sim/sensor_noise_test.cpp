@@ -85,6 +85,26 @@ TEST(SensorNoise, EveryMachineDrawsTheSameNoise) {
   }
 }
 
+TEST(SensorNoise, Avx512DrawsTheSameNoiseAsAvx2) {
+  // given two sources of the same seed, one held to AVX2 at most
+  SensorNoise widest(1.5, 40.0, kWidth_px + 29, kHeight_px, MakeNoiseSource(8, "noise"));
+  SensorNoise avx2(1.5, 40.0, kWidth_px + 29, kHeight_px, MakeNoiseSource(8, "noise"));
+  avx2.UseAvx2Path();
+  // when both noise a ramp over every level (a width that leaves a ragged row end for each)
+  cv::Mat ramp(kHeight_px, kWidth_px + 29, CV_8UC3);
+  for (int row = 0; row < ramp.rows; ++row)
+    for (int i = 0; i < 3 * ramp.cols; ++i)
+      ramp.ptr<std::uint8_t>(row)[i] = static_cast<std::uint8_t>((row * 37 + i) % 256);
+  for (const double gain : {1.0, 2.3, 40.0}) {
+    cv::Mat a = ramp.clone();
+    cv::Mat b = ramp.clone();
+    widest.Apply(gain, a);
+    avx2.Apply(gain, b);
+    // then the frames agree to the bit
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "gain " << gain;
+  }
+}
+
 TEST(SensorNoise, NoneLeavesTheImageAlone) {
   SensorNoise noise(0.0, 0.0, kWidth_px, kHeight_px, MakeNoiseSource(7, "noise"));
   EXPECT_FALSE(noise.enabled());
