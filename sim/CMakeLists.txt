@@ -30,6 +30,7 @@ add_library(talon_sim
   multirotor.cpp
   multirotor_params.cpp
   navigation_filter.cpp
+  nearest_ideal_pixels.cpp
   scenario_camera_reader.cpp
   scenario_loader.cpp
   scenario_placement.cpp

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "sim/check.hpp"
+#include "sim/nearest_ideal_pixels.hpp"
 
 namespace talon::sim {
 namespace {
@@ -57,17 +58,15 @@ LensDistortion::LensDistortion(const PinholeCamera& lens) : ideal_(IdealCovering
   const CameraIntrinsics& ideal = ideal_.intrinsics();
   TALON_SIM_CHECK(static_cast<std::int64_t>(ideal.width_px) * ideal.height_px * 3 <
                   std::numeric_limits<std::int32_t>::max());
+  // The nearest ideal pixel: the scene is drawn without anti-aliasing, so bilinear weights
+  // would only soften its edges, at several times the cost.
+  const std::vector<Eigen::Vector2i> nearest = NearestIdealPixels(lens, ideal);
   std::vector<std::int32_t> bytes;
+  bytes.reserve(3 * nearest.size());
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
-      const Eigen::Vector2d xy = lens.PixelToNormalised({u, v});
-      // Rounded to the nearest ideal pixel: the scene is drawn without anti-aliasing, so
-      // bilinear weights would only soften its edges, at several times the cost.
-      const int x = std::clamp(static_cast<int>(std::lround(ideal.fx_px * xy.x() + ideal.cx_px)), 0,
-                               ideal.width_px - 1);
-      const int y = std::clamp(static_cast<int>(std::lround(ideal.fy_px * xy.y() + ideal.cy_px)), 0,
-                               ideal.height_px - 1);
-      const std::int32_t source = 3 * (y * ideal.width_px + x);
+      const Eigen::Vector2i& xy = nearest[static_cast<std::size_t>(v) * k.width_px + u];
+      const std::int32_t source = 3 * (xy.y() * ideal.width_px + xy.x());
       for (int c = 0; c < 3; ++c)
         bytes.push_back(source + c);
       if (u > 0 && source == runs_.back().source + 3 * runs_.back().pixels) {

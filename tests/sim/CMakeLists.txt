@@ -16,6 +16,7 @@ talon_add_test(NAME sim_tests
     motion_blur_test.cpp
     multirotor_test.cpp
     navigation_filter_test.cpp
+    nearest_ideal_pixels_test.cpp
     scenario_loader_test.cpp
     scenario_distributions_test.cpp
     spike_pop_test.cpp
