@@ -1,7 +1,9 @@
 #include "sim/byte_gather.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <map>
 
 #include "sim/check.hpp"
 
@@ -16,19 +18,20 @@ constexpr int kBlock = 64;
 
 #if defined(__x86_64__)
 __attribute__((target("avx512f,avx512bw,avx512vbmi"))) void GatherBlocks(
-    const std::int32_t* window, const std::uint64_t* mask, const std::uint8_t* index,
-    const std::uint8_t* permutes, std::size_t blocks, const std::uint8_t* in, std::uint8_t* out) {
+    const std::int32_t* window, const std::uint64_t* mask, const std::uint8_t* indices,
+    const std::int32_t* index_at, const std::uint8_t* permutes, std::size_t blocks,
+    const std::uint8_t* in, std::uint8_t* out) {
   for (std::size_t block = 0; block < blocks; ++block) {
-    __m512i bytes =
-        _mm512_permutex2var_epi8(_mm512_loadu_si512(in + window[0]), _mm512_loadu_si512(index),
-                                 _mm512_loadu_si512(in + window[1]));
+    __m512i bytes = _mm512_permutex2var_epi8(_mm512_loadu_si512(in + window[0]),
+                                             _mm512_loadu_si512(indices + *index_at),
+                                             _mm512_loadu_si512(in + window[1]));
     window += 2;
     ++mask;
-    index += kBlock;
-    for (int k = 1; k < permutes[block]; ++k, window += 2, ++mask, index += kBlock) {
-      const __m512i more =
-          _mm512_permutex2var_epi8(_mm512_loadu_si512(in + window[0]), _mm512_loadu_si512(index),
-                                   _mm512_loadu_si512(in + window[1]));
+    ++index_at;
+    for (int k = 1; k < permutes[block]; ++k, window += 2, ++mask, ++index_at) {
+      const __m512i more = _mm512_permutex2var_epi8(_mm512_loadu_si512(in + window[0]),
+                                                    _mm512_loadu_si512(indices + *index_at),
+                                                    _mm512_loadu_si512(in + window[1]));
       bytes = _mm512_mask_blend_epi8(*mask, bytes, more);
     }
     _mm512_storeu_si512(out + kBlock * block, bytes);
@@ -49,6 +52,10 @@ bool ByteGather::Supported() {
 
 ByteGather::ByteGather(std::span<const std::int32_t> source, std::int32_t source_bytes) {
   TALON_SIM_CHECK(source_bytes >= kBlock);
+  // Blocks that skip a byte at the same places share their indices: kept once (a lens's 17k
+  // permutes need 7k), the table read each frame shrinks from about the image's size to less
+  // than half of it.
+  std::map<std::array<std::uint8_t, kBlock>, std::int32_t> stored;
   const std::size_t blocks = source.size() / kBlock;
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::span<const std::int32_t> bytes = source.subspan(block * kBlock, kBlock);
@@ -77,11 +84,16 @@ ByteGather::ByteGather(std::span<const std::int32_t> source, std::int32_t source
       const std::int32_t a = windows[2 * k];
       const std::int32_t b = 2 * k + 1 < static_cast<int>(windows.size()) ? windows[2 * k + 1] : a;
       std::uint64_t mask = 0;
+      std::array<std::uint8_t, kBlock> indices{};
       for (int j = 0; j < kBlock; ++j) {
         const bool mine = window_of[j] / 2 == k;
         if (mine) mask |= std::uint64_t{1} << j;
-        index_.push_back(mine ? index[j] : 0);
+        indices[j] = mine ? index[j] : 0;
       }
+      const auto [at, added] =
+          stored.try_emplace(indices, static_cast<std::int32_t>(index_.size()));
+      if (added) index_.insert(index_.end(), indices.begin(), indices.end());
+      index_at_.push_back(at->second);
       windows_.push_back(a);
       windows_.push_back(b);
       masks_.push_back(mask);
@@ -95,8 +107,8 @@ ByteGather::ByteGather(std::span<const std::int32_t> source, std::int32_t source
 void ByteGather::Apply(const std::uint8_t* in, std::uint8_t* out) const {
   TALON_SIM_CHECK(Supported());
 #if defined(__x86_64__)
-  GatherBlocks(windows_.data(), masks_.data(), index_.data(), permutes_.data(), permutes_.size(),
-               in, out);
+  GatherBlocks(windows_.data(), masks_.data(), index_.data(), index_at_.data(), permutes_.data(),
+               permutes_.size(), in, out);
 #endif
   std::uint8_t* tail = out + kBlock * permutes_.size();
   for (std::size_t j = 0; j < tail_.size(); ++j)

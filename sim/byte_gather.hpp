@@ -30,11 +30,14 @@ class ByteGather {
 
  private:
   /// Per permute: where its two windows in[a, a + 64) and in[b, b + 64) start (a, b in turn),
-  /// its 64 indices into them (< 64: window a), and which of the block's bytes it provides (the
-  /// block's first permute provides all of them, later ones overwrite theirs).
+  /// where its 64 indices into them (< 64: window a) start in index_, and which of the block's
+  /// bytes it provides (the block's first permute provides all of them, later ones overwrite
+  /// theirs).
   std::vector<std::int32_t> windows_;
-  std::vector<std::uint8_t> index_;
+  std::vector<std::int32_t> index_at_;
   std::vector<std::uint64_t> masks_;
+  /// The distinct index vectors, 64 bytes each.
+  std::vector<std::uint8_t> index_;
   /// Permutes per 64-byte block of the output.
   std::vector<std::uint8_t> permutes_;
   /// The sources of the output's last bytes, after its whole blocks.
