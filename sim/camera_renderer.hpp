@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <random>
+#include <unordered_map>
 #include <vector>
 
 #include "perception/camera/pinhole_camera.hpp"
@@ -69,10 +70,10 @@ class CameraRenderer {
   void DrawSky(const Eigen::Isometry3d& X_CW, const LightingSpec& lighting, cv::Mat& image);
   /// Paints the sky into image; returns how many rows from the top hold any sky.
   int PaintSky(const Eigen::Vector3d& up_C, const LightingSpec& lighting, cv::Mat& image) const;
-  void DrawGround(const Eigen::Isometry3d& X_CW, const LightingSpec& lighting,
-                  cv::Mat& image) const;
-  void DrawGroundCells(const Eigen::Isometry3d& X_CW, const cv::Scalar& lit_ground,
-                       cv::Mat& image) const;
+  void DrawGround(const Eigen::Isometry3d& X_CW, const LightingSpec& lighting, cv::Mat& image);
+  void DrawGroundCells(const Eigen::Isometry3d& X_CW, const cv::Scalar& lit_ground, cv::Mat& image);
+  /// The pentagon of the ground's fine texture in cell (i, j) of its grid (kept once drawn).
+  const GroundPatch& GroundCellAt(int i, int j);
   void DrawNets(const Eigen::Isometry3d& X_CW, const LightingSpec& lighting, cv::Mat& image);
   /// One side's net: where its cords are too fine to resolve, the image is darkened towards
   /// cord_level by the mesh's coverage; near the camera its cords go into alpha. Returns
@@ -126,6 +127,7 @@ class CameraRenderer {
   /// Inward normals of the four side planes of the ideal camera's view frustum, in C.
   std::vector<Eigen::Vector3d> frustum_normals_C_;
   std::vector<GroundPatch> patches_;
+  std::unordered_map<std::uint64_t, GroundPatch> ground_cells_;
   /// Levels per level of reference radiance for the frame being drawn.
   double exposure_scale_ = 1.0;
   double last_exposure_s_ = 0.0;

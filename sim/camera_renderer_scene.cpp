@@ -133,7 +133,7 @@ int CameraRenderer::PaintSky(const Eigen::Vector3d& up_C, const LightingSpec& li
 }
 
 void CameraRenderer::DrawGround(const Eigen::Isometry3d& X_CW, const LightingSpec& lighting,
-                                cv::Mat& image) const {
+                                cv::Mat& image) {
   const Eigen::Vector3d p_WC = X_CW.inverse().translation();
   const double irradiance =
       lighting.ambient +
@@ -165,16 +165,38 @@ void CameraRenderer::DrawGround(const Eigen::Isometry3d& X_CW, const LightingSpe
                 Shade(kTakeoffAlbedo, irradiance), image);
 }
 
+const CameraRenderer::GroundPatch& CameraRenderer::GroundCellAt(int i, int j) {
+  // Drawn from the hash once and kept: the five corners' sines and cosines were a tenth of the
+  // ground's cost, and the cells near a camera are the same from frame to frame.
+  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+                            static_cast<std::uint32_t>(j);
+  const auto [at, added] = ground_cells_.try_emplace(key);
+  GroundPatch& cell = at->second;
+  if (!added) return cell;
+  const Eigen::Vector3d corner((i + 0.5) * kCell_m, (j + 0.5) * kCell_m, 0.0);
+  std::uint64_t state = texture_seed_ ^ (static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ULL) ^
+                        (static_cast<std::uint64_t>(j) * 0xc2b2ae3d27d4eb4fULL);
+  const Eigen::Vector3d centre =
+      corner + kCell_m * Eigen::Vector3d(Unit(state) - 0.5, Unit(state) - 0.5, 0.0);
+  const double size_m = 0.25 + 0.45 * Unit(state);
+  const double angle_rad = 6.283185307179586 * Unit(state);
+  for (int k = 0; k < 5; ++k) {
+    const double a = angle_rad + k * 1.2566370614359172;
+    cell.corners_W.push_back(centre + size_m * (0.6 + 0.4 * Unit(state)) *
+                                          Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+  }
+  cell.brightness = 0.82 + 0.36 * Unit(state);
+  return cell;
+}
+
 void CameraRenderer::DrawGroundCells(const Eigen::Isometry3d& X_CW, const cv::Scalar& lit_ground,
-                                     cv::Mat& image) const {
+                                     cv::Mat& image) {
   // Each cell of a fixed world grid holds one small pentagon whose place, size and shade are a
-  // hash of the texture seed and the cell: the same ground from every camera and every frame,
-  // with nothing stored.
+  // hash of the texture seed and the cell: the same ground from every camera and every frame.
   const Eigen::Vector3d p_WC = X_CW.inverse().translation();
   const int x0 = static_cast<int>(std::floor((p_WC.x() - kCellRange_m) / kCell_m));
   const int y0 = static_cast<int>(std::floor((p_WC.y() - kCellRange_m) / kCell_m));
   const int cells = static_cast<int>(std::ceil(2.0 * kCellRange_m / kCell_m)) + 1;
-  std::vector<Eigen::Vector3d> corners(5);
   for (int i = x0; i < x0 + cells; ++i) {
     for (int j = y0; j < y0 + cells; ++j) {
       const Eigen::Vector3d corner((i + 0.5) * kCell_m, (j + 0.5) * kCell_m, 0.0);
@@ -186,19 +208,8 @@ void CameraRenderer::DrawGroundCells(const Eigen::Isometry3d& X_CW, const cv::Sc
                       [&](const Eigen::Vector3d& n) { return n.dot(corner_C) < -kCell_m; })) {
         continue;
       }
-      std::uint64_t state = texture_seed_ ^
-                            (static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ULL) ^
-                            (static_cast<std::uint64_t>(j) * 0xc2b2ae3d27d4eb4fULL);
-      const Eigen::Vector3d centre =
-          corner + kCell_m * Eigen::Vector3d(Unit(state) - 0.5, Unit(state) - 0.5, 0.0);
-      const double size_m = 0.25 + 0.45 * Unit(state);
-      const double angle_rad = 6.283185307179586 * Unit(state);
-      for (int k = 0; k < 5; ++k) {
-        const double a = angle_rad + k * 1.2566370614359172;
-        corners[k] = centre + size_m * (0.6 + 0.4 * Unit(state)) *
-                                  Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-      }
-      FillPolygon_W(X_CW, corners, lit_ground * (0.82 + 0.36 * Unit(state)), image);
+      const GroundPatch& cell = GroundCellAt(i, j);
+      FillPolygon_W(X_CW, cell.corners_W, lit_ground * cell.brightness, image);
     }
   }
 }
