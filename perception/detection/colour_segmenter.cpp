@@ -140,6 +140,13 @@ void ColourSegmenter::ClassifySubsampled(const cv::Mat& image_bgr, int stride,
   for (int row = 0; row < rows; ++row) {
     const auto* src = image_bgr.ptr<cv::Vec3b>(row * stride);
     auto* dst = bits.ptr<std::uint8_t>(row);
+    // A frame reaches perception after its latency, out of the caches; its sampled rows are
+    // far apart for the hardware's prefetcher, so the next one is asked for a row ahead.
+    if (row + 1 < rows) {
+      const auto* next = image_bgr.ptr<std::uint8_t>((row + 1) * stride);
+      for (int b = 0; b < 3 * image_bgr.cols; b += 64)
+        __builtin_prefetch(next + b);
+    }
     const int done =
         vector_lookup_ ? LookUpClassesAvx512(lut_.data(), src[0].val, stride, cols, dst) : 0;
     for (int col = done; col < cols; ++col)
