@@ -11,6 +11,7 @@ add_library(talon_sim
   auto_exposure.cpp
   autopilot.cpp
   balloon.cpp
+  byte_gather.cpp
   camera_renderer.cpp
   camera_renderer_objects.cpp
   camera_renderer_scene.cpp
@@ -29,6 +30,7 @@ add_library(talon_sim
   multirotor.cpp
   multirotor_params.cpp
   navigation_filter.cpp
+  nearest_ideal_pixels.cpp
   scenario_camera_reader.cpp
   scenario_loader.cpp
   scenario_placement.cpp

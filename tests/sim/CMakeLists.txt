@@ -4,6 +4,7 @@ talon_add_test(NAME sim_tests
     auto_exposure_test.cpp
     autopilot_test.cpp
     balloon_test.cpp
+    byte_gather_test.cpp
     camera_delivery_test.cpp
     camera_renderer_test.cpp
     depth_renderer_test.cpp
@@ -15,6 +16,7 @@ talon_add_test(NAME sim_tests
     motion_blur_test.cpp
     multirotor_test.cpp
     navigation_filter_test.cpp
+    nearest_ideal_pixels_test.cpp
     scenario_loader_test.cpp
     scenario_distributions_test.cpp
     spike_pop_test.cpp

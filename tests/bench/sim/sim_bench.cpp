@@ -7,11 +7,16 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <random>
 #include <string>
+#include <vector>
 
+#include "sim/convex_fill.hpp"
+#include "sim/lens_distortion.hpp"
+#include "sim/level_blend.hpp"
 #include "sim/scenario_loader.hpp"
-#include "sim/sensor_noise.hpp"
 #include "sim/seeding.hpp"
+#include "sim/sensor_noise.hpp"
 #include "sim/state_estimator.hpp"
 #include "sim/world.hpp"
 
@@ -133,6 +138,59 @@ void BM_SensorNoise(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SensorNoise)->Unit(benchmark::kMicrosecond);
+
+// The default lens's distortion of one ideal image into a 640x480 frame: 0 copying runs of
+// pixels (any machine), 1 by byte permutes (ByteGather, where the machine has AVX-512 VBMI).
+void BM_LensDistortion(benchmark::State& state) {
+  const CameraSpec spec;
+  perception::CameraIntrinsics k =
+      perception::CameraIntrinsics::FromHorizontalFov(spec.width_px, spec.height_px, spec.hfov_rad);
+  k.distortion = spec.distortion;
+  LensDistortion lens{perception::PinholeCamera(k)};
+  if (state.range(0) == 0) lens.UseRunsPath();
+  if (state.range(0) == 1 && !ByteGather::Supported()) state.SkipWithError("no AVX-512 VBMI");
+  const perception::CameraIntrinsics& ideal = lens.ideal().intrinsics();
+  cv::Mat ideal_image(ideal.height_px, ideal.width_px, CV_8UC3);
+  cv::randu(ideal_image, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::Mat image;
+  for (auto _ : state) {
+    lens.Apply(ideal_image, image);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_LensDistortion)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
+// The renderer's polygon fills on the default lens's 732x551 ideal image: 0 the ground, a
+// quadrilateral over the image's lower 55 %; 1 two hundred pentagons of 2 to 20 px (ground
+// cells and far patches); 2 the nets' see-through blend over the ground's quadrilateral.
+void BM_FillConvexPolygon(benchmark::State& state) {
+  cv::Mat image(551, 732, CV_8UC3, cv::Scalar::all(0));
+  const std::vector<Eigen::Vector2d> ground = {
+      {-1.5, 246.7}, {733.5, 251.2}, {733.5, 552.5}, {-1.5, 552.5}};
+  std::vector<std::vector<Eigen::Vector2d>> pentagons;
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d centre(10 + 700 * unit(random), 250 + 290 * unit(random));
+    const double radius_px = 1.0 + 9.0 * unit(random);
+    std::vector<Eigen::Vector2d> pentagon;
+    for (int k = 0; k < 5; ++k) {
+      const double a = 1.2566370614359172 * (k + 0.3 * unit(random));
+      pentagon.push_back(centre + radius_px * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    pentagons.push_back(pentagon);
+  }
+  for (auto _ : state) {
+    if (state.range(0) == 0) FillConvexPolygon(image, ground, cv::Scalar(120, 110, 80));
+    if (state.range(0) == 1) {
+      for (const auto& pentagon : pentagons)
+        FillConvexPolygon(image, pentagon, cv::Scalar(100, 90, 70));
+    }
+    if (state.range(0) == 2) BlendConvexPolygon(image, ground, 40, 30);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_FillConvexPolygon)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 // The navigation (IMU and GNSS sampling, the filter, the history, publishing) of one UAV
 // over one simulated second at the default scenario's 2 ms step, on a steady climb: its cost
