@@ -78,8 +78,8 @@ bool FromDouble(double value, void* object) {
     *static_cast<T*>(object) = static_cast<T>(value);
     return true;
   } else {
-    using Underlying =
-        std::conditional_t<std::is_enum_v<T>, std::underlying_type<T>, std::type_identity<T>>::type;
+    using Underlying = typename std::conditional_t<std::is_enum_v<T>, std::underlying_type<T>,
+                                                   std::type_identity<T>>::type;
     if (!std::isfinite(value) || std::trunc(value) != value) return false;
     if (value < static_cast<double>(std::numeric_limits<Underlying>::lowest()) ||
         value > static_cast<double>(std::numeric_limits<Underlying>::max())) {
