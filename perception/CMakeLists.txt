@@ -19,6 +19,7 @@ add_library(talon_perception
   metrics/detection_metrics.cpp
   metrics/mot_metrics.cpp
   pipeline/balloon_pipeline.cpp
+  pipeline/decode_image.cpp
   pipeline/detect_and_localise.cpp
   tracking/box_kalman_filter.cpp
   tracking/box_tracker.cpp

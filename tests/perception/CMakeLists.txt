@@ -4,6 +4,7 @@ talon_add_test(NAME perception_tests
     balloon_pipeline_test.cpp
     box_tracker_test.cpp
     colour_and_shape_detector_test.cpp
+    decode_image_test.cpp
     dnn_detector_test.cpp
     hungarian_solver_test.cpp
     metrics_test.cpp

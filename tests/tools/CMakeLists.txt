@@ -3,7 +3,8 @@ talon_add_test(NAME tools_tests SOURCES talon_cli_test.cpp plan_verb_test.cpp ru
 target_compile_definitions(tools_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees")
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees"
+  TALON_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 add_dependencies(tools_tests talon)
 
 # The trace viewer's commands and exports (tools/viewer/), on tests/viewer/fixtures/.

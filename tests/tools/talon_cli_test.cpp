@@ -196,4 +196,17 @@ TEST(TalonNodes, SuggestsTheNearestTypeForATypo) {
   EXPECT_NE(run.output.find("did you mean 'Sequence'?"), std::string::npos) << run.output;
 }
 
+// Found by tests/fuzz/image_fuzz: a 57-byte BMP whose header declares 2^21 pixels across made
+// OpenCV assert, and `talon detect` exited 1 with the assertion instead of 2 with the file.
+TEST(TalonDetect, AnImageWhoseHeaderOpenCvRefusesIsBadInput) {
+  const std::string image =
+      std::string(TALON_FUZZ_CORPUS) + "/image_fuzz/regression_wide_header.bmp";
+  const CommandResult run = Talon("detect " + image);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("talon detect: cannot read image '" + image +
+                            "': its header declares a size OpenCV refuses"),
+            std::string::npos)
+      << run.output;
+}
+
 }  // namespace

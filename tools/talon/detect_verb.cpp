@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,7 @@
 #include "perception/camera/pinhole_camera.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
 #include "perception/localisation/balloon_localiser.hpp"
+#include "perception/pipeline/decode_image.hpp"
 #include "perception/pipeline/detect_and_localise.hpp"
 #include "tools/talon/verb_failed.hpp"
 
@@ -76,6 +78,13 @@ ColourAndShapeDetectorParams ParseColour(const std::string& text) {
   return ColourAndShapeDetectorParams::FromFile(text);
 }
 
+// The file's bytes; a missing or unreadable file is bad input.
+std::vector<std::uint8_t> ReadFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read image '" + path + "' (missing or unreadable)");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 nlohmann::json ToJson(const perception::LocalisedDetection& result, const std::string& colour) {
   const cv::Rect2d& box = result.detection.box_px;
   nlohmann::json balloon = {{"colour", colour},
@@ -125,12 +134,7 @@ void RunDetect(const DetectOptions& options) {
     // Read every image first, so a bad one fails before any output.
     std::vector<cv::Mat> images;
     for (const std::string& path : options.images) {
-      // Checked first so OpenCV does not log its own warning for a missing file.
-      cv::Mat image = std::ifstream(path).good() ? cv::imread(path, cv::IMREAD_COLOR) : cv::Mat();
-      if (image.empty()) {
-        throw std::invalid_argument("cannot read image '" + path +
-                                    "' (missing, or not a format OpenCV decodes)");
-      }
+      cv::Mat image = perception::DecodeImage(ReadFileBytes(path), path);
       if (camera_spec.given &&
           (image.cols != camera_spec.width_px || image.rows != camera_spec.height_px)) {
         throw std::invalid_argument("image '" + path + "' is " + std::to_string(image.cols) + "x" +
