@@ -126,4 +126,41 @@ TEST(DamagedTrace, ADeeplyNestedLaterLineIsSkippedWithAWarning) {
   }
 }
 
+// Found by tests/fuzz/trace_fuzz: a field of the wrong type threw nlohmann's type_error out of
+// the reader, so every verb ended with exit 1 and "[json.exception.type_error.302] type must be
+// string, but is number" instead of refusing or skipping the line.
+TEST(DamagedTrace, AFirstLineWhoseTypeIsNotAStringIsRefused) {
+  const std::string path = WriteTrace("numeric_type_first", {R"({"type":7})", kTick});
+  ExpectRefused(path, "not a talon-trace: the first line must be a header record");
+}
+
+TEST(DamagedTrace, ALaterRecordWhoseTypeIsNotAStringIsSkippedWithAWarning) {
+  const std::string path =
+      WriteTrace("numeric_type_later", {Header(Node(1, {})), R"({"type":7,"t":0})", kTick});
+  for (const std::string& verb : TraceVerbs(path)) {
+    const CommandResult run = Talon(verb);
+    EXPECT_EQ(run.exit_code, 0) << verb << "\n" << run.output;
+    EXPECT_NE(run.output.find("warning: " + path + ":2: a record whose \"type\" is not a string"),
+              std::string::npos)
+        << verb << "\n"
+        << run.output;
+  }
+}
+
+TEST(DamagedTrace, HeaderFieldsOfTheWrongTypeStillExportToGroot2) {
+  // given a header whose tree and subtree list hold numbers where the exports read strings
+  std::string header = Header(Node(1, {}));
+  header.pop_back();
+  header += R"(,"subtrees":[{"instance":1,"tree_id":2},3]})";
+  const std::size_t tree_at = header.find(R"("tree":{"main_tree_id":"T"})");
+  ASSERT_NE(tree_at, std::string::npos);
+  header.replace(tree_at, std::string(R"("tree":{"main_tree_id":"T"})").size(),
+                 R"("tree":{"main_tree_id":5})");
+  const std::string path = WriteTrace("numeric_header_fields", {header, kTick});
+  // when exported, then the root's name stands for the tree's ID
+  const CommandResult run =
+      Talon("trace export " + path + " --btlog " + TempPath("numeric_fields.btlog"));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "bt/xml/palette_writer.hpp"
+#include "tools/viewer/trace_record.hpp"
 
 namespace talon::viewer {
 namespace {
@@ -24,8 +25,10 @@ std::string PortAttributes(const TraceNode& node) {
 
 // The tree ID a SubTree node instantiates, from the header's list of instances.
 std::string SubtreeId(const TraceRun& run, const TraceNode& node) {
-  for (const nlohmann::json& instance : run.header.value("subtrees", nlohmann::json::array())) {
-    if (instance.value("instance", "") == node.path) return instance.value("tree_id", "");
+  const auto instances = run.header.find("subtrees");
+  if (instances == run.header.end() || !instances->is_array()) return node.name;
+  for (const nlohmann::json& instance : *instances) {
+    if (StringField(instance, "instance") == node.path) return StringField(instance, "tree_id");
   }
   return node.name;
 }
@@ -117,8 +120,10 @@ void AppendLittleEndian(std::string& out, std::uint64_t value, int bytes) {
 
 std::string BtlogTreeXml(const TraceRun& run) {
   XmlWriter writer{run, "", {}};
-  const std::string main_id =
-      run.header.value("tree", nlohmann::json::object()).value("main_tree_id", run.Root().name);
+  const auto tree = run.header.find("tree");
+  const std::string main_id = tree == run.header.end()
+                                  ? run.Root().name
+                                  : StringField(*tree, "main_tree_id", run.Root().name);
   writer.Tree(main_id, "", run.Root());
   // SubTree instances come after the tree that holds them, each one's root its only child.
   for (std::size_t i = 0; i < writer.subtree_nodes.size(); ++i) {

@@ -116,8 +116,7 @@ const TraceRun* Trace::FindRun(int uav) const {
 }
 
 void CheckHeader(const nlohmann::json& header) {
-  if (!header.is_object() || header.value("type", "") != "header" ||
-      header.value("format", "") != kTraceFormat) {
+  if (StringField(header, "type") != "header" || StringField(header, "format") != kTraceFormat) {
     throw TraceFormatError(
         "not a talon-trace: the first line must be a header record with "
         "\"format\":\"talon-trace\"");
@@ -165,7 +164,11 @@ Trace ReadTrace(std::istream& in, const std::string& name) {
                     : std::string("not a JSON object")));
       continue;
     }
-    const std::string type = record.value("type", "");
+    if (record.contains("type") && !record["type"].is_string()) {
+      trace.problems.push_back(LinePrefix(name, line) + "a record whose \"type\" is not a string");
+      continue;
+    }
+    const std::string type = StringField(record, "type");
     try {
       if (type == "header") {
         if (trace.FindRun(UavOf(record)) != nullptr) {

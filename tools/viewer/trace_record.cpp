@@ -29,4 +29,10 @@ nlohmann::json ParseRecord(std::string_view line) {
   return nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
 }
 
+std::string StringField(const nlohmann::json& record, std::string_view key, std::string fallback) {
+  if (!record.is_object()) return fallback;
+  const auto field = record.find(key);
+  return field != record.end() && field->is_string() ? field->get<std::string>() : fallback;
+}
+
 }  // namespace talon::viewer
