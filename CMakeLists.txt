@@ -13,6 +13,7 @@ endif()
 
 option(TALON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TALON_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+option(TALON_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++ only; see tools/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # g++ 12 warns falsely on std::string concatenation at -O2 (GCC bug 105329).
@@ -21,6 +22,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(TALON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(TALON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TALON_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library gets libFuzzer's coverage hooks and the sanitizers; only the targets in
+  # tests/fuzz link libFuzzer's main (-fsanitize=fuzzer). A UB report aborts, so it is a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -39,4 +50,7 @@ add_subdirectory(tools)
 if(TALON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TALON_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

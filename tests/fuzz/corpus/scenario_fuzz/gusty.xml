@@ -1,0 +1,36 @@
+<?xml version="1.0"?>
+<!-- A 6 m/s mean wind with strong gusts (2 m/s horizontal, 0.8 m/s vertical std, twice the
+     default scenario's), flown on seeds 1..5 (earlier single-seed versions of this test found
+     crashes on some seeds and not others: a pass rate says more).
+     Copied from sim/scenarios/mbzirc2020.xml; format: sim/SCENARIO_FORMAT.md -->
+<scenario name="gusty" seed="7" step_ms="2" time_limit_s="900">
+  <arena length_m="100" width_m="40" height_m="20">
+    <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
+  </arena>
+  <wind speed_mps="6" direction_deg="60" gust_std_mps="2.0" vertical_gust_std_mps="0.8"
+        gust_length_m="30"/>
+  <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
+            margin_m="8" min_separation_m="8"/>
+  <uav name="uav1" x_m="7" y_m="20" z_m="0.3" yaw_deg="0">
+    <camera name="forward" width_px="640" height_px="480" hfov_deg="90" rate_hz="30"
+            x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
+    <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"
+            x_m="0.75" y_m="0" z_m="0.06" stabilised="false"/>
+    <!-- GNSS with a barometer for height, as a competition M600 flies: decimetres of noise,
+         a bias of a few decimetres that drifts over minutes. -->
+    <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
+               gnss_bias_std_m="0.3"/>
+    <depth_camera camera="forward"/>
+  </uav>
+  <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
+  <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
+  <!-- Five fixed seeds, none chosen: most runs meet the mission's limits (set by the rules'
+       clock, not by a measured run), every run is safe. -->
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="720" max_attempts="25"/>
+  <!-- Beyond the default scenario's winds (1 to 5 m/s): in these gusts the honest simulator
+       finds the reference tree crashing on seed 5, the freed pole of a balloon popped 0.2 s
+       before springing into the airframe (issue 19). Four runs in five must be crash-free; none
+       may leave the fence. -->
+  <expect seeds="1..5" min_success_rate="0.8" max_crashes="0"/>
+  <expect seeds="1..5" max_geofence_violations="0"/>
+</scenario>

@@ -1,0 +1,32 @@
+<?xml version="1.0"?>
+<!-- MBZIRC 2020 Challenge 1 flown by a team: the default scenario (sim/scenarios/mbzirc2020.xml,
+     the same balloons for the same seed) with three M600-class UAVs side by side in the
+     take-off zone, 4.5 m apart, and a radio to the task manager with 100 ms latency, 20 ms of
+     jitter and 5 % of messages lost. Fly it with trees/mbzirc_team.xml.
+     Format: sim/SCENARIO_FORMAT.md -->
+<scenario name="mbzirc2020_team" seed="2020" step_ms="2" time_limit_s="900">
+  <arena length_m="100" width_m="40" height_m="20">
+    <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
+  </arena>
+  <wind speed_mps="3" direction_deg="60" gust_std_mps="1.0" vertical_gust_std_mps="0.4"
+        gust_length_m="30"/>
+  <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
+            margin_m="8" min_separation_m="8"/>
+  <uav name="uav" count="3" spacing_m="4.5" x_m="7" y_m="15.5" z_m="0.3" yaw_deg="0">
+    <camera name="forward" width_px="640" height_px="480" hfov_deg="90" rate_hz="30"
+            x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
+    <camera name="manipulator" width_px="320" height_px="240" hfov_deg="70" rate_hz="15"
+            x_m="0.75" y_m="0" z_m="0.06" stabilised="false"/>
+    <!-- A competition M600: GNSS with decimetres of noise (barometer-grade in height), a
+         bias of a few decimetres that walks (0.6 m more over 15 minutes); the pose reaches
+         the mission 30 ms late, as DJI's OSDK delivers it. -->
+    <estimator gnss_horizontal_noise_std_m="0.15" gnss_vertical_noise_std_m="0.1"
+               gnss_bias_std_m="0.3" gnss_bias_random_walk_m_sqrt_s="0.02" latency_ms="30"/>
+    <!-- A RealSense D435 registered to the forward camera (sim/SCENARIO_FORMAT.md). -->
+    <depth_camera camera="forward" width_px="212" height_px="120" hfov_deg="87" vfov_deg="58"
+                  rate_hz="15" latency_ms="30" min_depth_m="0.28" max_depth_m="10"/>
+  </uav>
+  <comms latency_ms="100" jitter_ms="20" loss="0.05"/>
+  <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
+  <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
+</scenario>

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<!-- talon test fixture: 20 s calm flights over seeds 1..5; the first element holds in every
+     run, the second in none (no mission pops a balloon within 5 s of take-off). -->
+<scenario name="seed_set" seed="7" step_ms="2" time_limit_s="20">
+  <arena length_m="100" width_m="40" height_m="20">
+    <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
+  </arena>
+  <wind speed_mps="0..1"/>
+  <balloons count="0">
+    <balloon x_m="60" y_m="20" height_m="3"/>
+  </balloons>
+  <uav name="uav1" x_m="7" y_m="20" z_m="0.3"/>
+  <expect seeds="1..5" min_success_rate="0.6" max_crashes="0"/>
+  <expect seeds="1..5" min_success_rate="0.8" all_popped_by_s="5"/>
+</scenario>

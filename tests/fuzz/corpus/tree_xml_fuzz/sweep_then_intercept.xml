@@ -1,0 +1,297 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  MBZIRC 2020 Challenge 1, one UAV, "map first": sweep the whole arena without stopping,
+  building the map of balloons; then visit them along a nearest-neighbour route, intercepting
+  each (course, yaw, approach while in frame, revisit to confirm, up to three attempts). Flies
+  fewer turns off the lanes than the reference strategy, at the price of a longer mission when
+  a balloon moves or was mislocated: a strategy to compare, not the default.
+  Fly it: talon run --tree trees/sweep_then_intercept.xml --scenario sim/scenarios/mbzirc2020.xml
+-->
+<root BTCPP_format="4" main_tree_to_execute="SweepThenIntercept">
+  <BehaviorTree ID="SweepThenIntercept">
+    <Sequence name="mission">
+      <TakeOff name="take_off" altitude_m="4.0"/>
+      <Fallback name="hunt_then_home">
+        <ReactiveSequence name="hunt">
+          <GeofenceOK name="inside_fence"/>
+          <TimeRemaining name="time_left" min_remaining_s="45"/>
+          <!-- Sweep, then fly the route; sweep again if balloons are still missing. -->
+          <KeepRunningUntilFailure name="rounds">
+            <Sequence name="map_then_route">
+              <BalloonsRemaining name="balloons_left"/>
+              <!-- The sweep runs to its end; the mission loop maps every balloon it sees. -->
+              <SearchArea name="sweep" altitude_m="4.0" speed_mps="2.0"/>
+              <ForceSuccess name="route_done">
+                <KeepRunningUntilFailure name="route">
+                  <Sequence name="next_stop">
+                    <BalloonsRemaining name="balloons_still_left"/>
+                    <SelectRouteTarget name="nearest_on_route" target="{target}"/>
+                    <Fallback name="intercept_or_skip">
+                      <Sequence name="intercept_and_mark">
+                        <RetryUntilSuccessful name="retry" num_attempts="3">
+                          <SubTree ID="Intercept" name="intercept" target="{target}"/>
+                        </RetryUntilSuccessful>
+                        <MarkPopped name="mark" target="{target}"/>
+                      </Sequence>
+                      <!-- Three misses: go on to the next stop; it comes round again
+                           until SelectRouteTarget's max_attempts. -->
+                      <AlwaysSuccess name="skip"/>
+                    </Fallback>
+                  </Sequence>
+                </KeepRunningUntilFailure>
+              </ForceSuccess>
+            </Sequence>
+          </KeepRunningUntilFailure>
+        </ReactiveSequence>
+        <AlwaysSuccess name="stop_hunting"/>
+      </Fallback>
+      <ReturnHome name="home" altitude_m="4.0"/>
+      <Land name="land"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <!-- One attempt at one balloon, as in mbzirc_single.xml. -->
+  <BehaviorTree ID="Intercept">
+    <Sequence name="attempt">
+      <ChangeCourse name="course" target="{target}" range_m="8.0" timeout_s="60"/>
+      <AlignToTarget name="align" target="{target}" tolerance_deg="5.0"/>
+      <ApproachWhileInFrame name="approach" target="{target}" speed_mps="2.0"/>
+      <Revisit name="revisit" target="{target}" standoff_m="4.0"/>
+      <ConfirmPopped name="confirm" target="{target}" frames="15"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <TreeNodesModel>
+    <SubTree ID="Intercept">
+      <input_port name="target" type="int">balloon to intercept</input_port>
+    </SubTree>
+    <Action ID="AlignToTarget">
+      <input_port name="target" type="int">the balloon to face</input_port>
+      <input_port name="tolerance_deg" type="double" default="5.0">bearing error to accept</input_port>
+      <input_port name="timeout_s" type="double" default="10">fail if not aligned by then</input_port>
+      <description>Yaw toward the target until the bearing error is under tolerance_deg.</description>
+      <MetadataFields>
+        <Metadata constraint_tolerance_deg="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="ApproachWhileInFrame">
+      <input_port name="target" type="int">the balloon to intercept</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
+      <input_port name="terminal_speed_mps" type="double" default="0.8">speed over the last metres</input_port>
+      <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
+      <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
+      <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
+      <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
+      <input_port name="max_off_downwind_deg" type="double" default="100">in a strong wind, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
+      <input_port name="strong_wind_mps" type="double" default="4.5">estimated wind from which max_off_downwind_deg applies</input_port>
+      <input_port name="upwind_check_range_m" type="double" default="4.0">horizontal range to the balloon inside which the side it is closed from is checked (the spike&apos;s tip is 1.75 m ahead of the body: the pop is a second or two away)</input_port>
+      <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_mps applies from pass_range_m plus this</input_port>
+      <input_port name="retreat_speed_m_s" type="double" default="0.5">backing away from a pole the approach would hit, this fast</input_port>
+      <input_port name="retreat_climb_m_s" type="double" default="1.0">... and climbing this fast</input_port>
+      <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
+      <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
+      <MetadataFields>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_terminal_speed_mps="&gt; 0"/>
+        <Metadata constraint_close_range_m="&gt; 0"/>
+        <Metadata constraint_pass_range_m="&gt; 0"/>
+        <Metadata constraint_lost_timeout_s="&gt; 0"/>
+        <Metadata constraint_max_off_downwind_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_strong_wind_mps="&gt;= 0"/>
+        <Metadata constraint_upwind_check_range_m="&gt; 0"/>
+        <Metadata constraint_terminal_margin_m="&gt;= 0"/>
+        <Metadata constraint_retreat_speed_m_s="&gt;= 0"/>
+        <Metadata constraint_retreat_climb_m_s="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="AreaSearched">
+      <input_port name="area_id" type="int">the id AssignedArea wrote</input_port>
+      <description>Tell the task manager the assigned area has been swept.</description>
+    </Action>
+    <Action ID="AssignedArea">
+      <output_port name="area" type="string">the area, as polygon text for SearchArea</output_port>
+      <output_port name="area_id" type="int">its id, for AreaSearched</output_port>
+      <input_port name="timeout_s" type="double" default="10">fail if the task manager gives none by then</input_port>
+      <description>Write the area the task manager has given this UAV to search.</description>
+      <MetadataFields>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="BalloonInView">
+      <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <input_port name="verify_beyond_m" type="double" default="9.0">a balloon further than this counts only once its place is verified: by the depth camera, or by sightings from places apart (parallax)</input_port>
+      <description>A confirmed balloon, not believed popped, is in view.</description>
+      <MetadataFields>
+        <Metadata constraint_min_consecutive="&gt;= 1"/>
+        <Metadata constraint_max_attempts="&gt;= 1"/>
+        <Metadata constraint_verify_beyond_m="&gt; 0"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="BalloonsRemaining">
+      <description>Fewer balloons believed popped than the arena holds.</description>
+    </Condition>
+    <Action ID="ChangeCourse">
+      <input_port name="target" type="int">the balloon to fly toward</input_port>
+      <input_port name="range_m" type="double" default="8.0">succeed once it is in view within this range</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
+      <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
+      <input_port name="standoff_fraction" type="double" default="0.7">stand this fraction of range_m from the balloon</input_port>
+      <input_port name="stand_tolerance_m" type="double" default="1.5">within this of the stand-off point counts as standing there</input_port>
+      <input_port name="fence_margin_m" type="double" default="1.0">a side whose stand-off point is not this far inside the fence is skipped</input_port>
+      <input_port name="side_waived_after" type="double" default="0.5">past this fraction of timeout_s any side will do</input_port>
+      <input_port name="ghost_after_s" type="double" default="4.0">standing there this long with nothing in view makes the belief a ghost</input_port>
+      <input_port name="ghost_penalty_attempts" type="int" default="3">approaches a ghost is charged, so that BalloonInView and SelectTarget give up on it</input_port>
+      <input_port name="moderate_wind_m_s" type="double" default="4.0">up to this estimated wind the moderate cone applies</input_port>
+      <input_port name="strong_wind_m_s" type="double" default="6.0">from this estimated wind the strong cone applies (between the two, the cone is interpolated)</input_port>
+      <input_port name="moderate_side_deg" type="double" default="75">in a moderate wind, an approach may start this far round from the preferred side</input_port>
+      <input_port name="moderate_aim_turn_deg" type="double" default="70">in a moderate wind, the aim point turns this far from the preferred side toward the vehicle</input_port>
+      <input_port name="strong_side_deg" type="double" default="45">in a strong wind, the approach starts within this of the preferred side</input_port>
+      <input_port name="strong_aim_turn_deg" type="double" default="0">in a strong wind, the aim point&apos;s turn toward the vehicle</input_port>
+      <description>Fly toward the target until it is in view within range_m.</description>
+      <MetadataFields>
+        <Metadata constraint_range_m="&gt; 0"/>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+        <Metadata constraint_standoff_fraction="&gt; 0 and &lt;= 1"/>
+        <Metadata constraint_stand_tolerance_m="&gt; 0"/>
+        <Metadata constraint_fence_margin_m="&gt;= 0"/>
+        <Metadata constraint_side_waived_after="&gt;= 0 and &lt;= 1"/>
+        <Metadata constraint_ghost_after_s="&gt; 0"/>
+        <Metadata constraint_ghost_penalty_attempts="&gt;= 0"/>
+        <Metadata constraint_moderate_wind_m_s="&gt;= 0"/>
+        <Metadata constraint_strong_wind_m_s="&gt;= 0"/>
+        <Metadata constraint_moderate_side_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_moderate_aim_turn_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_strong_side_deg="&gt;= 0 and &lt;= 180"/>
+        <Metadata constraint_strong_aim_turn_deg="&gt;= 0 and &lt;= 180"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="ClaimTarget">
+      <input_port name="target" type="int">the balloon to claim</input_port>
+      <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then</input_port>
+      <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
+      <MetadataFields>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="ConfirmPopped">
+      <input_port name="target" type="int">the balloon to look for</input_port>
+      <input_port name="frames" type="int" default="15">frames with the spot in view to decide</input_port>
+      <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
+      <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
+      <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
+      <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
+      <MetadataFields>
+        <Metadata constraint_frames="&gt;= 1"/>
+        <Metadata constraint_max_seen_frames="&gt;= 0"/>
+        <Metadata constraint_gate_m="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="GeofenceOK">
+      <description>The vehicle is inside the geofence.</description>
+    </Condition>
+    <Action ID="Land">
+      <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
+      <input_port name="touchdown_height_m" type="double" default="1.5">highest the estimate may read on the ground (GNSS error)</input_port>
+      <input_port name="touchdown_rise_m" type="double" default="1.2">when the mission started on the ground (its first estimate no higher than touchdown_height_m), the estimate may also read up to this above that first reading on the ground: the GNSS bias walks less than that in a mission, but may exceed touchdown_height_m outright</input_port>
+      <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
+      <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
+      <description>Descend in place; SUCCESS once settled on the ground.</description>
+      <MetadataFields>
+        <Metadata constraint_descent_mps="&gt; 0"/>
+        <Metadata constraint_touchdown_height_m="&gt; 0"/>
+        <Metadata constraint_touchdown_rise_m="&gt;= 0"/>
+        <Metadata constraint_settle_s="&gt;= 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="MarkPopped">
+      <input_port name="target" type="int">the balloon to mark as popped</input_port>
+      <description>Mark the target as believed popped.</description>
+    </Action>
+    <Action ID="ReleaseTarget">
+      <description>Give up the claim on the target so another UAV may take it.</description>
+    </Action>
+    <Action ID="ReturnHome">
+      <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
+      <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
+      <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
+      <MetadataFields>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_tolerance_m="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Revisit">
+      <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
+      <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="height_above_m" type="double" default="0.5">look from this much above the balloon, clear of its pole</input_port>
+      <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
+      <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
+      <MetadataFields>
+        <Metadata constraint_standoff_m="&gt; 0"/>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="SearchArea">
+      <input_port name="altitude_m" type="double" default="4.0">search altitude</input_port>
+      <input_port name="speed_mps" type="double" default="2.0">search speed</input_port>
+      <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
+      <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
+      <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
+      <MetadataFields>
+        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_detection_range_m="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="SelectRouteTarget">
+      <output_port name="target" type="int">the balloon to fly to next (its world-model id)</output_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are skipped</input_port>
+      <description>Write the nearest believed balloon not popped to target: the next stop of the route.</description>
+      <MetadataFields>
+        <Metadata constraint_max_attempts="&gt;= 1"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="SelectTarget">
+      <output_port name="target" type="int">the balloon chosen (its world-model id)</output_port>
+      <input_port name="min_consecutive" type="int" default="3">frames a balloon must be seen in a row</input_port>
+      <input_port name="max_attempts" type="int" default="6">balloons approached this often are ignored</input_port>
+      <input_port name="verify_beyond_m" type="double" default="9.0">a balloon further than this counts only once its place is verified: by the depth camera, or by sightings from places apart (parallax)</input_port>
+      <description>Write the nearest balloon in view, not believed popped, to target.</description>
+      <MetadataFields>
+        <Metadata constraint_min_consecutive="&gt;= 1"/>
+        <Metadata constraint_max_attempts="&gt;= 1"/>
+        <Metadata constraint_verify_beyond_m="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="TakeOff">
+      <input_port name="altitude_m" type="double" default="4.0">climb to this height above the ground</input_port>
+      <input_port name="climb_speed_mps" type="double" default="1.0">vertical speed</input_port>
+      <input_port name="tolerance_m" type="double" default="0.2">succeed this close to the altitude</input_port>
+      <input_port name="timeout_s" type="double" default="30">fail if not there by then</input_port>
+      <description>Climb straight up to altitude_m; SUCCESS within tolerance_m of it.</description>
+      <MetadataFields>
+        <Metadata constraint_climb_speed_mps="&gt; 0"/>
+        <Metadata constraint_tolerance_m="&gt; 0"/>
+        <Metadata constraint_timeout_s="&gt; 0"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="TimeRemaining">
+      <input_port name="min_remaining_s" type="double" default="30">mission time that must remain</input_port>
+      <description>At least min_remaining_s of mission time is left.</description>
+      <MetadataFields>
+        <Metadata constraint_min_remaining_s="&gt;= 0"/>
+      </MetadataFields>
+    </Condition>
+  
+  </TreeNodesModel>
+</root>
