@@ -11,7 +11,7 @@
 namespace talon::sim {
 namespace {
 
-constexpr double kGravity_mps2 = 9.81;
+constexpr double kGravity_m_s2 = 9.81;
 constexpr double kAirDensity_kgpm3 = 1.225;
 constexpr double kMaxYawLead_rad = 0.2;
 
@@ -60,11 +60,11 @@ void Autopilot::Reset(const EstimatedState& state) {
 const std::vector<double>& Autopilot::Update(const EstimatedState& state,
                                              const VelocityCommand& command, double dt_s) {
   TALON_SIM_CHECK(dt_s > 0.0);
-  TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_radps));
+  TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_rad_s));
   SlewReference(CommandedVelocity_W(state, command), dt_s);
-  const double yaw_rate_radps =
-      std::clamp(command.yaw_rate_radps, -params_.max_yaw_rate_radps, params_.max_yaw_rate_radps);
-  yaw_ref_rad_ = WrapAngle_rad(yaw_ref_rad_ + yaw_rate_radps * dt_s);
+  const double yaw_rate_rad_s =
+      std::clamp(command.yaw_rate_rad_s, -params_.max_yaw_rate_rad_s, params_.max_yaw_rate_rad_s);
+  yaw_ref_rad_ = WrapAngle_rad(yaw_ref_rad_ + yaw_rate_rad_s * dt_s);
   // The reference may lead the vehicle by a bounded angle only: yaw authority is the weakest
   // a multirotor has (and the mixer gives it up first), so an unbounded reference would wind
   // up ahead of the vehicle and the outer loop's yaw-rate commands would make it overshoot.
@@ -80,12 +80,12 @@ const std::vector<double>& Autopilot::Update(const EstimatedState& state,
           v_ref_W_.norm() * v_ref_W_ -
       vehicle_.rotor_drag_Ns_per_m * Eigen::Vector3d(v_ref_W_.x(), v_ref_W_.y(), 0.0);
   const Eigen::Vector3d f_W =
-      LimitTilt(vehicle_.mass_kg * (a_W + Eigen::Vector3d(0, 0, kGravity_mps2)) - drag_W);
+      LimitTilt(vehicle_.mass_kg * (a_W + Eigen::Vector3d(0, 0, kGravity_m_s2)) - drag_W);
 
   const Eigen::Matrix3d R_WB = state.q_WB.toRotationMatrix();
   // Collective thrust is the part of f_W along the present body z.
   const double thrust_N = std::max(0.0, f_W.dot(R_WB.col(2)));
-  const Eigen::Vector3d w_des_B = DesiredBodyRates_B(state, f_W, yaw_rate_radps);
+  const Eigen::Vector3d w_des_B = DesiredBodyRates_B(state, f_W, yaw_rate_rad_s);
   const Eigen::Vector3d& I = vehicle_.inertia_kgm2;
   const Eigen::Vector3d Iw = I.cwiseProduct(state.w_WB_B);
   const Eigen::Vector3d tau_B =
@@ -100,13 +100,13 @@ Eigen::Vector3d Autopilot::CommandedVelocity_W(const EstimatedState& state,
   if (command.frame == CommandFrame::kBody) {
     v_W = Eigen::AngleAxisd(state.Yaw_rad(), Eigen::Vector3d::UnitZ()) * command.v;
   }
-  return ClampHorizontal(v_W, params_.max_horizontal_speed_mps, params_.max_vertical_speed_mps);
+  return ClampHorizontal(v_W, params_.max_horizontal_speed_m_s, params_.max_vertical_speed_m_s);
 }
 
 void Autopilot::SlewReference(const Eigen::Vector3d& v_target_W, double dt_s) {
   const Eigen::Vector3d change =
-      ClampHorizontal(v_target_W - v_ref_W_, params_.max_horizontal_accel_mps2 * dt_s,
-                      params_.max_vertical_accel_mps2 * dt_s);
+      ClampHorizontal(v_target_W - v_ref_W_, params_.max_horizontal_accel_m_s2 * dt_s,
+                      params_.max_vertical_accel_m_s2 * dt_s);
   a_ref_W_ = change / dt_s;
   v_ref_W_ += change;
 }
@@ -115,8 +115,8 @@ Eigen::Vector3d Autopilot::DesiredAcceleration_W(const EstimatedState& state, do
   const Eigen::Vector3d error_W = v_ref_W_ - state.v_WB;
   const Eigen::Vector3d unclamped = a_ref_W_ + params_.velocity_gain_per_s * error_W +
                                     params_.velocity_integral_gain_per_s2 * integral_W_;
-  const Eigen::Vector3d a_W = ClampHorizontal(unclamped, params_.max_horizontal_accel_mps2,
-                                              params_.max_vertical_accel_mps2);
+  const Eigen::Vector3d a_W = ClampHorizontal(unclamped, params_.max_horizontal_accel_m_s2,
+                                              params_.max_vertical_accel_m_s2);
   // Anti-windup: integrate only while the output is not saturated.
   if ((a_W - unclamped).norm() < 1e-9) integral_W_ += error_W * dt_s;
   return a_W;
@@ -124,7 +124,7 @@ Eigen::Vector3d Autopilot::DesiredAcceleration_W(const EstimatedState& state, do
 
 Eigen::Vector3d Autopilot::LimitTilt(Eigen::Vector3d f_W) const {
   // Keep some lift whatever the command, then cap the horizontal part at tan(max_tilt).
-  f_W.z() = std::max(f_W.z(), 0.2 * vehicle_.mass_kg * kGravity_mps2);
+  f_W.z() = std::max(f_W.z(), 0.2 * vehicle_.mass_kg * kGravity_m_s2);
   const double max_horizontal_N = f_W.z() * std::tan(params_.max_tilt_rad);
   const double horizontal_N = f_W.head<2>().norm();
   if (horizontal_N > max_horizontal_N) f_W.head<2>() *= max_horizontal_N / horizontal_N;
@@ -133,7 +133,7 @@ Eigen::Vector3d Autopilot::LimitTilt(Eigen::Vector3d f_W) const {
 
 Eigen::Vector3d Autopilot::DesiredBodyRates_B(const EstimatedState& state,
                                               const Eigen::Vector3d& f_W,
-                                              double yaw_rate_radps) const {
+                                              double yaw_rate_rad_s) const {
   // Desired attitude R_WD: z along the thrust, x as close to the yaw reference as it allows.
   const Eigen::Vector3d z_D = f_W.normalized();
   const Eigen::Vector3d x_heading(std::cos(yaw_ref_rad_), std::sin(yaw_ref_rad_), 0.0);
@@ -146,10 +146,10 @@ Eigen::Vector3d Autopilot::DesiredBodyRates_B(const EstimatedState& state,
   const Eigen::Vector3d error_B = 0.5 * Vee(R_WD.transpose() * R_WB - R_WB.transpose() * R_WD);
   Eigen::Vector3d w_B = -params_.attitude_gain_per_s * error_B;
   // The yaw error has its own, slower gain, plus the commanded rate as feed-forward.
-  w_B.z() = -params_.yaw_gain_per_s * error_B.z() + yaw_rate_radps * R_WB(2, 2);
+  w_B.z() = -params_.yaw_gain_per_s * error_B.z() + yaw_rate_rad_s * R_WB(2, 2);
   const double tilt_rate = w_B.head<2>().norm();
-  if (tilt_rate > params_.max_tilt_rate_radps) {
-    w_B.head<2>() *= params_.max_tilt_rate_radps / tilt_rate;
+  if (tilt_rate > params_.max_tilt_rate_rad_s) {
+    w_B.head<2>() *= params_.max_tilt_rate_rad_s / tilt_rate;
   }
   return w_B;
 }
@@ -179,11 +179,11 @@ void Autopilot::Mix(double thrust_N, const Eigen::Vector3d& tau_B) {
   }
 }
 
-double Autopilot::StatedSettlingTime_s(const AutopilotParams& params, double step_mps,
+double Autopilot::StatedSettlingTime_s(const AutopilotParams& params, double step_m_s,
                                        bool horizontal) {
-  const double accel_mps2 =
-      horizontal ? params.max_horizontal_accel_mps2 : params.max_vertical_accel_mps2;
-  return std::abs(step_mps) / accel_mps2 + std::log(20.0) / params.velocity_gain_per_s +
+  const double accel_m_s2 =
+      horizontal ? params.max_horizontal_accel_m_s2 : params.max_vertical_accel_m_s2;
+  return std::abs(step_m_s) / accel_m_s2 + std::log(20.0) / params.velocity_gain_per_s +
          2.0 / params.attitude_gain_per_s;
 }
 

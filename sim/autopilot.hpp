@@ -39,11 +39,11 @@ class Autopilot {
   const Eigen::Vector3d& v_ref_W() const { return v_ref_W_; }
   const AutopilotParams& params() const { return params_; }
 
-  /// The stated settling time for a velocity step of step_mps from hover to within 5 % of
+  /// The stated settling time for a velocity step of step_m_s from hover to within 5 % of
   /// the step (or 0.1 m/s, whichever is larger): the ramp at the acceleration limit, then
   /// the velocity loop's exponential tail, ln(20) / velocity gain, plus one attitude time
   /// constant for the tilt to build up and one to unwind.
-  static double StatedSettlingTime_s(const AutopilotParams& params, double step_mps,
+  static double StatedSettlingTime_s(const AutopilotParams& params, double step_m_s,
                                      bool horizontal);
 
  private:
@@ -53,7 +53,7 @@ class Autopilot {
   Eigen::Vector3d DesiredAcceleration_W(const EstimatedState& state, double dt_s);
   Eigen::Vector3d LimitTilt(Eigen::Vector3d f_W) const;
   Eigen::Vector3d DesiredBodyRates_B(const EstimatedState& state, const Eigen::Vector3d& f_W,
-                                     double yaw_rate_radps) const;
+                                     double yaw_rate_rad_s) const;
   void Mix(double thrust_N, const Eigen::Vector3d& tau_B);
 
   MultirotorParams vehicle_;

@@ -7,12 +7,12 @@ namespace talon::sim {
 /// it, and the rate loop is slow enough for the motors' lag (see Autopilot).
 struct AutopilotParams {
   double max_tilt_rad = 0.4363323129985824;  // 25 deg
-  double max_horizontal_speed_mps = 10.0;
-  double max_vertical_speed_mps = 3.0;
-  double max_horizontal_accel_mps2 = 3.0;
-  double max_vertical_accel_mps2 = 2.0;
-  double max_yaw_rate_radps = 1.5;
-  double max_tilt_rate_radps = 2.0;
+  double max_horizontal_speed_m_s = 10.0;
+  double max_vertical_speed_m_s = 3.0;
+  double max_horizontal_accel_m_s2 = 3.0;
+  double max_vertical_accel_m_s2 = 2.0;
+  double max_yaw_rate_rad_s = 1.5;
+  double max_tilt_rate_rad_s = 2.0;
   double velocity_gain_per_s = 2.0;
   double velocity_integral_gain_per_s2 = 0.5;
   double attitude_gain_per_s = 6.0;

@@ -9,7 +9,7 @@
 namespace talon::sim {
 namespace {
 
-constexpr double kGravity_mps2 = 9.81;
+constexpr double kGravity_m_s2 = 9.81;
 constexpr double kPoleDragCoefficient = 1.2;
 
 Eigen::Vector3d ToEigen(const dReal* v) {
@@ -105,7 +105,7 @@ double Balloon::SwayAngle2_rad() const {
 void Balloon::ApplyForces(const Eigen::Vector3d& v_wind_W, double air_density_kgpm3) {
   const double L = spec_.pole_length_m();
   const Eigen::Vector3d p_pole_W = PointOnPole_W(0.5 * L);
-  dBodyAddForceAtPos(body_, 0, 0, -spec_.pole_mass_kg * kGravity_mps2, p_pole_W.x(), p_pole_W.y(),
+  dBodyAddForceAtPos(body_, 0, 0, -spec_.pole_mass_kg * kGravity_m_s2, p_pole_W.x(), p_pole_W.y(),
                      p_pole_W.z());
   dVector3 v;
   dBodyGetRelPointVel(body_, 0, 0, 0.5 * L - origin_height_m_, v);
@@ -121,7 +121,7 @@ void Balloon::ApplyForces(const Eigen::Vector3d& v_wind_W, double air_density_kg
   const Eigen::Vector3d v_air = v_wind_W - v_WT();
   const Eigen::Vector3d f_W =
       0.5 * air_density_kgpm3 * spec_.drag_coefficient * area_m2 * v_air.norm() * v_air -
-      Eigen::Vector3d(0, 0, spec_.balloon_mass_kg * kGravity_mps2);
+      Eigen::Vector3d(0, 0, spec_.balloon_mass_kg * kGravity_m_s2);
   dBodyAddForceAtPos(body_, f_W.x(), f_W.y(), f_W.z(), p_T.x(), p_T.y(), p_T.z());
 }
 

@@ -46,13 +46,13 @@ Multirotor::Multirotor(dWorldID world, const MultirotorParams& params, const Eig
   const Eigen::Vector3d tip_B = p_B_spike_tip();
   dGeomSetOffsetPosition(spike_tip_, tip_B.x(), tip_B.y(), tip_B.z());
 
-  const double hover_speed_radps = std::sqrt(
+  const double hover_speed_rad_s = std::sqrt(
       params.mass_kg * 9.81 / (params.rotor_count * params.thrust_coefficient_N_per_radps2));
   for (int i = 0; i < params.rotor_count; ++i) {
     rotor_positions_B_.push_back(params.RotorPosition_B(i));
   }
-  state_.rotor_speed_radps.assign(params.rotor_count, hovering ? hover_speed_radps : 0.0);
-  state_.rotor_speed_command_radps = state_.rotor_speed_radps;
+  state_.rotor_speed_rad_s.assign(params.rotor_count, hovering ? hover_speed_rad_s : 0.0);
+  state_.rotor_speed_command_rad_s = state_.rotor_speed_rad_s;
   ReadState();
 }
 
@@ -66,18 +66,18 @@ Eigen::Vector3d Multirotor::p_B_spike_tip() const {
   return params_.spike_base_B + Eigen::Vector3d(params_.spike_length_m, 0, 0);
 }
 
-void Multirotor::SetRotorSpeedCommands(const std::vector<double>& omega_radps) {
-  TALON_SIM_CHECK(static_cast<int>(omega_radps.size()) == params_.rotor_count);
+void Multirotor::SetRotorSpeedCommands(const std::vector<double>& omega_rad_s) {
+  TALON_SIM_CHECK(static_cast<int>(omega_rad_s.size()) == params_.rotor_count);
   if (state_.motors_off) return;
   for (int i = 0; i < params_.rotor_count; ++i) {
-    state_.rotor_speed_command_radps[i] =
-        std::clamp(omega_radps[i], 0.0, params_.max_rotor_speed_radps);
+    state_.rotor_speed_command_rad_s[i] =
+        std::clamp(omega_rad_s[i], 0.0, params_.max_rotor_speed_rad_s);
   }
 }
 
 void Multirotor::CutMotors() {
   state_.motors_off = true;
-  std::fill(state_.rotor_speed_command_radps.begin(), state_.rotor_speed_command_radps.end(), 0.0);
+  std::fill(state_.rotor_speed_command_rad_s.begin(), state_.rotor_speed_command_rad_s.end(), 0.0);
 }
 
 void Multirotor::MarkCrashed() {
@@ -95,8 +95,8 @@ void Multirotor::ApplyForces(const Eigen::Vector3d& v_wind_W, double air_density
   Eigen::Vector3d f_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();
   for (int i = 0; i < params_.rotor_count; ++i) {
-    double& omega = state_.rotor_speed_radps[i];
-    omega += (state_.rotor_speed_command_radps[i] - omega) * blend;
+    double& omega = state_.rotor_speed_rad_s[i];
+    omega += (state_.rotor_speed_command_rad_s[i] - omega) * blend;
     const double thrust_N = kF * omega * omega;
     const Eigen::Vector3d& p_BR = rotor_positions_B_[i];
     f_B.z() += thrust_N;
@@ -131,7 +131,7 @@ void Multirotor::ReadState() {
 
 double Multirotor::TotalThrust_N() const {
   double total_N = 0.0;
-  for (const double omega : state_.rotor_speed_radps) {
+  for (const double omega : state_.rotor_speed_rad_s) {
     total_N += params_.thrust_coefficient_N_per_radps2 * omega * omega;
   }
   return total_N;

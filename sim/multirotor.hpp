@@ -29,7 +29,7 @@ class Multirotor {
   const MultirotorState& state() const { return state_; }
 
   /// Stage "motors": the rotor speeds the autopilot wants (clamped to [0, max]).
-  void SetRotorSpeedCommands(const std::vector<double>& omega_radps);
+  void SetRotorSpeedCommands(const std::vector<double>& omega_rad_s);
   /// Stops the motors for good (a failure or a crash); the vehicle then falls.
   void CutMotors();
   void MarkCrashed();

@@ -12,8 +12,8 @@ Eigen::Vector3d MultirotorParams::RotorPosition_B(int i) const {
 }
 
 double MultirotorParams::MaxTotalThrust_N() const {
-  return rotor_count * thrust_coefficient_N_per_radps2 * max_rotor_speed_radps *
-         max_rotor_speed_radps;
+  return rotor_count * thrust_coefficient_N_per_radps2 * max_rotor_speed_rad_s *
+         max_rotor_speed_rad_s;
 }
 
 }  // namespace talon::sim

@@ -19,7 +19,7 @@ struct MultirotorParams {
   double thrust_coefficient_N_per_radps2 = 1.03e-4;
   /// Reaction torque per rotor = drag_torque_coefficient * omega^2, opposing its spin.
   double drag_torque_coefficient_Nm_per_radps2 = 1.6e-6;
-  double max_rotor_speed_radps = 550.0;
+  double max_rotor_speed_rad_s = 550.0;
   /// First-order lag from commanded to actual rotor speed.
   double motor_time_constant_s = 0.04;
   /// Quadratic body drag, F = -0.5 * rho * Cd * A * |v| * v per body axis, v the airspeed.
@@ -37,7 +37,7 @@ struct MultirotorParams {
   /// The sharp end: a sphere of this radius at the spike's far end. Only it pops a balloon.
   double spike_tip_radius_m = 0.02;
   /// A touch-down faster than this is a crash rather than a landing.
-  double max_landing_speed_mps = 2.5;
+  double max_landing_speed_m_s = 2.5;
 
   /// The M600-class defaults above.
   static MultirotorParams M600() { return MultirotorParams{}; }

@@ -14,9 +14,9 @@ struct MultirotorState {
   /// Angular velocity of the body, expressed in the body frame.
   Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();
   /// Actual rotor speeds (after motor lag), one per rotor.
-  std::vector<double> rotor_speed_radps;
+  std::vector<double> rotor_speed_rad_s;
   /// Rotor speeds the autopilot asked for.
-  std::vector<double> rotor_speed_command_radps;
+  std::vector<double> rotor_speed_command_rad_s;
   /// A crashed or failed vehicle has its motors off for good.
   bool motors_off = false;
   bool crashed = false;

@@ -60,13 +60,13 @@ void ReadLighting(const XmlReader& xml, const XMLElement& e, LightingSpec& light
 }
 
 void ReadWind(const XmlReader& xml, const XMLElement& e, WindParams& wind) {
-  xml.CheckAttributes(e, {"speed_mps", "direction_deg", "gust_std_mps", "vertical_gust_std_mps",
+  xml.CheckAttributes(e, {"speed_m_s", "direction_deg", "gust_std_m_s", "vertical_gust_std_m_s",
                           "gust_length_m", "air_density_kgpm3"});
-  wind.mean_speed_mps = xml.Number(e, "speed_mps", wind.mean_speed_mps, 0.0, 40.0);
+  wind.mean_speed_m_s = xml.Number(e, "speed_m_s", wind.mean_speed_m_s, 0.0, 40.0);
   wind.direction_rad = kDeg * xml.Number(e, "direction_deg", 0.0, -360.0, 360.0);
-  wind.gust_std_mps = xml.Number(e, "gust_std_mps", wind.gust_std_mps, 0.0, 20.0);
-  wind.vertical_gust_std_mps =
-      xml.Number(e, "vertical_gust_std_mps", 0.5 * wind.gust_std_mps, 0.0, 20.0);
+  wind.gust_std_m_s = xml.Number(e, "gust_std_m_s", wind.gust_std_m_s, 0.0, 20.0);
+  wind.vertical_gust_std_m_s =
+      xml.Number(e, "vertical_gust_std_m_s", 0.5 * wind.gust_std_m_s, 0.0, 20.0);
   wind.gust_length_m = xml.Number(e, "gust_length_m", wind.gust_length_m, 0.1, 10000.0);
   wind.air_density_kgpm3 = xml.Number(e, "air_density_kgpm3", wind.air_density_kgpm3, 0.5, 2.0);
 }

@@ -14,7 +14,7 @@ constexpr double kBig = 1e9;
 void ReadMultirotor(const XmlReader& xml, const XMLElement& e, MultirotorParams& p) {
   xml.CheckAttributes(e, {"mass_kg", "ixx_kgm2", "iyy_kgm2", "izz_kgm2", "rotor_count",
                           "arm_length_m", "thrust_coefficient", "drag_torque_coefficient",
-                          "max_rotor_speed_radps", "motor_time_constant_ms", "drag_coefficient",
+                          "max_rotor_speed_rad_s", "motor_time_constant_ms", "drag_coefficient",
                           "spike_length_m", "spike_x_m", "spike_z_m", "spike_tip_radius_m"});
   p.mass_kg = xml.Number(e, "mass_kg", p.mass_kg, 0.1, 100.0);
   p.inertia_kgm2 = {xml.Number(e, "ixx_kgm2", p.inertia_kgm2.x(), 1e-4, 100.0),
@@ -26,8 +26,8 @@ void ReadMultirotor(const XmlReader& xml, const XMLElement& e, MultirotorParams&
       xml.Number(e, "thrust_coefficient", p.thrust_coefficient_N_per_radps2, 1e-9, 1.0);
   p.drag_torque_coefficient_Nm_per_radps2 =
       xml.Number(e, "drag_torque_coefficient", p.drag_torque_coefficient_Nm_per_radps2, 1e-12, 1.0);
-  p.max_rotor_speed_radps =
-      xml.Number(e, "max_rotor_speed_radps", p.max_rotor_speed_radps, 10.0, 10000.0);
+  p.max_rotor_speed_rad_s =
+      xml.Number(e, "max_rotor_speed_rad_s", p.max_rotor_speed_rad_s, 10.0, 10000.0);
   p.motor_time_constant_s =
       1e-3 * xml.Number(e, "motor_time_constant_ms", 1e3 * p.motor_time_constant_s, 1.0, 1000.0);
   p.drag_coefficient = xml.Number(e, "drag_coefficient", p.drag_coefficient, 0.0, 10.0);
@@ -44,19 +44,19 @@ void ReadMultirotor(const XmlReader& xml, const XMLElement& e, MultirotorParams&
 
 void ReadAutopilot(const XmlReader& xml, const XMLElement& e, AutopilotParams& p) {
   xml.CheckAttributes(
-      e, {"max_tilt_deg", "max_horizontal_speed_mps", "max_vertical_speed_mps",
-          "max_horizontal_accel_mps2", "max_vertical_accel_mps2", "max_yaw_rate_degps"});
+      e, {"max_tilt_deg", "max_horizontal_speed_m_s", "max_vertical_speed_m_s",
+          "max_horizontal_accel_m_s2", "max_vertical_accel_m_s2", "max_yaw_rate_deg_s"});
   p.max_tilt_rad = kDeg * xml.Number(e, "max_tilt_deg", p.max_tilt_rad / kDeg, 1.0, 60.0);
-  p.max_horizontal_speed_mps =
-      xml.Number(e, "max_horizontal_speed_mps", p.max_horizontal_speed_mps, 0.1, 30.0);
-  p.max_vertical_speed_mps =
-      xml.Number(e, "max_vertical_speed_mps", p.max_vertical_speed_mps, 0.1, 10.0);
-  p.max_horizontal_accel_mps2 =
-      xml.Number(e, "max_horizontal_accel_mps2", p.max_horizontal_accel_mps2, 0.1, 10.0);
-  p.max_vertical_accel_mps2 =
-      xml.Number(e, "max_vertical_accel_mps2", p.max_vertical_accel_mps2, 0.1, 10.0);
-  p.max_yaw_rate_radps =
-      kDeg * xml.Number(e, "max_yaw_rate_degps", p.max_yaw_rate_radps / kDeg, 1.0, 360.0);
+  p.max_horizontal_speed_m_s =
+      xml.Number(e, "max_horizontal_speed_m_s", p.max_horizontal_speed_m_s, 0.1, 30.0);
+  p.max_vertical_speed_m_s =
+      xml.Number(e, "max_vertical_speed_m_s", p.max_vertical_speed_m_s, 0.1, 10.0);
+  p.max_horizontal_accel_m_s2 =
+      xml.Number(e, "max_horizontal_accel_m_s2", p.max_horizontal_accel_m_s2, 0.1, 10.0);
+  p.max_vertical_accel_m_s2 =
+      xml.Number(e, "max_vertical_accel_m_s2", p.max_vertical_accel_m_s2, 0.1, 10.0);
+  p.max_yaw_rate_rad_s =
+      kDeg * xml.Number(e, "max_yaw_rate_deg_s", p.max_yaw_rate_rad_s / kDeg, 1.0, 360.0);
 }
 
 void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p) {
@@ -67,7 +67,7 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
                           "gnss_vertical_noise_std_m",
                           "gnss_bias_std_m",
                           "gnss_bias_random_walk_m_sqrt_s",
-                          "velocity_noise_std_mps",
+                          "velocity_noise_std_m_s",
                           "gnss_noise_scale",
                           "accel_noise_std_m_s2",
                           "accel_bias_std_m_s2",
@@ -93,7 +93,7 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
   g.bias_random_walk_m_sqrt_s =
       xml.Number(e, "gnss_bias_random_walk_m_sqrt_s", g.bias_random_walk_m_sqrt_s, 0.0, 10.0);
   g.velocity_noise_std_m_s =
-      xml.Number(e, "velocity_noise_std_mps", g.velocity_noise_std_m_s, 0.0, 10.0);
+      xml.Number(e, "velocity_noise_std_m_s", g.velocity_noise_std_m_s, 0.0, 10.0);
   ImuParams& i = p.imu;
   i.accel_noise_std_m_s2 = xml.Number(e, "accel_noise_std_m_s2", i.accel_noise_std_m_s2, 0.0, 10.0);
   i.accel_bias_std_m_s2 = xml.Number(e, "accel_bias_std_m_s2", i.accel_bias_std_m_s2, 0.0, 2.0);

@@ -17,7 +17,7 @@ struct VelocityCommand {
   /// Desired velocity, expressed in `frame`.
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
   /// Desired yaw rate about world z, counter-clockwise positive.
-  double yaw_rate_radps = 0.0;
+  double yaw_rate_rad_s = 0.0;
   CommandFrame frame = CommandFrame::kWorld;
 };
 

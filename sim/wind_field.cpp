@@ -22,9 +22,9 @@ const Eigen::Vector2d kOutput(std::sqrt(3.0), 1.0 - std::sqrt(3.0));
 
 WindField::WindField(const WindParams& params, std::mt19937_64 noise)
     : params_(params), noise_(std::move(noise)) {
-  TALON_SIM_CHECK(params.gust_std_mps >= 0.0 && params.vertical_gust_std_mps >= 0.0);
+  TALON_SIM_CHECK(params.gust_std_m_s >= 0.0 && params.vertical_gust_std_m_s >= 0.0);
   TALON_SIM_CHECK(params.gust_length_m > 0.0);
-  mean_W_ = params.mean_speed_mps *
+  mean_W_ = params.mean_speed_m_s *
             Eigen::Vector3d(std::cos(params.direction_rad), std::sin(params.direction_rad), 0);
   // Start every filter in its stationary distribution: no warm-up transient.
   const Eigen::Matrix2d stationary_factor = kP0.llt().matrixL();
@@ -35,7 +35,7 @@ WindField::WindField(const WindParams& params, std::mt19937_64 noise)
 }
 
 double WindField::CorrelationTime_s() const {
-  return params_.gust_length_m / std::max(1.0, params_.mean_speed_mps);
+  return params_.gust_length_m / std::max(1.0, params_.mean_speed_m_s);
 }
 
 Eigen::Vector2d WindField::Draw2() {
@@ -67,9 +67,9 @@ void WindField::Step(double dt_s) {
     across_ = phi_ * across_ + noise_factor_ * Draw2();
     vertical_ = phi_ * vertical_ + noise_factor_ * Draw2();
   }
-  const Eigen::Vector3d gust_local(params_.gust_std_mps * along_,
-                                   params_.gust_std_mps * kOutput.dot(across_),
-                                   params_.vertical_gust_std_mps * kOutput.dot(vertical_));
+  const Eigen::Vector3d gust_local(params_.gust_std_m_s * along_,
+                                   params_.gust_std_m_s * kOutput.dot(across_),
+                                   params_.vertical_gust_std_m_s * kOutput.dot(vertical_));
   const double c = std::cos(params_.direction_rad);
   const double s = std::sin(params_.direction_rad);
   gust_W_ = Eigen::Vector3d(c * gust_local.x() - s * gust_local.y(),

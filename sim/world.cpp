@@ -11,9 +11,9 @@
 namespace talon::sim {
 namespace {
 
-constexpr double kGravity_mps2 = 9.81;
+constexpr double kGravity_m_s2 = 9.81;
 constexpr int kMaxGroundContacts = 4;
-constexpr double kTakeOffClimb_mps = 0.2;
+constexpr double kTakeOffClimb_m_s = 0.2;
 
 void InitialiseOde() {
   static std::once_flag once;
@@ -73,7 +73,7 @@ World::World(const Scenario& scenario)
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
                                        threading_);
-  dWorldSetGravity(world_, 0, 0, -kGravity_mps2);
+  dWorldSetGravity(world_, 0, 0, -kGravity_m_s2);
   dWorldSetContactSurfaceLayer(world_, 0.001);
   contacts_ = dJointGroupCreate(0);
   arena_ = std::make_unique<Arena>(scenario.arena);
@@ -135,7 +135,7 @@ void World::StepFor(double duration_s) {
 }
 
 void World::SetCommand(int uav_index, const VelocityCommand& command) {
-  TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_radps));
+  TALON_SIM_CHECK(command.v.allFinite() && std::isfinite(command.yaw_rate_rad_s));
   uav(uav_index).command = command;
 }
 
@@ -199,7 +199,7 @@ void World::StageControl() {
     if (slot->multirotor->state().motors_off) continue;
     // A landed vehicle idles until asked to climb, as DJI's does: it neither skates in the
     // wind on a near-hover thrust nor winds up its integrators against the ground.
-    if (slot->on_ground && slot->command.v.z() < kTakeOffClimb_mps) {
+    if (slot->on_ground && slot->command.v.z() < kTakeOffClimb_m_s) {
       slot->multirotor->SetRotorSpeedCommands(
           std::vector<double>(slot->multirotor->params().rotor_count, 0.0));
       slot->autopilot.Reset(slot->estimator.flight_estimate());
@@ -232,8 +232,8 @@ void World::StageGroundContacts() {
                                      {0.8, 0.2, 1e-4}, vehicle.body(), nullptr);
     if (count == 0) continue;
     slot->on_ground = true;
-    const double v_down_mps = -vehicle.state().v_WB.z();
-    if (!vehicle.state().crashed && v_down_mps > vehicle.params().max_landing_speed_mps) {
+    const double v_down_m_s = -vehicle.state().v_WB.z();
+    if (!vehicle.state().crashed && v_down_m_s > vehicle.params().max_landing_speed_m_s) {
       Crash(*slot, SimEvent::Cause::kGround, -1, -1);
     }
   }

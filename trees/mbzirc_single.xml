@@ -32,7 +32,7 @@
                   </RetryUntilSuccessful>
                   <MarkPopped name="mark" target="{target}"/>
                 </Sequence>
-                <SearchArea name="search" altitude_m="4.0" speed_mps="2.0"/>
+                <SearchArea name="search" altitude_m="4.0" speed_m_s="2.0"/>
               </ReactiveFallback>
             </Sequence>
           </KeepRunningUntilFailure>
@@ -49,7 +49,7 @@
     <Sequence name="attempt">
       <ChangeCourse name="course" target="{target}" range_m="8.0"/>
       <AlignToTarget name="align" target="{target}" tolerance_deg="5.0"/>
-      <ApproachWhileInFrame name="approach" target="{target}" speed_mps="2.0"/>
+      <ApproachWhileInFrame name="approach" target="{target}" speed_m_s="2.0"/>
       <Revisit name="revisit" target="{target}" standoff_m="4.0"/>
       <ConfirmPopped name="confirm" target="{target}" frames="15"/>
     </Sequence>
@@ -71,28 +71,28 @@
     </Action>
     <Action ID="ApproachWhileInFrame">
       <input_port name="target" type="int">the balloon to intercept</input_port>
-      <input_port name="speed_mps" type="double" default="2.0">approach speed</input_port>
-      <input_port name="terminal_speed_mps" type="double" default="0.8">speed over the last metres</input_port>
+      <input_port name="speed_m_s" type="double" default="2.0">approach speed</input_port>
+      <input_port name="terminal_speed_m_s" type="double" default="0.8">speed over the last metres</input_port>
       <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
       <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
       <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
       <input_port name="max_off_downwind_deg" type="double" default="100">in a strong wind, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
-      <input_port name="strong_wind_mps" type="double" default="4.5">estimated wind from which max_off_downwind_deg applies</input_port>
+      <input_port name="strong_wind_m_s" type="double" default="4.5">estimated wind from which max_off_downwind_deg applies</input_port>
       <input_port name="upwind_check_range_m" type="double" default="4.0">horizontal range to the balloon inside which the side it is closed from is checked (the spike&apos;s tip is 1.75 m ahead of the body: the pop is a second or two away)</input_port>
-      <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_mps applies from pass_range_m plus this</input_port>
+      <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_m_s applies from pass_range_m plus this</input_port>
       <input_port name="retreat_speed_m_s" type="double" default="0.5">backing away from a pole the approach would hit, this fast</input_port>
       <input_port name="retreat_climb_m_s" type="double" default="1.0">... and climbing this fast</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
       <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
       <MetadataFields>
-        <Metadata constraint_speed_mps="&gt; 0"/>
-        <Metadata constraint_terminal_speed_mps="&gt; 0"/>
+        <Metadata constraint_speed_m_s="&gt; 0"/>
+        <Metadata constraint_terminal_speed_m_s="&gt; 0"/>
         <Metadata constraint_close_range_m="&gt; 0"/>
         <Metadata constraint_pass_range_m="&gt; 0"/>
         <Metadata constraint_lost_timeout_s="&gt; 0"/>
         <Metadata constraint_max_off_downwind_deg="&gt;= 0 and &lt;= 180"/>
-        <Metadata constraint_strong_wind_mps="&gt;= 0"/>
+        <Metadata constraint_strong_wind_m_s="&gt;= 0"/>
         <Metadata constraint_upwind_check_range_m="&gt; 0"/>
         <Metadata constraint_terminal_margin_m="&gt;= 0"/>
         <Metadata constraint_retreat_speed_m_s="&gt;= 0"/>
@@ -130,7 +130,7 @@
     <Action ID="ChangeCourse">
       <input_port name="target" type="int">the balloon to fly toward</input_port>
       <input_port name="range_m" type="double" default="8.0">succeed once it is in view within this range</input_port>
-      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
       <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
       <input_port name="standoff_fraction" type="double" default="0.7">stand this fraction of range_m from the balloon</input_port>
@@ -149,7 +149,7 @@
       <description>Fly toward the target until it is in view within range_m.</description>
       <MetadataFields>
         <Metadata constraint_range_m="&gt; 0"/>
-        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
         <Metadata constraint_standoff_fraction="&gt; 0 and &lt;= 1"/>
         <Metadata constraint_stand_tolerance_m="&gt; 0"/>
@@ -192,14 +192,14 @@
       <description>The vehicle is inside the geofence.</description>
     </Condition>
     <Action ID="Land">
-      <input_port name="descent_mps" type="double" default="0.6">vertical speed down</input_port>
+      <input_port name="descent_m_s" type="double" default="0.6">vertical speed down</input_port>
       <input_port name="touchdown_height_m" type="double" default="1.5">highest the estimate may read on the ground (GNSS error)</input_port>
       <input_port name="touchdown_rise_m" type="double" default="1.2">when the mission started on the ground (its first estimate no higher than touchdown_height_m), the estimate may also read up to this above that first reading on the ground: the GNSS bias walks less than that in a mission, but may exceed touchdown_height_m outright</input_port>
       <input_port name="settle_s" type="double" default="1.0">time standing still that counts as landed</input_port>
       <input_port name="timeout_s" type="double" default="60">fail if not landed by then</input_port>
       <description>Descend in place; SUCCESS once settled on the ground.</description>
       <MetadataFields>
-        <Metadata constraint_descent_mps="&gt; 0"/>
+        <Metadata constraint_descent_m_s="&gt; 0"/>
         <Metadata constraint_touchdown_height_m="&gt; 0"/>
         <Metadata constraint_touchdown_rise_m="&gt;= 0"/>
         <Metadata constraint_settle_s="&gt;= 0"/>
@@ -215,12 +215,12 @@
     </Action>
     <Action ID="ReturnHome">
       <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
-      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
       <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
       <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
       <MetadataFields>
-        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_tolerance_m="&gt; 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>
@@ -228,24 +228,24 @@
     <Action ID="Revisit">
       <input_port name="target" type="int">the balloon whose spot to look at again</input_port>
       <input_port name="standoff_m" type="double" default="4.0">viewing distance</input_port>
-      <input_port name="speed_mps" type="double" default="2.0">cruise speed</input_port>
+      <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="height_above_m" type="double" default="0.5">look from this much above the balloon, clear of its pole</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if not at the viewpoint by then</input_port>
       <description>Fly to a stand-off viewpoint facing the target&apos;s recorded position.</description>
       <MetadataFields>
         <Metadata constraint_standoff_m="&gt; 0"/>
-        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>
     </Action>
     <Action ID="SearchArea">
       <input_port name="altitude_m" type="double" default="4.0">search altitude</input_port>
-      <input_port name="speed_mps" type="double" default="2.0">search speed</input_port>
+      <input_port name="speed_m_s" type="double" default="2.0">search speed</input_port>
       <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
       <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
       <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
       <MetadataFields>
-        <Metadata constraint_speed_mps="&gt; 0"/>
+        <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_detection_range_m="&gt; 0"/>
       </MetadataFields>
     </Action>
@@ -271,12 +271,12 @@
     </Action>
     <Action ID="TakeOff">
       <input_port name="altitude_m" type="double" default="4.0">climb to this height above the ground</input_port>
-      <input_port name="climb_speed_mps" type="double" default="1.0">vertical speed</input_port>
+      <input_port name="climb_speed_m_s" type="double" default="1.0">vertical speed</input_port>
       <input_port name="tolerance_m" type="double" default="0.2">succeed this close to the altitude</input_port>
       <input_port name="timeout_s" type="double" default="30">fail if not there by then</input_port>
       <description>Climb straight up to altitude_m; SUCCESS within tolerance_m of it.</description>
       <MetadataFields>
-        <Metadata constraint_climb_speed_mps="&gt; 0"/>
+        <Metadata constraint_climb_speed_m_s="&gt; 0"/>
         <Metadata constraint_tolerance_m="&gt; 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>

@@ -13,7 +13,7 @@ namespace talon::bt {
 std::string WritePalette(const NodeFactory& factory, bool include_builtins);
 
 /// A port's constraint goes in the model's <MetadataFields> as
-/// `<Metadata constraint_speed_mps="&gt; 0"/>`, which BehaviorTree.CPP ignores; LoadPalette
+/// `<Metadata constraint_speed_m_s="&gt; 0"/>`, which BehaviorTree.CPP ignores; LoadPalette
 /// reads it back. Names stay plain [A-Za-z0-9_] so that any XML reader takes them.
 inline constexpr std::string_view kConstraintMetadataPrefix = "constraint_";
 std::string ConstraintMetadataKey(std::string_view port_name);

@@ -21,7 +21,7 @@ std::string Attribute(const XmlDocument& document, const XmlElement& element,
   return attribute ? std::string(attribute->value) : std::string();
 }
 
-// `constraint_speed_mps="&gt; 0"` from a palette's MetadataFields, put on its port.
+// `constraint_speed_m_s="&gt; 0"` from a palette's MetadataFields, put on its port.
 void ReadConstraint(const XmlDocument& document, const XmlAttribute& attribute,
                     NodeManifest& manifest, std::vector<Diagnostic>& problems) {
   const std::string port_name(attribute.name.substr(kConstraintMetadataPrefix.size()));

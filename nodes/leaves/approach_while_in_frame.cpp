@@ -14,8 +14,8 @@ namespace talon::nodes {
 bt::PortList ApproachWhileInFrame::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon to intercept"),
-      bt::InputPort<double>("speed_mps", "2.0", "approach speed").Positive(),
-      bt::InputPort<double>("terminal_speed_mps", "0.8", "speed over the last metres").Positive(),
+      bt::InputPort<double>("speed_m_s", "2.0", "approach speed").Positive(),
+      bt::InputPort<double>("terminal_speed_m_s", "0.8", "speed over the last metres").Positive(),
       bt::InputPort<double>("close_range_m", "2.5",
                             "losing the target closer than this ends the approach")
           .Positive(),
@@ -31,7 +31,7 @@ bt::PortList ApproachWhileInFrame::Ports() {
                             "toward upwind than this (the freed pole springs upwind)")
           .AtLeast(0.0)
           .AtMost(180.0),
-      bt::InputPort<double>("strong_wind_mps", "4.5",
+      bt::InputPort<double>("strong_wind_m_s", "4.5",
                             "estimated wind from which max_off_downwind_deg applies")
           .NonNegative(),
       bt::InputPort<double>("upwind_check_range_m", "4.0",
@@ -40,7 +40,7 @@ bt::PortList ApproachWhileInFrame::Ports() {
                             "pop is a second or two away)")
           .Positive(),
       bt::InputPort<double>("terminal_margin_m", "0.5",
-                            "terminal_speed_mps applies from pass_range_m plus this")
+                            "terminal_speed_m_s applies from pass_range_m plus this")
           .NonNegative(),
       bt::InputPort<double>("retreat_speed_m_s", "0.5",
                             "backing away from a pole the approach would hit, this fast")
@@ -52,14 +52,14 @@ bt::PortList ApproachWhileInFrame::Ports() {
 ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
-      speed_mps_(config, "speed_mps"),
-      terminal_speed_mps_(config, "terminal_speed_mps"),
+      speed_mps_(config, "speed_m_s"),
+      terminal_speed_mps_(config, "terminal_speed_m_s"),
       close_range_m_(config, "close_range_m"),
       pass_range_m_(config, "pass_range_m"),
       aim_above_m_(config, "aim_above_m"),
       lost_timeout_s_(config, "lost_timeout_s"),
       max_off_downwind_deg_(config, "max_off_downwind_deg"),
-      strong_wind_mps_(config, "strong_wind_mps"),
+      strong_wind_mps_(config, "strong_wind_m_s"),
       upwind_check_range_m_(config, "upwind_check_range_m"),
       terminal_margin_m_(config, "terminal_margin_m"),
       retreat_speed_m_s_(config, "retreat_speed_m_s"),
@@ -80,7 +80,7 @@ bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
   // In a moderate wind the pole leans little and the approach drifts little: there the
   // guard would only cost retries, endless by the nets where downwind cannot be reached.
   const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
-  if (!downwind_W || mission.wind().wind_W_mps().norm() < strong_wind_mps_.Get()) return false;
+  if (!downwind_W || mission.wind().wind_W_m_s().norm() < strong_wind_mps_.Get()) return false;
   // Only close in: further out the pixel law still has room to swing the vehicle back round.
   const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();
   const double horizontal_m = from_target_W.norm();

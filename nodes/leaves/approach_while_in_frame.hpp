@@ -8,7 +8,7 @@
 namespace talon::nodes {
 
 /// The reference design's terminal phase: fly along the ray through the target's pixel
-/// (control::PixelDirectionGuidance, aiming the spike, slowing to terminal_speed_mps near the
+/// (control::PixelDirectionGuidance, aiming the spike, slowing to terminal_speed_m_s near the
 /// balloon) while it stays in frame. SUCCESS when the spike has reached it (range under
 /// pass_range_m) or it leaves the frame at close range (popped, or passed); FAILURE when it
 /// is lost further out, or after timeout_s. Each start counts as an attempt on the target.

@@ -70,7 +70,7 @@ bt::PortList ChangeCourse::Ports() {
   return {bt::InputPort<int>("target", "the balloon to fly toward"),
           bt::InputPort<double>("range_m", "8.0", "succeed once it is in view within this range")
               .Positive(),
-          bt::InputPort<double>("speed_mps", "2.0", "cruise speed").Positive(),
+          bt::InputPort<double>("speed_m_s", "2.0", "cruise speed").Positive(),
           bt::InputPort<double>("timeout_s", "30", "fail if it is not in view in range by then")
               .Positive(),
           bt::InputPort<bool>("from_downwind", "true",
@@ -133,7 +133,7 @@ bt::PortList ChangeCourse::Ports() {
 }
 
 ChangeCourse::ApproachCone ChangeCourse::Cone(const MissionContext& mission) const {
-  const double wind_m_s = mission.wind().wind_W_mps().norm();
+  const double wind_m_s = mission.wind().wind_W_m_s().norm();
   const double moderate_m_s = moderate_wind_m_s_.Get();
   const double strong_m_s = strong_wind_m_s_.Get();
   // A strong threshold at or below the moderate one is a step at the strong one.
@@ -152,7 +152,7 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
       range_m_(config, "range_m"),
-      speed_mps_(config, "speed_mps"),
+      speed_mps_(config, "speed_m_s"),
       timeout_s_(config, "timeout_s"),
       from_downwind_(config, "from_downwind"),
       standoff_fraction_(config, "standoff_fraction"),

@@ -5,7 +5,7 @@
 
 namespace talon::nodes {
 
-/// Descends where it is at descent_mps; SUCCESS once a commanded descent has not moved the
+/// Descends where it is at descent_m_s; SUCCESS once a commanded descent has not moved the
 /// vehicle for settle_s while its estimated height is below touchdown_height_m, or within
 /// touchdown_rise_m of where it read on the ground at the mission's start (on the ground, its
 /// motors idle).

@@ -10,7 +10,7 @@ namespace talon::nodes {
 
 bt::PortList ReturnHome::Ports() {
   return {bt::InputPort<double>("altitude_m", "4.0", "height to fly home at"),
-          bt::InputPort<double>("speed_mps", "2.0", "cruise speed").Positive(),
+          bt::InputPort<double>("speed_m_s", "2.0", "cruise speed").Positive(),
           bt::InputPort<double>("tolerance_m", "0.5", "succeed this close to home").Positive(),
           bt::InputPort<double>("timeout_s", "120", "fail if not home by then").Positive()};
 }
@@ -18,7 +18,7 @@ bt::PortList ReturnHome::Ports() {
 ReturnHome::ReturnHome(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       altitude_m_(config, "altitude_m"),
-      speed_mps_(config, "speed_mps"),
+      speed_mps_(config, "speed_m_s"),
       tolerance_m_(config, "tolerance_m"),
       timeout_s_(config, "timeout_s") {}
 

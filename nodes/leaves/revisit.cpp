@@ -13,7 +13,7 @@ bt::PortList Revisit::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon whose spot to look at again"),
       bt::InputPort<double>("standoff_m", "4.0", "viewing distance").Positive(),
-      bt::InputPort<double>("speed_mps", "2.0", "cruise speed").Positive(),
+      bt::InputPort<double>("speed_m_s", "2.0", "cruise speed").Positive(),
       bt::InputPort<double>("height_above_m", "0.5",
                             "look from this much above the balloon, clear of its pole"),
       bt::InputPort<double>("timeout_s", "25", "fail if not at the viewpoint by then").Positive()};
@@ -23,7 +23,7 @@ Revisit::Revisit(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
       standoff_m_(config, "standoff_m"),
-      speed_mps_(config, "speed_mps"),
+      speed_mps_(config, "speed_m_s"),
       height_above_m_(config, "height_above_m"),
       timeout_s_(config, "timeout_s") {}
 

@@ -12,7 +12,7 @@ namespace talon::nodes {
 
 bt::PortList SearchArea::Ports() {
   return {bt::InputPort<double>("altitude_m", "4.0", "search altitude"),
-          bt::InputPort<double>("speed_mps", "2.0", "search speed").Positive(),
+          bt::InputPort<double>("speed_m_s", "2.0", "search speed").Positive(),
           bt::InputPort<double>("detection_range_m", "10.0",
                                 "range out to which the camera finds a balloon; sets the lanes")
               .Positive(),
@@ -24,7 +24,7 @@ bt::PortList SearchArea::Ports() {
 SearchArea::SearchArea(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       altitude_m_(config, "altitude_m"),
-      speed_mps_(config, "speed_mps"),
+      speed_mps_(config, "speed_m_s"),
       detection_range_m_(config, "detection_range_m"),
       area_(config, "area") {}
 

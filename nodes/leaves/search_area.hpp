@@ -10,7 +10,7 @@
 
 namespace talon::nodes {
 
-/// Sweeps an area in a lawn-mower pattern at altitude_m and up to speed_mps, lanes spaced by
+/// Sweeps an area in a lawn-mower pattern at altitude_m and up to speed_m_s, lanes spaced by
 /// what the forward camera sees out to detection_range_m. Halted (a balloon pre-empted the
 /// search), it resumes where it left off next time; SUCCESS when the whole pattern is flown,
 /// and the next run starts a fresh sweep. The area is the arena less the search margin unless

@@ -11,7 +11,7 @@ namespace talon::nodes {
 bt::PortList TakeOff::Ports() {
   return {
       bt::InputPort<double>("altitude_m", "4.0", "climb to this height above the ground"),
-      bt::InputPort<double>("climb_speed_mps", "1.0", "vertical speed").Positive(),
+      bt::InputPort<double>("climb_speed_m_s", "1.0", "vertical speed").Positive(),
       bt::InputPort<double>("tolerance_m", "0.2", "succeed this close to the altitude").Positive(),
       bt::InputPort<double>("timeout_s", "30", "fail if not there by then").Positive()};
 }
@@ -19,7 +19,7 @@ bt::PortList TakeOff::Ports() {
 TakeOff::TakeOff(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       altitude_m_(config, "altitude_m"),
-      climb_speed_mps_(config, "climb_speed_mps"),
+      climb_speed_mps_(config, "climb_speed_m_s"),
       tolerance_m_(config, "tolerance_m"),
       timeout_s_(config, "timeout_s") {}
 
@@ -40,11 +40,11 @@ bt::NodeStatus TakeOff::OnRunning() {
     SetFailureReason("not at the altitude by the timeout");
     return bt::NodeStatus::kFailure;
   }
-  const double climb_mps = climb_speed_mps_.Get();
+  const double climb_m_s = climb_speed_mps_.Get();
   control::VelocityCommand command;
   // Proportional on the remaining height so the climb ends without overshoot; the
   // horizontal term holds the take-off spot against wind.
-  command.v_WB.z() = std::clamp(1.0 * (altitude_m - p_WB.z()), -climb_mps, climb_mps);
+  command.v_WB.z() = std::clamp(1.0 * (altitude_m - p_WB.z()), -climb_m_s, climb_m_s);
   command.v_WB.head<2>() = (p_W_start_.head<2>() - p_WB.head<2>()) * 0.5;
   mission.Command(command);
   return bt::NodeStatus::kRunning;

@@ -7,18 +7,18 @@
 namespace talon::nodes {
 namespace {
 
-constexpr double kGravity_mps2 = 9.81;
+constexpr double kGravity_m_s2 = 9.81;
 
 }  // namespace
 
 TiltWindEstimate::TiltWindEstimate(const Params& params) : params_(params) {
   const double k_variance =
-      params_.tilt_per_airspeed_std_rad_per_mps * params_.tilt_per_airspeed_std_rad_per_mps;
+      params_.tilt_per_airspeed_std_rad_per_m_s * params_.tilt_per_airspeed_std_rad_per_m_s;
   const double b_variance = params_.wind_tilt_std_rad * params_.wind_tilt_std_rad;
   prior_information_ =
       Eigen::Vector3d(1.0 / k_variance, 1.0 / b_variance, 1.0 / b_variance).asDiagonal();
   prior_information_mean_ =
-      prior_information_ * Eigen::Vector3d(params_.tilt_per_airspeed_rad_per_mps, 0.0, 0.0);
+      prior_information_ * Eigen::Vector3d(params_.tilt_per_airspeed_rad_per_m_s, 0.0, 0.0);
   Solve();
 }
 
@@ -29,7 +29,7 @@ void TiltWindEstimate::Update(const PoseEstimate& pose) {
   const double height_m = pose.p_WB.z() - *start_height_m_;
   if (height_m >= params_.min_height_m) has_flown_ = true;
   if (!has_flown_ && height_m < params_.max_standing_rise_m &&
-      pose.v_WB.norm() < params_.max_standing_speed_mps) {
+      pose.v_WB.norm() < params_.max_standing_speed_m_s) {
     // Standing on the ground before take-off the vehicle is level: what the estimate says
     // is its error.
     ++level_samples_;
@@ -61,14 +61,14 @@ void TiltWindEstimate::Update(const PoseEstimate& pose) {
 
 void TiltWindEstimate::TakeIn(const Sample& sample, const Eigen::Vector3d& a_W, double dt_s) {
   if (sample.height_m < params_.min_height_m) return;
-  if (a_W.head<2>().norm() > params_.max_acceleration_mps2) return;
+  if (a_W.head<2>().norm() > params_.max_acceleration_m_s2) return;
   const double forget = std::exp(-dt_s / params_.memory_s);
   data_information_ *= forget;
   data_information_mean_ *= forget;
   // The tilt the drag alone asks for: thrust also carries the vertical and horizontal
   // acceleration.
   const Eigen::Vector2d drag_tilt =
-      sample.tilt_W * (kGravity_mps2 + a_W.z()) / kGravity_mps2 - a_W.head<2>() / kGravity_mps2;
+      sample.tilt_W * (kGravity_m_s2 + a_W.z()) / kGravity_m_s2 - a_W.head<2>() / kGravity_m_s2;
   Eigen::Matrix<double, 2, 3> H;
   H << sample.v_WB.x(), -1.0, 0.0, sample.v_WB.y(), 0.0, -1.0;
   const double weight =
@@ -100,7 +100,7 @@ void TiltWindEstimate::Solve() {
   if (across_std / b_norm <= params_.max_direction_std_rad) downwind_W_ = b / b_norm;
 }
 
-Eigen::Vector2d TiltWindEstimate::wind_W_mps() const {
+Eigen::Vector2d TiltWindEstimate::wind_W_m_s() const {
   return theta_.tail<2>() / std::max(theta_.x(), 1e-4);
 }
 

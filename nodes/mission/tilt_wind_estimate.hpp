@@ -23,8 +23,8 @@ class TiltWindEstimate {
   struct Params {
     /// Prior on k and its spread: an M600-class hexacopter, 0.75 N per m/s of airspeed at
     /// 3 m/s over 93 N of weight; a lane flown both ways measures it.
-    double tilt_per_airspeed_rad_per_mps = 0.008;
-    double tilt_per_airspeed_std_rad_per_mps = 0.004;
+    double tilt_per_airspeed_rad_per_m_s = 0.008;
+    double tilt_per_airspeed_std_rad_per_m_s = 0.004;
     /// Prior spread of b (0.05 rad is about 6 m/s of wind).
     double wind_tilt_std_rad = 0.05;
     /// Spread of one pose's residual (gusts, attitude noise) and how long it stays
@@ -38,7 +38,7 @@ class TiltWindEstimate {
     double acceleration_window_s = 1.0;
     /// Poses accelerating harder than this (turns, stops) are left out: the linear model
     /// is weakest there.
-    double max_acceleration_mps2 = 1.0;
+    double max_acceleration_m_s2 = 1.0;
     /// Heights are above the first pose, where the vehicle stood (the estimate's own height
     /// is off by decimetres). Poses lower than this are on or near the ground.
     double min_height_m = 0.7;
@@ -51,7 +51,7 @@ class TiltWindEstimate {
     /// Standing before the first take-off (a mission starts on level ground): risen less
     /// than this, and slower; so many poses measure the lean error.
     double max_standing_rise_m = 0.15;
-    double max_standing_speed_mps = 0.1;
+    double max_standing_speed_m_s = 0.1;
     int min_level_samples = 10;
     /// The direction is told only when b is at least this large (about 1 m/s of wind) and
     /// known to within max_direction_std_rad, the lean error counted.
@@ -67,9 +67,9 @@ class TiltWindEstimate {
   /// flight so far tells it.
   const std::optional<Eigen::Vector2d>& downwind_W() const { return downwind_W_; }
   /// Best estimate of the wind's horizontal velocity (b / k), told or not.
-  Eigen::Vector2d wind_W_mps() const;
+  Eigen::Vector2d wind_W_m_s() const;
   /// Best estimate of k.
-  double tilt_per_airspeed_rad_per_mps() const { return theta_.x(); }
+  double tilt_per_airspeed_rad_per_m_s() const { return theta_.x(); }
   /// Steady airborne flight taken in so far.
   double observed_s() const { return observed_s_; }
 

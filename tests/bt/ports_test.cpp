@@ -35,7 +35,7 @@ using test::TreeTest;
 /// What the last Probe tick read from its ports.
 struct ProbeReading {
   int count = 0;
-  double speed_mps = 0.0;
+  double speed_m_s = 0.0;
   bool armed = false;
   std::string label;
   std::vector<int> ids;
@@ -164,7 +164,7 @@ TEST_F(PortsTest, LiteralsConvertToEachPortType) {
                   ids="1;2;3" mode="APPROACH" total="{total}"/>)");
   EXPECT_EQ(Tick(), NodeStatus::kSuccess);
   EXPECT_EQ(Probe::last.count, 3);
-  EXPECT_DOUBLE_EQ(Probe::last.speed_mps, -15.0);
+  EXPECT_DOUBLE_EQ(Probe::last.speed_m_s, -15.0);
   EXPECT_TRUE(Probe::last.armed);
   EXPECT_EQ(Probe::last.label, "red one");
   EXPECT_EQ(Probe::last.ids, (std::vector<int>{1, 2, 3}));
@@ -179,7 +179,7 @@ TEST_F(PortsTest, LiteralsConvertToEachPortType) {
 TEST_F(PortsTest, DefaultsApplyWhenAPortIsNotGiven) {
   LoadMain(R"(<Probe name="p" count="1"/>)");
   EXPECT_EQ(Tick(), NodeStatus::kSuccess);
-  EXPECT_DOUBLE_EQ(Probe::last.speed_mps, 2.5);
+  EXPECT_DOUBLE_EQ(Probe::last.speed_m_s, 2.5);
   EXPECT_FALSE(Probe::last.armed);
   EXPECT_EQ(Probe::last.label, "none");
   EXPECT_TRUE(Probe::last.ids.empty());
@@ -213,7 +213,7 @@ TEST_F(PortsTest, ReferencesReadTheCurrentBlackboardValueOnEveryTick) {
   Board().Set("mode", std::string("SEARCH"));
   EXPECT_EQ(Tick(), NodeStatus::kSuccess);
   EXPECT_EQ(Probe::last.count, 2);
-  EXPECT_DOUBLE_EQ(Probe::last.speed_mps, 1.5);
+  EXPECT_DOUBLE_EQ(Probe::last.speed_m_s, 1.5);
   EXPECT_TRUE(Probe::last.armed);
   EXPECT_EQ(Probe::last.label, "b");
   EXPECT_EQ(Probe::last.ids, (std::vector<int>{5, 6}));
@@ -228,7 +228,7 @@ TEST_F(PortsTest, ScriptValuesConvertToTypedPorts) {
     </Sequence>)");
   EXPECT_EQ(Tick(), NodeStatus::kSuccess);
   EXPECT_EQ(Probe::last.count, 4);
-  EXPECT_DOUBLE_EQ(Probe::last.speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(Probe::last.speed_m_s, 2.0);
   EXPECT_EQ(Probe::last.label, "x4");
   EXPECT_EQ(Probe::last.ids, (std::vector<int>{7, 8}));
   EXPECT_EQ(Probe::last.mode, Mode::kStrike);  // an enum given by its number

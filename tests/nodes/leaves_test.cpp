@@ -21,7 +21,7 @@ TEST(TakeOffLeaf, ClimbsAndSucceedsWithinTolerance) {
   // Given the vehicle on the ground at home, when TakeOff to 4 m runs, then every command
   // climbs (0 < vz <= climb speed) without drifting sideways, and it succeeds within 0.2 m.
   MissionHarness mission(
-      "<TakeOff altitude_m=\"4\" climb_speed_mps=\"1\" tolerance_m=\"0.2\" timeout_s=\"30\"/>");
+      "<TakeOff altitude_m=\"4\" climb_speed_m_s=\"1\" tolerance_m=\"0.2\" timeout_s=\"30\"/>");
   mission.platform().SetPose(Eigen::Vector3d(7.0, 20.0, 0.0));
   EXPECT_EQ(mission.RunFor(20.0), NodeStatus::kSuccess);
   EXPECT_NEAR(mission.platform().pose().p_WB.z(), 4.0, 0.2);
@@ -37,7 +37,7 @@ TEST(TakeOffLeaf, ClimbsAndSucceedsWithinTolerance) {
 }
 
 TEST(LandLeaf, DescendsAndSucceedsOnTheGround) {
-  MissionHarness mission("<Land descent_mps=\"0.6\" settle_s=\"1.0\" timeout_s=\"60\"/>");
+  MissionHarness mission("<Land descent_m_s=\"0.6\" settle_s=\"1.0\" timeout_s=\"60\"/>");
   mission.platform().SetPose(Eigen::Vector3d(7.0, 20.0, 2.0));
   EXPECT_EQ(mission.RunFor(30.0), NodeStatus::kSuccess);
   EXPECT_DOUBLE_EQ(mission.platform().pose().p_WB.z(), 0.0);
@@ -50,7 +50,7 @@ TEST(ReturnHomeLeaf, FliesTowardHomeAndSucceedsNearIt) {
   // (7, 20, 4): the first command points straight at it at the cruise speed (2 m/s; the
   // braking limit sqrt(2 * 1 * 23.5) is higher), turning clockwise toward the heading
   // (-167 degrees is the short way), and the leaf succeeds within 0.5 m of it.
-  MissionHarness mission("<ReturnHome altitude_m=\"4\" speed_mps=\"2\" tolerance_m=\"0.5\"/>");
+  MissionHarness mission("<ReturnHome altitude_m=\"4\" speed_m_s=\"2\" tolerance_m=\"0.5\"/>");
   mission.platform().SetPose(Eigen::Vector3d(30.0, 25.0, 4.0));
   const Eigen::Vector3d p_W_goal(7.0, 20.0, 4.0);
   const Eigen::Vector3d to_goal = p_W_goal - Eigen::Vector3d(30.0, 25.0, 4.0);
@@ -175,7 +175,7 @@ TEST_F(LeafTest, LandSucceedsAfterSettleStillBelowTouchdown) {
   //  3    0.99  z 0.5, still         RUNNING
   //  4    1.0   z 0.5, still         SUCCESS (settle_s = 1 elapsed)
   SetPose(Eigen::Vector3d(7.0, 20.0, 0.5), 0.0, 0.0);
-  Load("<Land descent_mps=\"0.6\" touchdown_height_m=\"1.5\" settle_s=\"1.0\"/>");
+  Load("<Land descent_m_s=\"0.6\" touchdown_height_m=\"1.5\" settle_s=\"1.0\"/>");
   EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
   // Descent slows near the ground: -min(0.6, max(0.5 * 0.5, 0.3)).
   EXPECT_DOUBLE_EQ(context().TakeCommand().v_WB.z(), -0.3);
@@ -467,7 +467,7 @@ TEST_F(LeafTest, ApproachCountsAnAttemptAndFailsWhenLostFar) {
   // ray to (8, 0, 0.2) in the body.
   const Eigen::Vector3d p_WT(18.0, 20.0, 3.0);
   const std::string approach =
-      "<ApproachWhileInFrame target=\"1\" speed_mps=\"2\" close_range_m=\"3\" "
+      "<ApproachWhileInFrame target=\"1\" speed_m_s=\"2\" close_range_m=\"3\" "
       "pass_range_m=\"1.5\" aim_above_m=\"0.2\" lost_timeout_s=\"0.3\" timeout_s=\"25\"/>";
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(p_WT, 1)});

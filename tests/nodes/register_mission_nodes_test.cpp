@@ -33,14 +33,14 @@ TEST(MissionNodes, ANegativeSpeedIsALoadErrorNotAFaultMinutesIntoAFlight) {
   try {
     bt::TreeLoader(factory).LoadText(R"(<root BTCPP_format="4">
 <BehaviorTree ID="Main">
-  <ChangeCourse name="toward" target="{target}" speed_mps="-2"/>
+  <ChangeCourse name="toward" target="{target}" speed_m_s="-2"/>
 </BehaviorTree>
 </root>)",
                                      {}, "mission.xml");
     ADD_FAILURE() << "loaded";
   } catch (const bt::LoadError& error) {
     EXPECT_EQ(std::string(error.what()),
-              "mission.xml:3:49: error: port 'speed_mps' of ChangeCourse 'toward' must be > 0, "
+              "mission.xml:3:49: error: port 'speed_m_s' of ChangeCourse 'toward' must be > 0, "
               "got -2");
   }
 }

@@ -265,7 +265,7 @@ TEST(TeamRuntime, ABalloonOnlyAnotherUavSawIsAPoleToKeepClearOf) {
     FakeTeamLink link;
     MissionSetup setup;
     setup.p_W_home = {60, 20, 0};
-    MissionHarness mission("<ReturnHome speed_mps=\"2\" altitude_m=\"4\" timeout_s=\"100\"/>",
+    MissionHarness mission("<ReturnHome speed_m_s=\"2\" altitude_m=\"4\" timeout_s=\"100\"/>",
                            setup, {}, TeamMembership{0, &link});
     mission.platform().SetPose({30, 20, 4});
     control::TeamState state = StateWith(0.0, {}, std::move(popped_W));
@@ -291,7 +291,7 @@ TEST(TeamRuntime, ReportsItsStateAndKeepsApartFromANeighbourClosingIn) {
   FakeTeamLink link;
   // The tree asks to fly east at 2 m/s; a neighbour 6 m east flies west at 2 m/s.
   MissionHarness mission(
-      "<KeepRunningUntilFailure><ReturnHome speed_mps=\"2\" timeout_s=\"100\"/>"
+      "<KeepRunningUntilFailure><ReturnHome speed_m_s=\"2\" timeout_s=\"100\"/>"
       "</KeepRunningUntilFailure>",
       EastHome(), {}, TeamMembership{0, &link});
   mission.platform().SetPose({30, 20, 4});

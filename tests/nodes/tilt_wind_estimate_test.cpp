@@ -61,7 +61,7 @@ TEST(TiltWindEstimate, HoveringLeaningUpwindTellsTheOppositeDirectionAsDownwind)
   EXPECT_NEAR(downwind->x(), -toward.x(), 1e-3);
   EXPECT_NEAR(downwind->y(), -toward.y(), 1e-3);
   // Holding still measures b = k w alone: the speed is b over the prior k, 0.008 rad/(m/s).
-  EXPECT_NEAR(wind.wind_W_mps().norm(), std::sin(2 * kDeg) / 0.008, 0.05);
+  EXPECT_NEAR(wind.wind_W_m_s().norm(), std::sin(2 * kDeg) / 0.008, 0.05);
 }
 
 TEST(TiltWindEstimate, OneLaneTellsTheWindAcrossItAndThePriorGainAlongIt) {
@@ -73,7 +73,7 @@ TEST(TiltWindEstimate, OneLaneTellsTheWindAcrossItAndThePriorGainAlongIt) {
   const auto downwind = wind.downwind_W();
   ASSERT_TRUE(downwind.has_value());
   EXPECT_LT(AngleBetween(*downwind, w_W), 2 * kDeg);
-  EXPECT_NEAR((wind.wind_W_mps() - w_W).norm(), 0.0, 0.05);
+  EXPECT_NEAR((wind.wind_W_m_s() - w_W).norm(), 0.0, 0.05);
 }
 
 TEST(TiltWindEstimate, TwoHeadingsMeasureTheGainAThirdOffThePrior) {
@@ -86,9 +86,9 @@ TEST(TiltWindEstimate, TwoHeadingsMeasureTheGainAThirdOffThePrior) {
   double t = FlySteady(wind, StandLevel(wind), 30.0, Eigen::Vector2d(2.0, 0.0), w_W, k);
   t = FlySteady(wind, t, 30.0, Eigen::Vector2d(-2.0, 0.0), w_W, k);
   FlySteady(wind, t, 30.0, Eigen::Vector2d(0.0, 2.0), w_W, k);
-  EXPECT_NEAR(wind.tilt_per_airspeed_rad_per_mps(), k, 5e-4);
-  EXPECT_NEAR(wind.wind_W_mps().x(), w_W.x(), 0.05);
-  EXPECT_NEAR(wind.wind_W_mps().y(), w_W.y(), 0.05);
+  EXPECT_NEAR(wind.tilt_per_airspeed_rad_per_m_s(), k, 5e-4);
+  EXPECT_NEAR(wind.wind_W_m_s().x(), w_W.x(), 0.05);
+  EXPECT_NEAR(wind.wind_W_m_s().y(), w_W.y(), 0.05);
   ASSERT_TRUE(wind.downwind_W().has_value());
   EXPECT_LT(AngleBetween(*wind.downwind_W(), w_W), 1 * kDeg);
 }
@@ -110,7 +110,7 @@ TEST(TiltWindEstimate, TheLeanErrorMeasuredStandingIsTakenOutOfTheFlight) {
   TiltWindEstimate uncalibrated;
   uncalibrated.Update(Leaning(0.0, Eigen::Vector2d::Zero(), Eigen::Vector3d(0, 0, 1.0), 0.0));
   FlySteady(uncalibrated, 0.02, 20.0, Eigen::Vector2d::Zero(), w_W, k, lean_error_W);
-  const Eigen::Vector2d told_W = uncalibrated.wind_W_mps();
+  const Eigen::Vector2d told_W = uncalibrated.wind_W_m_s();
   EXPECT_NEAR(std::atan2(told_W.y(), told_W.x()), std::atan2(-lean_error_W.y(), k * w_W.x()),
               0.5 * kDeg);
 }
@@ -145,23 +145,23 @@ TEST(TiltWindEstimate, TheTiltOfAccelerationIsNotTakenForWind) {
   // 0.8 / 9.81 / 0.008 = 10 m/s of wind from ahead.
   TiltWindEstimate wind;
   const double start_s = StandLevel(wind);
-  const double a_mps2 = 0.8;
+  const double a_m_s2 = 0.8;
   const double k = 0.008;
   for (int i = 0; i < 150; ++i) {
     const double t = start_s + 0.02 * i;
-    const double v_mps = a_mps2 * (t - start_s);
-    wind.Update(Leaning(t, Eigen::Vector2d(a_mps2 / 9.81 + k * v_mps, 0.0),
-                        Eigen::Vector3d(v_mps, 0.0, 0.0)));
+    const double v_m_s = a_m_s2 * (t - start_s);
+    wind.Update(Leaning(t, Eigen::Vector2d(a_m_s2 / 9.81 + k * v_m_s, 0.0),
+                        Eigen::Vector3d(v_m_s, 0.0, 0.0)));
   }
   EXPECT_GT(wind.observed_s(), 1.0);
   EXPECT_FALSE(wind.downwind_W().has_value());
-  EXPECT_LT(wind.wind_W_mps().norm(), 0.1);
+  EXPECT_LT(wind.wind_W_m_s().norm(), 0.1);
 }
 
 TEST(TiltWindEstimate, TurningHardIsLeftOut) {
   TiltWindEstimate wind;
   const double start_s = StandLevel(wind);
-  // 2 m/s^2 along x: past max_acceleration_mps2, none of it is taken in.
+  // 2 m/s^2 along x: past max_acceleration_m_s2, none of it is taken in.
   for (int i = 0; i < 150; ++i)
     wind.Update(
         Leaning(start_s + 0.02 * i, Eigen::Vector2d(0.2, 0.0), Eigen::Vector3d(0.04 * i, 0, 0)));

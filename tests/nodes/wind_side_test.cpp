@@ -124,7 +124,7 @@ class InStrongWind : public InWind {
 };
 
 TEST_F(InStrongWind, ChangeCourseTheSideNarrowsTo45DegreesAimedStraightDownwind) {
-  ASSERT_GT(context().wind().wind_W_mps().norm(), 6.0);
+  ASSERT_GT(context().wind().wind_W_m_s().norm(), 6.0);
   // As across the wind above, but the aim is the point straight downwind of the balloon.
   const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
   const Eigen::Vector2d aim_W = p_WT.head<2>() + 5.6 * Eigen::Vector2d::UnitY();
@@ -172,7 +172,7 @@ TEST_F(InStrongWind, ApproachClosesInFromTheDownwindSideAndGivesUpFromUpwind) {
             "came round upwind of the target, where its freed pole would spring");
   // The ports widen it, or raise the wind it takes.
   EXPECT_EQ(ApproachFrom(120.0, " max_off_downwind_deg=\"130\""), NodeStatus::kRunning);
-  EXPECT_EQ(ApproachFrom(120.0, " strong_wind_mps=\"10\""), NodeStatus::kRunning);
+  EXPECT_EQ(ApproachFrom(120.0, " strong_wind_m_s=\"10\""), NodeStatus::kRunning);
   // 3 m off is outside a 2 m check range: not checked yet.
   EXPECT_EQ(ApproachFrom(120.0, " upwind_check_range_m=\"2\""), NodeStatus::kRunning);
 }

@@ -14,9 +14,9 @@ namespace {
 struct StepResponse {
   double settling_time_s = 0.0;
   double max_tilt_rad = 0.0;
-  double max_speed_mps = 0.0;
-  double max_accel_mps2 = 0.0;
-  double final_error_mps = 0.0;
+  double max_speed_m_s = 0.0;
+  double max_accel_m_s2 = 0.0;
+  double final_error_m_s = 0.0;
 };
 
 // Flies a velocity step from hover and measures how it settles: the last time the chosen
@@ -49,17 +49,17 @@ StepResponse MeasureStep(const Eigen::Vector3d& v_target_W, int axis, CommandFra
     if (std::abs(s.v_WB(axis) - target_W(axis)) > band) response.settling_time_s = t;
     const double tilt = std::acos(std::clamp((s.q_WB * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
     response.max_tilt_rad = std::max(response.max_tilt_rad, tilt);
-    response.max_speed_mps = std::max(response.max_speed_mps, s.v_WB.norm());
+    response.max_speed_m_s = std::max(response.max_speed_m_s, s.v_WB.norm());
     // Acceleration over 0.1 s windows: what the limit is about, not rotor ripple.
     if (world.time_s() - t_previous >= 0.1 - 1e-9) {
       const Eigen::Vector3d a = (s.v_WB - v_previous) / (world.time_s() - t_previous);
-      response.max_accel_mps2 =
-          std::max(response.max_accel_mps2, axis == 2 ? std::abs(a.z()) : a.head<2>().norm());
+      response.max_accel_m_s2 =
+          std::max(response.max_accel_m_s2, axis == 2 ? std::abs(a.z()) : a.head<2>().norm());
       v_previous = s.v_WB;
       t_previous = world.time_s();
     }
   }
-  response.final_error_mps = (world.true_state(0).v_WB - target_W).norm();
+  response.final_error_m_s = (world.true_state(0).v_WB - target_W).norm();
   return response;
 }
 
@@ -82,13 +82,13 @@ TEST(Autopilot, HorizontalVelocityStepSettlesWithinStatedTimeAndLimits) {
   std::printf(
       "horizontal 6 m/s step: settled in %.3f s (stated %.3f s), max tilt %.2f deg, "
       "max accel %.2f m/s^2\n",
-      r.settling_time_s, stated_s, r.max_tilt_rad * 180 / M_PI, r.max_accel_mps2);
-  EXPECT_GT(r.settling_time_s, 6.0 / limits.max_horizontal_accel_mps2 - 0.5);
+      r.settling_time_s, stated_s, r.max_tilt_rad * 180 / M_PI, r.max_accel_m_s2);
+  EXPECT_GT(r.settling_time_s, 6.0 / limits.max_horizontal_accel_m_s2 - 0.5);
   EXPECT_LE(r.settling_time_s, stated_s);
   EXPECT_LE(r.max_tilt_rad, TrueTiltLimit_rad(limits));
-  EXPECT_LE(r.max_speed_mps, 6.0 * 1.05);
-  EXPECT_LE(r.max_accel_mps2, 1.1 * limits.max_horizontal_accel_mps2);
-  EXPECT_LT(r.final_error_mps, 0.05);
+  EXPECT_LE(r.max_speed_m_s, 6.0 * 1.05);
+  EXPECT_LE(r.max_accel_m_s2, 1.1 * limits.max_horizontal_accel_m_s2);
+  EXPECT_LT(r.final_error_m_s, 0.05);
 }
 
 TEST(Autopilot, VerticalVelocityStepSettlesWithinStatedTime) {
@@ -98,14 +98,14 @@ TEST(Autopilot, VerticalVelocityStepSettlesWithinStatedTime) {
   std::printf("vertical 2 m/s step: settled in %.3f s (stated %.3f s)\n", r.settling_time_s,
               stated_s);
   EXPECT_LE(r.settling_time_s, stated_s);
-  EXPECT_LE(r.max_accel_mps2, 1.1 * limits.max_vertical_accel_mps2);
-  EXPECT_LT(r.final_error_mps, 0.05);
+  EXPECT_LE(r.max_accel_m_s2, 1.1 * limits.max_vertical_accel_m_s2);
+  EXPECT_LT(r.final_error_m_s, 0.05);
 }
 
 TEST(Autopilot, ClampsCommandToSpeedLimit) {
   const AutopilotParams limits;
   const StepResponse r = MeasureStep({30, 0, 0}, 0, CommandFrame::kWorld, 0.0, 12.0);
-  EXPECT_LE(r.max_speed_mps, limits.max_horizontal_speed_mps * 1.03);
+  EXPECT_LE(r.max_speed_m_s, limits.max_horizontal_speed_m_s * 1.03);
   EXPECT_LE(r.max_tilt_rad, TrueTiltLimit_rad(limits));
 }
 
@@ -113,13 +113,13 @@ TEST(Autopilot, BodyFrameCommandIsTurnedByTheHeading) {
   // given a UAV heading north (yaw 90 deg), when asked 3 m/s forward in its body frame,
   // then it flies north
   const StepResponse r = MeasureStep({3, 0, 0}, 1, CommandFrame::kBody, M_PI / 2, 8.0);
-  EXPECT_LT(r.final_error_mps, 0.05);
+  EXPECT_LT(r.final_error_m_s, 0.05);
 }
 
 TEST(Autopilot, FollowsYawRate) {
   World world(testing::HoveringUav({20, 20, 10}));
   VelocityCommand command;
-  command.yaw_rate_radps = 0.5;
+  command.yaw_rate_rad_s = 0.5;
   world.SetCommand(0, command);
   world.StepFor(2.0);
   // after the spin-up the heading turns at the commanded rate

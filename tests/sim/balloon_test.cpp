@@ -25,7 +25,7 @@ class BalloonWorld : public ::testing::Test {
 // Closed form for the pole and sphere about the pole's foot: inertia (rod plus solid sphere,
 // as ODE's mass functions model them), the gravity torque per radian that opposes the
 // spring (an inverted pendulum), and the damped natural frequency.
-double AnalyticDampedFrequency_radps(const BalloonSpec& b) {
+double AnalyticDampedFrequency_rad_s(const BalloonSpec& b) {
   const double L = b.pole_length_m();
   const double r = b.radius_m();
   const double rp = b.pole_radius_m;
@@ -77,7 +77,7 @@ TEST_F(BalloonWorld, SwayFrequencyMatchesSpringAndInertia) {
       // then its frequency is the analytic one within 0.1 %
       const double period_s = (t.back() - t.front()) / (t.size() - 1);
       const double measured = 2 * M_PI / period_s;
-      const double analytic = AnalyticDampedFrequency_radps(spec);
+      const double analytic = AnalyticDampedFrequency_rad_s(spec);
       std::printf("dt %.3f s axis %d: sway %.6f rad/s, analytic %.6f rad/s, error %.4f %%\n", dt_s,
                   second_axis ? 2 : 1, measured, analytic, 100 * (measured - analytic) / analytic);
       EXPECT_NEAR(measured / analytic, 1.0, 1e-3);

@@ -27,7 +27,7 @@ std::string RunLog(std::uint64_t seed, double duration_s, bool sensors) {
     } else {
       command.v = Eigen::Vector3d(3, 0, 0);
       command.frame = CommandFrame::kBody;
-      command.yaw_rate_radps = 0.2;
+      command.yaw_rate_rad_s = 0.2;
     }
     world.SetCommand(0, command);
     world.Step();

@@ -57,10 +57,10 @@ TEST(Multirotor, HoverThrustEqualsWeight) {
   EXPECT_NEAR(world.true_state(0).p_WB.z(), 10.0, 0.05);
   EXPECT_NEAR(world.true_state(0).v_WB.norm(), 0.0, 1e-3);
   // and each rotor turns at sqrt(m g / (n kF))
-  const double hover_radps = std::sqrt(
+  const double hover_rad_s = std::sqrt(
       params.mass_kg * kG / (params.rotor_count * params.thrust_coefficient_N_per_radps2));
-  for (const double omega : world.true_state(0).rotor_speed_radps) {
-    EXPECT_NEAR(omega / hover_radps, 1.0, 2e-3);
+  for (const double omega : world.true_state(0).rotor_speed_rad_s) {
+    EXPECT_NEAR(omega / hover_rad_s, 1.0, 2e-3);
   }
 }
 
@@ -77,7 +77,7 @@ TEST(Multirotor, RotorSpeedFollowsCommandWithFirstOrderLag) {
     for (int n = 0; n < static_cast<int>(std::lround(tau_s / dt_s)); ++n) {
       vehicle.ApplyForces(Eigen::Vector3d::Zero(), 1.225, dt_s);
     }
-    EXPECT_NEAR(vehicle.state().rotor_speed_radps[0], 400.0 * (1.0 - std::exp(-1.0)), 1e-6);
+    EXPECT_NEAR(vehicle.state().rotor_speed_rad_s[0], 400.0 * (1.0 - std::exp(-1.0)), 1e-6);
   }
   dWorldDestroy(world);
 }

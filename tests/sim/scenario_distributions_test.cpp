@@ -32,7 +32,7 @@ TEST(ScenarioDistributions, UniformDrawsCoverTheRangeWithTheUniformMeanAndVarian
   double sum = 0.0;
   double sum2 = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const double v = WithWind(R"(speed_mps="1..5")", seed).wind.mean_speed_mps;
+    const double v = WithWind(R"(speed_m_s="1..5")", seed).wind.mean_speed_m_s;
     ASSERT_GE(v, 1.0);
     ASSERT_LE(v, 5.0);
     sum += v;
@@ -51,7 +51,7 @@ TEST(ScenarioDistributions, NormalDrawsHaveTheirMeanAndStdAndStayInTheAttributes
   double sum = 0.0;
   double sum2 = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const double v = WithWind(R"x(speed_mps="normal(3, 0.5)")x", seed).wind.mean_speed_mps;
+    const double v = WithWind(R"x(speed_m_s="normal(3, 0.5)")x", seed).wind.mean_speed_m_s;
     sum += v;
     sum2 += v * v;
   }
@@ -60,24 +60,24 @@ TEST(ScenarioDistributions, NormalDrawsHaveTheirMeanAndStdAndStayInTheAttributes
   EXPECT_NEAR(std::sqrt(sum2 / seeds - mean * mean), 0.5, 0.04);
   // normal(0.2, 1) is truncated at the range's floor of 0: no draw below it.
   for (int seed = 1; seed <= 200; ++seed) {
-    EXPECT_GE(WithWind(R"x(speed_mps="normal(0.2, 1)")x", seed).wind.mean_speed_mps, 0.0);
+    EXPECT_GE(WithWind(R"x(speed_m_s="normal(0.2, 1)")x", seed).wind.mean_speed_m_s, 0.0);
   }
 }
 
 TEST(ScenarioDistributions, TheSameSeedDrawsTheSameAndOtherSeedsDiffer) {
-  const std::string wind = R"(speed_mps="0..6" direction_deg="0..360")";
+  const std::string wind = R"(speed_m_s="0..6" direction_deg="0..360")";
   const Scenario a = WithWind(wind, 7);
   const Scenario b = WithWind(wind, 7);
   const Scenario c = WithWind(wind, 8);
-  EXPECT_EQ(a.wind.mean_speed_mps, b.wind.mean_speed_mps);
+  EXPECT_EQ(a.wind.mean_speed_m_s, b.wind.mean_speed_m_s);
   EXPECT_EQ(a.wind.direction_rad, b.wind.direction_rad);
-  EXPECT_NE(a.wind.mean_speed_mps, c.wind.mean_speed_mps);
+  EXPECT_NE(a.wind.mean_speed_m_s, c.wind.mean_speed_m_s);
   // Both draws are recorded, in file order, with what the file said.
   ASSERT_EQ(a.drawn.size(), 2u);
   EXPECT_EQ(a.drawn[0].element, "wind");
-  EXPECT_EQ(a.drawn[0].attribute, "speed_mps");
+  EXPECT_EQ(a.drawn[0].attribute, "speed_m_s");
   EXPECT_EQ(a.drawn[0].given, "0..6");
-  EXPECT_DOUBLE_EQ(a.drawn[0].value, a.wind.mean_speed_mps);
+  EXPECT_DOUBLE_EQ(a.drawn[0].value, a.wind.mean_speed_m_s);
   EXPECT_EQ(a.drawn[1].attribute, "direction_deg");
 }
 
@@ -85,9 +85,9 @@ TEST(ScenarioDistributions, ADrawLeavesTheBalloonPlacementAsItWas) {
   // Distributions draw from their own stream: the same seed places the same balloons.
   const std::string balloons = R"(<balloons count="3" min_separation_m="5"/>)";
   const Scenario fixed = ParseScenario(
-      "<scenario><wind speed_mps=\"3\"/>" + balloons + "<uav/></scenario>", "test.xml", 11);
+      "<scenario><wind speed_m_s=\"3\"/>" + balloons + "<uav/></scenario>", "test.xml", 11);
   const Scenario drawn = ParseScenario(
-      "<scenario><wind speed_mps=\"1..5\"/>" + balloons + "<uav/></scenario>", "test.xml", 11);
+      "<scenario><wind speed_m_s=\"1..5\"/>" + balloons + "<uav/></scenario>", "test.xml", 11);
   ASSERT_EQ(fixed.balloons.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(fixed.balloons[k].p_W_base, drawn.balloons[k].p_W_base);
@@ -101,12 +101,12 @@ TEST(ScenarioDistributions, BadDistributionsAreErrorsWithTheLine) {
     const char* message;
   };
   const std::vector<Case> cases = {
-      {R"(speed_mps="5..1")", "is an empty range"},
-      {R"(speed_mps="1..50")", "is out of range; expected 0 to 40"},
-      {R"(speed_mps="a..2")", "is not a number"},
-      {R"x(speed_mps="normal(3 1)")x", "expected \"normal(M, S)\""},
-      {R"x(speed_mps="normal(3, -1)")x", "is out of range"},
-      {R"x(speed_mps="normal(3, 1")x", "expected \"normal(M, S)\""},
+      {R"(speed_m_s="5..1")", "is an empty range"},
+      {R"(speed_m_s="1..50")", "is out of range; expected 0 to 40"},
+      {R"(speed_m_s="a..2")", "is not a number"},
+      {R"x(speed_m_s="normal(3 1)")x", "expected \"normal(M, S)\""},
+      {R"x(speed_m_s="normal(3, -1)")x", "is out of range"},
+      {R"x(speed_m_s="normal(3, 1")x", "expected \"normal(M, S)\""},
   };
   for (const Case& c : cases) {
     const std::string error =

@@ -26,13 +26,13 @@ TEST(ScenarioLoader, DefaultScenarioHasFiveBalloonsAndAGustyWindDrawnFromTheSeed
   EXPECT_EQ(s.name, "mbzirc2020");
   ASSERT_EQ(s.balloons.size(), 5u);
   // The wind, the gusts, the sun and the poles' stiffness are drawn (see the file's comment).
-  EXPECT_GE(s.wind.mean_speed_mps, 1.0);
-  EXPECT_LE(s.wind.mean_speed_mps, 5.0);
-  EXPECT_GE(s.wind.gust_std_mps, 0.5);
-  EXPECT_LE(s.wind.gust_std_mps, 1.5);
+  EXPECT_GE(s.wind.mean_speed_m_s, 1.0);
+  EXPECT_LE(s.wind.mean_speed_m_s, 5.0);
+  EXPECT_GE(s.wind.gust_std_m_s, 0.5);
+  EXPECT_LE(s.wind.gust_std_m_s, 1.5);
   EXPECT_EQ(s.drawn.size(), 6u);
-  EXPECT_NE(LoadScenario(kDefault, 2).wind.mean_speed_mps,
-            LoadScenario(kDefault, 3).wind.mean_speed_mps);
+  EXPECT_NE(LoadScenario(kDefault, 2).wind.mean_speed_m_s,
+            LoadScenario(kDefault, 3).wind.mean_speed_m_s);
   EXPECT_DOUBLE_EQ(s.step_s, 0.002);
   ASSERT_EQ(s.uavs.size(), 1u);
   EXPECT_EQ(s.uavs[0].cameras.size(), 2u);

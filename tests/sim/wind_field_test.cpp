@@ -12,10 +12,10 @@ namespace {
 TEST(WindField, GustsRealiseTheConfiguredStandardDeviation) {
   // given 3 m/s wind with 1.2 m/s gusts (0.6 m/s vertical), 30 m length scale: T = 10 s
   WindParams params;
-  params.mean_speed_mps = 3.0;
+  params.mean_speed_m_s = 3.0;
   params.direction_rad = 0.7;
-  params.gust_std_mps = 1.2;
-  params.vertical_gust_std_mps = 0.6;
+  params.gust_std_m_s = 1.2;
+  params.vertical_gust_std_m_s = 0.6;
   params.gust_length_m = 30.0;
   WindField wind(params, MakeNoiseSource(7, "wind"));
   // when sampled at the physics step for 20000 s (2000 correlation times)
@@ -50,8 +50,8 @@ TEST(WindField, GustsRealiseTheConfiguredStandardDeviation) {
 TEST(WindField, StandardDeviationDoesNotDependOnTheStep) {
   // The classic bug scales the noise by dt: halving the step would then change the std.
   WindParams params;
-  params.mean_speed_mps = 5.0;
-  params.gust_std_mps = 1.0;
+  params.mean_speed_m_s = 5.0;
+  params.gust_std_m_s = 1.0;
   params.gust_length_m = 10.0;
   for (const double dt_s : {0.001, 0.004, 0.05}) {
     WindField wind(params, MakeNoiseSource(3, "wind"));
@@ -68,8 +68,8 @@ TEST(WindField, StandardDeviationDoesNotDependOnTheStep) {
 TEST(WindField, CrossWindGustFollowsTheSecondOrderDrydenCorrelation) {
   // Dryden's (1 + sqrt(3) T s) / (1 + T s)^2 has autocorrelation (1 - tau / (2 T)) e^(-tau/T).
   WindParams params;
-  params.mean_speed_mps = 3.0;
-  params.gust_std_mps = 1.0;
+  params.mean_speed_m_s = 3.0;
+  params.gust_std_m_s = 1.0;
   params.gust_length_m = 15.0;  // T = 5 s; mean wind along x, so y is across it
   WindField wind(params, MakeNoiseSource(12, "wind"));
   const double dt_s = 0.01;
@@ -91,8 +91,8 @@ TEST(WindField, CrossWindGustFollowsTheSecondOrderDrydenCorrelation) {
 
 TEST(WindField, GustsDecorrelateOverTheCorrelationTime) {
   WindParams params;
-  params.mean_speed_mps = 3.0;
-  params.gust_std_mps = 1.0;
+  params.mean_speed_m_s = 3.0;
+  params.gust_std_m_s = 1.0;
   params.gust_length_m = 15.0;  // T = 5 s
   WindField wind(params, MakeNoiseSource(11, "wind"));
   const double dt_s = 0.01;

@@ -130,8 +130,8 @@ TEST(WorldEvents, TwoUavsColliding) {
 
 TEST(WorldEvents, GentleTakeOffFromTheGroundIsNoCrash) {
   Scenario scenario = testing::HoveringUav({6, 20, 0.3});
-  scenario.wind.mean_speed_mps = 5.0;
-  scenario.wind.gust_std_mps = 1.0;
+  scenario.wind.mean_speed_m_s = 5.0;
+  scenario.wind.gust_std_m_s = 1.0;
   World world(scenario);
   // given a UAV landed in the wind, it stays put with its motors idle
   world.StepFor(1.0);

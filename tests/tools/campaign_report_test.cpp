@@ -21,13 +21,13 @@ using talon::tools::test::Contains;
 namespace fs = std::filesystem;
 
 RunRow Row(const std::string& tree, std::uint64_t seed, const std::string& result,
-           double wind_mps) {
+           double wind_m_s) {
   RunRow row;
   row.tree = tree;
   row.scenario = "mbzirc2020.xml";
   row.seed = seed;
   row.talon_version = "test";
-  row.wind_mean_speed_mps = wind_mps;
+  row.wind_mean_speed_m_s = wind_m_s;
   row.summary.result = result;
   row.summary.balloons_total = 5;
   row.summary.balloons_popped = result == "success" ? 5 : 3;

@@ -48,7 +48,7 @@ TEST(TalonCheck, ReportsLiteralsOutsideTheirPortsConstraintButNotBlackboardRefer
   const CommandResult run = Talon("check " + Data("out_of_range_tree.xml"));
   // then check names both literals, with file:line:col, node, port, value and constraint,
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_NE(run.output.find("out_of_range_tree.xml:4:53: error: port 'speed_mps' of ChangeCourse "
+  EXPECT_NE(run.output.find("out_of_range_tree.xml:4:53: error: port 'speed_m_s' of ChangeCourse "
                             "'toward' must be > 0, got -2"),
             std::string::npos)
       << run.output;
@@ -177,7 +177,7 @@ TEST(TalonNodes, ListsPortsAndWritesAPaletteThatLoadsBack) {
   EXPECT_NE(list.output.find("in num_attempts: int"), std::string::npos) << list.output;
   // A constrained port shows its constraint.
   const CommandResult leaf = Talon("nodes ChangeCourse");
-  EXPECT_NE(leaf.output.find("in speed_mps: double = \"2.0\" [> 0] - cruise speed"),
+  EXPECT_NE(leaf.output.find("in speed_m_s: double = \"2.0\" [> 0] - cruise speed"),
             std::string::npos)
       << leaf.output;
   const std::string palette = TempPath("palette.xml");
@@ -186,7 +186,7 @@ TEST(TalonNodes, ListsPortsAndWritesAPaletteThatLoadsBack) {
   std::stringstream text;
   text << file.rdbuf();
   EXPECT_NE(text.str().find("<Decorator ID=\"RetryUntilSuccessful\">"), std::string::npos);
-  EXPECT_NE(text.str().find("<Metadata constraint_speed_mps=\"&gt; 0\"/>"), std::string::npos);
+  EXPECT_NE(text.str().find("<Metadata constraint_speed_m_s=\"&gt; 0\"/>"), std::string::npos);
   EXPECT_EQ(Talon("check " + Data("plugin_tree.xml") + " --palette " + palette).exit_code, 1);
 }
 

@@ -19,10 +19,10 @@ constexpr double kDeg = M_PI / 180.0;
 
 class WindFlight {
  public:
-  WindFlight(double speed_mps, double direction_deg, double gust_std_mps) : scenario_(Load()) {
-    scenario_.wind.mean_speed_mps = speed_mps;
+  WindFlight(double speed_m_s, double direction_deg, double gust_std_m_s) : scenario_(Load()) {
+    scenario_.wind.mean_speed_m_s = speed_m_s;
     scenario_.wind.direction_rad = direction_deg * kDeg;
-    scenario_.wind.gust_std_mps = gust_std_mps;
+    scenario_.wind.gust_std_m_s = gust_std_m_s;
     scenario_.balloons.clear();  // nothing to fly into along the lanes
     world_.emplace(scenario_);
     platform_.emplace(*world_, 0);
@@ -83,15 +83,15 @@ TEST(WindEstimateFlight, OneLaneThenTheWayBackTellTheWindWithoutEverHovering) {
   // The gain a straight line through the two lanes' drag has: the chord of the airframe's
   // drag, D(u) = 0.5 rho Cd A |u| u + c u, between the airspeeds along x, over the weight.
   const sim::MultirotorParams& airframe = flight.airframe();
-  const auto drag_N = [&](double airspeed_mps) {
+  const auto drag_N = [&](double airspeed_m_s) {
     return 0.5 * 1.225 * airframe.drag_coefficient * airframe.drag_area_m2.x() *
-               std::abs(airspeed_mps) * airspeed_mps +
-           airframe.rotor_drag_Ns_per_m * airspeed_mps;
+               std::abs(airspeed_m_s) * airspeed_m_s +
+           airframe.rotor_drag_Ns_per_m * airspeed_m_s;
   };
-  const double w_x_mps = 3.0 * std::cos(200.0 * kDeg);
+  const double w_x_m_s = 3.0 * std::cos(200.0 * kDeg);
   const double chord_k =
-      (drag_N(2.0 - w_x_mps) - drag_N(-2.0 - w_x_mps)) / 4.0 / (airframe.mass_kg * 9.81);
-  EXPECT_NEAR(flight.wind().tilt_per_airspeed_rad_per_mps(), chord_k, 0.15 * chord_k);
+      (drag_N(2.0 - w_x_m_s) - drag_N(-2.0 - w_x_m_s)) / 4.0 / (airframe.mass_kg * 9.81);
+  EXPECT_NEAR(flight.wind().tilt_per_airspeed_rad_per_m_s(), chord_k, 0.15 * chord_k);
 }
 
 TEST(WindEstimateFlight, CalmAirTellsNoDirection) {
@@ -100,7 +100,7 @@ TEST(WindEstimateFlight, CalmAirTellsNoDirection) {
   flight.Fly({2.0, 0.0}, 20.0);
   flight.Fly({-2.0, 0.0}, 20.0);
   EXPECT_FALSE(flight.wind().downwind_W().has_value())
-      << "told wind toward " << flight.wind().wind_W_mps().transpose();
+      << "told wind toward " << flight.wind().wind_W_m_s().transpose();
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Success rates are plotted per wind bin of this width.
-constexpr double kWindBin_mps = 0.5;
+constexpr double kWindBin_m_s = 0.5;
 
 std::string Escape(const std::string& text) {
   return bt::EscapeXml(text);
@@ -162,13 +162,13 @@ std::string WindSection(const std::vector<RunRow>& rows) {
   for (const auto& [tree, tree_rows] : ByTree(rows)) {
     std::map<long, RatePoint> bins;
     for (const RunRow* row : tree_rows) {
-      if (!row->wind_mean_speed_mps) continue;
-      const long bin = std::lround(*row->wind_mean_speed_mps / kWindBin_mps);
+      if (!row->wind_mean_speed_m_s) continue;
+      const long bin = std::lround(*row->wind_mean_speed_m_s / kWindBin_m_s);
       RatePoint& point = bins[bin];
-      point.wind_mps = bin * kWindBin_mps;
+      point.wind_m_s = bin * kWindBin_m_s;
       ++point.runs;
       point.successes += row->summary.result == "success" ? 1 : 0;
-      winds.insert(point.wind_mps);
+      winds.insert(point.wind_m_s);
     }
     names.push_back(FileName(tree));
     series.emplace_back();
@@ -176,7 +176,7 @@ std::string WindSection(const std::vector<RunRow>& rows) {
       series.back().push_back(point);
       const ProportionInterval interval = WilsonInterval(point.successes, point.runs);
       table += "<tr><td class=\"l\">" + Escape(FileName(tree)) + "</td><td>" +
-               Fixed(point.wind_mps) + "</td><td>" + std::to_string(point.successes) + "/" +
+               Fixed(point.wind_m_s) + "</td><td>" + std::to_string(point.successes) + "/" +
                std::to_string(point.runs) + "</td><td>" +
                Fixed(100.0 * point.successes / point.runs) + " % (" + Fixed(100.0 * interval.low) +
                "-" + Fixed(100.0 * interval.high) + " %)</td></tr>\n";
@@ -185,7 +185,7 @@ std::string WindSection(const std::vector<RunRow>& rows) {
   std::string html = "<h2>Success against wind</h2>\n";
   if (winds.empty()) return html + "<p>The runs do not record their wind.</p>\n";
   html += "<p>Mean wind speed of the scenario as loaded for each seed, in bins of " +
-          Fixed(kWindBin_mps) + " m/s; bars are Wilson 95 % intervals. Gusts come on top.";
+          Fixed(kWindBin_m_s) + " m/s; bars are Wilson 95 % intervals. Gusts come on top.";
   if (winds.size() == 1) {
     html +=
         " <b>The scenario's mean wind does not change with the seed (" + Fixed(*winds.begin()) +

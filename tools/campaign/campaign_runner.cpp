@@ -21,10 +21,10 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
   const std::string scenario_bytes = ReadFileBytes(scenario, "scenario");
   const std::string mission_bytes =
       mission.empty() ? std::string() : ReadFileBytes(mission, "mission configuration");
-  std::map<std::uint64_t, double> wind_by_seed_mps;
+  std::map<std::uint64_t, double> wind_by_seed_m_s;
   for (const std::uint64_t seed : seeds) {
     try {
-      wind_by_seed_mps[seed] = sim::LoadScenario(scenario, seed).wind.mean_speed_mps;
+      wind_by_seed_m_s[seed] = sim::LoadScenario(scenario, seed).wind.mean_speed_m_s;
     } catch (const sim::ScenarioError& error) {
       throw CampaignError(std::string(error.what()) + " (seed " + std::to_string(seed) + ")");
     }
@@ -45,7 +45,7 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
     for (const std::uint64_t seed : seeds) {
       plan.push_back({tree, scenario, mission, seed,
                       RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION, mission_bytes),
-                      wind_by_seed_mps.at(seed)});
+                      wind_by_seed_m_s.at(seed)});
     }
   }
   return plan;
@@ -97,7 +97,7 @@ RunOutcome Finish(const WorkInFlight& work, const WorkerExit& exit, CampaignRunR
   row["scenario"] = work.run->scenario;
   row["seed"] = work.run->seed;
   row["talon_version"] = TALON_VERSION;
-  row["wind_mean_speed_mps"] = work.run->wind_mean_speed_mps;
+  row["wind_mean_speed_m_s"] = work.run->wind_mean_speed_m_s;
   try {
     outcome.row = RunRowFromJson(row);
   } catch (const CampaignError& error) {

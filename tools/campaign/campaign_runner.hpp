@@ -22,7 +22,7 @@ struct PlannedRun {
   std::string key;
   /// The scenario's mean wind for this seed, as LoadScenario resolves it: recorded in the
   /// row so the report can plot success against wind.
-  double wind_mean_speed_mps = 0.0;
+  double wind_mean_speed_m_s = 0.0;
 };
 
 /// Every (tree, seed) of a campaign, tree by tree in the order given, seeds in order, keyed

@@ -127,8 +127,8 @@ std::string RateAgainstWindSvg(const std::vector<std::string>& names,
   double high = -1e300;
   for (const auto& points : series) {
     for (const RatePoint& point : points) {
-      low = std::min(low, point.wind_mps);
-      high = std::max(high, point.wind_mps);
+      low = std::min(low, point.wind_m_s);
+      high = std::max(high, point.wind_m_s);
     }
   }
   if (low > high) return "";
@@ -145,13 +145,13 @@ std::string RateAgainstWindSvg(const std::vector<std::string>& names,
     const double offset = (s - (series.size() - 1) / 2.0) * spread_px;
     for (const RatePoint& point : series[s]) {
       const ProportionInterval interval = WilsonInterval(point.successes, point.runs);
-      const double x = axes.X(point.wind_mps) + offset;
+      const double x = axes.X(point.wind_m_s) + offset;
       const double rate = point.runs > 0 ? 100.0 * point.successes / point.runs : 0.0;
       svg += Line(x, axes.Y(100 * interval.low), x, axes.Y(100 * interval.high), colour);
       svg += "<circle cx=\"" + Number(x, "%.1f") + "\" cy=\"" + Number(axes.Y(rate), "%.1f") +
              "\" r=\"3.5\" fill=\"" + colour + "\"><title>" + bt::EscapeXml(names[s]) + ": " +
              std::to_string(point.successes) + "/" + std::to_string(point.runs) + " at " +
-             Number(point.wind_mps) + " m/s</title></circle>";
+             Number(point.wind_m_s) + " m/s</title></circle>";
     }
     svg += "<g fill=\"" + colour + "\">" +
            Text(kWidth_px - kRight_px, kTop_px + 12 + 13.0 * s, names[s], "end") + "</g>";

@@ -22,10 +22,10 @@ std::vector<int> BinCounts(const std::vector<double>& values, const HistogramBin
 std::string HistogramSvg(const std::vector<double>& values, const HistogramBins& bins,
                          int max_count, const std::string& unit);
 
-/// One point of success rate against wind: `successes` of `runs` at `wind_mps`, drawn with its
+/// One point of success rate against wind: `successes` of `runs` at `wind_m_s`, drawn with its
 /// Wilson 95 % interval.
 struct RatePoint {
-  double wind_mps = 0.0;
+  double wind_m_s = 0.0;
   int successes = 0;
   int runs = 0;
 };

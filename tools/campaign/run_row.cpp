@@ -32,7 +32,7 @@ json RunRow::ToJson() const {
   row["scenario"] = scenario;
   row["seed"] = seed;
   row["talon_version"] = talon_version;
-  if (wind_mean_speed_mps) row["wind_mean_speed_mps"] = *wind_mean_speed_mps;
+  if (wind_mean_speed_m_s) row["wind_mean_speed_m_s"] = *wind_mean_speed_m_s;
   return row;
 }
 
@@ -55,8 +55,12 @@ RunRow RunRowFromJson(const json& object) {
   row.scenario = Required<std::string>(object, "scenario");
   row.seed = Required<std::uint64_t>(object, "seed");
   row.talon_version = Required<std::string>(object, "talon_version");
-  if (object.contains("wind_mean_speed_mps")) {
-    row.wind_mean_speed_mps = Required<double>(object, "wind_mean_speed_mps");
+  // Rows written before the units were spelled one way name it wind_mean_speed_mps.
+  for (const char* wind_key : {"wind_mean_speed_m_s", "wind_mean_speed_mps"}) {
+    if (object.contains(wind_key)) {
+      row.wind_mean_speed_m_s = Required<double>(object, wind_key);
+      break;
+    }
   }
   MissionSummary& s = row.summary;
   s.result = Required<std::string>(object, "result");

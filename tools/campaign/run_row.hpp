@@ -10,7 +10,7 @@
 namespace talon::tools {
 
 /// One finished campaign run: a line of runs.jsonl. The JSON object holds `key`, `tree`,
-/// `scenario`, `seed`, `talon_version`, `wind_mean_speed_mps` and every field of the mission
+/// `scenario`, `seed`, `talon_version`, `wind_mean_speed_m_s` and every field of the mission
 /// summary (MissionSummary::ToJson) beside them.
 struct RunRow {
   std::string key;       ///< RunKey of the tree's and scenario's bytes, seed, version.
@@ -20,7 +20,7 @@ struct RunRow {
   std::string talon_version;  ///< TALON_VERSION of the build that flew it.
   /// The mean wind of the scenario as loaded for this seed (sim::Scenario::wind), what the
   /// report plots success against. None in rows written before it was recorded.
-  std::optional<double> wind_mean_speed_mps;
+  std::optional<double> wind_mean_speed_m_s;
   MissionSummary summary;
 
   nlohmann::json ToJson() const;

@@ -70,7 +70,7 @@ nodes::PlatformHealth SimPlatform::health() const {
 void SimPlatform::Send(const control::VelocityCommand& command) {
   sim::VelocityCommand sim_command;
   sim_command.v = command.v_WB;
-  sim_command.yaw_rate_radps = command.yaw_rate_rad_s;
+  sim_command.yaw_rate_rad_s = command.yaw_rate_rad_s;
   sim_command.frame = sim::CommandFrame::kWorld;
   world_.SetCommand(uav_index_, sim_command);
 }

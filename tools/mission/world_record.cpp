@@ -82,9 +82,9 @@ nlohmann::json WorldRecord(const sim::World& world,
                       std::round(command.v_WB.y() * 100.0) / 100.0,
                       std::round(command.v_WB.z() * 100.0) / 100.0,
                       std::round(command.yaw_rate_rad_s * 1000.0) / 1000.0};
-    const Eigen::Vector2d wind_W_mps = mission.wind().wind_W_mps();
-    uavs[k]["wind"] = {std::round(wind_W_mps.x() * 100.0) / 100.0,
-                       std::round(wind_W_mps.y() * 100.0) / 100.0};
+    const Eigen::Vector2d wind_W_m_s = mission.wind().wind_W_m_s();
+    uavs[k]["wind"] = {std::round(wind_W_m_s.x() * 100.0) / 100.0,
+                       std::round(wind_W_m_s.y() * 100.0) / 100.0};
     if (const auto downwind_W = mission.downwind_W()) {
       uavs[k]["downwind"] = {std::round(downwind_W->x() * 100.0) / 100.0,
                              std::round(downwind_W->y() * 100.0) / 100.0};

@@ -55,7 +55,7 @@ void Fly(benchmark::State& state, const Scenario& scenario, bool sensors) {
   VelocityCommand command;
   command.v = Eigen::Vector3d(2.0, 0.0, 0.0);
   command.frame = CommandFrame::kBody;
-  command.yaw_rate_radps = 0.4;
+  command.yaw_rate_rad_s = 0.4;
   for (int k = 0; k < world.uav_count(); ++k)
     world.SetCommand(k, command);
   double simulated_s = 0.0;
@@ -115,7 +115,7 @@ void BM_RenderForwardFrame(benchmark::State& state) {
   World world(scenario);
   if (state.range(0) == 2) {
     VelocityCommand turn;
-    turn.yaw_rate_radps = 1.0;
+    turn.yaw_rate_rad_s = 1.0;
     world.SetCommand(0, turn);
   }
   world.StepFor(1.0);

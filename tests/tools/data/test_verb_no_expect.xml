@@ -4,7 +4,7 @@
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
-  <wind speed_mps="0"/>
+  <wind speed_m_s="0"/>
   <balloons count="0">
     <balloon x_m="60" y_m="20" height_m="3"/>
   </balloons>

@@ -5,7 +5,7 @@
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
-  <wind speed_mps="0" gust_std_mps="0" vertical_gust_std_mps="0"/>
+  <wind speed_m_s="0" gust_std_m_s="0" vertical_gust_std_m_s="0"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
             margin_m="8" min_separation_m="8"/>
   <uav name="uav1" x_m="7" y_m="20" z_m="0.3" yaw_deg="0">

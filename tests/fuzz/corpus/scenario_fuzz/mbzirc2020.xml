@@ -16,7 +16,7 @@
   <!-- A clear desert day, the sun anywhere from mid-morning to noon. -->
   <lighting sun_azimuth_deg="0..360" sun_elevation_deg="30..70" sun_intensity="1" ambient="0.35"
             sky_zenith="#6ea0e1" sky_horizon="#d7e4f0"/>
-  <wind speed_mps="1..5" direction_deg="0..360" gust_std_mps="0.5..1.5" vertical_gust_std_mps="0.4"
+  <wind speed_m_s="1..5" direction_deg="0..360" gust_std_m_s="0.5..1.5" vertical_gust_std_m_s="0.4"
         gust_length_m="30"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
             margin_m="8" min_separation_m="8" stiffness_Nm_per_rad="12..24"/>

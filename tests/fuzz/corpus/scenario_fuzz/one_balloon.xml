@@ -5,7 +5,7 @@
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
-  <wind speed_mps="1" direction_deg="60" gust_std_mps="1.0" vertical_gust_std_mps="0.4"
+  <wind speed_m_s="1" direction_deg="60" gust_std_m_s="1.0" vertical_gust_std_m_s="0.4"
         gust_length_m="30"/>
   <balloons colour="#1ea03c" diameter_m="0.45">
     <balloon x_m="26" y_m="21" height_m="3.2"/>
