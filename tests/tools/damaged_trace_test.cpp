@@ -147,6 +147,20 @@ TEST(DamagedTrace, ALaterRecordWhoseTypeIsNotAStringIsSkippedWithAWarning) {
   }
 }
 
+TEST(DamagedTrace, ATickNumberedByAHugeFloatIsSkippedWithAWarning) {
+  // Found by trace_fuzz under UBSan: 1e114 read as a whole number is undefined behaviour.
+  const std::string path = WriteTrace(
+      "float_tick",
+      {Header(Node(1, {})),
+       R"({"type":"tick","tick":1e114,"t":0.0,"ticked":[1.5],"changes":[],"bb":{}})", kTick});
+  for (const std::string& verb : TraceVerbs(path)) {
+    const CommandResult run = Talon(verb);
+    EXPECT_EQ(run.exit_code, 0) << verb << "\n" << run.output;
+    EXPECT_NE(run.output.find("warning: " + path + ":2:"), std::string::npos) << verb << "\n"
+                                                                              << run.output;
+  }
+}
+
 TEST(DamagedTrace, HeaderFieldsOfTheWrongTypeStillExportToGroot2) {
   // given a header whose tree and subtree list hold numbers where the exports read strings
   std::string header = Header(Node(1, {}));

@@ -1,7 +1,11 @@
 #include "tools/viewer/trace_file.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <vector>
 
 #include "tools/viewer/trace_record.hpp"
 #include "tools/viewer/trace_tree_shape.hpp"
@@ -9,9 +13,35 @@
 namespace talon::viewer {
 namespace {
 
+/// A JSON whole number that fits Integer; anything else (a float such as 1e114, whose
+/// conversion is undefined, a string, a number out of range) is a damaged record.
+template <typename Integer>
+Integer WholeNumber(const nlohmann::json& value) {
+  if (value.is_number_unsigned()) {
+    const auto number = value.get<std::uint64_t>();
+    if (number <= static_cast<std::uint64_t>(std::numeric_limits<Integer>::max()))
+      return static_cast<Integer>(number);
+  } else if (value.is_number_integer()) {
+    const auto number = value.get<std::int64_t>();
+    if (number >= static_cast<std::int64_t>(std::numeric_limits<Integer>::min()) &&
+        number <= static_cast<std::int64_t>(std::numeric_limits<Integer>::max()))
+      return static_cast<Integer>(number);
+  }
+  throw std::invalid_argument("not a whole number in range: " + value.dump());
+}
+
+std::vector<int> WholeNumbers(const nlohmann::json& values) {
+  if (!values.is_array()) throw std::invalid_argument("not a list: " + values.dump());
+  std::vector<int> numbers;
+  numbers.reserve(values.size());
+  for (const nlohmann::json& value : values)
+    numbers.push_back(WholeNumber<int>(value));
+  return numbers;
+}
+
 int UavOf(const nlohmann::json& record) {
   const auto uav = record.find("uav");
-  return uav != record.end() && uav->is_number_integer() ? uav->get<int>() : 0;
+  return uav != record.end() && uav->is_number_integer() ? WholeNumber<int>(*uav) : 0;
 }
 
 bt::NodeStatus StatusFrom(const nlohmann::json& text) {
@@ -23,13 +53,14 @@ bt::NodeStatus StatusFrom(const nlohmann::json& text) {
 
 TraceNode NodeFrom(const nlohmann::json& node) {
   TraceNode parsed;
-  parsed.uid = node.at("uid").get<int>();
+  parsed.uid = WholeNumber<int>(node.at("uid"));
   parsed.name = node.value("name", "");
   parsed.path = node.value("path", "");
   parsed.type = node.value("type", "");
   parsed.kind = node.value("kind", "");
   parsed.ports = node.value("ports", nlohmann::json::object());
-  parsed.children = node.value("children", std::vector<int>{});
+  if (const auto children = node.find("children"); children != node.end())
+    parsed.children = WholeNumbers(*children);
   return parsed;
 }
 
@@ -58,12 +89,12 @@ TraceRun HeaderRunFrom(const nlohmann::json& header, const std::string& prefix) 
 
 TraceTick TickFrom(const nlohmann::json& record) {
   TraceTick tick;
-  tick.tick = record.at("tick").get<std::int64_t>();
+  tick.tick = WholeNumber<std::int64_t>(record.at("tick"));
   tick.t_s = record.at("t").get<double>();
-  tick.ticked = record.at("ticked").get<std::vector<int>>();
+  tick.ticked = WholeNumbers(record.at("ticked"));
   for (const nlohmann::json& change : record.at("changes")) {
     StatusChange parsed;
-    parsed.uid = change.at(0).get<int>();
+    parsed.uid = WholeNumber<int>(change.at(0));
     parsed.from = StatusFrom(change.at(1));
     parsed.to = StatusFrom(change.at(2));
     if (change.size() > 3 && change.at(3).is_string())
