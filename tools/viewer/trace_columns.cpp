@@ -174,7 +174,11 @@ std::optional<std::int64_t> Integer(const json& record, const char* key) {
   const auto found = record.find(key);
   if (found == record.end() || !found->is_number()) return std::nullopt;
   const double value = found->get<double>();
-  if (!std::isfinite(value) || std::floor(value) != value) return std::nullopt;
+  // Beyond 2^63 the cast is undefined (and past 2^53 a double is not an exact integer).
+  constexpr double kLimit = 9007199254740992.0;  // 2^53, Number.MAX_SAFE_INTEGER + 1
+  if (!std::isfinite(value) || std::floor(value) != value || std::abs(value) > kLimit) {
+    return std::nullopt;
+  }
   return static_cast<std::int64_t>(value);
 }
 
