@@ -6,6 +6,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 add_library(talon_perception
   camera/camera_intrinsics.cpp
   camera/pinhole_camera.cpp
+  cpu/cpu_features.cpp
   detection/class_lookup_avx512.cpp
   detection/colour_and_shape_detector.cpp
   detection/colour_class_spec.cpp

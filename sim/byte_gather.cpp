@@ -41,15 +41,6 @@ __attribute__((target("avx512f,avx512bw,avx512vbmi"))) void GatherBlocks(
 
 }  // namespace
 
-bool ByteGather::Supported() {
-#if defined(__x86_64__)
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512vbmi");
-#else
-  return false;
-#endif
-}
-
 ByteGather::ByteGather(std::span<const std::int32_t> source, std::int32_t source_bytes) {
   TALON_SIM_CHECK(source_bytes >= kBlock);
   // Blocks that skip a byte at the same places share their indices: kept once (a lens's 17k

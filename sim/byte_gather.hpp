@@ -4,6 +4,8 @@
 #include <span>
 #include <vector>
 
+#include "perception/cpu/cpu_features.hpp"
+
 namespace talon::sim {
 
 /// A fixed gather of bytes, out[j] = in[source[j]], done 64 output bytes at a time with
@@ -16,7 +18,7 @@ namespace talon::sim {
 class ByteGather {
  public:
   /// Whether this machine has the instructions (AVX-512 F, BW and VBMI).
-  static bool Supported();
+  static bool Supported() { return perception::HasAvx512Vbmi(); }
 
   /// source[j] in [0, source_bytes): the input byte output byte j takes. source_bytes >= 64.
   ByteGather(std::span<const std::int32_t> source, std::int32_t source_bytes);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "perception/cpu/cpu_features.hpp"
 #include "sim/check.hpp"
 #include "sim/level_blend.hpp"
 
@@ -67,11 +68,6 @@ __attribute__((target("avx512f,avx512bw,avx512vbmi"))) inline void FillSpanAvx51
   if (bytes > 128) _mm512_mask_storeu_epi8(pixel + 128, first(bytes - 128), p2);
 }
 
-bool HasAvx512() {
-  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-                          __builtin_cpu_supports("avx512vbmi");
-  return has;
-}
 #endif
 
 // A convex polygon's rows [v_begin, v_end) and, on each, the columns [u_begin, u_end) whose
@@ -174,7 +170,7 @@ void FillConvexPolygon(cv::Mat& image, std::span<const Eigen::Vector2d> vertices
   std::memcpy(pattern.data() + 12, pattern.data(), 12);
   std::memcpy(pattern.data() + 24, pattern.data(), 24);
 #if defined(__x86_64__)
-  if (HasAvx512()) {
+  if (perception::HasAvx512Vbmi()) {
     FillConvexPolygonAvx512(image, vertices_px, pattern.data());
     return;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "perception/cpu/cpu_features.hpp"
 #include "sim/check.hpp"
 
 #if defined(__x86_64__)
@@ -136,9 +137,8 @@ SensorNoise::SensorNoise(double read_noise_std, double electrons_per_level, int 
   TALON_SIM_CHECK(read_noise_std >= 0.0 && electrons_per_level >= 0.0);
   if (!enabled()) return;
 #if defined(__x86_64__)
-  use_avx2_ = __builtin_cpu_supports("avx2");
-  use_avx512_ = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-                __builtin_cpu_supports("avx512vbmi");
+  use_avx2_ = perception::HasAvx2();
+  use_avx512_ = perception::HasAvx512Vbmi();
 #endif
   cv::Mat normals(height_px + kPad_px, (width_px + kPad_px) * 3, CV_32FC1);
   cv::RNG rng(random_());

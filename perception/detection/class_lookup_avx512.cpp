@@ -6,15 +6,6 @@
 
 namespace talon::perception {
 
-bool ClassLookupAvx512Supported() {
-#if defined(__x86_64__)
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512vbmi");
-#else
-  return false;
-#endif
-}
-
 #if defined(__x86_64__)
 __attribute__((target("avx512f,avx512bw,avx512vbmi"))) int LookUpClassesAvx512(
     const std::uint8_t* lut, const std::uint8_t* row_bgr, int stride, int count,

@@ -4,9 +4,6 @@
 
 namespace talon::perception {
 
-/// Whether LookUpClassesAvx512 can run on this machine (AVX-512 F, BW and VBMI).
-bool ClassLookupAvx512Supported();
-
 /// ColourSegmenter::ClassBits of every stride-th pixel of one BGR row, sixteen at a time:
 /// dst[k] = lut[(b >> 2) << 12 | (g >> 2) << 6 | r >> 2] of pixel k * stride, for k < count,
 /// stride 1 or 2. Byte permutes lift the sixteen pixels' channels into the lanes of the

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "perception/cpu/cpu_features.hpp"
 #include "perception/detection/class_lookup_avx512.hpp"
 
 namespace talon::perception {
@@ -104,9 +105,7 @@ double SubPixelEdgeOffset(const cv::Mat& image_bgr, const cv::Mat& filled, const
 }  // namespace
 
 ColourSegmenter::ColourSegmenter(std::vector<ColourClassSpec> classes)
-    : classes_(std::move(classes)),
-      lut_((1 << 18) + 3, 0),
-      vector_lookup_(ClassLookupAvx512Supported()) {
+    : classes_(std::move(classes)), lut_((1 << 18) + 3, 0), vector_lookup_(HasAvx512Vbmi()) {
   if (classes_.empty() || static_cast<int>(classes_.size()) > kMaxClasses) {
     throw std::invalid_argument("ColourSegmenter: needs 1 to 8 colour classes, got " +
                                 std::to_string(classes_.size()));

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "perception/cpu/cpu_features.hpp"
 #include "perception/detection/class_lookup_avx512.hpp"
 
 namespace talon::perception {
@@ -38,7 +39,7 @@ TEST(ColourSegmenter, SubsampledClassesAreEachPixelsLookUp) {
 }
 
 TEST(ColourSegmenter, VectorLookUpGivesTheScalarPathsBits) {
-  if (!ClassLookupAvx512Supported()) GTEST_SKIP() << "no AVX-512 VBMI on this machine";
+  if (!HasAvx512Vbmi()) GTEST_SKIP() << "no AVX-512 VBMI on this machine";
   // given a 640x480 image of random colours, and the segmenter both ways
   cv::Mat image(480, 640, CV_8UC3);
   cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(256));

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "perception/cpu/cpu_features.hpp"
 #include "perception/detection/class_lookup_avx512.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
 #include "perception/detection/colour_segmenter.hpp"
@@ -87,7 +88,7 @@ void BM_ClassifySubsampled(benchmark::State& state) {
   ColourSegmenter segmenter({ColourClassSpec::Preset("red"), ColourClassSpec::Preset("green"),
                              ColourClassSpec::Preset("white")});
   if (state.range(0) == 0) segmenter.UseScalarPath();
-  if (state.range(0) == 1 && !ClassLookupAvx512Supported()) state.SkipWithError("no AVX-512");
+  if (state.range(0) == 1 && !HasAvx512Vbmi()) state.SkipWithError("no AVX-512");
   cv::Mat bits;
   for (auto _ : state) {
     segmenter.ClassifySubsampled(image, 2, bits);
