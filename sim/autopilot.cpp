@@ -35,9 +35,9 @@ Eigen::Vector3d Vee(const Eigen::Matrix3d& skew) {
 }  // namespace
 
 Autopilot::Autopilot(const MultirotorParams& vehicle, const AutopilotParams& params)
-    : vehicle_(vehicle), params_(params), rotor_command_radps_(vehicle.rotor_count, 0.0) {
+    : vehicle_(vehicle), params_(params), rotor_command_rad_s_(vehicle.rotor_count, 0.0) {
   const double moment_per_thrust_m =
-      vehicle.drag_torque_coefficient_Nm_per_radps2 / vehicle.thrust_coefficient_N_per_radps2;
+      vehicle.drag_torque_coefficient_Nm_s2_per_rad2 / vehicle.thrust_coefficient_N_s2_per_rad2;
   Eigen::MatrixXd allocation(4, vehicle.rotor_count);
   for (int i = 0; i < vehicle.rotor_count; ++i) {
     const Eigen::Vector3d p_BR = vehicle.RotorPosition_B(i);
@@ -91,7 +91,7 @@ const std::vector<double>& Autopilot::Update(const EstimatedState& state,
   const Eigen::Vector3d tau_B =
       I.cwiseProduct(params_.rate_gain_per_s * (w_des_B - state.w_WB_B)) + state.w_WB_B.cross(Iw);
   Mix(thrust_N, tau_B);
-  return rotor_command_radps_;
+  return rotor_command_rad_s_;
 }
 
 Eigen::Vector3d Autopilot::CommandedVelocity_W(const EstimatedState& state,
@@ -175,7 +175,7 @@ void Autopilot::Mix(double thrust_N, const Eigen::Vector3d& tau_B) {
   rotor_thrust_N_ += yaw_share * yaw_thrust_N;
   for (int i = 0; i < vehicle_.rotor_count; ++i) {
     const double t_N = std::clamp(rotor_thrust_N_(i), 0.0, max_thrust_N);
-    rotor_command_radps_[i] = std::sqrt(t_N / vehicle_.thrust_coefficient_N_per_radps2);
+    rotor_command_rad_s_[i] = std::sqrt(t_N / vehicle_.thrust_coefficient_N_s2_per_rad2);
   }
 }
 

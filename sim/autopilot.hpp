@@ -65,7 +65,7 @@ class Autopilot {
   Eigen::Vector3d a_ref_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d integral_W_ = Eigen::Vector3d::Zero();
   double yaw_ref_rad_ = 0.0;
-  std::vector<double> rotor_command_radps_;
+  std::vector<double> rotor_command_rad_s_;
 };
 
 }  // namespace talon::sim

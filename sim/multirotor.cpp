@@ -47,7 +47,7 @@ Multirotor::Multirotor(dWorldID world, const MultirotorParams& params, const Eig
   dGeomSetOffsetPosition(spike_tip_, tip_B.x(), tip_B.y(), tip_B.z());
 
   const double hover_speed_rad_s = std::sqrt(
-      params.mass_kg * 9.81 / (params.rotor_count * params.thrust_coefficient_N_per_radps2));
+      params.mass_kg * 9.81 / (params.rotor_count * params.thrust_coefficient_N_s2_per_rad2));
   for (int i = 0; i < params.rotor_count; ++i) {
     rotor_positions_B_.push_back(params.RotorPosition_B(i));
   }
@@ -90,8 +90,8 @@ void Multirotor::ApplyForces(const Eigen::Vector3d& v_wind_W, double air_density
   TALON_SIM_CHECK(dt_s > 0.0);
   // Exact discretisation of the first-order motor lag, stable for any dt.
   const double blend = 1.0 - std::exp(-dt_s / params_.motor_time_constant_s);
-  const double kF = params_.thrust_coefficient_N_per_radps2;
-  const double kM = params_.drag_torque_coefficient_Nm_per_radps2;
+  const double kF = params_.thrust_coefficient_N_s2_per_rad2;
+  const double kM = params_.drag_torque_coefficient_Nm_s2_per_rad2;
   Eigen::Vector3d f_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();
   for (int i = 0; i < params_.rotor_count; ++i) {
@@ -132,7 +132,7 @@ void Multirotor::ReadState() {
 double Multirotor::TotalThrust_N() const {
   double total_N = 0.0;
   for (const double omega : state_.rotor_speed_rad_s) {
-    total_N += params_.thrust_coefficient_N_per_radps2 * omega * omega;
+    total_N += params_.thrust_coefficient_N_s2_per_rad2 * omega * omega;
   }
   return total_N;
 }

@@ -12,7 +12,7 @@ Eigen::Vector3d MultirotorParams::RotorPosition_B(int i) const {
 }
 
 double MultirotorParams::MaxTotalThrust_N() const {
-  return rotor_count * thrust_coefficient_N_per_radps2 * max_rotor_speed_rad_s *
+  return rotor_count * thrust_coefficient_N_s2_per_rad2 * max_rotor_speed_rad_s *
          max_rotor_speed_rad_s;
 }
 

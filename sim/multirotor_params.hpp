@@ -16,9 +16,9 @@ struct MultirotorParams {
   double arm_length_m = 0.57;
   double first_rotor_azimuth_rad = 0.5235987755982988;  // 30 deg: an X layout
   /// Thrust per rotor = thrust_coefficient * omega^2.
-  double thrust_coefficient_N_per_radps2 = 1.03e-4;
+  double thrust_coefficient_N_s2_per_rad2 = 1.03e-4;
   /// Reaction torque per rotor = drag_torque_coefficient * omega^2, opposing its spin.
-  double drag_torque_coefficient_Nm_per_radps2 = 1.6e-6;
+  double drag_torque_coefficient_Nm_s2_per_rad2 = 1.6e-6;
   double max_rotor_speed_rad_s = 550.0;
   /// First-order lag from commanded to actual rotor speed.
   double motor_time_constant_s = 0.04;

@@ -22,10 +22,10 @@ void ReadMultirotor(const XmlReader& xml, const XMLElement& e, MultirotorParams&
                     xml.Number(e, "izz_kgm2", p.inertia_kgm2.z(), 1e-4, 100.0)};
   p.rotor_count = xml.Integer(e, "rotor_count", p.rotor_count, 4, 8);
   p.arm_length_m = xml.Number(e, "arm_length_m", p.arm_length_m, 0.05, 5.0);
-  p.thrust_coefficient_N_per_radps2 =
-      xml.Number(e, "thrust_coefficient", p.thrust_coefficient_N_per_radps2, 1e-9, 1.0);
-  p.drag_torque_coefficient_Nm_per_radps2 =
-      xml.Number(e, "drag_torque_coefficient", p.drag_torque_coefficient_Nm_per_radps2, 1e-12, 1.0);
+  p.thrust_coefficient_N_s2_per_rad2 =
+      xml.Number(e, "thrust_coefficient", p.thrust_coefficient_N_s2_per_rad2, 1e-9, 1.0);
+  p.drag_torque_coefficient_Nm_s2_per_rad2 = xml.Number(
+      e, "drag_torque_coefficient", p.drag_torque_coefficient_Nm_s2_per_rad2, 1e-12, 1.0);
   p.max_rotor_speed_rad_s =
       xml.Number(e, "max_rotor_speed_rad_s", p.max_rotor_speed_rad_s, 10.0, 10000.0);
   p.motor_time_constant_s =

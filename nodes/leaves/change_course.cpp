@@ -152,7 +152,7 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
       range_m_(config, "range_m"),
-      speed_mps_(config, "speed_m_s"),
+      speed_m_s_(config, "speed_m_s"),
       timeout_s_(config, "timeout_s"),
       from_downwind_(config, "from_downwind"),
       standoff_fraction_(config, "standoff_fraction"),
@@ -232,7 +232,7 @@ bt::NodeStatus ChangeCourse::OnRunning() {
   p_W_goal.head<2>() += side_W * standoff_m;
   p_W_goal.z() = std::clamp(target.p_W.z(), 1.0, mission.geofence().params().z_max_m);
   control::VelocityCommand command;
-  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal, speed_mps_.Get(), 1.0);
+  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal, speed_m_s_.Get(), 1.0);
   command.yaw_rate_rad_s = control::YawController{}.Command(
       control::Attitude::YawOf(state.R_WB), std::atan2(to_target.y(), to_target.x()));
   mission.Command(command);

@@ -52,7 +52,7 @@ class ChangeCourse : public bt::StatefulActionNode {
 
   bt::Input<int> target_;
   bt::Input<double> range_m_;
-  bt::Input<double> speed_mps_;
+  bt::Input<double> speed_m_s_;
   bt::Input<double> timeout_s_;
   bt::Input<bool> from_downwind_;
   bt::Input<double> standoff_fraction_;

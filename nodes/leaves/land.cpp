@@ -27,7 +27,7 @@ bt::PortList Land::Ports() {
 
 Land::Land(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
-      descent_mps_(config, "descent_m_s"),
+      descent_m_s_(config, "descent_m_s"),
       touchdown_height_m_(config, "touchdown_height_m"),
       touchdown_rise_m_(config, "touchdown_rise_m"),
       settle_s_(config, "settle_s"),
@@ -70,7 +70,7 @@ bt::NodeStatus Land::OnRunning() {
     return bt::NodeStatus::kFailure;
   }
   control::VelocityCommand command;
-  const double descent_m_s = descent_mps_.Get();
+  const double descent_m_s = descent_m_s_.Get();
   // Slow for the last metre so the touchdown is gentle.
   command.v_WB.z() = -std::min(descent_m_s, std::max(0.5 * pose.p_WB.z(), 0.3));
   mission.Command(command);

@@ -21,7 +21,7 @@ class Land : public bt::StatefulActionNode {
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
 
-  bt::Input<double> descent_mps_;
+  bt::Input<double> descent_m_s_;
   bt::Input<double> touchdown_height_m_;
   bt::Input<double> touchdown_rise_m_;
   bt::Input<double> settle_s_;

@@ -18,7 +18,7 @@ bt::PortList ReturnHome::Ports() {
 ReturnHome::ReturnHome(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       altitude_m_(config, "altitude_m"),
-      speed_mps_(config, "speed_m_s"),
+      speed_m_s_(config, "speed_m_s"),
       tolerance_m_(config, "tolerance_m"),
       timeout_s_(config, "timeout_s") {}
 
@@ -41,7 +41,7 @@ bt::NodeStatus ReturnHome::OnRunning() {
     return bt::NodeStatus::kFailure;
   }
   control::VelocityCommand command;
-  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal, speed_mps_.Get(), 1.0);
+  command.v_WB = control::GoToPointVelocity_W(state.p_WB, p_W_goal, speed_m_s_.Get(), 1.0);
   if (to_goal.head<2>().norm() > 1.0) {
     command.yaw_rate_rad_s = control::YawController{}.Command(control::Attitude::YawOf(state.R_WB),
                                                               std::atan2(to_goal.y(), to_goal.x()));

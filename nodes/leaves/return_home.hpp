@@ -20,7 +20,7 @@ class ReturnHome : public bt::StatefulActionNode {
   void OnHalted() override {}
 
   bt::Input<double> altitude_m_;
-  bt::Input<double> speed_mps_;
+  bt::Input<double> speed_m_s_;
   bt::Input<double> tolerance_m_;
   bt::Input<double> timeout_s_;
   double give_up_s_ = 0.0;

@@ -23,7 +23,7 @@ Revisit::Revisit(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
       standoff_m_(config, "standoff_m"),
-      speed_mps_(config, "speed_m_s"),
+      speed_m_s_(config, "speed_m_s"),
       height_above_m_(config, "height_above_m"),
       timeout_s_(config, "timeout_s") {}
 
@@ -32,7 +32,7 @@ bt::NodeStatus Revisit::OnStart() {
   const BelievedBalloon& target = TargetOf(mission, target_.Get());
   control::RevisitPlanner::Params params;
   params.standoff_m = standoff_m_.Get();
-  params.speed_max_m_s = speed_mps_.Get();
+  params.speed_max_m_s = speed_m_s_.Get();
   params.pole_clearance_m = mission.pole_clearance_m();
   params.altitude_m =
       std::clamp(target.p_W.z() + height_above_m_.Get(), 1.0, mission.geofence().params().z_max_m);

@@ -25,7 +25,7 @@ class Revisit : public bt::StatefulActionNode {
 
   bt::Input<int> target_;
   bt::Input<double> standoff_m_;
-  bt::Input<double> speed_mps_;
+  bt::Input<double> speed_m_s_;
   bt::Input<double> height_above_m_;
   bt::Input<double> timeout_s_;
   std::optional<control::RevisitPlanner> planner_;

@@ -24,7 +24,7 @@ bt::PortList SearchArea::Ports() {
 SearchArea::SearchArea(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       altitude_m_(config, "altitude_m"),
-      speed_mps_(config, "speed_m_s"),
+      speed_m_s_(config, "speed_m_s"),
       detection_range_m_(config, "detection_range_m"),
       area_(config, "area") {}
 
@@ -50,7 +50,7 @@ void SearchArea::Plan() {
   request.camera.height_px = camera.height_px;
   request.camera.hfov_rad = camera.HorizontalFov_rad();
   request.camera.detection_range_m = detection_range_m_.Get();
-  request.follower.speed_max_m_s = speed_mps_.Get();
+  request.follower.speed_max_m_s = speed_m_s_.Get();
   request.p_W_start = mission.pose().p_WB.head<2>();
   request.coverage_cell_m = 1.0;  // the figures are for `talon plan`; a leaf needs the path
   try {

@@ -30,7 +30,7 @@ class SearchArea : public bt::StatefulActionNode {
   void Plan();
 
   bt::Input<double> altitude_m_;
-  bt::Input<double> speed_mps_;
+  bt::Input<double> speed_m_s_;
   bt::Input<double> detection_range_m_;
   bt::Input<std::string> area_;
   std::unique_ptr<control::PathFollower> follower_;

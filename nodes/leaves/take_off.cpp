@@ -19,7 +19,7 @@ bt::PortList TakeOff::Ports() {
 TakeOff::TakeOff(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       altitude_m_(config, "altitude_m"),
-      climb_speed_mps_(config, "climb_speed_m_s"),
+      climb_speed_m_s_(config, "climb_speed_m_s"),
       tolerance_m_(config, "tolerance_m"),
       timeout_s_(config, "timeout_s") {}
 
@@ -40,7 +40,7 @@ bt::NodeStatus TakeOff::OnRunning() {
     SetFailureReason("not at the altitude by the timeout");
     return bt::NodeStatus::kFailure;
   }
-  const double climb_m_s = climb_speed_mps_.Get();
+  const double climb_m_s = climb_speed_m_s_.Get();
   control::VelocityCommand command;
   // Proportional on the remaining height so the climb ends without overshoot; the
   // horizontal term holds the take-off spot against wind.

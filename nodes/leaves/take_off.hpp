@@ -22,7 +22,7 @@ class TakeOff : public bt::StatefulActionNode {
   void OnHalted() override {}
 
   bt::Input<double> altitude_m_;
-  bt::Input<double> climb_speed_mps_;
+  bt::Input<double> climb_speed_m_s_;
   bt::Input<double> tolerance_m_;
   bt::Input<double> timeout_s_;
   Eigen::Vector3d p_W_start_ = Eigen::Vector3d::Zero();

@@ -58,7 +58,7 @@ TEST(Multirotor, HoverThrustEqualsWeight) {
   EXPECT_NEAR(world.true_state(0).v_WB.norm(), 0.0, 1e-3);
   // and each rotor turns at sqrt(m g / (n kF))
   const double hover_rad_s = std::sqrt(
-      params.mass_kg * kG / (params.rotor_count * params.thrust_coefficient_N_per_radps2));
+      params.mass_kg * kG / (params.rotor_count * params.thrust_coefficient_N_s2_per_rad2));
   for (const double omega : world.true_state(0).rotor_speed_rad_s) {
     EXPECT_NEAR(omega / hover_rad_s, 1.0, 2e-3);
   }
