@@ -27,13 +27,14 @@ PoleClearance::Result PoleClearance::Filter(const UavState& state, const Velocit
   for (const PoleObstacle& pole : poles) {
     const Eigen::Vector2d to_pole = pole.p_W - state.p_WB.head<2>();
     const double distance_m = to_pole.norm();
+    const double clearance_m = params_.clearance_m + std::max(pole.extra_clearance_m, 0.0);
     if (state.p_WB.z() > pole.top_z_m + params_.overfly_margin_m) {
       // Over it: no sinking onto it until past. Down to a hand's breadth above top +
       // margin it may sink (an approach over a pole toward a lower balloon), no further
       // within the look-ahead.
       const double floor_z_m = pole.top_z_m + params_.overfly_margin_m + kOverflyBand_m;
       const double least_vz_m_s = -std::max(0.0, state.p_WB.z() - floor_z_m) / params_.lookahead_s;
-      if (distance_m < params_.clearance_m && result.command.v_WB.z() < least_vz_m_s) {
+      if (distance_m < clearance_m && result.command.v_WB.z() < least_vz_m_s) {
         result.command.v_WB.z() = least_vz_m_s;
         result.acted = true;
       }
@@ -50,7 +51,7 @@ PoleClearance::Result PoleClearance::Filter(const UavState& state, const Velocit
                              : 0.0;
     const double closest_m = (state.p_WB.head<2>() + along * segment - pole.p_W).norm();
     const double speed_toward = v.dot(toward);
-    if (closest_m >= params_.clearance_m && distance_m >= params_.clearance_m) continue;
+    if (closest_m >= clearance_m && distance_m >= clearance_m) continue;
     if (speed_toward > 0.0) {
       const Eigen::Vector2d tangential = v - speed_toward * toward;
       v = tangential;
@@ -61,7 +62,7 @@ PoleClearance::Result PoleClearance::Filter(const UavState& state, const Velocit
         v += side * 0.5 * left;
       }
     }
-    if (distance_m < params_.clearance_m) v -= params_.escape_speed_m_s * toward;
+    if (distance_m < clearance_m) v -= params_.escape_speed_m_s * toward;
     result.command.v_WB.head<2>() = v;
     result.acted = true;
   }

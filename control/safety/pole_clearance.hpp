@@ -12,6 +12,9 @@ namespace talon::control {
 struct PoleObstacle {
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
   double top_z_m = 0.0;
+  /// Kept this much further off than the filter's clearance_m: how far the pole may be from
+  /// p_W (the estimate it was placed by has drifted since).
+  double extra_clearance_m = 0.0;
 };
 
 /// Keeps the vehicle's body a clearance away from known poles, as a filter on velocity

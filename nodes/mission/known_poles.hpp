@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/safety/pole_clearance.hpp"
+#include "nodes/mission/mission_params.hpp"
 #include "nodes/world_model/world_model.hpp"
 
 namespace talon::nodes {
@@ -13,23 +14,22 @@ namespace talon::nodes {
 /// believes in, and of those only teammates saw.
 struct KnownPolesInput {
   const WorldModel* world = nullptr;
+  /// max_pole_lean_m, pole_lean_step_m, same_balloon_across_uavs_m, same_balloon_as_target_m,
+  /// position_drift_m_sqrt_s and the balloon's size (perception.localiser.diameter_m).
+  const MissionParams* params = nullptr;
+  /// Mission time, for how long ago each pole's balloon was last seen.
+  double now_s = 0.0;
   /// The target the leaves work on, and whether an approach flies at it this tick.
   std::optional<int> target;
   bool approaching = false;
   std::optional<Eigen::Vector2d> downwind_W;
-  double balloon_radius_m = 0.225;
-  /// See MissionParams: max_pole_lean_m, pole_lean_step_m, same_balloon_across_uavs_m,
-  /// same_balloon_as_target_m.
-  double max_pole_lean_m = 2.25;
-  double pole_lean_step_m = 0.75;
-  double same_balloon_across_uavs_m = 5.0;
-  double same_balloon_as_target_m = 3.0;
   /// Teammates' sightings (empty alone), and within what distance of its own target one is
   /// that target.
   std::vector<Eigen::Vector3d> team_sighted_W;
   double claim_radius_m = 0.0;
 };
 
+/// Throws std::invalid_argument without world or params.
 std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input);
 
 }  // namespace talon::nodes

@@ -8,31 +8,6 @@
 
 namespace talon::nodes {
 
-void MissionParams::Validate() const {
-  const auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("MissionParams: ") + what);
-  };
-  const auto positive = [](double x) { return x > 0.0 && std::isfinite(x); };
-  require(positive(tick_period_s), "tick_period_s must be positive");
-  require(positive(fence_decel_m_s2), "fence_decel_m_s2 must be positive");
-  require(fence_reaction_s >= 0.0 && std::isfinite(fence_reaction_s),
-          "fence_reaction_s must be finite and >= 0");
-  require(depth_pairing_s >= 0.0 && std::isfinite(depth_pairing_s),
-          "depth_pairing_s must be finite and >= 0");
-  require(positive(max_view_age_s), "max_view_age_s must be positive");
-  require(positive(max_image_gap_s), "max_image_gap_s must be positive");
-  require(kept_depth_images >= 1 && kept_depth_images <= 64, "kept_depth_images must be in 1..64");
-  require(max_pole_lean_m >= 0.0 && std::isfinite(max_pole_lean_m),
-          "max_pole_lean_m must be finite and >= 0");
-  require(positive(pole_lean_step_m), "pole_lean_step_m must be positive");
-  require(max_pole_lean_m / pole_lean_step_m <= 100.0,
-          "max_pole_lean_m / pole_lean_step_m must be at most 100 (points per sighting)");
-  require(same_balloon_across_uavs_m >= 0.0 && std::isfinite(same_balloon_across_uavs_m),
-          "same_balloon_across_uavs_m must be finite and >= 0");
-  require(same_balloon_as_target_m >= 0.0 && std::isfinite(same_balloon_as_target_m),
-          "same_balloon_as_target_m must be finite and >= 0");
-}
-
 control::Geofence::Params MissionRuntime::FenceFor(const MissionSetup& setup,
                                                    const MissionParams& params) {
   control::Geofence::Params fence;
@@ -184,11 +159,8 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   input.target = context_.current_target();
   input.approaching = context_.approaching();
   input.downwind_W = context_.downwind_W();
-  input.balloon_radius_m = 0.5 * params_.perception.localiser.diameter_m;
-  input.max_pole_lean_m = params_.max_pole_lean_m;
-  input.pole_lean_step_m = params_.pole_lean_step_m;
-  input.same_balloon_across_uavs_m = params_.same_balloon_across_uavs_m;
-  input.same_balloon_as_target_m = params_.same_balloon_as_target_m;
+  input.params = &params_;
+  input.now_s = platform_.time_s();
   if (team_) {
     input.team_sighted_W = team_->TeamSighted_W();
     input.claim_radius_m = team_->claim_radius_m();

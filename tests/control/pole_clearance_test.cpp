@@ -98,6 +98,16 @@ TEST(PoleClearance, PassingJustInsideTheClearanceActs) {
   EXPECT_TRUE(result.acted);
 }
 
+TEST(PoleClearance, APolesExtraClearanceWidensItsBerthAlone) {
+  // The pass 2 m to the side clears 1.5 m, but not 1.5 m plus a pole's own 0.6 m; a second
+  // pole without extra clearance, 2 m to the other side, still counts only the 1.5 m.
+  const PoleClearance filter(PoleClearance::Params{});
+  const std::vector<PoleObstacle> wide{{Eigen::Vector2d(3.0, 2.0), kPoleTop_m, 0.6}};
+  EXPECT_TRUE(filter.Filter(At({0.0, 0.0, 2.0}), Velocity(2.0, 0.0), wide).acted);
+  const std::vector<PoleObstacle> narrow{{Eigen::Vector2d(3.0, -2.0), kPoleTop_m, 0.0}};
+  EXPECT_FALSE(filter.Filter(At({0.0, 0.0, 2.0}), Velocity(2.0, 0.0), narrow).acted);
+}
+
 TEST(PoleClearance, AboveThePoleTopPlusMarginIsUnchanged) {
   // Head on, but above top + margin: the pole does not count. Just below it does.
   const PoleClearance filter(PoleClearance::Params{});

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace talon::nodes {
@@ -36,10 +37,12 @@ class KnownPolesTest : public ::testing::Test {
                    ConfirmedAt({28.0, 10.0, 3.0}, 3)},
                   1.0);
     input_.world = &world_;
+    input_.params = &params_;
     input_.target = 1;
   }
 
   WorldModel world_;
+  MissionParams params_;
   KnownPolesInput input_;
 };
 
@@ -58,7 +61,7 @@ TEST_F(KnownPolesTest, ApproachingTheTargetAndWhatLiesWithinSameBalloonAsTargetA
   ASSERT_EQ(poles.size(), 1u);
   EXPECT_TRUE(HasPoleAt(poles, {28.0, 10.0}));
   // 2.4 m off is beyond a 2 m neighbourhood: a pole again.
-  input_.same_balloon_as_target_m = 2.0;
+  params_.same_balloon_as_target_m = 2.0;
   EXPECT_TRUE(HasPoleAt(KnownPoles(input_), {22.0, 11.3}));
 }
 
@@ -79,6 +82,25 @@ TEST_F(KnownPolesTest, ATeammatesSightingNobodyHereKnowsIsAPole) {
   const std::vector<control::PoleObstacle> poles = KnownPoles(input_);
   EXPECT_TRUE(HasPoleAt(poles, {60.0, 30.0}));
   EXPECT_FALSE(HasPoleAt(poles, {28.5, 10.0}));  // belief 3, seen from elsewhere
+}
+
+TEST_F(KnownPolesTest, APoleSeenLongAgoGetsTheDriftSinceAsExtraClearance) {
+  // Seen at 1 s; at 101 s the estimate may have walked 0.02 m/sqrt(s) * sqrt(100 s) = 0.2 m.
+  input_.now_s = 1.0;
+  for (const control::PoleObstacle& pole : KnownPoles(input_)) {
+    EXPECT_DOUBLE_EQ(pole.extra_clearance_m, 0.0);
+  }
+  input_.now_s = 101.0;
+  for (const control::PoleObstacle& pole : KnownPoles(input_)) {
+    EXPECT_NEAR(pole.extra_clearance_m, 0.2, 1e-12);
+  }
+  params_.position_drift_m_sqrt_s = 0.0;
+  EXPECT_DOUBLE_EQ(KnownPoles(input_).front().extra_clearance_m, 0.0);
+}
+
+TEST_F(KnownPolesTest, WithoutTheWorldOrTheParamsItSaysSo) {
+  input_.params = nullptr;
+  EXPECT_THROW(KnownPoles(input_), std::invalid_argument);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ const std::vector<ParamField<Params>>& RuntimeFields() {
       {"pole_lean_step_m", &Params::pole_lean_step_m},
       {"same_balloon_across_uavs_m", &Params::same_balloon_across_uavs_m},
       {"same_balloon_as_target_m", &Params::same_balloon_as_target_m},
+      {"position_drift_m_sqrt_s", &Params::position_drift_m_sqrt_s},
   };
   return fields;
 }
