@@ -75,10 +75,14 @@
       <input_port name="terminal_speed_m_s" type="double" default="0.8">speed over the last metres</input_port>
       <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
+      <input_port name="contact_range_m" type="double" default="1.75">camera-to-balloon range from which the spike&apos;s tip may be touching it (1.65 m on the default airframe, plus the range&apos;s error)</input_port>
+      <input_port name="max_push_s" type="double" default="0.4">this long inside contact_range_m without a pop, the tip is pushing the balloon (it sways away, or the tip glanced): stop, as pass_range_m does, before the pole is loaded enough to spring back into the vehicle</input_port>
+      <input_port name="max_below_centre_m" type="double" default="0.12">inside floor_range_m, never fly lower than this below the target&apos;s highest sighting from there: lower, the spike passes under the top of its pole, which rises as a pole bent by the push or the wind straightens</input_port>
+      <input_port name="floor_range_m" type="double" default="5.0">horizontal range to the balloon inside which max_below_centre_m applies and its sightings count</input_port>
       <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
       <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
       <input_port name="max_off_downwind_deg" type="double" default="100">in a strong wind, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
-      <input_port name="strong_wind_m_s" type="double" default="4.5">estimated wind from which max_off_downwind_deg applies</input_port>
+      <input_port name="strong_wind_m_s" type="double" default="3.0">estimated wind from which max_off_downwind_deg applies (the tilt estimate&apos;s linear drag reads a 4.5 m/s wind as about 3)</input_port>
       <input_port name="upwind_check_range_m" type="double" default="4.0">horizontal range to the balloon inside which the side it is closed from is checked (the spike&apos;s tip is 1.75 m ahead of the body: the pop is a second or two away)</input_port>
       <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_m_s applies from pass_range_m plus this</input_port>
       <input_port name="retreat_speed_m_s" type="double" default="0.5">backing away from a pole the approach would hit, this fast</input_port>
@@ -90,6 +94,10 @@
         <Metadata constraint_terminal_speed_m_s="&gt; 0"/>
         <Metadata constraint_close_range_m="&gt; 0"/>
         <Metadata constraint_pass_range_m="&gt; 0"/>
+        <Metadata constraint_contact_range_m="&gt; 0"/>
+        <Metadata constraint_max_push_s="&gt; 0"/>
+        <Metadata constraint_max_below_centre_m="&gt;= 0"/>
+        <Metadata constraint_floor_range_m="&gt;= 0"/>
         <Metadata constraint_lost_timeout_s="&gt; 0"/>
         <Metadata constraint_max_off_downwind_deg="&gt;= 0 and &lt;= 180"/>
         <Metadata constraint_strong_wind_m_s="&gt;= 0"/>

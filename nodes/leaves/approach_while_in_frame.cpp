@@ -1,5 +1,6 @@
 #include "nodes/leaves/approach_while_in_frame.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -22,6 +23,26 @@ bt::PortList ApproachWhileInFrame::Ports() {
       bt::InputPort<double>("pass_range_m", "1.5",
                             "camera-to-balloon range at which the spike has reached it")
           .Positive(),
+      bt::InputPort<double>("contact_range_m", "1.75",
+                            "camera-to-balloon range from which the spike's tip may be touching "
+                            "it (1.65 m on the default airframe, plus the range's error)")
+          .Positive(),
+      bt::InputPort<double>(
+          "max_push_s", "0.4",
+          "this long inside contact_range_m without a pop, the tip is pushing "
+          "the balloon (it sways away, or the tip glanced): stop, as pass_range_m "
+          "does, before the pole is loaded enough to spring back into the vehicle")
+          .Positive(),
+      bt::InputPort<double>(
+          "max_below_centre_m", "0.12",
+          "inside floor_range_m, never fly lower than this below the target's "
+          "highest sighting from there: lower, the spike passes under the top of "
+          "its pole, which rises as a pole bent by the push or the wind straightens")
+          .NonNegative(),
+      bt::InputPort<double>("floor_range_m", "5.0",
+                            "horizontal range to the balloon inside which max_below_centre_m "
+                            "applies and its sightings count")
+          .NonNegative(),
       bt::InputPort<double>("aim_above_m", "0.12",
                             "aim the spike this far above the balloon's centre, so the body "
                             "passes over the pole's top"),
@@ -31,8 +52,9 @@ bt::PortList ApproachWhileInFrame::Ports() {
                             "toward upwind than this (the freed pole springs upwind)")
           .AtLeast(0.0)
           .AtMost(180.0),
-      bt::InputPort<double>("strong_wind_m_s", "4.5",
-                            "estimated wind from which max_off_downwind_deg applies")
+      bt::InputPort<double>("strong_wind_m_s", "3.0",
+                            "estimated wind from which max_off_downwind_deg applies (the tilt "
+                            "estimate's linear drag reads a 4.5 m/s wind as about 3)")
           .NonNegative(),
       bt::InputPort<double>("upwind_check_range_m", "4.0",
                             "horizontal range to the balloon inside which the side it is closed "
@@ -52,14 +74,18 @@ bt::PortList ApproachWhileInFrame::Ports() {
 ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
-      speed_mps_(config, "speed_m_s"),
-      terminal_speed_mps_(config, "terminal_speed_m_s"),
+      speed_m_s_(config, "speed_m_s"),
+      terminal_speed_m_s_(config, "terminal_speed_m_s"),
       close_range_m_(config, "close_range_m"),
       pass_range_m_(config, "pass_range_m"),
+      contact_range_m_(config, "contact_range_m"),
+      max_push_s_(config, "max_push_s"),
+      max_below_centre_m_(config, "max_below_centre_m"),
+      floor_range_m_(config, "floor_range_m"),
       aim_above_m_(config, "aim_above_m"),
       lost_timeout_s_(config, "lost_timeout_s"),
       max_off_downwind_deg_(config, "max_off_downwind_deg"),
-      strong_wind_mps_(config, "strong_wind_m_s"),
+      strong_wind_m_s_(config, "strong_wind_m_s"),
       upwind_check_range_m_(config, "upwind_check_range_m"),
       terminal_margin_m_(config, "terminal_margin_m"),
       retreat_speed_m_s_(config, "retreat_speed_m_s"),
@@ -75,12 +101,23 @@ void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
   mission.Command(command);
 }
 
+void ApproachWhileInFrame::KeepAboveFloor(const MissionContext& mission) {
+  const double floor_z_m = *highest_close_z_m_ - max_below_centre_m_.Get();
+  const double below_m = floor_z_m - mission.pose().p_WB.z();
+  if (below_m <= 0.0) return;
+  // No descent at the floor, the full retreat climb a clearance's depth under it (at the top
+  // of the pole when the clearance is the default).
+  const double depth = max_below_centre_m_.Get() > 0.0 ? below_m / max_below_centre_m_.Get() : 1.0;
+  const double climb_m_s = retreat_climb_m_s_.Get() * std::min(depth, 1.0);
+  last_command_.v_WB.z() = std::max(last_command_.v_WB.z(), climb_m_s);
+}
+
 bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
                                           const BelievedBalloon& target) const {
   // In a moderate wind the pole leans little and the approach drifts little: there the
   // guard would only cost retries, endless by the nets where downwind cannot be reached.
   const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
-  if (!downwind_W || mission.wind().wind_W_m_s().norm() < strong_wind_mps_.Get()) return false;
+  if (!downwind_W || mission.wind().wind_W_m_s().norm() < strong_wind_m_s_.Get()) return false;
   // Only close in: further out the pixel law still has room to swing the vehicle back round.
   const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();
   const double horizontal_m = from_target_W.norm();
@@ -102,6 +139,8 @@ bt::NodeStatus ApproachWhileInFrame::OnStart() {
   give_up_s_ = now_s() + timeout_s_.Get();
   last_range_m_ = target.range_m;
   last_command_ = {};
+  contact_since_s_.reset();
+  highest_close_z_m_.reset();
   return OnRunning();
 }
 
@@ -123,12 +162,25 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
       RetreatFromPole(mission);
       return bt::NodeStatus::kSuccess;
     }
+    if (target.range_m > contact_range_m_.Get()) {
+      contact_since_s_.reset();
+    } else if (!contact_since_s_) {
+      contact_since_s_ = now_s();
+    } else if (now_s() - *contact_since_s_ >= max_push_s_.Get()) {
+      // Revisit and ConfirmPopped tell whether it burst after all; a retry comes in afresh.
+      RetreatFromPole(mission);
+      return bt::NodeStatus::kSuccess;
+    }
+    const double horizontal_m = (target.p_W - mission.pose().p_WB).head<2>().norm();
+    if (horizontal_m <= floor_range_m_.Get()) {
+      highest_close_z_m_ = std::max(highest_close_z_m_.value_or(target.p_W.z()), target.p_W.z());
+    }
     control::PixelDirectionGuidance::Params params;
     const perception::CameraIntrinsics& camera = mission.camera().intrinsics();
     params.focal_length_px = camera.fx_px;
     params.principal_point_px = Eigen::Vector2d(camera.cx_px, camera.cy_px);
-    params.cruise_speed_m_s = speed_mps_.Get();
-    params.terminal_speed_m_s = std::min(terminal_speed_mps_.Get(), params.cruise_speed_m_s);
+    params.cruise_speed_m_s = speed_m_s_.Get();
+    params.terminal_speed_m_s = std::min(terminal_speed_m_s_.Get(), params.cruise_speed_m_s);
     params.terminal_range_m = pass_range_m_.Get() + terminal_margin_m_.Get();
     params.slow_down_range_m = std::max(params.slow_down_range_m, params.terminal_range_m);
     params.p_BC = mission.description().p_BC;
@@ -144,6 +196,7 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     last_command_ = control::PixelDirectionGuidance(params)
                         .Compute(mission.state(), mission.R_BC(), observation)
                         .command;
+    if (highest_close_z_m_ && horizontal_m <= floor_range_m_.Get()) KeepAboveFloor(mission);
   } else if (last_range_m_ <= close_range_m) {
     // Out of frame close in: popped, or passed; Revisit and ConfirmPopped tell which. A pole
     // freed of its balloon's drag springs back, often toward the vehicle: climb and back off

@@ -526,6 +526,61 @@ TEST_F(LeafTest, ApproachSucceedsAtPassRange) {
   EXPECT_EQ(Belief(1).attempts, 1);
 }
 
+TEST_F(LeafTest, ApproachStopsPushingABalloonThatStaysAtContactRange) {
+  // 1.8 m off (inside contact_range_m 2, outside pass_range_m 1.5) and not bursting, as a
+  // balloon swaying away from the tip does: still RUNNING at 0.3 s, SUCCESS with the retreat
+  // at max_push_s 0.4.
+  const Eigen::Vector3d p_WT(11.8, 20.0, 3.0);
+  Load(
+      "<ApproachWhileInFrame target=\"1\" pass_range_m=\"1.5\" contact_range_m=\"2.0\" "
+      "max_push_s=\"0.4\"/>");
+  for (int k = 0; k <= 3; ++k) {
+    const double t = 0.1 * k;
+    SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t, Eigen::Vector3d(0.8, 0.0, 0.0));
+    Frame({Seen(p_WT, 1)});
+    EXPECT_EQ(Tick(t), NodeStatus::kRunning) << "t " << t;
+    EXPECT_GT(context().TakeCommand().v_WB.x(), 0.0);
+  }
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.4, Eigen::Vector3d(0.8, 0.0, 0.0));
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(0.4), NodeStatus::kSuccess);
+  EXPECT_LT((context().TakeCommand().v_WB - Eigen::Vector3d(-0.5, 0.0, 1.0)).norm(), 1e-12);
+  EXPECT_EQ(Belief(1).attempts, 1);
+}
+
+TEST_F(LeafTest, ApproachKeepsAboveThePoleTopOfTheHighestCloseSighting) {
+  // Seen 3 m ahead at 3.0 m, then sunk to 2.5 m (a pole bent by the push): the guidance
+  // would dive after it, but the floor is 3.0 - 0.12 = 2.88 m. At 2.83 m, 0.05 m under it,
+  // the climb is 0.05 / 0.12 of retreat_climb_m_s; at 2.70 m, more than 0.12 under, all of it.
+  const std::string approach =
+      "<ApproachWhileInFrame target=\"1\" max_below_centre_m=\"0.12\" floor_range_m=\"5\" "
+      "retreat_climb_m_s=\"1.0\" contact_range_m=\"1.0\" pass_range_m=\"0.5\"/>";
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.5), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(13.0, 20.0, 3.0), 1)});
+  Load(approach);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_LT(context().TakeCommand().v_WB.z(), 0.0);  // above the floor the guidance rules
+  SetPose(Eigen::Vector3d(10.0, 20.0, 2.83), 0.0, 0.1);
+  Frame({Seen(Eigen::Vector3d(13.0, 20.0, 2.5), 1)});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kRunning);
+  ASSERT_GT(Belief(1).p_W.z(), 2.5 - 1e-9);
+  ASSERT_LT(Belief(1).p_W.z(), 3.0);
+  EXPECT_NEAR(context().TakeCommand().v_WB.z(), 0.05 / 0.12, 1e-6);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 2.70), 0.0, 0.2);
+  Frame({Seen(Eigen::Vector3d(13.0, 20.0, 2.5), 1)});
+  EXPECT_EQ(Tick(0.2), NodeStatus::kRunning);
+  EXPECT_NEAR(context().TakeCommand().v_WB.z(), 1.0, 1e-9);
+}
+
+TEST_F(LeafTest, ApproachHasNoFloorFarFromTheTarget) {
+  // 10 m off, outside floor_range_m: a lower balloon is dived for.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.5), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(20.0, 20.0, 2.5), 1)});
+  Load("<ApproachWhileInFrame target=\"1\" floor_range_m=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_LT(context().TakeCommand().v_WB.z(), 0.0);
+}
+
 TEST_F(LeafTest, ApproachFailsAtOnceWithTheTargetOutOfView) {
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(16.0, 20.0, 3.0), 1)});

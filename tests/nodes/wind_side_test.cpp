@@ -188,9 +188,24 @@ TEST_F(InStrongWind, ChangeCourseTheWindThatCountsAsStrongIsAPort) {
   EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
 }
 
-TEST_F(InWind, ApproachInAModerateWindClosesInFromAnySide) {
-  // 3.3 m/s: the guard would only cost retries (by the nets, endless ones).
+class InLightWind : public InWind {
+ protected:
+  // sin(1 deg) / 0.008: a 2.2 m/s wind.
+  InLightWind() : InWind(1.0) {}
+};
+
+TEST_F(InLightWind, ApproachClosesInFromAnySideBelowTheStrongWind) {
+  // Under strong_wind_m_s (3.0) the guard would only cost retries (by the nets, endless ones).
+  ASSERT_TRUE(context().downwind_W().has_value());
+  EXPECT_LT(context().wind().wind_W_m_s().norm(), 3.0);
   EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kRunning);
+}
+
+TEST_F(InWind, ApproachGivesUpFromUpwindFromTheDefaultStrongWind) {
+  // 3.3 m/s estimated is over the default strong_wind_m_s: the estimate's linear drag reads
+  // a true 4.5 m/s about that low, a wind whose freed pole springs far.
+  EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kFailure);
+  EXPECT_EQ(ApproachFrom(120.0, " strong_wind_m_s=\"4.5\""), NodeStatus::kRunning);
 }
 
 }  // namespace
