@@ -201,12 +201,14 @@
       <input_port name="frames" type="int" default="15">frames with the spot in view to decide</input_port>
       <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
+      <input_port name="gate_height_m" type="double" default="0.4">and no further above or below it than this: a balloon on its pole keeps its height (a range error moves a sighting along a near-level ray), clutter lower down does not</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
       <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
       <MetadataFields>
         <Metadata constraint_frames="&gt;= 1"/>
         <Metadata constraint_max_seen_frames="&gt;= 0"/>
         <Metadata constraint_gate_m="&gt;= 0"/>
+        <Metadata constraint_gate_height_m="&gt;= 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>
     </Action>

@@ -19,6 +19,11 @@ bt::PortList ConfirmPopped::Ports() {
           bt::InputPort<double>("gate_m", "1.0",
                                 "a balloon this close to the recorded spot is the target")
               .NonNegative(),
+          bt::InputPort<double>("gate_height_m", "0.4",
+                                "and no further above or below it than this: a balloon on its "
+                                "pole keeps its height (a range error moves a sighting along a "
+                                "near-level ray), clutter lower down does not")
+              .NonNegative(),
           bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")
               .Positive()};
 }
@@ -29,6 +34,7 @@ ConfirmPopped::ConfirmPopped(std::string name, const bt::NodeConfig& config)
       frames_(config, "frames"),
       max_seen_frames_(config, "max_seen_frames"),
       gate_m_(config, "gate_m"),
+      gate_height_m_(config, "gate_height_m"),
       timeout_s_(config, "timeout_s") {}
 
 bt::NodeStatus ConfirmPopped::OnStart() {
@@ -52,7 +58,10 @@ bt::NodeStatus ConfirmPopped::OnRunning() {
       bool seen = target.in_view;
       const double gate_m = gate_m_.Get() + 2.0 * target.sigma_m;
       for (const perception::BalloonEstimate& estimate : mission.estimates()) {
-        if ((estimate.p_WT - target.p_W).norm() <= gate_m) seen = true;
+        const Eigen::Vector3d offset_W = estimate.p_WT - target.p_W;
+        if (offset_W.norm() <= gate_m && std::abs(offset_W.z()) <= gate_height_m_.Get()) {
+          seen = true;
+        }
       }
       if (seen) ++seen_;
     }

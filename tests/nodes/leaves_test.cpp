@@ -642,6 +642,30 @@ TEST_F(ConfirmPoppedTest, TwoSightingsOfFiveStillConfirm) {
   EXPECT_EQ(FrameAndTick(0.5, false), NodeStatus::kSuccess);
 }
 
+TEST_F(ConfirmPoppedTest, ABalloonBelowTheSpotIsClutterNotTheTarget) {
+  // A new track (not yet confirmed, so no belief takes it in) 0.3 m beside the spot: 0.8 m
+  // below it (beyond gate_height_m 0.4) it is not the target, so five frames of it still
+  // confirm; 0.3 m below, it is.
+  const auto frames_with = [this](const Eigen::Vector3d& p_W_other, double t0) {
+    NodeStatus status = NodeStatus::kRunning;
+    for (int k = 1; k <= 5 && status == NodeStatus::kRunning; ++k) {
+      const double t = t0 + 0.1 * k;
+      SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t);
+      perception::BalloonEstimate other = Seen(p_W_other, 7);
+      other.confirmed = false;
+      Frame({other});
+      status = Tick(t);
+    }
+    return status;
+  };
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(frames_with(p_WT_ + Eigen::Vector3d(0.0, 0.3, -0.8), 0.0), NodeStatus::kSuccess);
+  ASSERT_FALSE(Belief(1).in_view);
+  Load("<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\" timeout_s=\"8\"/>");
+  ASSERT_EQ(Tick(1.0), NodeStatus::kRunning);
+  EXPECT_EQ(frames_with(p_WT_ + Eigen::Vector3d(0.0, 0.3, -0.3), 1.0), NodeStatus::kFailure);
+}
+
 TEST_F(ConfirmPoppedTest, FramesWithTheSpotOutOfViewDoNotCount) {
   // Facing away (yaw pi), the spot is behind the camera: no frame counts, and it turns
   // toward the spot until the timeout.
