@@ -1,11 +1,21 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+# The trace's frames: the sidecar's format, frame records, the overlay (frames/README.md).
+add_library(talon_frames STATIC
+  frames/frame_record.cpp
+  frames/frame_sidecar.cpp
+  frames/frame_overlay.cpp)
+target_include_directories(talon_frames PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_frames PUBLIC nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
 
 # The mission wiring: SimPlatform, the run loop, scoring, the node catalogue. A library so
 # that the scenario tests fly missions exactly as `talon run` does.
 add_library(talon_mission_tools
   mission/expectation_check.cpp
+  mission/frame_keeper.cpp
   mission/mission_run.cpp
   mission/mission_scorer.cpp
   mission/mission_config.cpp
@@ -18,8 +28,9 @@ add_library(talon_mission_tools
   mission/sim_platform.cpp
   mission/world_record.cpp)
 target_include_directories(talon_mission_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim nlohmann_json::nlohmann_json
-                                          PRIVATE opencv_videoio)
+target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim talon_frames
+                                                 nlohmann_json::nlohmann_json
+                                          PRIVATE opencv_videoio opencv_imgcodecs)
 
 add_subdirectory(viewer)
 add_subdirectory(campaign)

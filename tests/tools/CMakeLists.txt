@@ -1,5 +1,7 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 talon_add_test(NAME tools_tests SOURCES talon_cli_test.cpp plan_verb_test.cpp run_verb_test.cpp
-                                      usage_errors_test.cpp damaged_tree_test.cpp LIBS talon_bt)
+                                      usage_errors_test.cpp damaged_tree_test.cpp run_frames_test.cpp
+                                      LIBS talon_bt talon_frames)
 target_compile_definitions(tools_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -77,3 +79,7 @@ target_compile_definitions(platform_truth_tests PRIVATE
 talon_add_test(NAME mission_scorer_tests SOURCES mission_scorer_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(mission_scorer_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The trace's frames (tools/frames/): the sidecar, frame records, the overlay.
+talon_add_test(NAME frames_tests SOURCES frame_sidecar_test.cpp frame_overlay_test.cpp
+               LIBS talon_frames opencv_imgcodecs)

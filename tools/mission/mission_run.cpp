@@ -1,6 +1,7 @@
 #include "tools/mission/mission_run.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <opencv2/core/utility.hpp>
@@ -14,6 +15,7 @@
 #include "perception/detection/colour_and_shape_detector.hpp"
 #include "sim/scenario_error.hpp"
 #include "sim/scenario_loader.hpp"
+#include "tools/frames/frames_error.hpp"
 #include "tools/mission/mission_scorer.hpp"
 #include "tools/mission/mission_setup_from_scenario.hpp"
 #include "tools/mission/node_catalogue.hpp"
@@ -137,8 +139,35 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
       throw MissionSetupError("cannot write the video to '" + request.video_path +
                               "' (an .mp4 path in a writable folder?)");
     }
-    platforms[0]->OnImage(
-        [&video](const nodes::CameraImage& image) { video.write(image.image_bgr); });
+  }
+  std::optional<frames::FrameSidecarWriter> sidecar;
+  std::vector<std::unique_ptr<FrameKeeper>> keepers;
+  if (trace_out && request.frames.base_hz > 0.0) {
+    try {
+      sidecar.emplace(frames::SidecarPathFor(request.trace_path), request.frames_max_bytes);
+    } catch (const frames::FramesError& error) {
+      throw MissionSetupError(error.what());
+    }
+    FrameKeeperParams frame_params = request.frames;
+    frame_params.depth_pairing_s = params.depth_pairing_s;
+    std::vector<std::string> class_names;
+    for (const perception::ColourClassSpec& colour : params.perception.detector.colours)
+      class_names.push_back(colour.name);
+    for (int k = 0; k < uav_count; ++k) {
+      keepers.push_back(std::make_unique<FrameKeeper>(k, frame_params, class_names, *sidecar));
+      platforms[k]->OnDepthImage([keeper = keepers.back().get()](const nodes::DepthImage& depth) {
+        keeper->OnDepth(depth);
+      });
+    }
+  }
+  for (int k = 0; k < uav_count; ++k) {
+    FrameKeeper* keeper = keepers.empty() ? nullptr : keepers[k].get();
+    cv::VideoWriter* video_out = k == 0 && video.isOpened() ? &video : nullptr;
+    if (keeper == nullptr && video_out == nullptr) continue;
+    platforms[k]->OnImage([keeper, video_out](const nodes::CameraImage& image) {
+      if (video_out != nullptr) video_out->write(image.image_bgr);
+      if (keeper != nullptr) keeper->OnImage(image);
+    });
   }
 
   std::optional<TeamBus> bus;
@@ -169,13 +198,22 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
       polygon.push_back({corner.x(), corner.y()});
     }
     for (int k = 0; k < uav_count; ++k) {
-      const nlohmann::json run = {{"scenario", scenario.name},
-                                  {"scenario_file", scenario.source_path},
-                                  {"seed", scenario.seed},
-                                  {"scenario_draws", DrawsJson(scenario)},
-                                  {"mission", MissionJson(request.mission)},
-                                  {"uav", k},
-                                  {"arena", {{"polygon", polygon}}}};
+      nlohmann::json run = {{"scenario", scenario.name},
+                            {"scenario_file", scenario.source_path},
+                            {"seed", scenario.seed},
+                            {"scenario_draws", DrawsJson(scenario)},
+                            {"mission", MissionJson(request.mission)},
+                            {"uav", k},
+                            {"arena", {{"polygon", polygon}}}};
+      if (sidecar) {
+        // By name alone: the sidecar is found beside the trace, wherever the two are moved.
+        run["frames"] = {{"file", std::filesystem::path(sidecar->path()).filename().string()},
+                         {"format", "talon-frames"},
+                         {"version", 1},
+                         {"base_hz", request.frames.base_hz},
+                         {"engaged_hz", request.frames.engaged_hz},
+                         {"max_bytes", request.frames_max_bytes}};
+      }
       nlohmann::json stamp = team ? nlohmann::json{{"uav", k}} : nlohmann::json::object();
       traces.push_back(std::make_unique<bt::TraceWriter>(*trace_out, trees[k], run, stamp));
     }
@@ -194,6 +232,10 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     for (int k = 0; k < uav_count; ++k) {
       runtimes[k]->Update();
       scorer.ScoreApproaches(world, k, runtimes[k]->context().approaches());
+      if (keepers.empty()) continue;
+      for (const nlohmann::json& record : keepers[k]->AfterUpdate(*runtimes[k])) {
+        traces[0]->WriteRecord(record);
+      }
     }
     if (team) {
       task_manager->Update(world.time_s());
@@ -262,6 +304,20 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     summary.claims_refused = counters.claims_refused;
     summary.messages_sent = bus->sent();
     summary.messages_lost = bus->lost();
+  }
+  if (sidecar) {
+    int kept = 0;
+    double capped_at_s = -1.0;
+    for (const std::unique_ptr<FrameKeeper>& keeper : keepers) {
+      kept += keeper->kept();
+      if (keeper->capped_at_s() >= 0.0 &&
+          (capped_at_s < 0.0 || keeper->capped_at_s() < capped_at_s))
+        capped_at_s = keeper->capped_at_s();
+    }
+    summary.kept_frames = {{"file", sidecar->path()},
+                           {"kept", kept},
+                           {"bytes", sidecar->bytes_written()},
+                           {"capped_at_s", capped_at_s}};
   }
   summary.result = ResultOf(summary, tree_failed, all_finished());
   summary.wall_time_s =

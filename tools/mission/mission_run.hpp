@@ -8,6 +8,7 @@
 
 #include "nodes/mission/mission_runtime.hpp"
 #include "sim/scenario.hpp"
+#include "tools/mission/frame_keeper.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_summary.hpp"
 
@@ -25,9 +26,14 @@ struct MissionRunRequest {
   std::string tree_path;
   std::string scenario_path;
   std::optional<std::uint64_t> seed;
-  std::string trace_path;          ///< JSON-lines trace of ticks and world snapshots; empty: none.
-  std::string summary_path;        ///< Summary JSON; empty: none.
-  std::string video_path;          ///< Forward-camera video (MP4); empty: none.
+  std::string trace_path;    ///< JSON-lines trace of ticks and world snapshots; empty: none.
+  std::string summary_path;  ///< Summary JSON; empty: none.
+  std::string video_path;    ///< Forward-camera video (MP4); empty: none.
+  /// With a trace and frames.base_hz > 0: the forward camera's frames and what perception
+  /// made of them, in the sidecar beside the trace (frames::SidecarPathFor), up to
+  /// frames_max_bytes.
+  FrameKeeperParams frames;
+  std::int64_t frames_max_bytes = 25'000'000;
   bool realtime = false;           ///< Pace the simulation to the wall clock.
   double snapshot_period_s = 0.2;  ///< World snapshots in the trace, in mission time.
   /// What the team is told: the balloons' colours and count (never read from the scenario),

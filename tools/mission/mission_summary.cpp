@@ -47,6 +47,7 @@ nlohmann::json MissionSummary::ToJson() const {
   if (!mission.empty()) json["mission"] = mission;
   if (!failed_node.empty()) json["failed_node"] = failed_node;
   if (!failure_message.empty()) json["failure_message"] = failure_message;
+  if (!kept_frames.is_null()) json["kept_frames"] = kept_frames;
   if (uav_count > 1) {
     json["uav_count"] = uav_count;
     json["uav_failures"] = uav_failures;

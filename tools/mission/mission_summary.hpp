@@ -55,6 +55,9 @@ struct MissionSummary {
   std::int64_t depth_fused = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
+  /// The trace's frames sidecar, when one was written: {file, kept, bytes, capped_at_s} (-1:
+  /// never capped). Written to JSON only then.
+  nlohmann::json kept_frames = nullptr;
   /// The scenario's values drawn from distributions for this seed (JSON array of
   /// {element, attribute, given, value}); empty when it gives none.
   nlohmann::json scenario_draws = nlohmann::json::array();

@@ -54,6 +54,7 @@ std::vector<nodes::DepthImage> SimPlatform::TakeDepthImages() {
       world_.depth_camera_model(uav_index_).intrinsics();
   for (sim::DepthFrame& frame : world_.TakeDepthFrames(uav_index_)) {
     images.push_back({frame.time_s, std::move(frame.depth_m), frame.X_WC, intrinsics});
+    if (depth_sink_) depth_sink_(images.back());
   }
   return images;
 }

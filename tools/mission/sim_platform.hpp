@@ -24,9 +24,14 @@ class SimPlatform : public nodes::Platform {
   nodes::PlatformHealth health() const override;
   void Send(const control::VelocityCommand& command) override;
 
-  /// Called with every forward-camera image handed to the mission (for --video).
+  /// Called with every forward-camera image handed to the mission (for --video, the trace's
+  /// frames).
   void OnImage(std::function<void(const nodes::CameraImage&)> sink) {
     image_sink_ = std::move(sink);
+  }
+  /// Called with every depth image handed to the mission (for the trace's frames).
+  void OnDepthImage(std::function<void(const nodes::DepthImage&)> sink) {
+    depth_sink_ = std::move(sink);
   }
 
  private:
@@ -35,6 +40,7 @@ class SimPlatform : public nodes::Platform {
   nodes::PlatformDescription description_;
   double last_image_s_ = 0.0;
   std::function<void(const nodes::CameraImage&)> image_sink_;
+  std::function<void(const nodes::DepthImage&)> depth_sink_;
 };
 
 }  // namespace talon::tools

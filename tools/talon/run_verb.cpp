@@ -32,6 +32,17 @@ void Run(const MissionRunRequest& options) {
   if (request.on_progress) std::fprintf(stderr, "\n");
   std::cout << summary.OneLine() << "\n";
   if (!request.trace_path.empty()) std::cout << "trace: " << request.trace_path << "\n";
+  if (!summary.kept_frames.is_null()) {
+    const nlohmann::json& frames = summary.kept_frames;
+    std::printf("frames: %d kept in %s (%.1f MB)", frames["kept"].get<int>(),
+                frames["file"].get<std::string>().c_str(), frames["bytes"].get<double>() / 1e6);
+    if (frames["capped_at_s"].get<double>() >= 0.0) {
+      std::printf("; stopped at t=%.1f s: --frames-max-mb reached",
+                  frames["capped_at_s"].get<double>());
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
   if (!request.summary_path.empty()) std::cout << "summary: " << request.summary_path << "\n";
   if (summary.result != "success") throw VerbFailed(1);
 }
@@ -51,6 +62,21 @@ void AddRunVerb(CLI::App& app) {
   verb->add_option("--trace", options->trace_path, "write the tick and world trace (JSON lines)");
   verb->add_option("--summary", options->summary_path, "write the mission summary (JSON)");
   verb->add_option("--video", options->video_path, "write the forward camera's video (MP4)");
+  options->frames.base_hz = 2.0;
+  verb->add_option("--frames-hz", options->frames.base_hz,
+                   "with --trace: forward-camera frames kept per second, with what perception "
+                   "made of them, beside the trace in TRACE.frames.bin (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 30.0));
+  verb->add_option("--frames-engaged-hz", options->frames.engaged_hz,
+                   "frames kept per second from 2 s before to 2 s after each approach")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 30.0));
+  auto frames_max_mb = std::make_shared<double>(25.0);
+  verb->add_option("--frames-max-mb", *frames_max_mb,
+                   "stop keeping frames once the sidecar reaches this size, MB")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10000.0));
   verb->add_flag("--realtime", options->realtime, "pace the simulation to the wall clock");
   auto mission_path = std::make_shared<std::string>();
   auto colours = std::make_shared<std::vector<std::string>>();
@@ -60,7 +86,8 @@ void AddRunVerb(CLI::App& app) {
       ->check(CLI::ExistingFile);
   verb->add_option("--balloon-colour", *colours,
                    "colour classes to look for (red, green, white); overrides --mission's");
-  verb->callback([options, mission_path, colours] {
+  verb->callback([options, mission_path, colours, frames_max_mb] {
+    options->frames_max_bytes = static_cast<std::int64_t>(*frames_max_mb * 1e6);
     try {
       if (!mission_path->empty()) options->mission = LoadMissionConfig(*mission_path);
       if (!colours->empty()) {
