@@ -11,11 +11,12 @@ add_dependencies(tools_tests talon)
 
 # The trace viewer's commands and exports (tools/viewer/), on tests/viewer/fixtures/.
 talon_add_test(NAME viewer_tests SOURCES viewer_cli_test.cpp btlog_export_test.cpp
-                                        damaged_trace_test.cpp
-               LIBS talon_viewer)
+                                        damaged_trace_test.cpp frames_cli_test.cpp
+               LIBS talon_viewer opencv_imgcodecs)
 target_compile_definitions(viewer_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees"
   TALON_VIEWER_FIXTURES="${PROJECT_SOURCE_DIR}/tests/viewer/fixtures")
 add_dependencies(viewer_tests talon)
 

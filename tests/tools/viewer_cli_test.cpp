@@ -38,17 +38,19 @@ TEST(TalonView, WritesOneSelfContainedPage) {
   EXPECT_NE(run.output.find("2 UAV tree(s), 8 ticks"), std::string::npos) << run.output;
   const std::string html = ReadAll(page);
   EXPECT_NE(html.find("<script type=\"application/json\" id=\"trace-data\">"), std::string::npos);
-  EXPECT_NE(html.find("export function parseTrace"), std::string::npos);  // the logic inline
-  EXPECT_NE(html.find("function drawTree"), std::string::npos);           // the DOM code inline
+  EXPECT_NE(html.find("function parseTrace"), std::string::npos);  // the logic inline
+  EXPECT_NE(html.find("function drawTree"), std::string::npos);    // the DOM code inline
   // Nothing to fetch: no external script, stylesheet or image, and a policy forbidding it.
   EXPECT_EQ(html.find(" src="), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
   EXPECT_EQ(html.find("@TALON_"), std::string::npos);
-  // The trace column-wise, and the modules in one scope with no import left to fetch.
+  // The trace column-wise, and the modules in one classic script's scope, with no import left
+  // to fetch and no export (a classic script runs before the frames' images are parsed).
   EXPECT_NE(html.find(R"("encoding":"talon-columns")"), std::string::npos);
-  EXPECT_NE(html.find("export function decodeColumn"), std::string::npos);
+  EXPECT_NE(html.find("function decodeColumn"), std::string::npos);
   EXPECT_EQ(html.find("import {"), std::string::npos);
+  EXPECT_EQ(html.find("export "), std::string::npos);
 }
 
 // tests/viewer/trace_columns.test.mjs decodes fixtures/*.columns.json and compares them with

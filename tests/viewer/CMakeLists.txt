@@ -28,3 +28,21 @@ add_test(NAME viewer_page_in_chromium
 # 77: chromium or playwright-core missing, or chromium would not start; the output says which.
 set_tests_properties(viewer_page_in_chromium PROPERTIES FIXTURES_REQUIRED viewer_pages
                      SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# The camera panel on a page from a real short mission with frames, and on its trace without
+# its sidecar and with a damaged one (make_frame_pages.cmake writes the three pages).
+add_test(NAME viewer_write_frame_pages
+         COMMAND ${CMAKE_COMMAND} -DTALON=$<TARGET_FILE:talon>
+                 -DTREE=${PROJECT_SOURCE_DIR}/trees/mbzirc_single.xml
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/tools/data/run/one_balloon.xml
+                 -DOUT=${pages_dir}/frames -P ${CMAKE_CURRENT_SOURCE_DIR}/make_frame_pages.cmake)
+set_tests_properties(viewer_write_frame_pages PROPERTIES FIXTURES_SETUP viewer_frame_pages
+                     TIMEOUT 120)
+add_test(NAME viewer_frames_in_chromium
+         COMMAND ${TALON_NODE} frames_in_chromium.mjs ${pages_dir}/frames/frames_mission.html
+                 ${pages_dir}/frames/missing/frames_mission.html
+                 ${pages_dir}/frames/damaged/frames_mission.html
+                 ${pages_dir}/frames_screenshot.png
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(viewer_frames_in_chromium PROPERTIES FIXTURES_REQUIRED viewer_frame_pages
+                     SKIP_RETURN_CODE 77 TIMEOUT 180)

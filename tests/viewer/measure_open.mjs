@@ -5,6 +5,7 @@
 // the page (performance.now() counts from navigation start); also to the frame that shows the
 // statistics, which the page builds after showing the tree. Medians over RUNS fresh pages.
 // Scrub: mean time of one slider step over the whole mission, up to the next frame.
+// With kept camera frames: also to the frame that shows the first camera image, decoded.
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
 
@@ -19,6 +20,7 @@ const browser = await chromium.launch({
 });
 const opens_ms = [];
 const settles_ms = [];
+const cameras_ms = [];
 let scrub_ms = null;
 for (let run = 0; run < Number(runsText); ++run) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
@@ -30,19 +32,28 @@ for (let run = 0; run < Number(runsText); ++run) {
       if (window.treeFrame_ms === undefined && document.querySelector('#tree g.node[data-status]')) {
         window.treeFrame_ms = now;
       }
+      const image = document.getElementById('frame-image');
+      if (window.camera_ms === undefined && image?.complete && image.naturalWidth > 0) {
+        window.camera_ms = now;
+      }
       if (window.settled_ms === undefined && document.querySelector('#stats tr[data-uid]')) {
         window.settled_ms = now;
-        return;
       }
+      const hasFrames = document.getElementById('frame-image-0') !== null;
+      if (window.settled_ms !== undefined && (!hasFrames || window.camera_ms !== undefined)) return;
       requestAnimationFrame(watch);
     };
     requestAnimationFrame(watch);
   });
   await page.goto(pathToFileURL(pagePath).href, { waitUntil: 'commit' });
-  await page.waitForFunction(() => window.settled_ms !== undefined, null, { timeout: 60000 });
-  const [tree_ms, settled_ms] = await page.evaluate(() => [window.treeFrame_ms, window.settled_ms]);
+  await page.waitForFunction(() => window.settled_ms !== undefined &&
+      (document.getElementById('frame-image-0') === null || window.camera_ms !== undefined),
+  null, { timeout: 60000 });
+  const [tree_ms, settled_ms, camera_ms] =
+      await page.evaluate(() => [window.treeFrame_ms, window.settled_ms, window.camera_ms]);
   opens_ms.push(tree_ms);
   settles_ms.push(settled_ms);
+  if (camera_ms !== undefined) cameras_ms.push(camera_ms);
   if (run === 0) {
     scrub_ms = await page.evaluate(async () => {
       const slider = document.getElementById('tick-slider');
@@ -68,4 +79,5 @@ const report = (what, times_ms) => {
 };
 report('open (tree drawn)', opens_ms);
 report('settled (change log and statistics drawn too)', settles_ms);
+if (cameras_ms.length) report('camera (first frame image decoded and shown)', cameras_ms);
 console.log(`scrub: ${scrub_ms.toFixed(1)} ms per slider step, up to the next frame`);

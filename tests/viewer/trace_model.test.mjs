@@ -5,7 +5,8 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 
 import {
-  blackboardAt, changeLog, mapBounds, nextChange, nodeStatistics, parseTrace, statusAt,
+  blackboardAt, changeLog, frameModel, frameOverlay, kTargetColour, mapBounds, nearestFrameIndex,
+  nextChange, nodeStatistics, parseTrace, statusAt, targetTrack,
   tickIndexAtTime, tickedAt, uavPaths, worldIndexAt,
 } from '../../tools/viewer/trace_model.mjs';
 
@@ -128,4 +129,50 @@ test('a file that is not a trace is refused', () => {
   assert.match(parseTrace(['{"type":"header","format":"other"}']).fatal, /not a talon-trace/);
   assert.match(parseTrace(['']).fatal, /empty/);
   assert.match(parseTrace(['# hello', '{"type":"header"}']).fatal, /line 1: not a talon-trace/);
+});
+
+// Kept camera frames, as frame_page_data.hpp embeds them.
+const frameData = {
+  file: 'trace.frames.bin', error: null, notes: [], problems: [],
+  frames: [
+    { t: 1.0, uav: 0, image: 'data:a', detections: [], tracks: [] },
+    { t: 0.5, uav: 0, image: 'data:b', detections: [{ box: [99.5, 49.5, 40, 30], colour: 'green', score: 0.912 }],
+      tracks: [{ id: 7, box: [99, 49, 41, 31], colour: 'green', score: 0.9, confirmed: true },
+        { id: 8, box: [10, 10, 5, 5], colour: 'green', score: 0.5, confirmed: false }],
+      target: { id: 3, track: 7 } },
+    { t: 0.7, uav: 1, image: 'data:c' },
+  ],
+};
+
+test('frames are per UAV, sorted by exposure time; the nearest is found either side', () => {
+  const model = frameModel(frameData);
+  assert.equal(model.error, null);
+  const frames = model.byUav.get(0);
+  assert.deepEqual(frames.map((f) => f.t), [0.5, 1.0]);
+  assert.equal(model.byUav.get(1).length, 1);
+  assert.equal(nearestFrameIndex(frames, 0.0), 0);
+  assert.equal(nearestFrameIndex(frames, 0.74), 0);
+  assert.equal(nearestFrameIndex(frames, 0.76), 1);
+  assert.equal(nearestFrameIndex(frames, 9.0), 1);
+  assert.equal(nearestFrameIndex([], 1.0), -1);
+});
+
+test('the overlay: detections on their pixels, tracks 2 px outside, the target magenta', () => {
+  const frame = frameModel(frameData).byUav.get(0)[0];
+  assert.equal(targetTrack(frame).id, 7);
+  const shapes = frameOverlay(frame);
+  assert.deepEqual(shapes.map((s) => s.kind), ['detection', 'target', 'track']);
+  assert.deepEqual(shapes[0].box, [99.5, 49.5, 40, 30]);
+  assert.equal(shapes[0].label, '0.91');
+  assert.deepEqual(shapes[1].box, [97, 47, 45, 35]);
+  assert.equal(shapes[1].colour, kTargetColour);
+  assert.equal(shapes[1].label, 'target 3 #7');
+  assert.equal(shapes[2].colour, 'rgb(160,160,160)');  // tentative
+});
+
+test('frame data that says why there are no frames, or is not frame data, gives an error', () => {
+  assert.match(frameModel({ error: "cannot read the frames file 'x'", frames: [] }).error, /cannot read/);
+  assert.match(frameModel('nonsense').error, /not what talon view writes/);
+  assert.equal(frameModel(null).error, null);
+  assert.equal(frameModel(null).byUav.size, 0);
 });

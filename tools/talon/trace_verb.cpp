@@ -2,8 +2,14 @@
 
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
+#include "tools/frames/frame_overlay.hpp"
+#include "tools/frames/frame_sidecar.hpp"
+#include "tools/frames/frames_error.hpp"
 #include "tools/viewer/btlog_export.hpp"
+#include "tools/viewer/frame_index.hpp"
 #include "tools/viewer/perfetto_export.hpp"
 #include "tools/viewer/trace_file.hpp"
 #include "verb_failed.hpp"
@@ -59,6 +65,77 @@ void RunExport(const ExportOptions& options) {
   }
 }
 
+struct FramesOptions {
+  std::string trace_path;
+  std::string output_path;
+  double at_s = 0.0;
+  int uav = 0;
+};
+
+[[noreturn]] void FailFrames(const std::string& message, int code) {
+  std::cerr << "talon trace frames: " << message << '\n';
+  throw VerbFailed(code);
+}
+
+// The frame nearest --at, with the overlay drawn from its record, as a PNG.
+void WriteAnnotatedFrame(const FramesOptions& options) {
+  std::ifstream in(options.trace_path);
+  if (!in) FailFrames("cannot read '" + options.trace_path + "'", 2);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(std::move(line));
+  std::istringstream text([&] {
+    std::string all;
+    for (const std::string& line : lines)
+      all += line + '\n';
+    return all;
+  }());
+  try {
+    viewer::ReadTrace(text, options.trace_path);
+  } catch (const viewer::TraceFormatError& error) {
+    FailFrames(std::string("error: ") + error.what(), 2);
+  }
+  const viewer::FrameIndex index = viewer::ReadFrameIndex(lines, options.trace_path);
+  for (const std::string& problem : index.problems)
+    std::cerr << "warning: " << problem << '\n';
+  if (index.sidecar_name.empty()) {
+    FailFrames("'" + options.trace_path +
+                   "' keeps no camera frames (talon run --trace keeps them unless --frames-hz 0)",
+               2);
+  }
+  const frames::FrameRecord* frame = index.Nearest(options.uav, options.at_s);
+  if (frame == nullptr) {
+    FailFrames("'" + options.trace_path + "' has no frame of UAV " + std::to_string(options.uav),
+               2);
+  }
+  cv::Mat image;
+  try {
+    const frames::FrameSidecarReader sidecar(index.sidecar_path);
+    char what[64];
+    std::snprintf(what, sizeof what, "frame at t=%.3f s", frame->t_s);
+    image = cv::imdecode(sidecar.Read(frame->image, what), cv::IMREAD_COLOR);
+    if (image.empty() || image.cols != frame->width_px || image.rows != frame->height_px) {
+      throw frames::FramesError("'" + index.sidecar_path + "': the " + what +
+                                " does not decode to a " + std::to_string(frame->width_px) + "x" +
+                                std::to_string(frame->height_px) +
+                                " image: the sidecar is damaged");
+    }
+  } catch (const frames::FramesError& error) {
+    FailFrames(std::string("error: ") + error.what(), 1);
+  }
+  frames::DrawFrameOverlay(*frame, image);
+  bool written = false;
+  try {
+    written = cv::imwrite(options.output_path, image);
+  } catch (const cv::Exception&) {
+    written = false;  // an extension OpenCV cannot write
+  }
+  if (!written)
+    FailFrames("cannot write '" + options.output_path + "' (a .png in a writable folder?)", 1);
+  std::cout << "talon trace frames: wrote " << options.output_path << ", nearest "
+            << viewer::DescribeFrame(*frame);
+}
+
 }  // namespace
 
 void AddTraceVerb(CLI::App& app) {
@@ -76,6 +153,17 @@ void AddTraceVerb(CLI::App& app) {
   export_->add_option("--uav", options->uav, "which UAV's tree goes into the .btlog")
       ->capture_default_str();
   export_->callback([options] { RunExport(*options); });
+
+  auto frames = std::make_shared<FramesOptions>();
+  CLI::App* frames_ = trace->add_subcommand(
+      "frames", "Write the camera frame nearest a time, with what perception saw drawn on it");
+  frames_->add_option("trace", frames->trace_path, "trace file (JSON lines, talon-trace)")
+      ->required();
+  frames_->add_option("--at", frames->at_s, "mission time, s")->required();
+  frames_->add_option("-o,--output", frames->output_path, "write the annotated frame here (.png)")
+      ->required();
+  frames_->add_option("--uav", frames->uav, "whose camera")->capture_default_str();
+  frames_->callback([frames] { WriteAnnotatedFrame(*frames); });
 }
 
 }  // namespace talon::tools

@@ -6,6 +6,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "tools/frames/frame_sidecar.hpp"
+#include "tools/frames/frames_error.hpp"
+#include "tools/viewer/frame_index.hpp"
+#include "tools/viewer/frame_page_data.hpp"
 #include "tools/viewer/html_page.hpp"
 #include "tools/viewer/trace_file.hpp"
 #include "tools/viewer/tty_view.hpp"
@@ -57,18 +61,54 @@ void WritePage(const ViewOptions& options) {
   const viewer::Trace trace = CheckedTrace(lines, options.trace_path);
   std::ofstream out(options.page_path, std::ios::binary);
   if (!out) Fail("cannot write '" + options.page_path + "'", 1);
-  out << viewer::MakeViewerPage(lines, options.trace_path);
+  const viewer::FrameIndex frames = viewer::ReadFrameIndex(lines, options.trace_path);
+  for (const std::string& problem : frames.problems)
+    std::cerr << "warning: " << problem << '\n';
+  const viewer::PageFrames page_frames = viewer::FramesForPage(frames);
+  if (page_frames.meta["error"].is_string()) {
+    std::cerr << "talon view: warning: " << page_frames.meta["error"].get<std::string>()
+              << "; the page says so in its camera panel\n";
+  }
+  out << viewer::MakeViewerPage(lines, options.trace_path, page_frames);
   std::size_t ticks = 0;
   for (const viewer::TraceRun& run : trace.runs)
     ticks += run.ticks.size();
   std::cout << "talon view: wrote " << options.page_path << " (" << trace.runs.size()
             << " UAV tree(s), " << ticks << " ticks";
   if (!trace.problems.empty()) std::cout << ", " << trace.problems.size() << " damaged lines";
+  if (!frames.empty()) std::cout << ", " << frames.records.size() << " frames";
   std::cout << ")\n";
 }
 
+// The frame nearest the tick shown, and what was detected in it. A trace that names a sidecar
+// it does not have is bad input: the frames it promises cannot be shown.
+void PrintNearestFrame(const std::vector<std::string>& lines, const ViewOptions& options, int uav,
+                       double t_s) {
+  const viewer::FrameIndex frames = viewer::ReadFrameIndex(lines, options.trace_path);
+  if (frames.sidecar_name.empty()) {
+    std::cout << "no camera frames in this trace (talon run --trace keeps them; --frames-hz 0 "
+                 "did not)\n";
+    return;
+  }
+  for (const std::string& problem : frames.problems)
+    std::cerr << "warning: " << problem << '\n';
+  const frames::FrameRecord* frame = frames.Nearest(uav, t_s);
+  if (frame == nullptr) {
+    std::cout << "no camera frame of UAV " << uav << " in this trace\n";
+    return;
+  }
+  try {
+    frames::FrameSidecarReader sidecar(frames.sidecar_path);
+    sidecar.Read(frame->image, "nearest frame");
+  } catch (const frames::FramesError& error) {
+    Fail(std::string("error: ") + error.what(), 1);
+  }
+  std::cout << "nearest " << viewer::DescribeFrame(*frame);
+}
+
 void PrintInTerminal(const ViewOptions& options) {
-  const viewer::Trace trace = CheckedTrace(ReadLines(options.trace_path), options.trace_path);
+  const std::vector<std::string> lines = ReadLines(options.trace_path);
+  const viewer::Trace trace = CheckedTrace(lines, options.trace_path);
   const viewer::TraceRun* run = trace.FindRun(options.uav);
   if (run == nullptr) Fail("the trace has no tree for UAV " + std::to_string(options.uav), 2);
   if (!options.follow.empty()) {
@@ -83,6 +123,7 @@ void PrintInTerminal(const ViewOptions& options) {
   const std::size_t k = options.at_s < 0.0 && !run->ticks.empty() ? run->ticks.size() - 1
                                                                   : run->TickIndexAt(options.at_s);
   std::cout << viewer::PrintRunAt(*run, k, isatty(STDOUT_FILENO) != 0);
+  if (options.at_s >= 0.0) PrintNearestFrame(lines, options, run->uav, options.at_s);
 }
 
 void RunView(const ViewOptions& options) {

@@ -23,6 +23,8 @@ add_library(talon_viewer STATIC
   tty_view.cpp
   perfetto_export.cpp
   btlog_export.cpp
+  frame_index.cpp
+  frame_page_data.cpp
   ${viewer_assets_cpp})
 target_include_directories(talon_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(talon_viewer PUBLIC talon_bt nlohmann_json::nlohmann_json)
+target_link_libraries(talon_viewer PUBLIC talon_bt talon_frames nlohmann_json::nlohmann_json)

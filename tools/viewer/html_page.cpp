@@ -25,14 +25,17 @@ void AppendScriptSafe(std::string_view json, std::string& out) {
   }
 }
 
-// The page's modules go into one inline module, where they share a scope: their imports of
-// one another (which the tests need) would be fetches, which the page must never make.
+// The page's modules go into one inline script, where they share a scope: their imports of
+// one another (which the tests need) would be fetches, which the page must never make. A classic
+// script, not a module, with their exports unmarked: a module waits for the whole page to be
+// parsed, and the kept frames' images after it (megabytes) would hold the tree back.
 void AppendModule(std::string_view module, std::string& out) {
   std::size_t at = 0;
   while (at < module.size()) {
     std::size_t end = module.find('\n', at);
     end = end == std::string_view::npos ? module.size() : end + 1;
-    const std::string_view line = module.substr(at, end - at);
+    std::string_view line = module.substr(at, end - at);
+    if (line.starts_with("export ")) line.remove_prefix(7);
     if (!(line.starts_with("import ") && line.find(" from './") != std::string_view::npos)) {
       out += line;
     }
@@ -66,7 +69,7 @@ std::string FillTemplate(std::string_view page, const std::map<std::string, std:
 }  // namespace
 
 std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
-                           const std::string& source_name) {
+                           const std::string& source_name, const PageFrames& frames) {
   std::string script;
   for (const std::string_view module : {kTraceColumnsJs, kTraceModelJs, kViewJs}) {
     AppendModule(module, script);
@@ -75,9 +78,21 @@ std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
   AppendScriptSafe(EncodeTraceColumns(trace_lines, source_name)
                        .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
                    trace);
+  std::string frame_data;
+  AppendScriptSafe(frames.meta.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                   frame_data);
+  std::string frame_images;
+  for (std::size_t k = 0; k < frames.images.size(); ++k) {
+    // Base64 holds no '<': nothing to escape.
+    frame_images += "<script type=\"text/plain\" id=\"frame-image-" + std::to_string(k) + "\">";
+    frame_images += frames.images[k];
+    frame_images += "</script>\n";
+  }
   return FillTemplate(kViewerHtml, {{"@TALON_TITLE@", bt::EscapeXml(source_name)},
                                     {"@TALON_CSS@", std::string(kViewerCss)},
                                     {"@TALON_TRACE@", trace},
+                                    {"@TALON_FRAMES@", frame_data},
+                                    {"@TALON_FRAME_IMAGES@", frame_images},
                                     {"@TALON_SCRIPT@", script}});
 }
 

@@ -230,6 +230,8 @@ json EncodeTraceColumns(const std::vector<std::string>& lines, const std::string
       runs[uav].push_back(&record);
     } else if (seen_header && type == "world" && record.contains("t") && record["t"].is_number()) {
       world.push_back(&record);
+    } else if (seen_header && type == "frame") {
+      continue;  // the page has them, with their images, apart (frame_page_data.hpp)
     } else {
       raw.push_back(json::array({line, record}));
     }

@@ -12,7 +12,8 @@ namespace talon::viewer {
 ///    "raw":[[line, record or text], ...], "runs":[{"uav":k,"ticks":COLUMN}], "world":COLUMN}
 /// `raw` holds every line the page must check itself (headers, events, errors, damaged lines,
 /// unknown types), with its line number; `runs` the tick records that pass the page's checks,
-/// in order; `world` the world records. A COLUMN encodes a list of JSON values (`k` its kind):
+/// in order; `world` the world records. Frame records are left out: the page gets them with
+/// their images apart (frame_page_data.hpp). A COLUMN encodes a list of JSON values (`k` its kind):
 ///   c: all the same scalar `v`;  n: numbers `v`;  s: indices `v` into `strings`;  b: 0/1 `v`;
 ///   o: `n` objects, `f` = [[name, COLUMN, PRESENCE?], ...]; PRESENCE lists the rows holding
 ///      the field ("has") or not ("miss"), and among its values those equal to the one before,

@@ -1,0 +1,130 @@
+// The viewer page's camera panel in a real browser (Debian's chromium, playwright-core), on a
+// page made from a real short mission with frames (make_frame_pages.cmake):
+//   node tests/viewer/frames_in_chromium.mjs PAGE.html MISSING.html DAMAGED.html SCREENSHOT.png
+// Exits 77, which CTest reports as a skip, when chromium or playwright-core is missing.
+import { test, after, before } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync } from 'node:fs';
+import { pathToFileURL } from 'node:url';
+
+const kSkip = 77;
+const [pagePath, missingPath, damagedPath, screenshotPath] = process.argv.slice(2);
+const chromiumPath = process.env.TALON_CHROMIUM ?? '/usr/bin/chromium';
+
+function skip(reason) {
+  console.log(`SKIP: ${reason}`);
+  process.exit(kSkip);
+}
+
+if (!pagePath || !missingPath || !damagedPath || !screenshotPath) {
+  console.error('usage: frames_in_chromium.mjs PAGE.html MISSING.html DAMAGED.html SCREENSHOT.png');
+  process.exit(2);
+}
+if (!existsSync(chromiumPath)) skip(`no chromium at ${chromiumPath} (tools/setup installs it)`);
+let chromium;
+try {
+  ({ chromium } = await import('playwright-core'));
+} catch {
+  skip('playwright-core is not installed (tools/setup runs npm ci in tests/viewer)');
+}
+
+let browser;
+before(async () => {
+  try {
+    browser = await chromium.launch({ executablePath: chromiumPath, args: ['--no-sandbox'] });
+  } catch (error) {
+    skip(`chromium would not start: ${error.message.split('\n')[0]}`);
+  }
+});
+after(async () => browser?.close());
+
+async function open(path) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const pageUrl = pathToFileURL(path).href;
+  const requests = [];
+  const errors = [];
+  page.on('request', (request) => {
+    if (request.url() !== pageUrl && !request.url().startsWith('data:')) requests.push(request.url());
+  });
+  page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  await page.goto(pageUrl);
+  await page.waitForSelector('#viewer:not([hidden]), #message:not([hidden])');
+  // The tree shows first; the images, after the page's script, are parsed after it.
+  await page.waitForFunction(() => document.readyState !== 'loading');
+  return { page, requests, errors };
+}
+
+const selectTick = (page, k) => page.$eval('#tick-slider', (slider, value) => {
+  slider.value = value;
+  slider.dispatchEvent(new Event('input'));
+}, k);
+
+// The frames as the page embeds them, read as the test's own truth.
+const embeddedFrames = (page) => page.$eval('#frame-data', (script) => JSON.parse(script.textContent).frames
+    .map(({ t, uav, tracks, target, approaching }) => ({ t, uav, tracks, target, approaching })));
+
+const tickTime = async (page) => Number(/t=([0-9.]+) s/.exec(await page.textContent('#tick-label'))[1]);
+
+test('a tick during an approach shows the nearest frame with the target boxed', async () => {
+  const { page, requests, errors } = await open(pagePath);
+  const frames = await embeddedFrames(page);
+  const engaged = frames.filter((frame) => frame.approaching && frame.target &&
+      frame.tracks.some((track) => track.id === frame.target.track));
+  assert.ok(engaged.length > 4, `only ${engaged.length} frames with the target in view while approaching`);
+  // A tick at 20 Hz near the middle of the engaged frames, 0.05 s past one of them.
+  const chosen = engaged[Math.floor(engaged.length / 2)];
+  await selectTick(page, Math.round(chosen.t / 0.05) + 1);
+  const t = await tickTime(page);
+  const nearest = frames.filter((frame) => frame.uav === 0)
+      .reduce((best, frame) => (Math.abs(frame.t - t) < Math.abs(best.t - t) ? frame : best));
+  assert.equal(Number(await page.getAttribute('#camera-panel', 'data-frame-t')), nearest.t);
+  assert.equal(await page.isVisible('#frame-image'), true);
+  assert.equal(await page.isHidden('#frame-message'), true);
+  const target = nearest.tracks.find((track) => track.id === nearest.target?.track);
+  assert.ok(target, `the frame at t=${nearest.t} has no target track`);
+  const drawn = await page.$eval('#frame-overlay rect[data-kind="target"]', (rect) =>
+    ['x', 'y', 'width', 'height'].map((name) => Number(rect.getAttribute(name))).concat(
+        Number(rect.dataset.track)));
+  const [x, y, w, h] = target.box;
+  assert.deepEqual(drawn, [x - 2, y - 2, w + 4, h + 4, target.id]);
+  assert.match(await page.textContent('#frame-note'), new RegExp(`target ${nearest.target.id}: track #${target.id}`));
+  // The image is decoded, at the camera's size.
+  await page.waitForFunction(() => document.getElementById('frame-image').naturalWidth > 0);
+  assert.equal(await page.$eval('#frame-image', (image) => image.naturalWidth), 640);
+  await page.screenshot({ path: screenshotPath, fullPage: true });
+  assert.ok(existsSync(screenshotPath));
+  assert.deepEqual(requests, []);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('scrubbing shows each tick its nearest frame promptly', async () => {
+  const { page, errors } = await open(pagePath);
+  const ticks = Number(await page.getAttribute('#tick-slider', 'max'));
+  const started_ms = Date.now();
+  for (let k = 0; k <= ticks; k += Math.max(1, Math.floor(ticks / 60))) await selectTick(page, k);
+  const step_ms = (Date.now() - started_ms) / 60;
+  assert.ok(step_ms < 100, `a slider step took ${step_ms.toFixed(1)} ms`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+for (const [name, path, expected] of [
+  ['missing', () => missingPath, /No camera frames can be shown: cannot read the frames file '[^']*missing\/frames_mission\.frames\.bin'/],
+  ['damaged', () => damagedPath, /No camera frames can be shown: '[^']*damaged\/frames_mission\.frames\.bin' is not a talon-frames sidecar/],
+]) {
+  test(`a ${name} sidecar is said so in the camera panel, the rest is shown`, async () => {
+    const { page, errors } = await open(path());
+    await selectTick(page, 100);
+    assert.equal(await page.isVisible('#viewer'), true);
+    assert.equal(await page.isVisible('#frame-message'), true);
+    assert.match(await page.textContent('#frame-message'), expected);
+    assert.equal(await page.isHidden('#frame-views'), true);
+    assert.ok((await page.$$('#tree g.node')).length > 5);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
