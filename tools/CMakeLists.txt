@@ -25,6 +25,8 @@ add_library(talon_mission_tools
   mission/mission_setup_from_scenario.cpp
   mission/mission_summary.cpp
   mission/node_catalogue.cpp
+  mission/overlaid_video.cpp
+  mission/perception_record.cpp
   mission/sim_platform.cpp
   mission/world_record.cpp)
 target_include_directories(talon_mission_tools PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,11 +1,14 @@
 // `talon run --trace` keeps camera frames beside the trace (tools/mission/frame_keeper.hpp):
 // at the base rate, faster around the approach, each with what perception made of it, within
-// the size cap, and none when asked for none.
+// the size cap, and none when asked for none; --video draws the same overlay.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <string>
 
 #include "talon_runner.hpp"
@@ -102,6 +105,26 @@ TEST(TalonRunFrames, NoFramesWhenAskedForNone) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_FALSE(std::filesystem::exists(frames::SidecarPathFor(trace_path)));
   EXPECT_TRUE(Records(trace_path, "frame").empty());
+}
+
+TEST(TalonRunFrames, VideoCarriesTheSameOverlay) {
+  // Given a short mission flown with --video
+  const std::string video_path = TempPath("forward.mp4");
+  const CommandResult run = Talon("run --tree " + kDefaultTree + " --scenario " + kData +
+                                  "one_balloon.xml --video " + video_path);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // Then its frames carry the target's magenta box (nothing else in the arena is magenta)
+  cv::VideoCapture video(video_path);
+  ASSERT_TRUE(video.isOpened());
+  int frames = 0, with_target = 0;
+  for (cv::Mat frame; video.read(frame); ++frames) {
+    if (frames % 10 != 0) continue;
+    cv::Mat magenta;
+    cv::inRange(frame, cv::Scalar(180, 0, 180), cv::Scalar(255, 90, 255), magenta);
+    with_target += cv::countNonZero(magenta) > 20;
+  }
+  EXPECT_GT(frames, 100);
+  EXPECT_GT(with_target, 2);
 }
 
 }  // namespace

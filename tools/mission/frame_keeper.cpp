@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tools/frames/frame_overlay.hpp"
+#include "tools/mission/perception_record.hpp"
 
 namespace talon::tools {
 namespace {
@@ -48,32 +49,8 @@ FrameKeeper::Candidate FrameKeeper::Capture(const nodes::CameraImage& image,
     }
   }
   if (nearest != nullptr) candidate.depth = *nearest;
-  frames::FrameRecord& record = candidate.record;
-  record.t_s = image.time_s;
-  record.uav = uav_;
-  record.width_px = image.image_bgr.cols;
-  record.height_px = image.image_bgr.rows;
-  record.depth_max_m = params_.depth_max_m;
-  const auto colour_of = [this](int class_id) {
-    return class_id >= 0 && class_id < static_cast<int>(colours_.size()) ? colours_[class_id]
-                                                                         : std::string();
-  };
-  for (const perception::Detection& detection : runtime.pipeline().detections()) {
-    record.detections.push_back(
-        {detection.box_px, colour_of(detection.class_id), detection.score, -1, false});
-  }
-  for (const perception::BoxTrack& track : runtime.pipeline().tracker().tracks()) {
-    record.tracks.push_back(
-        {track.box_px, colour_of(track.class_id), track.score, track.id, track.confirmed});
-  }
-  const nodes::MissionContext& mission = runtime.context();
-  record.target_id = mission.current_target();
-  if (record.target_id) {
-    for (const nodes::BelievedBalloon& belief : mission.world_model().balloons()) {
-      if (belief.id == *record.target_id) record.target_track_id = belief.track_id;
-    }
-  }
-  record.approaching = mission.approaching();
+  candidate.record = PerceptionRecord(image, uav_, runtime, colours_);
+  candidate.record.depth_max_m = params_.depth_max_m;
   return candidate;
 }
 
@@ -114,8 +91,7 @@ std::vector<nlohmann::json> FrameKeeper::AfterUpdate(const nodes::MissionRuntime
   // Several images in one update leave perception's result of the last alone.
   const nodes::CameraImage image = pending_.back();
   pending_.clear();
-  if (params_.base_hz <= 0.0 || sidecar_.full() ||
-      std::abs(runtime.context().last_frame_time_s() - image.time_s) > 1e-9) {
+  if (params_.base_hz <= 0.0 || sidecar_.full() || !IsLatestFrame(image, runtime)) {
     return records;
   }
   const double t_s = image.time_s;

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <memory>
 #include <opencv2/core/utility.hpp>
-#include <opencv2/videoio.hpp>
 #include <thread>
 
 #include "bt/core/errors.hpp"
@@ -19,6 +18,7 @@
 #include "tools/mission/mission_scorer.hpp"
 #include "tools/mission/mission_setup_from_scenario.hpp"
 #include "tools/mission/node_catalogue.hpp"
+#include "tools/mission/overlaid_video.hpp"
 #include "tools/mission/perception_config.hpp"
 #include "tools/mission/runtime_config.hpp"
 #include "tools/mission/sim_platform.hpp"
@@ -130,15 +130,14 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   std::vector<std::unique_ptr<SimPlatform>> platforms;
   for (int k = 0; k < uav_count; ++k)
     platforms.push_back(std::make_unique<SimPlatform>(world, k));
-  cv::VideoWriter video;
+  std::vector<std::string> class_names;
+  for (const perception::ColourClassSpec& colour : params.perception.detector.colours)
+    class_names.push_back(colour.name);
+  std::optional<OverlaidVideo> video;
   if (!request.video_path.empty()) {
     const perception::CameraIntrinsics& camera = platforms[0]->description().forward_camera;
-    video.open(request.video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-               scenario.uavs[0].cameras[0].rate_hz, cv::Size(camera.width_px, camera.height_px));
-    if (!video.isOpened()) {
-      throw MissionSetupError("cannot write the video to '" + request.video_path +
-                              "' (an .mp4 path in a writable folder?)");
-    }
+    video.emplace(request.video_path, scenario.uavs[0].cameras[0].rate_hz, camera.width_px,
+                  camera.height_px, class_names);
   }
   std::optional<frames::FrameSidecarWriter> sidecar;
   std::vector<std::unique_ptr<FrameKeeper>> keepers;
@@ -150,9 +149,6 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     }
     FrameKeeperParams frame_params = request.frames;
     frame_params.depth_pairing_s = params.depth_pairing_s;
-    std::vector<std::string> class_names;
-    for (const perception::ColourClassSpec& colour : params.perception.detector.colours)
-      class_names.push_back(colour.name);
     for (int k = 0; k < uav_count; ++k) {
       keepers.push_back(std::make_unique<FrameKeeper>(k, frame_params, class_names, *sidecar));
       platforms[k]->OnDepthImage([keeper = keepers.back().get()](const nodes::DepthImage& depth) {
@@ -162,10 +158,10 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   }
   for (int k = 0; k < uav_count; ++k) {
     FrameKeeper* keeper = keepers.empty() ? nullptr : keepers[k].get();
-    cv::VideoWriter* video_out = k == 0 && video.isOpened() ? &video : nullptr;
+    OverlaidVideo* video_out = k == 0 && video ? &*video : nullptr;
     if (keeper == nullptr && video_out == nullptr) continue;
     platforms[k]->OnImage([keeper, video_out](const nodes::CameraImage& image) {
-      if (video_out != nullptr) video_out->write(image.image_bgr);
+      if (video_out != nullptr) video_out->OnImage(image);
       if (keeper != nullptr) keeper->OnImage(image);
     });
   }
@@ -212,7 +208,9 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
                          {"version", 1},
                          {"base_hz", request.frames.base_hz},
                          {"engaged_hz", request.frames.engaged_hz},
-                         {"max_bytes", request.frames_max_bytes}};
+                         {"max_bytes", request.frames_max_bytes},
+            // For the viewer's map: the wedge the camera looks into.
+            {"hfov_rad", platforms[k]->description().forward_camera.HorizontalFov_rad()}};
       }
       nlohmann::json stamp = team ? nlohmann::json{{"uav", k}} : nlohmann::json::object();
       traces.push_back(std::make_unique<bt::TraceWriter>(*trace_out, trees[k], run, stamp));
@@ -232,6 +230,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     for (int k = 0; k < uav_count; ++k) {
       runtimes[k]->Update();
       scorer.ScoreApproaches(world, k, runtimes[k]->context().approaches());
+      if (k == 0 && video) video->AfterUpdate(*runtimes[0], 0);
       if (keepers.empty()) continue;
       for (const nlohmann::json& record : keepers[k]->AfterUpdate(*runtimes[k])) {
         traces[0]->WriteRecord(record);

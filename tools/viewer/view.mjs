@@ -416,6 +416,7 @@ function drawFrame() {
   const i = nearestFrameIndex(list, t);
   const frame = i >= 0 ? list[i] : null;
   panel.dataset.frameT = frame ? frame.t : '';
+  state.shownFrame = frame && !frames.error && !frame.error ? frame : null;
   if (frames.error) {
     view.hidden = true;
     showFrameMessage(`No camera frames can be shown: ${frames.error}`);
@@ -566,12 +567,33 @@ function drawMap() {
     context.stroke();
     context.lineWidth = 1;
   }
+  const camera = world?.uavs?.find((uav) => (uav.uav ?? 0) === state.run.uav);
+  if (camera && state.shownFrame) drawCameraWedge(context, toCanvas, camera, colourOf(state.run.uav));
   for (const uav of world?.uavs ?? []) drawUav(context, toCanvas(uav.p), uav, colourOf(uav.uav ?? 0));
   const events = eventsUpTo(model, t);
   const last = events[events.length - 1];
   $('map-note').textContent = `UAV paths to t=${t.toFixed(2)} s; balloons: filled intact, grey popped, ` +
-      `ringed when believed popped; dashed circles: beliefs; x: detections; thick ring: target.` +
+      `ringed when believed popped; dashed circles: beliefs; x: detections; thick ring: target` +
+      `${state.shownFrame ? '; shaded: the camera\'s view (10 m)' : ''}.` +
       (last ? ` Last event: ${last.kind} at ${last.t.toFixed(2)} s${last.text ? ` (${last.text})` : ''}.` : '');
+}
+
+// The camera's horizontal field of view from the shown UAV, out to the depth camera's range:
+// where the frame in the camera panel looks (the header's run.frames.hfov_rad).
+function drawCameraWedge(context, toCanvas, uav, colour) {
+  const hfov_rad = state.run.header.run?.frames?.hfov_rad;
+  if (typeof hfov_rad !== 'number' || !Array.isArray(uav.p)) return;
+  const kRange_m = 10;
+  const yaw = uav.yaw ?? 0;
+  const corner = (angle) => [uav.p[0] + kRange_m * Math.cos(angle), uav.p[1] + kRange_m * Math.sin(angle)];
+  context.beginPath();
+  [uav.p, corner(yaw + hfov_rad / 2), corner(yaw - hfov_rad / 2)].map(toCanvas)
+      .forEach(([x, y], i) => (i ? context.lineTo(x, y) : context.moveTo(x, y)));
+  context.closePath();
+  context.globalAlpha = 0.15;
+  context.fillStyle = colour;
+  context.fill();
+  context.globalAlpha = 1;
 }
 
 function drawBalloon(context, [x, y], balloon, believedPopped) {
