@@ -1,8 +1,8 @@
 // Fuzzes the trace reader of `talon view` and `talon trace export` (viewer::ReadTrace), then
 // what those verbs make of a trace it accepts: the page's column-wise encoding, the Perfetto
-// export, and per UAV the Groot2 .btlog and the terminal views. A TraceFormatError is the
-// expected rejection of a bad header; damaged tick lines are skipped by design. Anything else
-// is a finding.
+// export, per UAV the Groot2 .btlog and the terminal views, and the kept frames' records. A
+// TraceFormatError is the expected rejection of a bad header; damaged tick lines are skipped by
+// design. Anything else is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tools/viewer/btlog_export.hpp"
+#include "tools/viewer/frame_index.hpp"
 #include "tools/viewer/perfetto_export.hpp"
 #include "tools/viewer/trace_columns.hpp"
 #include "tools/viewer/trace_file.hpp"
@@ -35,6 +36,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     talon::viewer::ToBtlog(run);
     talon::viewer::PrintRunAt(run, run.ticks.empty() ? 0 : run.ticks.size() - 1, false);
     talon::viewer::PrintNodeChanges(run, run.Root(), 0.0);
+  }
+  // The kept frames' records, as `talon view --tty --at` reads them (no sidecar is opened).
+  const talon::viewer::FrameIndex frames = talon::viewer::ReadFrameIndex(lines, "fuzz.jsonl");
+  for (const talon::viewer::TraceRun& run : trace.runs) {
+    if (const talon::frames::FrameRecord* frame = frames.Nearest(run.uav, 1.0)) {
+      talon::viewer::DescribeFrame(*frame);
+    }
   }
   return 0;
 }

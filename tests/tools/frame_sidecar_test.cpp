@@ -147,6 +147,14 @@ TEST(FrameRecord, RecordWithoutItsImageIsAnErrorNamingTheLine) {
   ExpectErrorMentions([&] { FrameRecordFromJson(json, "trace.jsonl:12"); }, "trace.jsonl:12",
                       "\"image\"");
   json["image"] = {15, 10};
+  json["uav"] = 1e114;  // refused before any cast: a cast would be undefined behaviour
+  ExpectErrorMentions([&] { FrameRecordFromJson(json, "trace.jsonl:14"); }, "trace.jsonl:14",
+                      "\"uav\"");
+  json["uav"] = 0;
+  json["image"] = {std::int64_t{1} << 62, std::int64_t{1} << 62};
+  ExpectErrorMentions([&] { FrameRecordFromJson(json, "trace.jsonl:15"); }, "trace.jsonl:15",
+                      "\"offset\"");
+  json["image"] = {15, 10};
   json["detections"] = {{{"box", "wide"}}};
   ExpectErrorMentions([&] { FrameRecordFromJson(json, "trace.jsonl:13"); }, "trace.jsonl:13",
                       "box");

@@ -47,13 +47,31 @@ double Number(const json& object, const char* key, const std::string& where) {
   return value.get<double>();
 }
 
+// A whole number within [low, high], or `fallback` when absent. Read as a double first, so a
+// float like 1e114 is refused before any cast (which would be undefined behaviour).
+std::int64_t Whole(const json& object, const char* key, std::int64_t fallback, std::int64_t low,
+                   std::int64_t high, const std::string& where) {
+  const auto found = object.find(key);
+  if (found == object.end()) return fallback;
+  const double value = found->is_number() ? found->get<double>() : std::nan("");
+  if (!std::isfinite(value) || std::floor(value) != value || value < static_cast<double>(low) ||
+      value > static_cast<double>(high)) {
+    Bad(where, std::string("whose \"") + key + "\" is not a whole number in [" +
+                   std::to_string(low) + ", " + std::to_string(high) + "]");
+  }
+  return static_cast<std::int64_t>(value);
+}
+
+constexpr std::int64_t kMaxId = std::int64_t{1} << 53;
+constexpr std::int64_t kMaxBytes = std::int64_t{1} << 40;
+
 BlobRef BlobFromJson(const json& value, const char* key, const std::string& where) {
-  if (!value.is_array() || value.size() != 2 || !value[0].is_number_integer() ||
-      !value[1].is_number_integer() || value[0].get<std::int64_t>() < 0 ||
-      value[1].get<std::int64_t>() <= 0) {
+  if (!value.is_array() || value.size() != 2) {
     Bad(where, std::string("whose \"") + key + "\" is not [offset, bytes]");
   }
-  return {value[0].get<std::int64_t>(), value[1].get<std::int64_t>()};
+  const json pair = {{"offset", value[0]}, {"bytes", value[1]}};
+  return {Whole(pair, "offset", -1, 0, kMaxBytes, where),
+          Whole(pair, "bytes", -1, 1, kMaxBytes, where)};
 }
 
 std::vector<FrameBox> BoxesFromJson(const json& record, const char* key, const std::string& where) {
@@ -73,7 +91,7 @@ std::vector<FrameBox> BoxesFromJson(const json& record, const char* key, const s
                             box[3].get<double>());
     out.colour = item.value("colour", "");
     out.score = item.value("score", 0.0);
-    out.track_id = item.value("id", std::int64_t{-1});
+    out.track_id = Whole(item, "id", -1, -1, kMaxId, where);
     out.confirmed = item.value("confirmed", false);
     boxes.push_back(std::move(out));
   }
@@ -129,24 +147,22 @@ FrameRecord RecordFromJson(const json& json, const std::string& where) {
   if (!json.is_object()) Bad(where, "that is not an object");
   FrameRecord record;
   record.t_s = Number(json, "t", where);
-  record.uav = json.value("uav", 0);
+  record.uav = static_cast<int>(Whole(json, "uav", 0, 0, 1 << 20, where));
   const auto& size = Field(json, "size_px", where);
-  if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() ||
-      !size[1].is_number_integer() || size[0].get<int>() <= 0 || size[1].get<int>() <= 0) {
-    Bad(where, "whose \"size_px\" is not [width, height]");
-  }
-  record.width_px = size[0].get<int>();
-  record.height_px = size[1].get<int>();
+  if (!size.is_array() || size.size() != 2) Bad(where, "whose \"size_px\" is not [width, height]");
+  const nlohmann::json sizes = {{"width", size[0]}, {"height", size[1]}};
+  record.width_px = static_cast<int>(Whole(sizes, "width", 0, 1, 1 << 16, where));
+  record.height_px = static_cast<int>(Whole(sizes, "height", 0, 1, 1 << 16, where));
   record.image = BlobFromJson(Field(json, "image", where), "image", where);
   if (json.contains("depth")) record.depth = BlobFromJson(json["depth"], "depth", where);
   record.depth_max_m = json.value("depth_max_m", 10.0);
   record.detections = BoxesFromJson(json, "detections", where);
   record.tracks = BoxesFromJson(json, "tracks", where);
   if (const auto target = json.find("target"); target != json.end() && target->is_object()) {
-    if (target->contains("id") && (*target)["id"].is_number_integer()) {
-      record.target_id = (*target)["id"].get<int>();
+    if (target->contains("id")) {
+      record.target_id = static_cast<int>(Whole(*target, "id", 0, -(1 << 30), 1 << 30, where));
     }
-    record.target_track_id = target->value("track", std::int64_t{-1});
+    record.target_track_id = Whole(*target, "track", -1, -1, kMaxId, where);
   }
   record.approaching = json.value("approaching", false);
   return record;

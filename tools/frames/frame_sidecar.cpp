@@ -55,7 +55,9 @@ FrameSidecarReader::FrameSidecarReader(const std::string& path) : path_(path) {
 
 std::vector<unsigned char> FrameSidecarReader::Read(const BlobRef& blob,
                                                     const std::string& what) const {
-  if (blob.offset < 0 || blob.bytes <= 0 || blob.offset + blob.bytes > size_bytes_) {
+  // Compared without adding, so no reference can overflow.
+  if (blob.offset < 0 || blob.bytes <= 0 || blob.offset > size_bytes_ ||
+      blob.bytes > size_bytes_ - blob.offset) {
     throw FramesError("'" + path_ + "': the " + what + " lies at bytes " +
                       std::to_string(blob.offset) + ".." +
                       std::to_string(blob.offset + blob.bytes) + ", beyond the file's end (" +
