@@ -101,6 +101,26 @@ TEST_F(FramesCli, TruncatedSidecarIsAnErrorNamingIt) {
       << run.output;
 }
 
+TEST_F(FramesCli, FramesDirWritesTheJpegsBesideASmallPage) {
+  const fs::path dir = Dir("frames_dir");
+  fs::remove_all(dir / "frames");
+  const CommandResult view =
+      Talon("view " + Trace().string() + " -o " + (dir / "view.html").string() + " --frames-dir " +
+            (dir / "frames").string());
+  ASSERT_EQ(view.exit_code, 0) << view.output;
+  EXPECT_TRUE(fs::exists(dir / "frames" / "0.jpg"));
+  EXPECT_FALSE(cv::imread((dir / "frames" / "0.jpg").string()).empty());
+  std::ifstream in(dir / "view.html");
+  std::ostringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find(R"("images_dir":"frames")"), std::string::npos);
+  EXPECT_EQ(html.str().find("data:image/jpeg"), std::string::npos);  // none embedded
+  EXPECT_NE(html.str().find("img-src data: file:"), std::string::npos);
+  const CommandResult tty =
+      Talon("view --tty " + Trace().string() + " --frames-dir " + (dir / "x").string());
+  EXPECT_EQ(tty.exit_code, 2);
+}
+
 TEST_F(FramesCli, ATraceWithoutFramesSaysSo) {
   const CommandResult run =
       Talon("trace frames " + std::string(TALON_VIEWER_FIXTURES) +

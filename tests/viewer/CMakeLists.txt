@@ -30,7 +30,7 @@ set_tests_properties(viewer_page_in_chromium PROPERTIES FIXTURES_REQUIRED viewer
                      SKIP_RETURN_CODE 77 TIMEOUT 180)
 
 # The camera panel on a page from a real short mission with frames, and on its trace without
-# its sidecar and with a damaged one (make_frame_pages.cmake writes the three pages).
+# its sidecar and with a damaged one, and with --frames-dir (make_frame_pages.cmake writes them).
 add_test(NAME viewer_write_frame_pages
          COMMAND ${CMAKE_COMMAND} -DTALON=$<TARGET_FILE:talon>
                  -DTREE=${PROJECT_SOURCE_DIR}/trees/mbzirc_single.xml
@@ -43,6 +43,8 @@ add_test(NAME viewer_frames_in_chromium
                  ${pages_dir}/frames/missing/frames_mission.html
                  ${pages_dir}/frames/damaged/frames_mission.html
                  ${pages_dir}/frames_screenshot.png
+                 ${pages_dir}/frames/dir/frames_mission.html
+                 ${pages_dir}/frames/dir_gone/frames_mission.html
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(viewer_frames_in_chromium PROPERTIES FIXTURES_REQUIRED viewer_frame_pages
                      SKIP_RETURN_CODE 77 TIMEOUT 180)

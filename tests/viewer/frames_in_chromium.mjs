@@ -1,6 +1,7 @@
 // The viewer page's camera panel in a real browser (Debian's chromium, playwright-core), on a
 // page made from a real short mission with frames (make_frame_pages.cmake):
-//   node tests/viewer/frames_in_chromium.mjs PAGE.html MISSING.html DAMAGED.html SCREENSHOT.png
+//   node tests/viewer/frames_in_chromium.mjs PAGE.html MISSING.html DAMAGED.html SCREENSHOT.png \
+//        [DIR_PAGE.html DIR_GONE_PAGE.html]   (talon view --frames-dir, and its folder deleted)
 // Exits 77, which CTest reports as a skip, when chromium or playwright-core is missing.
 import { test, after, before } from 'node:test';
 import assert from 'node:assert/strict';
@@ -8,7 +9,7 @@ import { existsSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 
 const kSkip = 77;
-const [pagePath, missingPath, damagedPath, screenshotPath] = process.argv.slice(2);
+const [pagePath, missingPath, damagedPath, screenshotPath, dirPagePath, dirGonePath] = process.argv.slice(2);
 const chromiumPath = process.env.TALON_CHROMIUM ?? '/usr/bin/chromium';
 
 function skip(reason) {
@@ -38,7 +39,7 @@ before(async () => {
 });
 after(async () => browser?.close());
 
-async function open(path) {
+async function open(path, { waitForImages = true } = {}) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
   const pageUrl = pathToFileURL(path).href;
   const requests = [];
@@ -53,7 +54,7 @@ async function open(path) {
   await page.goto(pageUrl);
   await page.waitForSelector('#viewer:not([hidden]), #message:not([hidden])');
   // The tree shows first; the images, after the page's script, are parsed after it.
-  await page.waitForFunction(() => document.readyState !== 'loading');
+  if (waitForImages) await page.waitForFunction(() => document.readyState !== 'loading');
   return { page, requests, errors };
 }
 
@@ -67,6 +68,16 @@ const embeddedFrames = (page) => page.$eval('#frame-data', (script) => JSON.pars
     .map(({ t, uav, tracks, target, approaching }) => ({ t, uav, tracks, target, approaching })));
 
 const tickTime = async (page) => Number(/t=([0-9.]+) s/.exec(await page.textContent('#tick-label'))[1]);
+
+// Selects a tick just after the middle frame of the approach with the target in view.
+async function selectEngagedTick(page) {
+  const frames = await embeddedFrames(page);
+  const engaged = frames.filter((frame) => frame.approaching && frame.target &&
+      frame.tracks.some((track) => track.id === frame.target.track));
+  assert.ok(engaged.length > 4, `only ${engaged.length} frames with the target in view while approaching`);
+  const chosen = engaged[Math.floor(engaged.length / 2)];
+  await selectTick(page, Math.round(chosen.t / 0.05) + 1);
+}
 
 test('a tick during an approach shows the nearest frame with the target boxed', async () => {
   const { page, requests, errors } = await open(pagePath);
@@ -129,6 +140,28 @@ for (const [name, path, expected] of [
     assert.equal(await page.isHidden('#frame-views'), true);
     assert.ok((await page.$$('#tree g.node')).length > 5);
     assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+if (dirPagePath && dirGonePath) {
+  test('with --frames-dir the page loads each frame from its folder beside it', async () => {
+    const { page, requests, errors } = await open(dirPagePath);
+    await selectEngagedTick(page);
+    await page.waitForFunction(() => document.getElementById('frame-image').naturalWidth > 0);
+    assert.equal(await page.$$eval('#frame-overlay rect[data-kind="target"]', (rects) => rects.length), 1);
+    assert.ok(requests.length > 0);
+    for (const url of requests) assert.match(url, /\/dir\/frames\/\d+\.jpg$/);
+    assert.deepEqual(errors.filter((error) => !/Failed to load resource/.test(error)), []);
+    await page.close();
+  });
+
+  test('a --frames-dir folder gone from beside the page is said so', async () => {
+    const { page } = await open(dirGonePath);
+    await selectEngagedTick(page);
+    await page.waitForSelector('#frame-message:not([hidden])');
+    assert.match(await page.textContent('#frame-message'),
+        /could not be loaded from frames\/\d+\.jpg: talon view --frames-dir wrote the frames into frames\//);
     await page.close();
   });
 }

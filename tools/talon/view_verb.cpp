@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -25,6 +26,7 @@ struct ViewOptions {
   double at_s = -1.0;
   std::string follow;
   int uav = 0;
+  std::string frames_dir;
 };
 
 [[noreturn]] void Fail(const std::string& message, int code) {
@@ -64,7 +66,22 @@ void WritePage(const ViewOptions& options) {
   const viewer::FrameIndex frames = viewer::ReadFrameIndex(lines, options.trace_path);
   for (const std::string& problem : frames.problems)
     std::cerr << "warning: " << problem << '\n';
-  const viewer::PageFrames page_frames = viewer::FramesForPage(frames);
+  viewer::PageFrames page_frames;
+  try {
+    if (options.frames_dir.empty()) {
+      page_frames = viewer::FramesForPage(frames);
+    } else {
+      namespace fs = std::filesystem;
+      fs::create_directories(options.frames_dir);
+      const fs::path page_dir = fs::absolute(options.page_path).parent_path();
+      const viewer::FramesDir files{
+          options.frames_dir,
+          fs::relative(fs::absolute(options.frames_dir), page_dir).generic_string()};
+      page_frames = viewer::FramesForPage(frames, &files);
+    }
+  } catch (const std::exception& error) {  // a folder or file that cannot be written
+    Fail(std::string("--frames-dir: ") + error.what(), 1);
+  }
   if (page_frames.meta["error"].is_string()) {
     std::cerr << "talon view: warning: " << page_frames.meta["error"].get<std::string>()
               << "; the page says so in its camera panel\n";
@@ -130,6 +147,7 @@ void RunView(const ViewOptions& options) {
   if (options.tty == !options.page_path.empty()) {
     Fail("give either -o VIEW.html (the page) or --tty (the terminal view)", 2);
   }
+  if (options.tty && !options.frames_dir.empty()) Fail("--frames-dir is for the page (-o)", 2);
   if (options.tty) {
     PrintInTerminal(options);
   } else {
@@ -151,6 +169,9 @@ void AddViewVerb(CLI::App& app) {
   view->add_option("--follow", options->follow,
                    "print this node's status changes (uid, name or path) from --at on");
   view->add_option("--uav", options->uav, "which UAV's tree (--tty)")->capture_default_str();
+  view->add_option("--frames-dir", options->frames_dir,
+                   "write the kept frames' JPEGs into this folder, which the page loads them "
+                   "from (keep it beside the page), instead of embedding them (-o)");
   view->callback([options] { RunView(*options); });
 }
 

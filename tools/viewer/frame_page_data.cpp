@@ -1,7 +1,10 @@
 #include "tools/viewer/frame_page_data.hpp"
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
+#include <stdexcept>
 
 #include "tools/frames/frame_sidecar.hpp"
 #include "tools/frames/frames_error.hpp"
@@ -33,9 +36,18 @@ std::string FrameName(const frames::FrameRecord& record, const char* what) {
   return text;
 }
 
+void WriteJpeg(const FramesDir& files, std::size_t k, const std::vector<unsigned char>& bytes) {
+  const std::string path =
+      (std::filesystem::path(files.dir) / (std::to_string(k) + ".jpg")).string();
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
 }  // namespace
 
-PageFrames FramesForPage(const FrameIndex& index) {
+PageFrames FramesForPage(const FrameIndex& index, const FramesDir* files) {
   PageFrames out;
   nlohmann::json& page = out.meta;
   page = {{"file", index.sidecar_name},
@@ -43,6 +55,7 @@ PageFrames FramesForPage(const FrameIndex& index) {
           {"problems", index.problems},
           {"notes", index.notes},
           {"frames", nlohmann::json::array()}};
+  if (files != nullptr) page["images_dir"] = files->url;
   if (index.sidecar_name.empty()) return out;
   std::optional<frames::FrameSidecarReader> sidecar;
   try {
@@ -51,18 +64,27 @@ PageFrames FramesForPage(const FrameIndex& index) {
     page["error"] = error.what();
     return out;
   }
+  std::size_t next_file = 0;
   for (const frames::FrameRecord& record : index.records) {
     nlohmann::json frame = frames::ToJson(record);
     frame.erase("type");
     const std::size_t first = out.images.size();
     try {
-      out.images.push_back(DataUri(sidecar->Read(record.image, FrameName(record, "frame"))));
-      frame["image"] = first;
-      if (record.depth) {
-        out.images.push_back(
-            DataUri(sidecar->Read(*record.depth, FrameName(record, "depth image"))));
-        frame["depth"] = first + 1;
+      const std::vector<unsigned char> image =
+          sidecar->Read(record.image, FrameName(record, "frame"));
+      std::optional<std::vector<unsigned char>> depth;
+      if (record.depth) depth = sidecar->Read(*record.depth, FrameName(record, "depth image"));
+      if (files == nullptr) {
+        out.images.push_back(DataUri(image));
+        if (depth) out.images.push_back(DataUri(*depth));
+      } else {
+        WriteJpeg(*files, next_file, image);
+        if (depth) WriteJpeg(*files, next_file + 1, *depth);
       }
+      const std::size_t k = files == nullptr ? first : next_file;
+      frame["image"] = k;
+      if (depth) frame["depth"] = k + 1;
+      next_file += depth ? 2 : 1;
     } catch (const frames::FramesError& error) {
       out.images.resize(first);
       frame.erase("image");

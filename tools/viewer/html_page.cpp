@@ -93,6 +93,11 @@ std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
                                     {"@TALON_TRACE@", trace},
                                     {"@TALON_FRAMES@", frame_data},
                                     {"@TALON_FRAME_IMAGES@", frame_images},
+                                    // Files beside the page only when it keeps its frames there.
+                                    {"@TALON_IMG_SRC@",
+                                     frames.meta.is_object() && frames.meta.contains("images_dir")
+                                         ? "data: file: 'self'"
+                                         : "data:"},
                                     {"@TALON_SCRIPT@", script}});
 }
 

@@ -456,6 +456,7 @@ export function frameModel(data) {
   const model = {
     file: data?.file ?? '', error: data?.error ?? null, notes: data?.notes ?? [],
     problems: data?.problems ?? [], byUav: new Map(),
+    imagesDir: typeof data?.images_dir === 'string' ? data.images_dir : null,
   };
   if (data !== null && data !== undefined && (typeof data !== 'object' || !Array.isArray(data.frames ?? []))) {
     model.error = 'the embedded frame data is not what talon view writes';

@@ -370,8 +370,12 @@ function readFrames() {
 }
 
 // A frame's JPEG as a data URI, from its own element (frame_page_data.hpp); '' if none.
+// With talon view --frames-dir, a file k.jpg in that folder beside the page.
 function embeddedImage(k) {
-  return Number.isInteger(k) ? document.getElementById(`frame-image-${k}`)?.textContent ?? '' : '';
+  if (!Number.isInteger(k)) return '';
+  const dir = state.frames.imagesDir;
+  if (typeof dir === 'string') return `${dir.split('/').map(encodeURIComponent).join('/')}/${k}.jpg`;
+  return document.getElementById(`frame-image-${k}`)?.textContent ?? '';
 }
 
 // The images come after the script in the page: until they are parsed the panel waits for them.
@@ -440,7 +444,7 @@ function drawFrame() {
     $('frame-note').textContent = '';
     return;
   }
-  if (framesStillLoading()) {
+  if (typeof frames.imagesDir !== 'string' && framesStillLoading()) {
     view.hidden = true;
     $('frame-note').textContent = 'The frames are still loading...';
     return;
@@ -452,8 +456,10 @@ function drawFrame() {
   for (const near of [list[i + 1], list[i - 1], list[i + 2]]) {
     if (Number.isInteger(near?.image)) frameImage(near);
   }
-  shown.onerror = () => showFrameMessage(`The frame at t=${frame.t.toFixed(3)} s is not an image ` +
-      `the browser can decode: ${frames.file} is damaged.`);
+  shown.onerror = () => showFrameMessage(typeof frames.imagesDir === 'string'
+    ? `The frame at t=${frame.t.toFixed(3)} s could not be loaded from ${embeddedImage(frame.image)}: ` +
+      `talon view --frames-dir wrote the frames into ${frames.imagesDir}/, which must stay beside the page.`
+    : `The frame at t=${frame.t.toFixed(3)} s is not an image the browser can decode: ${frames.file} is damaged.`);
   if (shown.dataset.k !== `${frame.image}`) {
     shown.dataset.k = frame.image;
     shown.src = image.src;
