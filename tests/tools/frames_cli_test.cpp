@@ -2,6 +2,7 @@
 // nearest a time, `talon view --tty --at` says what was seen in it, `talon view` embeds them;
 // a missing or damaged sidecar is an error naming the file (the page says so instead).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,8 +20,11 @@ namespace fs = std::filesystem;
 const std::string kDefaultTree = std::string(TALON_TREES_DIR) + "/mbzirc_single.xml";
 const std::string kScenario = std::string(TALON_TOOLS_TEST_DATA) + "/run/one_balloon.xml";
 
+// Per process: CTest runs each test in a process of its own, two at once, each flying the
+// suite's mission into its own folder.
 fs::path Dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("talon_frames_cli_" + name);
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("talon_frames_cli_" + std::to_string(getpid())) / name;
   fs::create_directories(dir);
   return dir;
 }

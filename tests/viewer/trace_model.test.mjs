@@ -1,14 +1,16 @@
-// The page's logic (tools/viewer/trace_model.mjs) on the hand-made fixtures.
+// The page's logic (tools/viewer/trace_model.mjs, frame_model.mjs) on the hand-made fixtures.
 //   node --test tests/viewer/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 
 import {
-  blackboardAt, changeLog, frameModel, frameOverlay, kTargetColour, mapBounds, nearestFrameIndex,
-  nextChange, nodeStatistics, parseTrace, statusAt, targetTrack,
+  blackboardAt, changeLog, mapBounds, nextChange, nodeStatistics, parseTrace, statusAt,
   tickIndexAtTime, tickedAt, uavPaths, worldIndexAt,
 } from '../../tools/viewer/trace_model.mjs';
+import {
+  frameModel, frameOverlay, kTargetColour, nearestFrameIndex, targetTrack,
+} from '../../tools/viewer/frame_model.mjs';
 
 const fixture = (name) =>
   readFileSync(new URL(`fixtures/${name}`, import.meta.url), 'utf8').split('\n');

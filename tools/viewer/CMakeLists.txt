@@ -2,7 +2,8 @@ find_package(nlohmann_json REQUIRED)
 
 # The page's sources are embedded into the executable at build time, so `talon view` writes a
 # self-contained page without reading the source tree; editing one of them rebuilds.
-set(viewer_page_sources viewer.html viewer.css trace_columns.mjs trace_model.mjs view.mjs)
+set(viewer_page_sources viewer.html viewer.css trace_columns.mjs trace_model.mjs frame_model.mjs
+                        camera_panel.mjs view.mjs)
 list(TRANSFORM viewer_page_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(viewer_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
 add_custom_command(

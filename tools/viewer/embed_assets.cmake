@@ -7,6 +7,8 @@ set(assets
   "viewer.css;kViewerCss"
   "trace_columns.mjs;kTraceColumnsJs"
   "trace_model.mjs;kTraceModelJs"
+  "frame_model.mjs;kFrameModelJs"
+  "camera_panel.mjs;kCameraPanelJs"
   "view.mjs;kViewJs")
 
 # A delimiter no asset contains, checked below, so a raw literal can never end early.

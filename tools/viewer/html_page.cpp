@@ -71,7 +71,8 @@ std::string FillTemplate(std::string_view page, const std::map<std::string, std:
 std::string MakeViewerPage(const std::vector<std::string>& trace_lines,
                            const std::string& source_name, const PageFrames& frames) {
   std::string script;
-  for (const std::string_view module : {kTraceColumnsJs, kTraceModelJs, kViewJs}) {
+  for (const std::string_view module :
+       {kTraceColumnsJs, kTraceModelJs, kFrameModelJs, kCameraPanelJs, kViewJs}) {
     AppendModule(module, script);
   }
   std::string trace;
