@@ -203,12 +203,13 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
                             {"arena", {{"polygon", polygon}}}};
       if (sidecar) {
         // By name alone: the sidecar is found beside the trace, wherever the two are moved.
-        run["frames"] = {{"file", std::filesystem::path(sidecar->path()).filename().string()},
-                         {"format", "talon-frames"},
-                         {"version", 1},
-                         {"base_hz", request.frames.base_hz},
-                         {"engaged_hz", request.frames.engaged_hz},
-                         {"max_bytes", request.frames_max_bytes},
+        run["frames"] = {
+            {"file", std::filesystem::path(sidecar->path()).filename().string()},
+            {"format", "talon-frames"},
+            {"version", 1},
+            {"base_hz", request.frames.base_hz},
+            {"engaged_hz", request.frames.engaged_hz},
+            {"max_bytes", request.frames_max_bytes},
             // For the viewer's map: the wedge the camera looks into.
             {"hfov_rad", platforms[k]->description().forward_camera.HorizontalFov_rad()}};
       }
