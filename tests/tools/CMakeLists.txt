@@ -1,5 +1,7 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 talon_add_test(NAME tools_tests SOURCES talon_cli_test.cpp plan_verb_test.cpp run_verb_test.cpp
-                                      usage_errors_test.cpp damaged_tree_test.cpp LIBS talon_bt)
+                                      usage_errors_test.cpp damaged_tree_test.cpp run_frames_test.cpp
+                                      LIBS talon_bt talon_frames opencv_videoio opencv_imgproc)
 target_compile_definitions(tools_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -9,11 +11,12 @@ add_dependencies(tools_tests talon)
 
 # The trace viewer's commands and exports (tools/viewer/), on tests/viewer/fixtures/.
 talon_add_test(NAME viewer_tests SOURCES viewer_cli_test.cpp btlog_export_test.cpp
-                                        damaged_trace_test.cpp
-               LIBS talon_viewer)
+                                        damaged_trace_test.cpp frames_cli_test.cpp
+               LIBS talon_viewer opencv_imgcodecs)
 target_compile_definitions(viewer_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees"
   TALON_VIEWER_FIXTURES="${PROJECT_SOURCE_DIR}/tests/viewer/fixtures")
 add_dependencies(viewer_tests talon)
 
@@ -77,3 +80,7 @@ target_compile_definitions(platform_truth_tests PRIVATE
 talon_add_test(NAME mission_scorer_tests SOURCES mission_scorer_test.cpp LIBS talon_mission_tools)
 target_compile_definitions(mission_scorer_tests PRIVATE
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The trace's frames (tools/frames/): the sidecar, frame records, the overlay.
+talon_add_test(NAME frames_tests SOURCES frame_sidecar_test.cpp frame_overlay_test.cpp
+               LIBS talon_frames opencv_imgcodecs)

@@ -1,7 +1,7 @@
 // The trace viewer's DOM: reads the embedded trace, draws the tree, the map, the panels and
-// keeps them on the selected tick. `talon view` inlines trace_columns.mjs and trace_model.mjs
-// ahead of this file in one module, so their functions (parseEmbedded, statusAt, ...) are in
-// scope here.
+// keeps them on the selected tick. `talon view` inlines trace_columns.mjs, trace_model.mjs,
+// frame_model.mjs and camera_panel.mjs ahead of this file in one script, so their functions
+// (parseEmbedded, statusAt, drawFrame, ...) are in scope here.
 
 const kSvg = 'http://www.w3.org/2000/svg';
 const kRowHeight_px = 22;
@@ -19,6 +19,9 @@ const state = {
   log: [],
   stats: null,
   nodeElements: new Map(),
+  frames: null,
+  frameImages: new Map(),
+  shownFrame: null,
 };
 
 const $ = (id) => document.getElementById(id);
@@ -60,6 +63,7 @@ function start() {
         `skipped; the rest is shown.\n${shown.join('\n')}`, true);
   }
   state.model = model;
+  state.frames = readFrames();
   const select = $('uav-select');
   for (const uav of [...model.runs.keys()].sort((a, b) => a - b)) {
     select.append(element('option', { value: uav }, `${uav}`));
@@ -131,6 +135,7 @@ function selectTick(k) {
     ? `tick ${tick.tick}  t=${tick.t.toFixed(2)} s  root ${tick.root ?? ''}`
     : 'no ticks in this trace';
   paintTree();
+  drawFrame();
   drawMap();
   drawBlackboard();
   drawNodeDetails();
@@ -424,11 +429,14 @@ function drawMap() {
     context.stroke();
     context.lineWidth = 1;
   }
+  const camera = world?.uavs?.find((uav) => (uav.uav ?? 0) === state.run.uav);
+  if (camera && state.shownFrame) drawCameraWedge(context, toCanvas, camera, colourOf(state.run.uav));
   for (const uav of world?.uavs ?? []) drawUav(context, toCanvas(uav.p), uav, colourOf(uav.uav ?? 0));
   const events = eventsUpTo(model, t);
   const last = events[events.length - 1];
   $('map-note').textContent = `UAV paths to t=${t.toFixed(2)} s; balloons: filled intact, grey popped, ` +
-      `ringed when believed popped; dashed circles: beliefs; x: detections; thick ring: target.` +
+      `ringed when believed popped; dashed circles: beliefs; x: detections; thick ring: target` +
+      `${state.shownFrame ? '; shaded: the camera\'s view (10 m)' : ''}.` +
       (last ? ` Last event: ${last.kind} at ${last.t.toFixed(2)} s${last.text ? ` (${last.text})` : ''}.` : '');
 }
 
