@@ -53,15 +53,16 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(
     return std::nullopt;
   };
   if (const std::optional<ApproachSide> side = try_side(*downwind_W)) return side;
-  const double step_rad = side_step_deg_.Get() * std::numbers::pi / 180.0;
-  constexpr double kAcross_rad = 0.5 * std::numbers::pi;
-  for (double off_rad = std::min(step_rad, kAcross_rad);;
-       off_rad = std::min(off_rad + step_rad, kAcross_rad)) {
+  // side_step_deg is in (0, 90]: the last of the steps lands exactly across the wind.
+  constexpr double kAcross_deg = 90.0;
+  const int steps = static_cast<int>(std::ceil(kAcross_deg / side_step_deg_.Get() - 1e-9));
+  for (int step = 1; step <= steps; ++step) {
+    const double off_rad =
+        std::min(step * side_step_deg_.Get(), kAcross_deg) * std::numbers::pi / 180.0;
     for (const double sign : {near_sign, -near_sign}) {
       const Eigen::Vector2d side_W = Eigen::Rotation2Dd(sign * off_rad) * *downwind_W;
       if (const std::optional<ApproachSide> side = try_side(side_W)) return side;
     }
-    if (off_rad >= kAcross_rad) break;
   }
   return std::nullopt;
 }
