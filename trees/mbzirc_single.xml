@@ -76,7 +76,7 @@
       <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
       <input_port name="contact_range_m" type="double" default="1.75">camera-to-balloon range from which the spike&apos;s tip may be touching it (1.65 m on the default airframe, plus the range&apos;s error)</input_port>
-      <input_port name="max_push_s" type="double" default="0.4">this long inside contact_range_m without a pop, the tip is pushing the balloon (it sways away, or the tip glanced): stop, as pass_range_m does, before the pole is loaded enough to spring back into the vehicle</input_port>
+      <input_port name="max_push_s" type="double" default="0.4">this long inside contact_range_m without a pop, the tip is pushing the balloon (it sways away, or the tip glanced): back off and fail, before the pole is loaded enough to spring back into the vehicle</input_port>
       <input_port name="max_below_centre_m" type="double" default="0.12">inside floor_range_m, never fly lower than this below the target&apos;s highest sighting from there: lower, the spike passes under the top of its pole, which rises as a pole bent by the push or the wind straightens</input_port>
       <input_port name="floor_range_m" type="double" default="5.0">horizontal range to the balloon inside which max_below_centre_m applies and its sightings count</input_port>
       <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
@@ -188,6 +188,7 @@
       <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
       <input_port name="gate_height_m" type="double" default="0.4">and no further above or below it than this: a balloon on its pole keeps its height (a range error moves a sighting along a near-level ray), clutter lower down does not</input_port>
+      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it)</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
       <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
       <MetadataFields>

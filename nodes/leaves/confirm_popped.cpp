@@ -24,6 +24,11 @@ bt::PortList ConfirmPopped::Ports() {
                                 "pole keeps its height (a range error moves a sighting along a "
                                 "near-level ray), clutter lower down does not")
               .NonNegative(),
+          bt::InputPort<bool>("use_depth", "true",
+                              "a surface the depth camera finds at the spot, at the spot's "
+                              "range (within the gate), is the balloon still there: it sees "
+                              "a balloon the colour detector drops (dark against the sun, or "
+                              "merged with another behind it)"),
           bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")
               .Positive()};
 }
@@ -35,6 +40,7 @@ ConfirmPopped::ConfirmPopped(std::string name, const bt::NodeConfig& config)
       max_seen_frames_(config, "max_seen_frames"),
       gate_m_(config, "gate_m"),
       gate_height_m_(config, "gate_height_m"),
+      use_depth_(config, "use_depth"),
       timeout_s_(config, "timeout_s") {}
 
 bt::NodeStatus ConfirmPopped::OnStart() {
@@ -62,6 +68,11 @@ bt::NodeStatus ConfirmPopped::OnRunning() {
         if (offset_W.norm() <= gate_m && std::abs(offset_W.z()) <= gate_height_m_.Get()) {
           seen = true;
         }
+      }
+      const std::optional<MissionContext::SpotDepth>& spot = mission.target_spot_depth();
+      if (use_depth_.Get() && spot && spot->target_id == target.id &&
+          std::abs(spot->surface_range_m - spot->spot_range_m) <= gate_m) {
+        seen = true;
       }
       if (seen) ++seen_;
     }

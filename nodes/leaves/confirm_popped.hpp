@@ -28,6 +28,7 @@ class ConfirmPopped : public bt::StatefulActionNode {
   bt::Input<int> max_seen_frames_;
   bt::Input<double> gate_m_;
   bt::Input<double> gate_height_m_;
+  bt::Input<bool> use_depth_;
   bt::Input<double> timeout_s_;
   std::int64_t last_frame_ = 0;
   int looked_ = 0;

@@ -41,12 +41,14 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
 
 void MissionContext::LoseSight() {
   estimates_.clear();
+  target_spot_depth_.reset();
   world_model_.LoseSight();
 }
 
 void MissionContext::SetFrame(std::vector<perception::BalloonEstimate> estimates, double time_s,
                               const Eigen::Isometry3d& X_WC) {
   estimates_ = std::move(estimates);
+  target_spot_depth_.reset();
   // Round things of the balloons' colour where the rules stand no balloon are not believed in.
   std::vector<perception::BalloonEstimate> plausible;
   for (const perception::BalloonEstimate& estimate : estimates_) {

@@ -102,6 +102,17 @@ class MissionContext {
     pole_clearance_m_ = clearance_m;
   }
   const std::vector<control::PoleObstacle>& known_poles() const { return known_poles_; }
+  /// What the depth camera found at the current target's recorded spot in the latest frame
+  /// (MissionRuntime samples a balloon-sized core there, as the localiser does): the range
+  /// from the camera of the surface it found, +infinity for none in the depth camera's span.
+  /// nullopt without a target, a paired depth image, or the spot in that image.
+  struct SpotDepth {
+    int target_id = 0;
+    double spot_range_m = 0.0;     ///< From the camera to the recorded spot.
+    double surface_range_m = 0.0;  ///< To the centre of a balloon whose near side it found.
+  };
+  const std::optional<SpotDepth>& target_spot_depth() const { return target_spot_depth_; }
+  void SetTargetSpotDepth(std::optional<SpotDepth> spot) { target_spot_depth_ = spot; }
   double pole_clearance_m() const { return pole_clearance_m_; }
   /// The nearest balloon in view worth engaging (WorldModel::NearestInView), leaving out
   /// those another UAV of the team has claimed and those further than verify_beyond_m whose
@@ -139,6 +150,7 @@ class MissionContext {
   std::optional<control::VelocityCommand> command_;
   std::optional<int> current_target_;
   std::vector<control::PoleObstacle> known_poles_;
+  std::optional<SpotDepth> target_spot_depth_;
   double pole_clearance_m_ = 0.0;
   bool approaching_ = false;
   bool searching_ = false;

@@ -1,6 +1,7 @@
 #include "nodes/mission/mission_runtime.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -68,11 +69,33 @@ void MissionRuntime::ProcessImages() {
       if (estimate.depth_fused) ++counters_.depth_fused;
     }
     context_.SetFrame(std::move(estimates), image.time_s, image.X_WC);
+    if (registered) context_.SetTargetSpotDepth(TargetSpotDepth(*registered, image.X_WC));
     ++counters_.frames;
   }
   if (last_image_s_ >= 0.0 && platform_.time_s() - last_image_s_ > params_.max_view_age_s) {
     context_.LoseSight();
   }
+}
+
+std::optional<MissionContext::SpotDepth> MissionRuntime::TargetSpotDepth(
+    const perception::RegisteredDepth& depth, const Eigen::Isometry3d& X_WC) const {
+  const std::optional<int> target = context_.current_target();
+  const BelievedBalloon* belief = target ? context_.world_model().Find(*target) : nullptr;
+  if (belief == nullptr) return std::nullopt;
+  // The spot as the localiser would see a balloon there: its ray and its size-based range.
+  perception::BalloonEstimate spot;
+  const Eigen::Vector3d p_CT = X_WC.inverse() * belief->p_W;
+  spot.vision_range_m = p_CT.norm();
+  if (!(p_CT.z() > 0.0)) return std::nullopt;
+  spot.o_CT = p_CT / spot.vision_range_m;
+  const std::optional<perception::DepthReading> reading =
+      pipeline_.localiser().SampleDepth(depth, X_WC, spot);
+  if (!reading) return std::nullopt;
+  const double radius_m = 0.5 * params_.perception.localiser.diameter_m;
+  const double surface_range_m = std::isfinite(reading->depth_m)
+                                     ? reading->depth_m / spot.o_CT.z() + radius_m
+                                     : std::numeric_limits<double>::infinity();
+  return MissionContext::SpotDepth{*target, spot.vision_range_m, surface_range_m};
 }
 
 const DepthImage* MissionRuntime::NearestDepth(double time_s) const {

@@ -69,6 +69,8 @@ class MissionRuntime {
  private:
   void ProcessImages();
   const DepthImage* NearestDepth(double time_s) const;
+  std::optional<MissionContext::SpotDepth> TargetSpotDepth(const perception::RegisteredDepth& depth,
+                                                           const Eigen::Isometry3d& X_WC) const;
   void Tick();
   std::vector<control::PoleObstacle> KnownPoles() const;
   void TakeInTeam();

@@ -51,6 +51,7 @@ class BalloonPipeline {
   const std::vector<BalloonEstimate>& estimates() const { return estimates_; }
   const BoxTracker& tracker() const { return tracker_; }
   const PinholeCamera& camera() const { return camera_; }
+  const BalloonLocaliser& localiser() const { return localiser_; }
 
  private:
   PinholeCamera camera_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -666,6 +667,35 @@ TEST_F(ConfirmPoppedTest, ABalloonBelowTheSpotIsClutterNotTheTarget) {
   Load("<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\" timeout_s=\"8\"/>");
   ASSERT_EQ(Tick(1.0), NodeStatus::kRunning);
   EXPECT_EQ(frames_with(p_WT_ + Eigen::Vector3d(0.0, 0.3, -0.3), 1.0), NodeStatus::kFailure);
+}
+
+TEST_F(ConfirmPoppedTest, TheDepthCameraFindingTheBalloonAtTheSpotIsASighting) {
+  // No detection at all (the colour detector dropped it), but the depth camera finds a surface
+  // at the spot's 6 m: seen, three frames of it fail. A surface at 9 m (the net behind) or
+  // none is no balloon; with use_depth false the reading is ignored.
+  const auto frames_with_depth = [this](double surface_range_m, double t0) {
+    NodeStatus status = NodeStatus::kRunning;
+    for (int k = 1; k <= 5 && status == NodeStatus::kRunning; ++k) {
+      const double t = t0 + 0.1 * k;
+      SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t);
+      Frame({});
+      context().SetTargetSpotDepth(MissionContext::SpotDepth{1, 6.0, surface_range_m});
+      status = Tick(t);
+    }
+    return status;
+  };
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(frames_with_depth(6.1, 0.0), NodeStatus::kFailure);
+  const std::string confirm =
+      "<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\" timeout_s=\"8\"";
+  for (const double far_m : {9.0, std::numeric_limits<double>::infinity()}) {
+    Load(confirm + "/>");
+    ASSERT_EQ(Tick(1.0), NodeStatus::kRunning);
+    EXPECT_EQ(frames_with_depth(far_m, 1.0), NodeStatus::kSuccess) << far_m;
+  }
+  Load(confirm + " use_depth=\"false\"/>");
+  ASSERT_EQ(Tick(2.0), NodeStatus::kRunning);
+  EXPECT_EQ(frames_with_depth(6.1, 2.0), NodeStatus::kSuccess);
 }
 
 TEST_F(ConfirmPoppedTest, FramesWithTheSpotOutOfViewDoNotCount) {
