@@ -45,7 +45,9 @@
          10053  came in from upwind in a 3.7 m/s wind before the wind's direction was known
          11006  came in from upwind in a 4.5 m/s wind the estimate read as 3.0
          11141  clutter under a popped balloon's spot unconfirmed the pop; searching on to the
-                time limit, it met a pole placed 750 s earlier by an estimate that had drifted -->
-  <expect seeds="9022,10053,11006,11141" max_crashes="0" max_geofence_violations="0"
+                time limit, it met a pole placed 750 s earlier by an estimate that had drifted
+         11197  a look back missed a balloon merged with another behind it: a miss believed
+                popped (found on this stop's own changes) -->
+  <expect seeds="9022,10053,11006,11141,11197" max_crashes="0" max_geofence_violations="0"
           result="success" all_popped_by_s="420"/>
 </scenario>
