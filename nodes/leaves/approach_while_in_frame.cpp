@@ -27,10 +27,11 @@ bt::PortList ApproachWhileInFrame::Ports() {
                             "camera-to-balloon range from which the spike's tip may be touching "
                             "it (1.65 m on the default airframe, plus the range's error)")
           .Positive(),
-      bt::InputPort<double>("max_push_s", "0.4",
-                            "this long inside contact_range_m without a pop, the tip is pushing "
-                            "the balloon (it sways away, or the tip glanced): back off and fail, "
-                            "before the pole is loaded enough to spring back into the vehicle")
+      bt::InputPort<double>(
+          "max_push_s", "0.4",
+          "this long inside contact_range_m without a pop, the tip is pushing "
+          "the balloon (it sways away, or the tip glanced): stop, as pass_range_m "
+          "does, before the pole is loaded enough to spring back into the vehicle")
           .Positive(),
       bt::InputPort<double>(
           "max_below_centre_m", "0.12",
@@ -166,12 +167,9 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     } else if (!contact_since_s_) {
       contact_since_s_ = now_s();
     } else if (now_s() - *contact_since_s_ >= max_push_s_.Get()) {
-      // Still in view at contact range: it did not burst. Back off and let a retry come in
-      // afresh; a look back would only risk taking a missed frame or two for the pop.
+      // Revisit and ConfirmPopped tell whether it burst after all; a retry comes in afresh.
       RetreatFromPole(mission);
-      SetFailureReason(
-          "pushing the balloon without popping it (it sways away, or the tip glanced)");
-      return bt::NodeStatus::kFailure;
+      return bt::NodeStatus::kSuccess;
     }
     const double horizontal_m = (target.p_W - mission.pose().p_WB).head<2>().norm();
     if (horizontal_m <= floor_range_m_.Get()) {

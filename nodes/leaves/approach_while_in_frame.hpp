@@ -12,10 +12,10 @@ namespace talon::nodes {
 /// The reference design's terminal phase: fly along the ray through the target's pixel
 /// (control::PixelDirectionGuidance, aiming the spike, slowing to terminal_speed_m_s near the
 /// balloon) while it stays in frame, never dropping below the top of its pole close in.
-/// SUCCESS when the spike has reached it (range under pass_range_m) or it leaves the frame at
-/// close range (popped, or passed); FAILURE, backing off, after max_push_s inside
-/// contact_range_m still in view (pushing, not popping), and FAILURE when it is lost further
-/// out, or after timeout_s. Each start counts as an attempt on the target.
+/// SUCCESS when the spike has reached it (range under pass_range_m, or inside
+/// contact_range_m for max_push_s: pushing, not popping) or it leaves the frame at close
+/// range (popped, or passed); FAILURE when it is lost further out, or after timeout_s. Each
+/// start counts as an attempt on the target.
 class ApproachWhileInFrame : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =

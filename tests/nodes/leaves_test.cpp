@@ -529,7 +529,7 @@ TEST_F(LeafTest, ApproachSucceedsAtPassRange) {
 
 TEST_F(LeafTest, ApproachStopsPushingABalloonThatStaysAtContactRange) {
   // 1.8 m off (inside contact_range_m 2, outside pass_range_m 1.5) and not bursting, as a
-  // balloon swaying away from the tip does: still RUNNING at 0.3 s, FAILURE with the retreat
+  // balloon swaying away from the tip does: still RUNNING at 0.3 s, SUCCESS with the retreat
   // at max_push_s 0.4.
   const Eigen::Vector3d p_WT(11.8, 20.0, 3.0);
   Load(
@@ -544,9 +544,7 @@ TEST_F(LeafTest, ApproachStopsPushingABalloonThatStaysAtContactRange) {
   }
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.4, Eigen::Vector3d(0.8, 0.0, 0.0));
   Frame({Seen(p_WT, 1)});
-  EXPECT_EQ(Tick(0.4), NodeStatus::kFailure);
-  EXPECT_EQ(tree_->root().failure_reason(),
-            "pushing the balloon without popping it (it sways away, or the tip glanced)");
+  EXPECT_EQ(Tick(0.4), NodeStatus::kSuccess);
   EXPECT_LT((context().TakeCommand().v_WB - Eigen::Vector3d(-0.5, 0.0, 1.0)).norm(), 1e-12);
   EXPECT_EQ(Belief(1).attempts, 1);
 }
