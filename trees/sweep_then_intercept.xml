@@ -82,7 +82,7 @@
       <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
       <input_port name="contact_range_m" type="double" default="1.75">camera-to-balloon range from which the spike&apos;s tip may be touching it (1.65 m on the default airframe, plus the range&apos;s error)</input_port>
-      <input_port name="max_push_s" type="double" default="0.4">this long inside contact_range_m without a pop, the tip is pushing the balloon (it sways away, or the tip glanced): back off and fail, before the pole is loaded enough to spring back into the vehicle</input_port>
+      <input_port name="max_push_s" type="double" default="0.4">this long inside contact_range_m without a pop, the tip is pushing the balloon (it sways away, or the tip glanced): stop, as pass_range_m does, before the pole is loaded enough to spring back into the vehicle</input_port>
       <input_port name="max_below_centre_m" type="double" default="0.12">inside floor_range_m, never fly lower than this below the target&apos;s highest sighting from there: lower, the spike passes under the top of its pole, which rises as a pole bent by the push or the wind straightens</input_port>
       <input_port name="floor_range_m" type="double" default="5.0">horizontal range to the balloon inside which max_below_centre_m applies and its sightings count</input_port>
       <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
