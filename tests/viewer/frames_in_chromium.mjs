@@ -3,44 +3,24 @@
 //   node tests/viewer/frames_in_chromium.mjs PAGE.html MISSING.html DAMAGED.html SCREENSHOT.png \
 //        [DIR_PAGE.html DIR_GONE_PAGE.html]   (talon view --frames-dir, and its folder deleted)
 // Exits 77, which CTest reports as a skip, when chromium or playwright-core is missing.
-import { test, after, before } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 
-const kSkip = 77;
-const [pagePath, missingPath, damagedPath, screenshotPath, dirPagePath, dirGonePath] = process.argv.slice(2);
-const chromiumPath = process.env.TALON_CHROMIUM ?? '/usr/bin/chromium';
+import { useChromium } from './chromium_session.mjs';
 
-function skip(reason) {
-  console.log(`SKIP: ${reason}`);
-  process.exit(kSkip);
-}
+const [pagePath, missingPath, damagedPath, screenshotPath, dirPagePath, dirGonePath] = process.argv.slice(2);
+
 
 if (!pagePath || !missingPath || !damagedPath || !screenshotPath) {
   console.error('usage: frames_in_chromium.mjs PAGE.html MISSING.html DAMAGED.html SCREENSHOT.png');
   process.exit(2);
 }
-if (!existsSync(chromiumPath)) skip(`no chromium at ${chromiumPath} (tools/setup installs it)`);
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch {
-  skip('playwright-core is not installed (tools/setup runs npm ci in tests/viewer)');
-}
-
-let browser;
-before(async () => {
-  try {
-    browser = await chromium.launch({ executablePath: chromiumPath, args: ['--no-sandbox'] });
-  } catch (error) {
-    skip(`chromium would not start: ${error.message.split('\n')[0]}`);
-  }
-});
-after(async () => browser?.close());
+const browser = await useChromium();
 
 async function open(path, { waitForImages = true } = {}) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const page = await browser().newPage({ viewport: { width: 1400, height: 1000 } });
   const pageUrl = pathToFileURL(path).href;
   const requests = [];
   const errors = [];

@@ -2,46 +2,25 @@
 //   node tests/viewer/page_in_chromium.mjs PAGE.html DAMAGED_PAGE.html SCREENSHOT.png
 // The pages are written by `talon view` from tests/viewer/fixtures/ (CTest does so first).
 // Exits 77, which CTest reports as a skip, when chromium or playwright-core is missing.
-import { test, after, before } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 
-const kSkip = 77;
-const [pagePath, damagedPagePath, screenshotPath] = process.argv.slice(2);
-const chromiumPath = process.env.TALON_CHROMIUM ?? '/usr/bin/chromium';
+import { useChromium } from './chromium_session.mjs';
 
-function skip(reason) {
-  console.log(`SKIP: ${reason}`);
-  process.exit(kSkip);
-}
+const [pagePath, damagedPagePath, screenshotPath] = process.argv.slice(2);
+
 
 if (!pagePath || !damagedPagePath || !screenshotPath) {
   console.error('usage: page_in_chromium.mjs PAGE.html DAMAGED_PAGE.html SCREENSHOT.png');
   process.exit(2);
 }
-if (!existsSync(chromiumPath)) skip(`no chromium at ${chromiumPath} (tools/setup installs it)`);
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch {
-  skip('playwright-core is not installed (tools/setup runs npm ci in tests/viewer)');
-}
-
-let browser;
-before(async () => {
-  try {
-    // No sandbox: CI runs as root, where chromium refuses its sandbox.
-    browser = await chromium.launch({ executablePath: chromiumPath, args: ['--no-sandbox'] });
-  } catch (error) {
-    skip(`chromium would not start: ${error.message.split('\n')[0]}`);
-  }
-});
-after(async () => browser?.close());
+const browser = await useChromium();
 
 // Opens a page, recording every request other than the page's own file and every error.
 async function open(path) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const page = await browser().newPage({ viewport: { width: 1400, height: 1000 } });
   const pageUrl = pathToFileURL(path).href;
   const requests = [];
   const errors = [];
