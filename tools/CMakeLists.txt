@@ -34,6 +34,15 @@ target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim talon_fra
                                                  nlohmann_json::nlohmann_json
                                           PRIVATE opencv_videoio opencv_imgcodecs)
 
+# `talon dataset`: labelled images from the simulator's camera renderer (dataset/README.md).
+add_library(talon_dataset
+  dataset/dataset_params.cpp
+  dataset/dataset_sample.cpp
+  dataset/dataset_writer.cpp)
+target_include_directories(talon_dataset PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_dataset PUBLIC talon_sim nlohmann_json::nlohmann_json
+                                    PRIVATE opencv_imgcodecs)
+
 add_subdirectory(viewer)
 add_subdirectory(campaign)
 
@@ -42,6 +51,7 @@ add_executable(talon
   talon/main.cpp
   talon/campaign_verb.cpp
   talon/check_verb.cpp
+  talon/dataset_verb.cpp
   talon/dry_run_verb.cpp
   talon/nodes_verb.cpp
   talon/run_verb.cpp
@@ -54,4 +64,4 @@ add_executable(talon
   talon/usage_errors.cpp)
 target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
                                     nlohmann_json::nlohmann_json opencv_imgcodecs)
-target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools Threads::Threads)
+target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools talon_dataset Threads::Threads)

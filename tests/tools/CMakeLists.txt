@@ -84,3 +84,8 @@ target_compile_definitions(mission_scorer_tests PRIVATE
 # The trace's frames (tools/frames/): the sidecar, frame records, the overlay.
 talon_add_test(NAME frames_tests SOURCES frame_sidecar_test.cpp frame_overlay_test.cpp
                LIBS talon_frames opencv_imgcodecs)
+
+# `talon dataset` (tools/dataset/): labels against the rendered pixels, reproducibility, resume.
+talon_add_test(NAME dataset_tests SOURCES dataset_test.cpp LIBS talon_dataset opencv_imgproc)
+target_compile_definitions(dataset_tests PRIVATE TALON_EXECUTABLE="$<TARGET_FILE:talon>")
+add_dependencies(dataset_tests talon)

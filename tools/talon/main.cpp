@@ -6,6 +6,7 @@
 #include "bt/core/errors.hpp"
 #include "campaign_verb.hpp"
 #include "check_verb.hpp"
+#include "dataset_verb.hpp"
 #include "detect_verb.hpp"
 #include "dry_run_verb.hpp"
 #include "nodes_verb.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   talon::tools::AddCampaignVerb(app);
   talon::tools::AddCheckVerb(app);
+  talon::tools::AddDatasetVerb(app);
   talon::tools::AddDetectVerb(app);
   talon::tools::AddDryRunVerb(app);
   talon::tools::AddNodesVerb(app);
