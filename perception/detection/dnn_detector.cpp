@@ -35,6 +35,17 @@ void DnnDetectorParams::Validate() const {
   if (!(input_scale > 0)) throw std::invalid_argument("DnnDetectorParams: input_scale must be > 0");
 }
 
+DnnDetectorParams DnnDetectorParams::ForTalonModel(const std::string& onnx_path) {
+  DnnDetectorParams params;
+  params.model_path = onnx_path;
+  params.decode.layout = YoloOutputLayout::kInputPixelsObjectness;
+  params.decode.input_width_px = 160;
+  params.decode.input_height_px = 128;
+  params.decode.score_threshold = 0.4;
+  params.decode.nms_iou_threshold = 0.45;
+  return params;
+}
+
 DnnDetector::DnnDetector(DnnDetectorParams params) : params_(std::move(params)) {
   params_.Validate();
   RequireReadable(params_.model_path, "model");

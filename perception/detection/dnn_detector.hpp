@@ -23,6 +23,10 @@ struct DnnDetectorParams {
 
   /// Throws std::invalid_argument naming the first bad field.
   void Validate() const;
+
+  /// The parameters of a model made by tools/training/train_detector.py: a 160 x 128 RGB
+  /// input in [0, 1], one class, [1, N, 6] rows in input pixels (kInputPixelsObjectness).
+  static DnnDetectorParams ForTalonModel(const std::string& onnx_path);
 };
 
 /// A balloon detector running a user-trained Tiny YOLOv3 (or any YOLO head in the

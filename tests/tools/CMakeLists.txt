@@ -89,3 +89,16 @@ talon_add_test(NAME frames_tests SOURCES frame_sidecar_test.cpp frame_overlay_te
 talon_add_test(NAME dataset_tests SOURCES dataset_test.cpp LIBS talon_dataset opencv_imgproc)
 target_compile_definitions(dataset_tests PRIVATE TALON_EXECUTABLE="$<TARGET_FILE:talon>")
 add_dependencies(dataset_tests talon)
+
+# The detector's training path end to end, small (tools/training/): dataset, a few training
+# steps with a falling loss, ONNX export, and trained_model_tests running it in DnnDetector.
+# Skipped (77) only when /usr/bin/python3 lacks torch.
+add_executable(trained_model_tests trained_model_test.cpp)
+target_link_libraries(trained_model_tests PRIVATE talon_perception opencv_imgcodecs
+                                                  GTest::gtest GTest::gtest_main)
+add_test(NAME training_smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_smoke_test.sh $<TARGET_FILE:talon>
+                 ${PROJECT_SOURCE_DIR}/tools/training/train_detector.py
+                 $<TARGET_FILE:trained_model_tests> ${CMAKE_CURRENT_BINARY_DIR}/training_smoke)
+set_tests_properties(training_smoke PROPERTIES SKIP_RETURN_CODE 77 LABELS "training;fast"
+                                               TIMEOUT 300)
