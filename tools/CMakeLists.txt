@@ -14,6 +14,7 @@ target_link_libraries(talon_frames PUBLIC nlohmann_json::nlohmann_json opencv_co
 # The mission wiring: SimPlatform, the run loop, scoring, the node catalogue. A library so
 # that the scenario tests fly missions exactly as `talon run` does.
 add_library(talon_mission_tools
+  mission/detector_choice.cpp
   mission/expectation_check.cpp
   mission/frame_keeper.cpp
   mission/mission_run.cpp

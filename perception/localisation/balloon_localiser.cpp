@@ -37,6 +37,9 @@ void BalloonLocaliserParams::Validate() const {
   if (!(outline_sigma_px > 0)) fail("outline_sigma_px must be positive");
   if (!(region_growth >= 0 && region_growth <= 2)) fail("region_growth must be in [0, 2]");
   if (min_outline_points < 5) fail("min_outline_points must be at least 5");
+  if (!(box_edge_sigma_px > 0 && std::isfinite(box_edge_sigma_px))) {
+    fail("box_edge_sigma_px must be positive");
+  }
 }
 
 BalloonLocaliser::BalloonLocaliser(const PinholeCamera& camera, BalloonLocaliserParams params)
@@ -119,6 +122,36 @@ std::optional<BalloonEstimate> BalloonLocaliser::LocaliseInBox(
   if (!estimate) return std::nullopt;
   estimate->box_px = blob->box_px;
   estimate->class_id = class_id;
+  return estimate;
+}
+
+std::optional<BalloonEstimate> BalloonLocaliser::LocaliseBox(
+    const cv::Rect2d& box_px, const std::optional<DepthReading>& depth) const {
+  if (!(box_px.width > 0 && box_px.height > 0)) return std::nullopt;
+  const double u0 = box_px.x;
+  const double u1 = box_px.x + box_px.width;
+  const double v0 = box_px.y;
+  const double v1 = box_px.y + box_px.height;
+  const double uc = 0.5 * (u0 + u1);
+  const double vc = 0.5 * (v0 + v1);
+  const auto half_angle = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double c = camera_.PixelToRay_C(a).dot(camera_.PixelToRay_C(b));
+    return 0.5 * std::acos(std::clamp(c, -1.0, 1.0));
+  };
+  const double a = std::max(half_angle({u0, vc}, {u1, vc}), half_angle({uc, v0}, {uc, v1}));
+  if (!(a > 0 && a < 1.5)) return std::nullopt;
+  BalloonEstimate estimate;
+  estimate.o_CT = camera_.PixelToRay_C({uc, vc});
+  estimate.vision_range_m = 0.5 * params_.diameter_m / std::sin(a);
+  estimate.range_m = estimate.vision_range_m;
+  // a is half the angle between two edges, each box_edge_sigma_px uncertain.
+  const double edge_rad = params_.box_edge_sigma_px / camera_.intrinsics().fx_px;
+  const double angle_sigma_rad = edge_rad / std::sqrt(2.0);
+  estimate.range_sigma_m = estimate.range_m * angle_sigma_rad / std::tan(a);
+  estimate.bearing_sigma_rad = edge_rad;
+  estimate.p_CT = estimate.range_m * estimate.o_CT;
+  estimate.box_px = box_px;
+  if (depth) FuseDepth(*depth, estimate);
   return estimate;
 }
 

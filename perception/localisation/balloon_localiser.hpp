@@ -54,6 +54,9 @@ struct BalloonLocaliserParams {
   /// How much a box is grown on each side before it is segmented (fraction of its size).
   double region_growth = 0.3;
   int min_outline_points = 8;
+  /// One standard deviation of each edge of a box that comes without an outline (a DNN's
+  /// regression is looser than an outline's sub-pixel edge), for LocaliseBox.
+  double box_edge_sigma_px = 1.5;
 
   /// Throws std::invalid_argument naming the first bad field.
   void Validate() const;
@@ -82,6 +85,14 @@ class BalloonLocaliser {
                                                int class_id, const ColourSegmenter& segmenter,
                                                const std::optional<DepthReading>& depth = {}) const;
 
+  /// From a box alone (a DNN detection, no outline, no colour to segment): the balloon's
+  /// angular size from the undistorted rays through the midpoints of the box's opposite
+  /// edges, 2a = the angle between them, across and down; a box cut by the frame's edge loses
+  /// extent across that edge only, so the larger of the two is taken. Then L = (D / 2) / sin(a)
+  /// along the ray through the box's centre, sigma_L = L * sigma_a / tan(a) with sigma_a from
+  /// box_edge_sigma_px. nullopt for an empty box.
+  std::optional<BalloonEstimate> LocaliseBox(const cv::Rect2d& box_px,
+                                             const std::optional<DepthReading>& depth = {}) const;
   /// The depth of a balloon's near surface from a registered depth image. The estimate's
   /// vision centre is moved into the depth exposure's camera frame D (X_DC = X_WD^-1 * X_WC,
   /// both poses estimated) and projected through the depth intrinsics; the reading is the

@@ -3,11 +3,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "perception/detection/dnn_detector.hpp"
+
 namespace talon::perception {
 
+namespace {
+
+std::unique_ptr<Detector> MakeDetector(const BalloonPipelineParams& params) {
+  if (params.dnn_model_path.empty())
+    return std::make_unique<ColourAndShapeDetector>(params.detector);
+  return std::make_unique<DnnDetector>(DnnDetectorParams::ForTalonModel(params.dnn_model_path));
+}
+
+}  // namespace
+
 BalloonPipeline::BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params)
-    : BalloonPipeline(intrinsics, params,
-                      std::make_unique<ColourAndShapeDetector>(params.detector)) {}
+    : BalloonPipeline(intrinsics, params, MakeDetector(params)) {}
 
 BalloonPipeline::BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params,
                                  std::unique_ptr<Detector> detector)
@@ -47,7 +58,9 @@ const std::vector<BalloonEstimate>& BalloonPipeline::Process(const cv::Mat& imag
     } else if (track.detection_index >= 0 || params_.localise_coasting_tracks) {
       const cv::Rect2d box =
           track.detection_index >= 0 ? detections_[track.detection_index].box_px : track.box_px;
-      if (track.class_id >= 0 && track.class_id < segmenter_.class_count()) {
+      if (params_.box_localisation == BoxLocalisation::kBoxSize) {
+        estimate = localiser_.LocaliseBox(box);
+      } else if (track.class_id >= 0 && track.class_id < segmenter_.class_count()) {
         estimate = localiser_.LocaliseInBox(image_bgr, box, track.class_id, segmenter_);
       }
     }

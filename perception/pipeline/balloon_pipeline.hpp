@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <opencv2/core/mat.hpp>
+#include <string>
 #include <vector>
 
 #include "perception/camera/pinhole_camera.hpp"
@@ -14,6 +15,16 @@
 
 namespace talon::perception {
 
+/// How a detection that is only a box (no outline) is localised.
+enum class BoxLocalisation {
+  /// Segment the box for the detection's colour class and fit the blob's outline (a DNN
+  /// whose class ids index the colour classes).
+  kSegmentColour,
+  /// From the box's size and the known diameter (BalloonLocaliser::LocaliseBox): a
+  /// single-class DNN, whose balloons may be of any colour (white ones the colour classes miss).
+  kBoxSize,
+};
+
 /// Parameters of BalloonPipeline.
 struct BalloonPipelineParams {
   /// The colour detector's parameters; their colour classes also segment boxes that come
@@ -22,6 +33,11 @@ struct BalloonPipelineParams {
       ColourAndShapeDetectorParams::ForColours({"red", "green", "white"});
   BoxTrackerParams tracker;
   BalloonLocaliserParams localiser;
+  /// Empty: the colour-and-shape detector. Otherwise the ONNX model DnnDetector runs
+  /// (DnnDetectorParams::ForTalonModel, tools/training/); set box_localisation to kBoxSize
+  /// for a single-class model.
+  std::string dnn_model_path;
+  BoxLocalisation box_localisation = BoxLocalisation::kSegmentColour;
   /// Localise tracks not matched this frame by segmenting their predicted box.
   bool localise_coasting_tracks = true;
   /// Report confirmed tracks only.
@@ -32,7 +48,8 @@ struct BalloonPipelineParams {
 /// order by depth. Holds the tracker's state between frames; one instance per camera.
 class BalloonPipeline {
  public:
-  /// With the colour-and-shape detector. Throws std::invalid_argument on bad parameters.
+  /// With the colour-and-shape detector, or the DnnDetector of params.dnn_model_path. Throws
+  /// std::invalid_argument on bad parameters.
   BalloonPipeline(const CameraIntrinsics& intrinsics, BalloonPipelineParams params);
 
   /// With another detector (for example DnnDetector).

@@ -9,13 +9,16 @@ namespace talon::perception {
 std::vector<LocalisedDetection> DetectAndLocalise(const cv::Mat& image_bgr, Detector& detector,
                                                   const BalloonLocaliser& localiser,
                                                   const ColourSegmenter& segmenter,
-                                                  const DetectorContext& context) {
+                                                  const DetectorContext& context,
+                                                  BoxLocalisation boxes) {
   std::vector<LocalisedDetection> results;
   for (Detection& detection : detector.Detect(image_bgr, context)) {
     LocalisedDetection result;
     if (!detection.outline_px.empty()) {
       result.estimate = localiser.LocaliseOutline(detection.outline_px);
       if (result.estimate) result.estimate->box_px = detection.box_px;
+    } else if (boxes == BoxLocalisation::kBoxSize) {
+      result.estimate = localiser.LocaliseBox(detection.box_px);
     } else if (detection.class_id >= 0 && detection.class_id < segmenter.class_count()) {
       result.estimate =
           localiser.LocaliseInBox(image_bgr, detection.box_px, detection.class_id, segmenter);

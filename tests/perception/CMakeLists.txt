@@ -2,6 +2,7 @@ talon_add_test(NAME perception_tests
   SOURCES
     balloon_localiser_test.cpp
     balloon_pipeline_test.cpp
+    box_range_test.cpp
     box_tracker_test.cpp
     colour_and_shape_detector_test.cpp
     colour_segmenter_test.cpp

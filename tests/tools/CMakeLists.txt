@@ -90,6 +90,16 @@ talon_add_test(NAME dataset_tests SOURCES dataset_test.cpp LIBS talon_dataset op
 target_compile_definitions(dataset_tests PRIVATE TALON_EXECUTABLE="$<TARGET_FILE:talon>")
 add_dependencies(dataset_tests talon)
 
+# `--detector colour|dnn:MODEL.onnx` on run, test and detect: bad input before take-off.
+talon_add_test(NAME detector_flag_tests SOURCES detector_flag_test.cpp
+               LIBS opencv_core opencv_imgcodecs)
+target_compile_definitions(detector_flag_tests PRIVATE
+  TALON_EXECUTABLE="$<TARGET_FILE:talon>"
+  TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees"
+  TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(detector_flag_tests talon)
+
 # The detector's training path end to end, small (tools/training/): dataset, a few training
 # steps with a falling loss, ONNX export, and trained_model_tests running it in DnnDetector.
 # Skipped (77) only when /usr/bin/python3 lacks torch.

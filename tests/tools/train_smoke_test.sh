@@ -15,3 +15,8 @@ mkdir -p "$work"
 nice -n 19 /usr/bin/python3 "$train" --data "$work/ds" --out "$work/model.onnx" --steps 40 \
   --batch 8 --report "$work/report.json" --require-loss-fall 2>&1 | tail -2
 TALON_ONNX_MODEL="$work/model.onnx" TALON_DATASET_DIR="$work/ds" "$model_tests"
+# And through the command line, as a user runs it: exit 0, a JSON report.
+image="$(ls "$work/ds/images" | head -1)"
+"$talon" detect --detector "dnn:$work/model.onnx" --camera 160x128@90 --json \
+  "$work/ds/images/$image" > "$work/detect.json"
+grep -q '"images"' "$work/detect.json"

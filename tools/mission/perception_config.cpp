@@ -62,6 +62,7 @@ const std::vector<ParamField<BalloonLocaliserParams>>& LocaliserFields() {
       {"outline_sigma_px", &P::outline_sigma_px},
       {"region_growth", &P::region_growth},
       {"min_outline_points", &P::min_outline_points},
+      {"box_edge_sigma_px", &P::box_edge_sigma_px},
   };
   return fields;
 }

@@ -16,9 +16,11 @@
 
 #include "perception/camera/pinhole_camera.hpp"
 #include "perception/detection/colour_and_shape_detector.hpp"
+#include "perception/detection/dnn_detector.hpp"
 #include "perception/localisation/balloon_localiser.hpp"
 #include "perception/pipeline/decode_image.hpp"
 #include "perception/pipeline/detect_and_localise.hpp"
+#include "tools/mission/detector_choice.hpp"
 #include "tools/talon/verb_failed.hpp"
 
 namespace talon::tools {
@@ -33,6 +35,7 @@ struct DetectOptions {
   std::string camera;  // WIDTHxHEIGHT@HFOV_DEG, empty: each image's size at 90 degrees
   std::string colour = "red,green,white";
   double diameter_m = 0.45;
+  std::string detector = "colour";
   bool json = false;
 };
 
@@ -103,22 +106,29 @@ nlohmann::json ToJson(const perception::LocalisedDetection& result, const std::s
   return balloon;
 }
 
+// A colour detection is named by its colour class; a DNN's single class is "balloon".
+std::string ClassName(const perception::Detection& detection,
+                      const ColourAndShapeDetectorParams& params, bool dnn) {
+  if (dnn) return "balloon";
+  return params.colours[detection.class_id].name;
+}
+
 void PrintText(const std::string& path, const cv::Mat& image,
                const std::vector<perception::LocalisedDetection>& results,
-               const ColourAndShapeDetectorParams& params) {
+               const ColourAndShapeDetectorParams& params, bool dnn) {
   std::printf("%s  %dx%d  %zu balloon%s\n", path.c_str(), image.cols, image.rows, results.size(),
               results.size() == 1 ? "" : "s");
   for (const auto& result : results) {
     const cv::Rect2d& box = result.detection.box_px;
     std::printf("  %-6s box [%.1f %.1f %.1f %.1f] px  score %.2f",
-                params.colours[result.detection.class_id].name.c_str(), box.x, box.y, box.width,
+                ClassName(result.detection, params, dnn).c_str(), box.x, box.y, box.width,
                 box.height, result.detection.score);
     if (result.estimate) {
       const auto& e = *result.estimate;
       std::printf("  range %.2f m (+/- %.2f)  p_CT (%.2f, %.2f, %.2f) m\n", e.range_m,
                   e.range_sigma_m, e.p_CT.x(), e.p_CT.y(), e.p_CT.z());
     } else {
-      std::printf("  range unknown (outline could not be fitted)\n");
+      std::printf("  range unknown (could not be localised)\n");
     }
   }
 }
@@ -128,6 +138,7 @@ void RunDetect(const DetectOptions& options) {
     const CameraSpec camera_spec =
         options.camera.empty() ? CameraSpec{} : ParseCamera(options.camera);
     const ColourAndShapeDetectorParams params = ParseColour(options.colour);
+    const DetectorChoice choice = ParseDetectorChoice(options.detector);
     perception::BalloonLocaliserParams localiser_params;
     localiser_params.diameter_m = options.diameter_m;
     localiser_params.Validate();
@@ -143,17 +154,25 @@ void RunDetect(const DetectOptions& options) {
       }
       images.push_back(std::move(image));
     }
-    perception::ColourAndShapeDetector detector(params);
+    perception::ColourAndShapeDetector colour_detector(params);
+    std::unique_ptr<perception::Detector> dnn_detector;
+    if (choice.is_dnn()) {
+      dnn_detector = std::make_unique<perception::DnnDetector>(
+          perception::DnnDetectorParams::ForTalonModel(choice.dnn_model_path));
+    }
+    perception::Detector& detector = dnn_detector ? *dnn_detector : colour_detector;
+    const auto boxes = choice.is_dnn() ? perception::BoxLocalisation::kBoxSize
+                                       : perception::BoxLocalisation::kSegmentColour;
     nlohmann::json report = {{"images", nlohmann::json::array()}};
     for (std::size_t i = 0; i < images.size(); ++i) {
       const double hfov_deg = camera_spec.hfov_deg;
       const perception::PinholeCamera camera(CameraIntrinsics::FromHorizontalFov(
           images[i].cols, images[i].rows, hfov_deg * std::numbers::pi / 180.0));
       const perception::BalloonLocaliser localiser(camera, localiser_params);
-      const auto results =
-          perception::DetectAndLocalise(images[i], detector, localiser, detector.segmenter());
+      const auto results = perception::DetectAndLocalise(images[i], detector, localiser,
+                                                         colour_detector.segmenter(), {}, boxes);
       if (!options.json) {
-        PrintText(options.images[i], images[i], results, params);
+        PrintText(options.images[i], images[i], results, params, choice.is_dnn());
         continue;
       }
       nlohmann::json entry = {{"path", options.images[i]},
@@ -162,7 +181,8 @@ void RunDetect(const DetectOptions& options) {
                               {"hfov_deg", hfov_deg},
                               {"balloons", nlohmann::json::array()}};
       for (const auto& result : results) {
-        entry["balloons"].push_back(ToJson(result, params.colours[result.detection.class_id].name));
+        entry["balloons"].push_back(
+            ToJson(result, ClassName(result.detection, params, choice.is_dnn())));
       }
       report["images"].push_back(std::move(entry));
     }
@@ -189,6 +209,10 @@ void AddDetectVerb(CLI::App& app) {
                    "config file (YAML or JSON)")
       ->capture_default_str();
   detect->add_option("--diameter", options->diameter_m, "Balloon diameter, m")
+      ->capture_default_str();
+  detect
+      ->add_option("--detector", options->detector,
+                   "colour, or dnn:MODEL.onnx (tools/training/; boxes ranged from their size)")
       ->capture_default_str();
   detect->add_flag("--json", options->json, "Print JSON instead of text");
   detect->callback([options] { RunDetect(*options); });

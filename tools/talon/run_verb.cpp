@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "tools/mission/detector_choice.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
 #include "tools/talon/verb_failed.hpp"
@@ -80,13 +81,18 @@ void AddRunVerb(CLI::App& app) {
   verb->add_flag("--realtime", options->realtime, "pace the simulation to the wall clock");
   auto mission_path = std::make_shared<std::string>();
   auto colours = std::make_shared<std::vector<std::string>>();
+  auto detector = std::make_shared<std::string>("colour");
   verb->add_option("--mission", *mission_path,
                    "mission configuration JSON: balloon colours and count (trees/missions/; "
                    "default: five green balloons, as MBZIRC 2020)")
       ->check(CLI::ExistingFile);
   verb->add_option("--balloon-colour", *colours,
                    "colour classes to look for (red, green, white); overrides --mission's");
-  verb->callback([options, mission_path, colours, frames_max_mb] {
+  verb->add_option("--detector", *detector,
+                   "balloon detector: colour, or dnn:MODEL.onnx (tools/training/; its boxes "
+                   "are ranged from their size and fused with depth)")
+      ->capture_default_str();
+  verb->callback([options, mission_path, colours, detector, frames_max_mb] {
     options->frames_max_bytes = static_cast<std::int64_t>(*frames_max_mb * 1e6);
     try {
       if (!mission_path->empty()) options->mission = LoadMissionConfig(*mission_path);
@@ -95,6 +101,7 @@ void AddRunVerb(CLI::App& app) {
         ParseMissionConfig(nlohmann::json({{"balloon_colours", *colours}}).dump(),
                            "--balloon-colour");
       }
+      ParseDetectorChoice(*detector).ApplyTo(options->mission.runtime.perception);
     } catch (const std::invalid_argument& error) {
       std::cerr << "talon run: " << error.what() << "\n";
       throw VerbFailed(2);

@@ -17,6 +17,7 @@
 
 #include "sim/scenario_error.hpp"
 #include "sim/scenario_loader.hpp"
+#include "tools/mission/detector_choice.hpp"
 #include "tools/mission/expectation_check.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
@@ -32,6 +33,7 @@ struct TestOptions {
   int jobs = 1;
   std::string tree_path = "trees/mbzirc_single.xml";
   std::string mission_path;
+  std::string detector = "colour";
   std::optional<std::uint64_t> seed;
 };
 
@@ -267,6 +269,11 @@ void Test(const TestOptions& options) {
       BadInput(error.what());
     }
   }
+  try {
+    ParseDetectorChoice(options.detector).ApplyTo(mission.runtime.perception);
+  } catch (const std::invalid_argument& error) {
+    BadInput(error.what());
+  }
   std::vector<ScenarioTest> tests;
   std::vector<Flight> flights;
   LoadTests(ScenarioFiles(options.inputs), options.seed, tests, flights);
@@ -293,6 +300,9 @@ void AddTestVerb(CLI::App& app) {
   verb->add_option("--mission", options->mission_path,
                    "mission configuration JSON: balloon colours and count (trees/missions/; "
                    "default: five green balloons)");
+  verb->add_option("--detector", options->detector,
+                   "balloon detector: colour, or dnn:MODEL.onnx (tools/training/)")
+      ->capture_default_str();
   verb->add_option("--seed", options->seed,
                    "fly only this seed (default: each <expect>'s seeds, or the scenario's)");
   verb->callback([options] { Test(*options); });
