@@ -37,11 +37,12 @@ target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim talon_fra
 
 # `talon dataset`: labelled images from the simulator's camera renderer (dataset/README.md).
 add_library(talon_dataset
+  dataset/dataset_evaluation.cpp
   dataset/dataset_params.cpp
   dataset/dataset_sample.cpp
   dataset/dataset_writer.cpp)
 target_include_directories(talon_dataset PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(talon_dataset PUBLIC talon_sim nlohmann_json::nlohmann_json
+target_link_libraries(talon_dataset PUBLIC talon_sim talon_perception nlohmann_json::nlohmann_json
                                     PRIVATE opencv_imgcodecs)
 
 add_subdirectory(viewer)
@@ -54,6 +55,7 @@ add_executable(talon
   talon/check_verb.cpp
   talon/dataset_verb.cpp
   talon/dry_run_verb.cpp
+  talon/evaluate_verb.cpp
   talon/nodes_verb.cpp
   talon/run_verb.cpp
   talon/plan_verb.cpp

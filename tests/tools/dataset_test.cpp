@@ -12,6 +12,7 @@
 #include <string>
 
 #include "talon_runner.hpp"
+#include "tools/dataset/dataset_evaluation.hpp"
 #include "tools/dataset/dataset_sample.hpp"
 #include "tools/dataset/dataset_writer.hpp"
 
@@ -172,6 +173,59 @@ TEST(WriteDataset, SameSeedSameFilesAndResumeRendersOnlyWhatIsMissing) {
   const fs::path c = FreshDir("c");
   WriteDataset(other, c.string(), "", progress);
   EXPECT_NE(ReadAll(a / "images/000004.png"), ReadAll(c / "images/000004.png"));
+}
+
+// Reports, image after image, the boxes the data set's draw put there: a perfect detector.
+class OracleDetector final : public perception::Detector {
+ public:
+  explicit OracleDetector(DatasetParams params) : params_(params) {}
+  using Detector::Detect;
+  std::vector<perception::Detection> Detect(const cv::Mat&,
+                                            const perception::DetectorContext&) override {
+    std::vector<perception::Detection> out;
+    for (const DatasetLabel& label : DrawDatasetSample(params_, next_++).labels) {
+      perception::Detection d;
+      d.box_px = label.box_px;
+      d.score = 0.9;
+      out.push_back(d);
+    }
+    return out;
+  }
+
+ private:
+  DatasetParams params_;
+  int next_ = 0;
+};
+
+class BlindDetector final : public perception::Detector {
+ public:
+  using Detector::Detect;
+  std::vector<perception::Detection> Detect(const cv::Mat&,
+                                            const perception::DetectorContext&) override {
+    return {};
+  }
+};
+
+TEST(EvaluateOnDataset, APerfectDetectorScoresOneAndABlindOneRecallsNothing) {
+  const fs::path dir = FreshDir("evaluate");
+  const DatasetParams params = SmallParams();
+  std::ostringstream progress;
+  const DatasetWriteStats stats = WriteDataset(params, dir.string(), "", progress);
+  OracleDetector oracle(params);
+  const DatasetEvaluation perfect = EvaluateOnDataset(oracle, dir.string(), 0.5, 0.5);
+  EXPECT_EQ(perfect.images, params.count);
+  EXPECT_EQ(perfect.truth_boxes, stats.boxes);
+  EXPECT_DOUBLE_EQ(perfect.metrics.precision, 1.0);
+  EXPECT_DOUBLE_EQ(perfect.metrics.recall, 1.0);
+  EXPECT_DOUBLE_EQ(perfect.metrics.mean_average_precision, 1.0);
+  for (const auto& [colour, recall] : perfect.recall_by_colour)
+    EXPECT_DOUBLE_EQ(recall, 1.0);
+  BlindDetector blind;
+  const DatasetEvaluation none = EvaluateOnDataset(blind, dir.string(), 0.5, 0.5);
+  EXPECT_EQ(none.metrics.false_negatives, stats.boxes);
+  EXPECT_DOUBLE_EQ(none.metrics.recall, 0.0);
+  EXPECT_THROW(EvaluateOnDataset(blind, (dir / "nothing").string(), 0.5, 0.5),
+               std::invalid_argument);
 }
 
 TEST(DatasetVerb, BadArgumentsExitTwoWithAReason) {

@@ -9,6 +9,7 @@
 #include "dataset_verb.hpp"
 #include "detect_verb.hpp"
 #include "dry_run_verb.hpp"
+#include "evaluate_verb.hpp"
 #include "nodes_verb.hpp"
 #include "plan_verb.hpp"
 #include "run_verb.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   talon::tools::AddDatasetVerb(app);
   talon::tools::AddDetectVerb(app);
   talon::tools::AddDryRunVerb(app);
+  talon::tools::AddEvaluateVerb(app);
   talon::tools::AddNodesVerb(app);
   talon::tools::AddPlanVerb(app);
   talon::tools::AddRunVerb(app);
