@@ -62,5 +62,13 @@ TEST(DetectorFlag, ColourIsTheDefaultAndStillWorks) {
   EXPECT_NE(run.output.find("\"balloons\": []"), std::string::npos) << run.output;
 }
 
+TEST(DetectorFlag, TheShippedModelLoadsAndRuns) {
+  const std::string model = std::string(TALON_SOURCE_DIR) + "/perception/models/balloon_yolo.onnx";
+  const test::CommandResult run =
+      test::Talon("detect --detector dnn:" + model + " --json " + GreyImage());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("\"images\""), std::string::npos) << run.output;
+}
+
 }  // namespace
 }  // namespace talon::tools
