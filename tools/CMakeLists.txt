@@ -14,6 +14,7 @@ target_link_libraries(talon_frames PUBLIC nlohmann_json::nlohmann_json opencv_co
 # The mission wiring: SimPlatform, the run loop, scoring, the node catalogue. A library so
 # that the scenario tests fly missions exactly as `talon run` does.
 add_library(talon_mission_tools
+  mission/detector_choice.cpp
   mission/expectation_check.cpp
   mission/frame_keeper.cpp
   mission/mission_run.cpp
@@ -34,6 +35,16 @@ target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim talon_fra
                                                  nlohmann_json::nlohmann_json
                                           PRIVATE opencv_videoio opencv_imgcodecs)
 
+# `talon dataset`: labelled images from the simulator's camera renderer (dataset/README.md).
+add_library(talon_dataset
+  dataset/dataset_evaluation.cpp
+  dataset/dataset_params.cpp
+  dataset/dataset_sample.cpp
+  dataset/dataset_writer.cpp)
+target_include_directories(talon_dataset PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_dataset PUBLIC talon_sim talon_perception nlohmann_json::nlohmann_json
+                                    PRIVATE opencv_imgcodecs)
+
 add_subdirectory(viewer)
 add_subdirectory(campaign)
 
@@ -42,7 +53,9 @@ add_executable(talon
   talon/main.cpp
   talon/campaign_verb.cpp
   talon/check_verb.cpp
+  talon/dataset_verb.cpp
   talon/dry_run_verb.cpp
+  talon/evaluate_verb.cpp
   talon/nodes_verb.cpp
   talon/run_verb.cpp
   talon/plan_verb.cpp
@@ -54,4 +67,4 @@ add_executable(talon
   talon/usage_errors.cpp)
 target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
                                     nlohmann_json::nlohmann_json opencv_imgcodecs)
-target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools Threads::Threads)
+target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools talon_dataset Threads::Threads)

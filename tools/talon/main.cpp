@@ -6,8 +6,10 @@
 #include "bt/core/errors.hpp"
 #include "campaign_verb.hpp"
 #include "check_verb.hpp"
+#include "dataset_verb.hpp"
 #include "detect_verb.hpp"
 #include "dry_run_verb.hpp"
+#include "evaluate_verb.hpp"
 #include "nodes_verb.hpp"
 #include "plan_verb.hpp"
 #include "run_verb.hpp"
@@ -24,8 +26,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   talon::tools::AddCampaignVerb(app);
   talon::tools::AddCheckVerb(app);
+  talon::tools::AddDatasetVerb(app);
   talon::tools::AddDetectVerb(app);
   talon::tools::AddDryRunVerb(app);
+  talon::tools::AddEvaluateVerb(app);
   talon::tools::AddNodesVerb(app);
   talon::tools::AddPlanVerb(app);
   talon::tools::AddRunVerb(app);
