@@ -46,8 +46,10 @@ struct MissionParams {
   double same_balloon_as_target_m = 3.0;
   /// The navigation estimate's position error walks (a GNSS bias: 0.02 m/sqrt(s) is 0.55 m
   /// over 750 s), while a pole stays where the estimate put it when its balloon was last
-  /// seen: a pole last seen t ago gets this times sqrt(t) more clearance.
-  double position_drift_m_sqrt_s = 0.02;
+  /// seen: a pole last seen t ago gets this times sqrt(t) more clearance. Off (0) by default:
+  /// at 0.02 the wider berths turned the approach of the close_together scenario's seed 5
+  /// into a crash, and the crash it was made for (default seed 11141) no longer happens.
+  double position_drift_m_sqrt_s = 0.0;
   /// Clearance from the poles of the balloons the UAV believes in, the target's excepted.
   control::PoleClearance::Params poles = {.clearance_m = 2.0};
   /// In a team: distance kept from the other UAVs, and how they report.

@@ -86,6 +86,7 @@ TEST_F(KnownPolesTest, ATeammatesSightingNobodyHereKnowsIsAPole) {
 
 TEST_F(KnownPolesTest, APoleSeenLongAgoGetsTheDriftSinceAsExtraClearance) {
   // Seen at 1 s; at 101 s the estimate may have walked 0.02 m/sqrt(s) * sqrt(100 s) = 0.2 m.
+  params_.position_drift_m_sqrt_s = 0.02;
   input_.now_s = 1.0;
   for (const control::PoleObstacle& pole : KnownPoles(input_)) {
     EXPECT_DOUBLE_EQ(pole.extra_clearance_m, 0.0);
@@ -95,6 +96,11 @@ TEST_F(KnownPolesTest, APoleSeenLongAgoGetsTheDriftSinceAsExtraClearance) {
     EXPECT_NEAR(pole.extra_clearance_m, 0.2, 1e-12);
   }
   params_.position_drift_m_sqrt_s = 0.0;
+  EXPECT_DOUBLE_EQ(KnownPoles(input_).front().extra_clearance_m, 0.0);
+}
+
+TEST_F(KnownPolesTest, ByDefaultNoDriftIsCounted) {
+  input_.now_s = 500.0;
   EXPECT_DOUBLE_EQ(KnownPoles(input_).front().extra_clearance_m, 0.0);
 }
 
