@@ -12,8 +12,10 @@ fi
 rm -rf "$work"
 mkdir -p "$work"
 "$talon" dataset --out "$work/ds" --count 24 --seed 5 --size 160x128 2>/dev/null
-nice -n 19 /usr/bin/python3 "$train" --data "$work/ds" --out "$work/model.onnx" --steps 40 \
-  --batch 8 --report "$work/report.json" --require-loss-fall 2>&1 | tail -2
+# One thread, at normal priority: CTest runs it beside whole missions, and a niced PyTorch
+# spinning two threads on two busy cores took past CTest's 300 s instead of 12 s.
+OMP_NUM_THREADS=1 /usr/bin/python3 "$train" --data "$work/ds" --out "$work/model.onnx" \
+  --steps 40 --batch 8 --threads 1 --report "$work/report.json" --require-loss-fall 2>&1 | tail -2
 TALON_ONNX_MODEL="$work/model.onnx" TALON_DATASET_DIR="$work/ds" "$model_tests"
 # And through the command line, as a user runs it: exit 0, a JSON report.
 image="$(ls "$work/ds/images" | head -1)"
