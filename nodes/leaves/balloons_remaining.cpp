@@ -1,6 +1,5 @@
 #include "nodes/leaves/balloons_remaining.hpp"
 
-#include <algorithm>
 
 #include "nodes/leaves/mission_leaf.hpp"
 
@@ -15,10 +14,7 @@ BalloonsRemaining::BalloonsRemaining(std::string name, const bt::NodeConfig& con
 
 bool BalloonsRemaining::Check() {
   const MissionContext& mission = MissionOf(*this);
-  const auto& balloons = mission.world_model().balloons();
-  const auto popped = std::count_if(balloons.begin(), balloons.end(),
-                                    [](const BelievedBalloon& belief) { return belief.popped; });
-  return popped < mission.setup().balloons_expected;
+  return mission.world_model().PoppedCount() < mission.setup().balloons_expected;
 }
 
 }  // namespace talon::nodes

@@ -26,12 +26,13 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
       !(params.parallax_min_span_deg > 0.0) || !(params.parallax_agree_ratio > 1.0) ||
       !(params.parallax_refute_ratio >= params.parallax_agree_ratio) ||
       !(params.parallax_forget_after_s > 0.0) || !(params.clutter_ray_tolerance_m >= 0.0) ||
-      !(params.clutter_ray_fraction >= 0.0)) {
+      !(params.clutter_ray_fraction >= 0.0) || !(params.same_popped_balloon_m >= 0.0)) {
     throw std::invalid_argument(
         "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg "
         "and parallax_forget_after_s must be positive, parallax_agree_ratio above 1 and "
         "parallax_refute_ratio not below it, "
-        "popped_gate_m, clutter_ray_tolerance_m and clutter_ray_fraction not negative");
+        "popped_gate_m, clutter_ray_tolerance_m, clutter_ray_fraction and "
+        "same_popped_balloon_m not negative");
   }
 }
 
@@ -329,6 +330,20 @@ int WorldModel::RemainingCount() const {
   return static_cast<int>(
       std::count_if(balloons_.begin(), balloons_.end(),
                     [](const BelievedBalloon& b) { return !b.popped && !b.refuted; }));
+}
+
+int WorldModel::PoppedCount() const {
+  std::vector<Eigen::Vector2d> counted_W;
+  for (const BelievedBalloon& belief : balloons_) {
+    if (!belief.popped) continue;
+    const Eigen::Vector2d p_W = belief.p_W.head<2>();
+    const bool seen_before =
+        std::any_of(counted_W.begin(), counted_W.end(), [&](const Eigen::Vector2d& other_W) {
+          return (other_W - p_W).norm() < params_.same_popped_balloon_m;
+        });
+    if (!seen_before) counted_W.push_back(p_W);
+  }
+  return static_cast<int>(counted_W.size());
 }
 
 std::optional<int> WorldModel::NearestInView(

@@ -37,6 +37,11 @@ class WorldModel {
     /// A balloon a teammate popped is the belief within this of where it says: wider than
     /// the merge distance, as two UAVs' estimates of one balloon differ more than one's.
     double team_popped_gate_m = 2.5;
+    /// Two popped beliefs closer than this (horizontally) are one balloon, counted once: a
+    /// track that slid off its balloon as the vehicle passed left a belief a metre or two
+    /// beside it, believed popped when the look back found nothing there, while a fresh
+    /// belief of the balloon itself was popped next. Below the spacing balloons stand at.
+    double same_popped_balloon_m = 2.0;
     /// A track is clutter's once its depth refutations outnumber its depth-agreeing frames by
     /// this many: a few frames, so that one misregistered depth image is not enough, and the
     /// clutter is known well before a course change comes within range of it.
@@ -94,6 +99,9 @@ class WorldModel {
   BelievedBalloon* Find(int id);
   /// Beliefs not believed popped nor refuted.
   int RemainingCount() const;
+  /// Balloons believed popped: popped beliefs, those within same_popped_balloon_m of one
+  /// already counted (in belief order) not counted again.
+  int PoppedCount() const;
   /// Where this UAV believes it popped balloons (not those the team told it of), and where
   /// it believes balloons still stand: what it tells the team.
   std::vector<Eigen::Vector3d> PoppedHere_W() const;

@@ -186,6 +186,29 @@ TEST(WorldModel, SightingNearAPoppedBeliefMakesNoNewOne) {
   EXPECT_EQ(model.RemainingCount(), 1);
 }
 
+TEST(WorldModel, TwoPoppedBeliefsOfOneBalloonCountOnce) {
+  // Seed 12092: a track slid 1.6 m off its balloon as the vehicle passed; the look back at
+  // that spot found nothing, so it was believed popped, and a fresh belief of the balloon
+  // itself was popped next. Five beliefs popped, four balloons: the mission went home.
+  WorldModel model;
+  model.Update({At(kA, 1), At(kA + Eigen::Vector3d(0.0, 1.6, 0.0), 2)}, 0.0);
+  ASSERT_EQ(model.balloons().size(), 2u);
+  model.Find(1)->popped = true;
+  EXPECT_EQ(model.PoppedCount(), 1);
+  model.Find(2)->popped = true;
+  EXPECT_EQ(model.PoppedCount(), 1);
+}
+
+TEST(WorldModel, PoppedBalloonsFurtherApartThanOneBalloonCountEach) {
+  // close_together's balloons stand 3 m apart: two pops.
+  WorldModel model;
+  const double apart_m = WorldModel::Params{}.same_popped_balloon_m + 1.0;
+  model.Update({At(kA, 1), At(kA + Eigen::Vector3d(apart_m, 0.0, 0.0), 2)}, 0.0);
+  for (const int id : {1, 2})
+    model.Find(id)->popped = true;
+  EXPECT_EQ(model.PoppedCount(), 2);
+}
+
 TEST(WorldModel, NearestInViewPicksTheNearestByRange) {
   WorldModel model;
   model.Update({At(kA, 1, 9.0), At(kA + Eigen::Vector3d(0.0, 5.0, 0.0), 2, 4.0)}, 0.0);

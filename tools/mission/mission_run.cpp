@@ -278,10 +278,7 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     summary.frames += runtime.counters().frames;
     summary.depth_fused += runtime.counters().depth_fused;
     if (uav.failed) continue;
-    int believed = 0;
-    for (const nodes::BelievedBalloon& belief : runtime.context().world_model().balloons()) {
-      believed += belief.popped ? 1 : 0;
-    }
+    const int believed = runtime.context().world_model().PoppedCount();
     summary.balloons_believed_popped = std::max(summary.balloons_believed_popped, believed);
     if (runtime.status() == bt::NodeStatus::kFailure && !tree_failed) {
       tree_failed = true;

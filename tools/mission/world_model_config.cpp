@@ -18,6 +18,7 @@ const std::vector<ParamField<Params>>& Fields() {
       {"max_range_m", &Params::max_range_m},
       {"merge_distance_m", &Params::merge_distance_m},
       {"team_popped_gate_m", &Params::team_popped_gate_m},
+      {"same_popped_balloon_m", &Params::same_popped_balloon_m},
       {"refuted_after", &Params::refuted_after},
       {"parallax_min_span_deg", &Params::parallax_min_span_deg},
       {"parallax_refute_ratio", &Params::parallax_refute_ratio},
