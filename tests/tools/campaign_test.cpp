@@ -116,6 +116,11 @@ TEST(RunKey, EveryFieldChangesTheKeyAndFieldsDoNotRunTogether) {
   EXPECT_NE(key, RunKey("tree", "scenario", 8, "0.1.0"));
   EXPECT_NE(key, RunKey("tree", "scenario", 7, "0.1.1"));
   EXPECT_NE(RunKey("ab", "c", 1, "v"), RunKey("a", "bc", 1, "v"));
+  // The detector: absent, the key is that of a campaign flown before it was keyed.
+  EXPECT_EQ(key, RunKey("tree", "scenario", 7, "0.1.0", "", ""));
+  EXPECT_NE(key, RunKey("tree", "scenario", 7, "0.1.0", "", "dnn:m.onnx\nbytes"));
+  EXPECT_NE(RunKey("tree", "scenario", 7, "0.1.0", "x", ""),
+            RunKey("tree", "scenario", 7, "0.1.0", "", "x"));
 }
 
 TEST(CampaignStatistics, WilsonIntervalMatchesHandComputedValues) {

@@ -1,5 +1,5 @@
-// `--detector colour|dnn:MODEL.onnx` on talon run, test and detect: bad input is exit 2 with
-// the reason, before anything flies. (A good model is run by the training_smoke test.)
+// `--detector colour|dnn:MODEL.onnx` on talon run, test, campaign and detect: bad input is exit
+// 2 with the reason, before anything flies. (A good model is run by the training_smoke test.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,6 +45,48 @@ TEST(DetectorFlag, AMissingModelIsExitTwoWithItsName) {
   ExpectBadUsage("test " + std::string(TALON_TOOLS_TEST_DATA) + "/test_verb --tree " + kTree +
                      " --detector " + missing,
                  "cannot read model '/nonexistent/balloon_yolo.onnx'");
+  const fs::path out = fs::temp_directory_path() / "talon_detector_flag_campaign_missing";
+  fs::remove_all(out);
+  ExpectBadUsage("campaign --tree " + kTree + " --scenario " + kScenario +
+                     " --seeds 1..2 --detector " + missing + " --out " + out.string(),
+                 "cannot read model '/nonexistent/balloon_yolo.onnx'");
+  EXPECT_FALSE(fs::exists(out / "runs.jsonl"));
+}
+
+std::string FirstRow(const fs::path& runs_jsonl) {
+  std::ifstream in(runs_jsonl);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string Field(const std::string& row, const std::string& name) {
+  const std::string tag = "\"" + name + "\":\"";
+  const std::size_t start = row.find(tag);
+  if (start == std::string::npos) return "";
+  const std::size_t end = row.find('"', start + tag.size());
+  return row.substr(start + tag.size(), end - start - tag.size());
+}
+
+TEST(DetectorFlag, ACampaignFliesTheModelAndKeysAndRecordsIt) {
+  const std::string model = std::string(TALON_SOURCE_DIR) + "/perception/models/balloon_yolo.onnx";
+  const std::string scenario = std::string(TALON_TOOLS_TEST_DATA) + "/run/one_balloon.xml";
+  const fs::path dir = fs::temp_directory_path() / "talon_detector_flag_campaign";
+  fs::remove_all(dir);
+  const std::string campaign =
+      "campaign --tree " + kTree + " --scenario " + scenario + " --seeds 1..1 --out ";
+  const test::CommandResult dnn =
+      test::Talon(campaign + (dir / "dnn").string() + " --detector dnn:" + model);
+  ASSERT_EQ(dnn.exit_code == 0 || dnn.exit_code == 1, true) << dnn.output;
+  const test::CommandResult colour = test::Talon(campaign + (dir / "colour").string());
+  ASSERT_EQ(colour.exit_code == 0 || colour.exit_code == 1, true) << colour.output;
+  const std::string dnn_row = FirstRow(dir / "dnn" / "runs.jsonl");
+  const std::string colour_row = FirstRow(dir / "colour" / "runs.jsonl");
+  EXPECT_EQ(Field(dnn_row, "detector"), "dnn:" + model) << dnn_row;
+  EXPECT_EQ(Field(colour_row, "detector"), "colour") << colour_row;
+  // A rerun with another detector must not skip the runs the first one flew.
+  EXPECT_NE(Field(dnn_row, "key"), Field(colour_row, "key"));
+  EXPECT_FALSE(Field(dnn_row, "key").empty());
 }
 
 TEST(DetectorFlag, AnUnknownKindOrAFileOpenCvCannotReadIsExitTwo) {

@@ -17,10 +17,19 @@ namespace fs = std::filesystem;
 
 std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
                                      const std::string& scenario, const std::string& mission,
-                                     const std::vector<std::uint64_t>& seeds) {
+                                     const std::vector<std::uint64_t>& seeds,
+                                     const std::string& detector) {
   const std::string scenario_bytes = ReadFileBytes(scenario, "scenario");
   const std::string mission_bytes =
       mission.empty() ? std::string() : ReadFileBytes(mission, "mission configuration");
+  std::string detector_bytes;
+  if (detector != "colour") {
+    detector_bytes = detector;
+    constexpr std::string_view kDnn = "dnn:";
+    if (detector.starts_with(kDnn)) {
+      detector_bytes += '\n' + ReadFileBytes(detector.substr(kDnn.size()), "detector model");
+    }
+  }
   std::map<std::uint64_t, double> wind_by_seed_m_s;
   for (const std::uint64_t seed : seeds) {
     try {
@@ -43,9 +52,10 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
     }
     const std::string tree_bytes = ReadFileBytes(tree, "tree");
     for (const std::uint64_t seed : seeds) {
-      plan.push_back({tree, scenario, mission, seed,
-                      RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION, mission_bytes),
-                      wind_by_seed_m_s.at(seed)});
+      plan.push_back(
+          {tree, scenario, mission, seed,
+           RunKey(tree_bytes, scenario_bytes, seed, TALON_VERSION, mission_bytes, detector_bytes),
+           detector, wind_by_seed_m_s.at(seed)});
     }
   }
   return plan;
@@ -67,6 +77,7 @@ WorkerRequest RequestFor(const PlannedRun& run, const std::string& dir) {
   return {run.tree,
           run.scenario,
           run.mission,
+          run.detector,
           run.seed,
           (work / (run.key + ".result.json")).string(),
           (work / (run.key + ".trace.jsonl")).string()};
@@ -98,6 +109,7 @@ RunOutcome Finish(const WorkInFlight& work, const WorkerExit& exit, CampaignRunR
   row["seed"] = work.run->seed;
   row["talon_version"] = TALON_VERSION;
   row["wind_mean_speed_m_s"] = work.run->wind_mean_speed_m_s;
+  row["detector"] = work.run->detector;
   try {
     outcome.row = RunRowFromJson(row);
   } catch (const CampaignError& error) {

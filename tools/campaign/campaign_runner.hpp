@@ -20,19 +20,23 @@ struct PlannedRun {
   std::string mission;
   std::uint64_t seed = 0;
   std::string key;
+  /// --detector: "colour" or "dnn:MODEL.onnx".
+  std::string detector = "colour";
   /// The scenario's mean wind for this seed, as LoadScenario resolves it: recorded in the
   /// row so the report can plot success against wind.
   double wind_mean_speed_m_s = 0.0;
 };
 
 /// Every (tree, seed) of a campaign, tree by tree in the order given, seeds in order, keyed
-/// by RunKey over the files' bytes, the seed and TALON_VERSION. Loads the scenario once per
-/// seed (for its wind). Throws CampaignError when a file cannot be read, the scenario does
-/// not load for a seed, or two trees have the same file name (given twice, or from two
-/// folders: kept traces and the report name a tree by its file name).
+/// by RunKey over the files' bytes, the seed and TALON_VERSION (and the detector's text and
+/// model bytes unless it is "colour"). Loads the scenario once per seed (for its wind). Throws
+/// CampaignError when a file cannot be read, the scenario does not load for a seed, or two
+/// trees have the same file name (given twice, or from two folders: kept traces and the report
+/// name a tree by its file name). The detector text is checked by the caller.
 std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
                                      const std::string& scenario, const std::string& mission,
-                                     const std::vector<std::uint64_t>& seeds);
+                                     const std::vector<std::uint64_t>& seeds,
+                                     const std::string& detector = "colour");
 
 /// How many workers at once and where their files go.
 struct CampaignWorkers {

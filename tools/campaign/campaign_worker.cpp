@@ -13,6 +13,7 @@
 #include "sim/scenario_error.hpp"
 #include "sim/scenario_loader.hpp"
 #include "tools/campaign/run_cause.hpp"
+#include "tools/mission/detector_choice.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
 
@@ -67,12 +68,11 @@ int RunWorker(const WorkerRequest& request) {
     } catch (const sim::ScenarioError& error) {
       throw MissionSetupError(error.what());
     }
-    if (!request.mission.empty()) {
-      try {
-        mission.mission = LoadMissionConfig(request.mission);
-      } catch (const std::invalid_argument& error) {
-        throw MissionSetupError(error.what());
-      }
+    try {
+      if (!request.mission.empty()) mission.mission = LoadMissionConfig(request.mission);
+      ParseDetectorChoice(request.detector).ApplyTo(mission.mission.runtime.perception);
+    } catch (const std::invalid_argument& error) {
+      throw MissionSetupError(error.what());
     }
     const MissionSummary summary = RunMission(mission, scenario);
     WriteReport(request.result_path, {{"summary", summary.ToJson()}});

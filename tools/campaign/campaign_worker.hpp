@@ -12,7 +12,8 @@ namespace talon::tools {
 struct WorkerRequest {
   std::string tree;
   std::string scenario;
-  std::string mission;  ///< Mission configuration file; empty: the defaults.
+  std::string mission;              ///< Mission configuration file; empty: the defaults.
+  std::string detector = "colour";  ///< --detector: "colour" or "dnn:MODEL.onnx".
   std::uint64_t seed = 0;
   std::string result_path;  ///< The worker's report, JSON: {"summary": ...} or {"error": ...}.
   std::string trace_path;   ///< Where the worker writes the mission's trace; empty: none.

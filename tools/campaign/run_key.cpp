@@ -32,7 +32,8 @@ std::string HexHash(std::uint64_t hash) {
 }
 
 std::string RunKey(std::string_view tree_bytes, std::string_view scenario_bytes, std::uint64_t seed,
-                   std::string_view talon_version, std::string_view mission_bytes) {
+                   std::string_view talon_version, std::string_view mission_bytes,
+                   std::string_view detector_bytes) {
   std::uint64_t hash = Fnv1a64("");
   hash = HashField(hash, tree_bytes);
   hash = HashField(hash, scenario_bytes);
@@ -40,6 +41,12 @@ std::string RunKey(std::string_view tree_bytes, std::string_view scenario_bytes,
   hash = HashField(hash, talon_version);
   // Absent, it adds nothing: keys of campaigns flown without one stay as they were.
   if (!mission_bytes.empty()) hash = HashField(hash, mission_bytes);
+  if (!detector_bytes.empty()) {
+    // Marked apart from the mission field, so a detector without a mission configuration
+    // never keys like a mission configuration of the same bytes.
+    hash = HashField(hash, "detector");
+    hash = HashField(hash, detector_bytes);
+  }
   return HexHash(hash);
 }
 

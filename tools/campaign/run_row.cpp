@@ -33,6 +33,7 @@ json RunRow::ToJson() const {
   row["seed"] = seed;
   row["talon_version"] = talon_version;
   if (wind_mean_speed_m_s) row["wind_mean_speed_m_s"] = *wind_mean_speed_m_s;
+  row["detector"] = detector;
   return row;
 }
 
@@ -62,6 +63,7 @@ RunRow RunRowFromJson(const json& object) {
       break;
     }
   }
+  row.detector = Optional<std::string>(object, "detector", "colour");
   MissionSummary& s = row.summary;
   s.result = Required<std::string>(object, "result");
   s.tree = row.tree;

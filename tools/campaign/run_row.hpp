@@ -10,8 +10,8 @@
 namespace talon::tools {
 
 /// One finished campaign run: a line of runs.jsonl. The JSON object holds `key`, `tree`,
-/// `scenario`, `seed`, `talon_version`, `wind_mean_speed_m_s` and every field of the mission
-/// summary (MissionSummary::ToJson) beside them.
+/// `scenario`, `seed`, `talon_version`, `wind_mean_speed_m_s`, `detector` and every field of the
+/// mission summary (MissionSummary::ToJson) beside them.
 struct RunRow {
   std::string key;       ///< RunKey of the tree's and scenario's bytes, seed, version.
   std::string tree;      ///< The tree file as given on the command line.
@@ -21,6 +21,9 @@ struct RunRow {
   /// The mean wind of the scenario as loaded for this seed (sim::Scenario::wind), what the
   /// report plots success against. None in rows written before it was recorded.
   std::optional<double> wind_mean_speed_m_s;
+  /// --detector as flown: "colour" or "dnn:MODEL.onnx"; rows written before it was recorded
+  /// were all flown with the colour detector.
+  std::string detector = "colour";
   MissionSummary summary;
 
   nlohmann::json ToJson() const;

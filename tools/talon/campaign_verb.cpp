@@ -27,6 +27,7 @@
 #include "tools/campaign/seed_range.hpp"
 #include "tools/campaign/shard.hpp"
 #include "tools/campaign/tree_aggregate.hpp"
+#include "tools/mission/detector_choice.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/node_catalogue.hpp"
 #include "tools/talon/usage_errors.hpp"
@@ -41,6 +42,7 @@ struct CampaignOptions {
   std::vector<std::string> trees;
   std::string scenario;
   std::string mission;
+  std::string detector = "colour";
   std::string seeds;
   int jobs = 1;
   std::string out_dir = "out/campaign";
@@ -192,8 +194,13 @@ CampaignPlan Plan(const CampaignOptions& options, const std::string& runs_path) 
         throw CampaignError(error.what());
       }
     }
-    plan.runs =
-        PlanCampaign(options.trees, options.scenario, options.mission, shard.Share(range.Seeds()));
+    try {
+      ParseDetectorChoice(options.detector);
+    } catch (const std::invalid_argument& error) {
+      throw CampaignError(error.what());
+    }
+    plan.runs = PlanCampaign(options.trees, options.scenario, options.mission,
+                             shard.Share(range.Seeds()), options.detector);
     plan.existing = ReadRunRows(runs_path);
   } catch (const CampaignError& error) {
     BadInput(error.what());
@@ -296,6 +303,10 @@ struct CampaignCommandLine {
     app.add_option("--scenario", campaign.scenario, "scenario XML, flown once per seed");
     app.add_option("--mission", campaign.mission,
                    "mission configuration JSON: balloon colours and count (default: five green)");
+    app.add_option("--detector", campaign.detector,
+                   "balloon detector: colour, or dnn:MODEL.onnx (as for talon run); part of each "
+                   "run's key and recorded in its row")
+        ->capture_default_str();
     app.add_option("--seeds", campaign.seeds, "seed range A..B, inclusive (e.g. 1..200)");
     app.add_option("-j,--jobs", campaign.jobs, "missions flown at once, one worker process each")
         ->check(CLI::Range(1, 256));
