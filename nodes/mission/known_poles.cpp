@@ -41,9 +41,13 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
         (belief.p_W - approached->p_W).head<2>().norm() <= params.same_balloon_as_target_m) {
       continue;
     }
-    // Clutter further off than the belief: no pole stands there. A popped one was a balloon.
-    if (belief.refuted && !belief.popped) continue;
-    add_pole(belief.p_W, belief.popped, belief.last_seen_s);
+    // Clutter further off than the belief: no pole stands there. A popped one was a balloon,
+    // and so, most likely, was one refuted only after an approach flew at it: popped, the
+    // depth camera sees the background where it stood (seed 12169 flew into such a pole
+    // when the look back never confirmed the pop).
+    const bool popped_unconfirmed = belief.refuted && belief.attempts > 0;
+    if (belief.refuted && !belief.popped && !popped_unconfirmed) continue;
+    add_pole(belief.p_W, belief.popped || popped_unconfirmed, belief.last_seen_s);
   }
   // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
   // failed before it could confirm), so its pole may stand bare anywhere upwind of it. Near

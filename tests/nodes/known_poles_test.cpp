@@ -77,6 +77,19 @@ TEST_F(KnownPolesTest, APoppedBeliefNearTheTargetStaysAPoleAndStandsBareUpwind) 
   EXPECT_EQ(poles.size(), 5u);
 }
 
+TEST_F(KnownPolesTest, ClutterIsNoPoleButABeliefRefutedAfterAnApproachStandsBareUpwind) {
+  // Refuted before any approach: clutter further off than it looked, no pole.
+  world_.Find(2)->refuted = true;
+  input_.downwind_W = Eigen::Vector2d::UnitX();
+  EXPECT_FALSE(HasPoleAt(KnownPoles(input_), {22.0, 11.3}));
+  // Refuted after an approach flew at it: a pop the look back never confirmed, the depth
+  // camera seeing the background where the balloon stood; its pole stands, bare, upwind.
+  world_.Find(2)->attempts = 1;
+  const std::vector<control::PoleObstacle> poles = KnownPoles(input_);
+  EXPECT_TRUE(HasPoleAt(poles, {22.0, 11.3}));
+  EXPECT_TRUE(HasPoleAt(poles, {19.75, 11.3}));
+}
+
 TEST_F(KnownPolesTest, ATeammatesSightingNobodyHereKnowsIsAPole) {
   input_.team_sighted_W = {{60.0, 30.0, 3.0}, {28.5, 10.0, 3.0}};
   const std::vector<control::PoleObstacle> poles = KnownPoles(input_);
