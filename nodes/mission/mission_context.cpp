@@ -39,6 +39,14 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
   health_ = health;
 }
 
+double MissionContext::ground_z_W() const {
+  const double home_z_W = setup_.p_W_home.z();
+  if (!start_pose_) return home_z_W;
+  const double ground_z_W = start_pose_->p_WB.z() - setup_.takeoff_height_m;
+  return std::abs(ground_z_W - home_z_W) <= setup_.takeoff_height_tolerance_m ? ground_z_W
+                                                                              : home_z_W;
+}
+
 void MissionContext::LoseSight() {
   estimates_.clear();
   target_spot_depth_.reset();
@@ -51,8 +59,9 @@ void MissionContext::SetFrame(std::vector<perception::BalloonEstimate> estimates
   target_spot_depth_.reset();
   // Round things of the balloons' colour where the rules stand no balloon are not believed in.
   std::vector<perception::BalloonEstimate> plausible;
+  const double ground_z_W = this->ground_z_W();
   for (const perception::BalloonEstimate& estimate : estimates_) {
-    if (setup_.MayHoldBalloon(estimate.p_WT)) plausible.push_back(estimate);
+    if (setup_.MayHoldBalloon(estimate.p_WT, ground_z_W)) plausible.push_back(estimate);
   }
   world_model_.Update(plausible, time_s);
   ++frame_count_;

@@ -52,6 +52,10 @@ class MissionContext {
   /// The first pose the mission was given: in a real mission, the vehicle standing in the
   /// take-off zone, so its height is the estimate's reading on the ground then.
   const std::optional<PoseEstimate>& start_pose() const { return start_pose_; }
+  /// The ground's height in the estimate's frame: where the first pose, standing in the
+  /// take-off zone, put it. Known before the flight it would be home's height, but the GNSS
+  /// height's bias (a metre or more) moves the whole estimate; standing at home measures it.
+  double ground_z_W() const;
   /// The pose as guidance takes it.
   control::UavState state() const;
   const PlatformHealth& health() const { return health_; }

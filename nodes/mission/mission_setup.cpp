@@ -22,6 +22,10 @@ void MissionSetup::Validate() const {
   require(std::isfinite(balloon_min_height_m), "balloon_min_height_m must be finite");
   require(std::isfinite(balloon_outside_m) && balloon_outside_m >= 0.0,
           "balloon_outside_m must not be negative");
+  require(std::isfinite(takeoff_height_m) && takeoff_height_m >= 0.0,
+          "takeoff_height_m must not be negative");
+  require(std::isfinite(takeoff_height_tolerance_m) && takeoff_height_tolerance_m > 0.0,
+          "takeoff_height_tolerance_m must be positive");
 }
 
 }  // namespace talon::nodes

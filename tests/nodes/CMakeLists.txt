@@ -9,6 +9,7 @@ talon_add_test(NAME nodes_tests
     platform_boundary_test.cpp
     team_test.cpp
     world_model_test.cpp
+    ground_reference_test.cpp
     known_poles_test.cpp
     tilt_wind_estimate_test.cpp
   LIBS talon_nodes)

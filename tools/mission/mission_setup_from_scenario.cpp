@@ -12,6 +12,8 @@ nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index
   setup.arena_height_m = scenario.arena.height_m;
   const sim::UavSpec& uav = scenario.uavs.at(uav_index);
   setup.p_W_home = Eigen::Vector3d(uav.p_WB.x(), uav.p_WB.y(), 0.0);
+  // The take-off zone and the airframe standing on its gear there: known before the flight.
+  setup.takeoff_height_m = std::max(uav.p_WB.z(), 0.0);
   setup.time_limit_s = scenario.time_limit_s;
   setup.balloons_expected = balloons_expected;
   return setup;
