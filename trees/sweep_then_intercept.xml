@@ -93,6 +93,7 @@
       <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_m_s applies from pass_range_m plus this</input_port>
       <input_port name="retreat_speed_m_s" type="double" default="0.5">backing away from a pole the approach would hit, this fast</input_port>
       <input_port name="retreat_climb_m_s" type="double" default="1.0">... and climbing this fast</input_port>
+      <input_port name="retreat_s" type="double" default="1.0">... for this long once the approach is over (popped, passed or pushing): a pole freed of its balloon springs upright within a second, often toward the vehicle, whose momentum still carries it on; a single tick&apos;s retreat is undone by the next node&apos;s command</input_port>
       <input_port name="timeout_s" type="double" default="25">fail if the approach takes longer</input_port>
       <description>Fly along the target pixel&apos;s ray while it stays in frame; SUCCESS when it leaves the frame at close range.</description>
       <MetadataFields>
@@ -111,6 +112,7 @@
         <Metadata constraint_terminal_margin_m="&gt;= 0"/>
         <Metadata constraint_retreat_speed_m_s="&gt;= 0"/>
         <Metadata constraint_retreat_climb_m_s="&gt;= 0"/>
+        <Metadata constraint_retreat_s="&gt;= 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>
     </Action>

@@ -68,6 +68,12 @@ bt::PortList ApproachWhileInFrame::Ports() {
                             "backing away from a pole the approach would hit, this fast")
           .NonNegative(),
       bt::InputPort<double>("retreat_climb_m_s", "1.0", "... and climbing this fast").NonNegative(),
+      bt::InputPort<double>("retreat_s", "1.0",
+                            "... for this long once the approach is over (popped, passed or "
+                            "pushing): a pole freed of its balloon springs upright within a "
+                            "second, often toward the vehicle, whose momentum still carries it "
+                            "on; a single tick's retreat is undone by the next node's command")
+          .NonNegative(),
       bt::InputPort<double>("timeout_s", "25", "fail if the approach takes longer").Positive()};
 }
 
@@ -90,15 +96,19 @@ ApproachWhileInFrame::ApproachWhileInFrame(std::string name, const bt::NodeConfi
       terminal_margin_m_(config, "terminal_margin_m"),
       retreat_speed_m_s_(config, "retreat_speed_m_s"),
       retreat_climb_m_s_(config, "retreat_climb_m_s"),
+      retreat_s_(config, "retreat_s"),
       timeout_s_(config, "timeout_s") {}
 
-void ApproachWhileInFrame::RetreatFromPole(MissionContext& mission) const {
+bt::NodeStatus ApproachWhileInFrame::BeginRetreat(MissionContext& mission) {
   control::VelocityCommand command;
   const Eigen::Vector3d& v_WB = mission.pose().v_WB;
   const Eigen::Vector2d v_xy = v_WB.head<2>();
   if (v_xy.norm() > 1e-3) command.v_WB.head<2>() = -retreat_speed_m_s_.Get() * v_xy.normalized();
   command.v_WB.z() = retreat_climb_m_s_.Get();
+  retreat_command_ = command;
+  retreat_until_s_ = now_s() + retreat_s_.Get();
   mission.Command(command);
+  return retreat_s_.Get() > 0.0 ? bt::NodeStatus::kRunning : bt::NodeStatus::kSuccess;
 }
 
 void ApproachWhileInFrame::KeepAboveFloor(const MissionContext& mission) {
@@ -116,14 +126,18 @@ bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
                                           const BelievedBalloon& target) const {
   // In a moderate wind the pole leans little and the approach drifts little: there the
   // guard would only cost retries, endless by the nets where downwind cannot be reached.
-  const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
-  if (!downwind_W || mission.wind().wind_W_m_s().norm() < strong_wind_m_s_.Get()) return false;
+  const Eigen::Vector2d wind_W_m_s = mission.wind().wind_W_m_s();
+  if (wind_W_m_s.norm() < std::max(strong_wind_m_s_.Get(), 1e-6)) return false;
+  // A wind this strong along the only lane flown so far is told late (its direction is
+  // confounded with the drag slope there), but its best estimate already points the right
+  // way: seed 11006 met the pole that way, 40 s into the flight, before the direction was told.
+  const Eigen::Vector2d downwind_W = mission.downwind_W().value_or(wind_W_m_s.normalized());
   // Only close in: further out the pixel law still has room to swing the vehicle back round.
   const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();
   const double horizontal_m = from_target_W.norm();
   if (horizontal_m > upwind_check_range_m_.Get() || horizontal_m < 1e-6) return false;
   const double max_off_rad = max_off_downwind_deg_.Get() * std::numbers::pi / 180.0;
-  return from_target_W.dot(*downwind_W) < std::cos(max_off_rad) * horizontal_m;
+  return from_target_W.dot(downwind_W) < std::cos(max_off_rad) * horizontal_m;
 }
 
 bt::NodeStatus ApproachWhileInFrame::OnStart() {
@@ -141,11 +155,17 @@ bt::NodeStatus ApproachWhileInFrame::OnStart() {
   last_command_ = {};
   contact_since_s_.reset();
   highest_close_z_m_.reset();
+  retreat_until_s_.reset();
   return OnRunning();
 }
 
 bt::NodeStatus ApproachWhileInFrame::OnRunning() {
   MissionContext& mission = MissionOf(*this);
+  if (retreat_until_s_) {
+    if (now_s() >= *retreat_until_s_) return bt::NodeStatus::kSuccess;
+    mission.Command(retreat_command_);
+    return bt::NodeStatus::kRunning;
+  }
   const BelievedBalloon& target = TargetOf(mission, target_.Get());
   const double close_range_m = close_range_m_.Get();
   if (target.refuted) {
@@ -159,8 +179,7 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
   if (target.in_view) {
     last_range_m_ = target.range_m;
     if (target.range_m <= pass_range_m_.Get()) {
-      RetreatFromPole(mission);
-      return bt::NodeStatus::kSuccess;
+      return BeginRetreat(mission);
     }
     if (target.range_m > contact_range_m_.Get()) {
       contact_since_s_.reset();
@@ -168,8 +187,7 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
       contact_since_s_ = now_s();
     } else if (now_s() - *contact_since_s_ >= max_push_s_.Get()) {
       // Revisit and ConfirmPopped tell whether it burst after all; a retry comes in afresh.
-      RetreatFromPole(mission);
-      return bt::NodeStatus::kSuccess;
+      return BeginRetreat(mission);
     }
     const double horizontal_m = (target.p_W - mission.pose().p_WB).head<2>().norm();
     if (horizontal_m <= floor_range_m_.Get()) {
@@ -201,8 +219,7 @@ bt::NodeStatus ApproachWhileInFrame::OnRunning() {
     // Out of frame close in: popped, or passed; Revisit and ConfirmPopped tell which. A pole
     // freed of its balloon's drag springs back, often toward the vehicle: climb and back off
     // at once rather than coast on.
-    RetreatFromPole(mission);
-    return bt::NodeStatus::kSuccess;
+    return BeginRetreat(mission);
   } else if (now_s() - target.last_seen_s >= lost_timeout_s_.Get()) {
     char reason[96];
     std::snprintf(reason, sizeof reason, "lost the target at %.1f m", last_range_m_);

@@ -28,7 +28,9 @@ class ApproachWhileInFrame : public bt::StatefulActionNode {
   bt::NodeStatus OnStart() override;
   bt::NodeStatus OnRunning() override;
   void OnHalted() override {}
-  void RetreatFromPole(MissionContext& mission) const;
+  /// Backs off the way it came and climbs, for retreat_s: the approach then succeeds (Revisit
+  /// and ConfirmPopped tell whether it burst).
+  bt::NodeStatus BeginRetreat(MissionContext& mission);
   /// Raises last_command_'s climb so that the vehicle stays no lower than
   /// max_below_centre_m under the target's highest close sighting.
   void KeepAboveFloor(const MissionContext& mission);
@@ -53,8 +55,12 @@ class ApproachWhileInFrame : public bt::StatefulActionNode {
   bt::Input<double> terminal_margin_m_;
   bt::Input<double> retreat_speed_m_s_;
   bt::Input<double> retreat_climb_m_s_;
+  bt::Input<double> retreat_s_;
   bt::Input<double> timeout_s_;
   double give_up_s_ = 0.0;
+  /// Set once the approach is over: the retreat's command, and until when it is flown.
+  std::optional<double> retreat_until_s_;
+  control::VelocityCommand retreat_command_;
   double last_range_m_ = 0.0;
   control::VelocityCommand last_command_;
   std::optional<double> contact_since_s_;

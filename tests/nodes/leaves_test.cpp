@@ -501,9 +501,10 @@ TEST_F(LeafTest, ApproachCountsAnAttemptAndFailsWhenLostFar) {
 }
 
 TEST_F(LeafTest, ApproachSucceedsWhenLostWithinCloseRangeAndBacksOff) {
-  // Lost at 2.5 m (inside close_range_m 3, outside pass_range_m 1.5): SUCCESS on the first
-  // frame without it, not waiting for lost_timeout_s, and the last command climbs at 1 m/s
-  // and backs off at 0.5 m/s against the way the vehicle was moving (+x).
+  // Lost at 2.5 m (inside close_range_m 3, outside pass_range_m 1.5): over on the first frame
+  // without it, not waiting for lost_timeout_s. It climbs at 1 m/s and backs off at 0.5 m/s
+  // against the way the vehicle was moving (+x), and keeps to that for retreat_s (1 s) however
+  // the vehicle moves meanwhile, then succeeds.
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(12.5, 20.0, 3.0), 1)});
   Load(
@@ -513,9 +514,14 @@ TEST_F(LeafTest, ApproachSucceedsWhenLostWithinCloseRangeAndBacksOff) {
   EXPECT_GT(context().TakeCommand().v_WB.x(), 0.0);
   SetPose(Eigen::Vector3d(10.1, 20.0, 3.0), 0.0, 0.1, Eigen::Vector3d(1.0, 0.0, 0.0));
   Frame({});
-  EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
+  EXPECT_EQ(Tick(0.1), NodeStatus::kRunning);
   const control::VelocityCommand retreat = context().TakeCommand();
   EXPECT_LT((retreat.v_WB - Eigen::Vector3d(-0.5, 0.0, 1.0)).norm(), 1e-12);
+  SetPose(Eigen::Vector3d(10.1, 20.0, 3.3), 0.0, 0.6, Eigen::Vector3d(-0.4, 0.2, 0.8));
+  Frame({Seen(Eigen::Vector3d(12.5, 20.0, 3.0), 1)});
+  EXPECT_EQ(Tick(0.6), NodeStatus::kRunning);
+  EXPECT_LT((context().TakeCommand().v_WB - retreat.v_WB).norm(), 1e-12);
+  EXPECT_EQ(Tick(1.1), NodeStatus::kSuccess);
   EXPECT_EQ(Belief(1).attempts, 1);
 }
 
@@ -523,8 +529,17 @@ TEST_F(LeafTest, ApproachSucceedsAtPassRange) {
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(11.2, 20.0, 3.0), 1)});
   Load("<ApproachWhileInFrame target=\"1\" pass_range_m=\"1.5\"/>");
-  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);  // the retreat
+  EXPECT_EQ(Tick(0.99), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kSuccess);
   EXPECT_EQ(Belief(1).attempts, 1);
+}
+
+TEST_F(LeafTest, ApproachWithoutRetreatTimeSucceedsOnTheTickItEnds) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(11.2, 20.0, 3.0), 1)});
+  Load("<ApproachWhileInFrame target=\"1\" pass_range_m=\"1.5\" retreat_s=\"0\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kSuccess);
 }
 
 TEST_F(LeafTest, ApproachStopsPushingABalloonThatStaysAtContactRange) {
@@ -544,8 +559,9 @@ TEST_F(LeafTest, ApproachStopsPushingABalloonThatStaysAtContactRange) {
   }
   SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.4, Eigen::Vector3d(0.8, 0.0, 0.0));
   Frame({Seen(p_WT, 1)});
-  EXPECT_EQ(Tick(0.4), NodeStatus::kSuccess);
+  EXPECT_EQ(Tick(0.4), NodeStatus::kRunning);
   EXPECT_LT((context().TakeCommand().v_WB - Eigen::Vector3d(-0.5, 0.0, 1.0)).norm(), 1e-12);
+  EXPECT_EQ(Tick(1.4), NodeStatus::kSuccess);
   EXPECT_EQ(Belief(1).attempts, 1);
 }
 
