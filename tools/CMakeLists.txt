@@ -11,6 +11,12 @@ add_library(talon_frames STATIC
 target_include_directories(talon_frames PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(talon_frames PUBLIC nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
 
+# Every node type `talon` knows (mission/node_catalogue.hpp). A library of its own because the
+# light `talon` links it and must not link the mission tools' OpenCV modules.
+add_library(talon_node_catalogue STATIC mission/node_catalogue.cpp)
+target_include_directories(talon_node_catalogue PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_node_catalogue PUBLIC talon_nodes)
+
 # The mission wiring: SimPlatform, the run loop, scoring, the node catalogue. A library so
 # that the scenario tests fly missions exactly as `talon run` does.
 add_library(talon_mission_tools
@@ -25,14 +31,13 @@ add_library(talon_mission_tools
   mission/perception_config.cpp
   mission/mission_setup_from_scenario.cpp
   mission/mission_summary.cpp
-  mission/node_catalogue.cpp
   mission/overlaid_video.cpp
   mission/perception_record.cpp
   mission/sim_platform.cpp
   mission/world_record.cpp)
 target_include_directories(talon_mission_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_sim talon_frames
-                                                 nlohmann_json::nlohmann_json
+target_link_libraries(talon_mission_tools PUBLIC talon_nodes talon_node_catalogue talon_sim
+                                                 talon_frames nlohmann_json::nlohmann_json
                                           PRIVATE opencv_videoio opencv_imgcodecs)
 
 # `talon dataset`: labelled images from the simulator's camera renderer (dataset/README.md).
