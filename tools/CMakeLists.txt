@@ -53,23 +53,48 @@ target_link_libraries(talon_dataset PUBLIC talon_sim talon_perception nlohmann_j
 add_subdirectory(viewer)
 add_subdirectory(campaign)
 
-# The `talon` command: main.cpp wires the verbs; each verb is a thin file over a library.
-add_executable(talon
-  talon/main.cpp
-  talon/campaign_verb.cpp
+# The `talon` command is two executables (README.md, "What links where"). talon_cli is what both
+# hold: the app's set-up, the usage-error rules and the light verbs, which need no OpenCV.
+add_library(talon_cli STATIC
+  talon/talon_app.cpp
+  talon/usage_errors.cpp
   talon/check_verb.cpp
-  talon/dataset_verb.cpp
   talon/dry_run_verb.cpp
-  talon/evaluate_verb.cpp
   talon/nodes_verb.cpp
+  talon/view_verb.cpp)
+target_include_directories(talon_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(talon_cli PUBLIC talon_bt talon_node_catalogue talon_viewer talon_frames
+                                       CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# libexec/talon-heavy: every verb, and every library they use.
+add_executable(talon_heavy
+  talon/heavy_main.cpp
+  talon/campaign_verb.cpp
+  talon/dataset_verb.cpp
+  talon/evaluate_verb.cpp
   talon/run_verb.cpp
   talon/plan_verb.cpp
   talon/detect_verb.cpp
   talon/snapshot_verb.cpp
   talon/test_verb.cpp
-  talon/trace_verb.cpp
-  talon/view_verb.cpp
-  talon/usage_errors.cpp)
-target_link_libraries(talon PRIVATE talon_mission_tools talon_bt talon_control talon_perception talon_sim CLI11::CLI11
-                                    nlohmann_json::nlohmann_json opencv_imgcodecs)
-target_link_libraries(talon PRIVATE talon_viewer talon_campaign_tools talon_dataset Threads::Threads)
+  talon/trace_verb.cpp)
+set_target_properties(talon_heavy PROPERTIES
+  OUTPUT_NAME talon-heavy
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/libexec)
+target_link_libraries(talon_heavy PRIVATE talon_cli talon_mission_tools talon_bt talon_control
+                                          talon_perception talon_sim CLI11::CLI11
+                                          nlohmann_json::nlohmann_json opencv_imgcodecs)
+target_link_libraries(talon_heavy PRIVATE talon_viewer talon_campaign_tools talon_dataset
+                                          Threads::Threads)
+
+# `talon`, the command users type: the light verbs, and an exec of talon-heavy for the rest.
+# The static libraries it links name OpenCV among their dependencies, but the objects the light
+# verbs take from them call none of it; --as-needed keeps those libraries out of its NEEDED
+# entries, which tests/tools/light_talon_test.cpp checks.
+add_executable(talon talon/main.cpp talon/heavy_talon.cpp)
+target_compile_definitions(talon PRIVATE
+  TALON_HEAVY_PATH="libexec/$<TARGET_FILE_NAME:talon_heavy>")
+target_link_libraries(talon PRIVATE talon_cli)
+target_link_options(talon PRIVATE LINKER:--as-needed)
+# Building talon builds what it execs, so every test and script that runs talon has both.
+add_dependencies(talon talon_heavy)
