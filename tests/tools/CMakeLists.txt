@@ -1,9 +1,11 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 talon_add_test(NAME tools_tests SOURCES talon_cli_test.cpp plan_verb_test.cpp run_verb_test.cpp
                                       usage_errors_test.cpp damaged_tree_test.cpp run_frames_test.cpp
+                                      light_talon_test.cpp
                                       LIBS talon_bt talon_frames opencv_videoio opencv_imgproc)
 target_compile_definitions(tools_tests PRIVATE
   TALON_EXECUTABLE="$<TARGET_FILE:talon>"
+  TALON_HEAVY_EXECUTABLE="$<TARGET_FILE:talon_heavy>"
   TALON_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TALON_TREES_DIR="${PROJECT_SOURCE_DIR}/trees"
   TALON_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")

@@ -14,9 +14,9 @@ struct CommandResult {
   std::string output;
 };
 
-/// Runs the built `talon` with `arguments`, as a user would from a shell.
-inline CommandResult Talon(const std::string& arguments) {
-  const std::string command = std::string(TALON_EXECUTABLE) + " " + arguments + " 2>&1";
+/// Runs a shell command line, its stderr merged into its stdout.
+inline CommandResult RunCommand(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CommandResult run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -28,6 +28,11 @@ inline CommandResult Talon(const std::string& arguments) {
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+/// Runs the built `talon` with `arguments`, as a user would from a shell.
+inline CommandResult Talon(const std::string& arguments) {
+  return RunCommand(std::string(TALON_EXECUTABLE) + " " + arguments);
 }
 
 }  // namespace talon::tools::test
