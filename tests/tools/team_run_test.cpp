@@ -1,13 +1,16 @@
 // Flies a team mission through RunMission (tools/mission) and checks what only a team has:
-// claims refused when two UAVs see one balloon at once, no two UAVs approaching one balloon,
+// claims refused when two UAVs see one balloon at once, no balloon the target of two UAVs,
 // per-UAV figures in the summary, one trace with a tree per UAV.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
@@ -35,7 +38,35 @@ TEST(TeamRun, TwoUavsSeeingOneBalloonLeaveItToOneAndTheSummaryHasTheTeamFigures)
   EXPECT_EQ(summary.result, "success") << summary.OneLine();
   EXPECT_EQ(summary.uav_count, 3);
   EXPECT_EQ(summary.claim_conflicts, 0);
-  EXPECT_EQ(summary.attempts, summary.balloons_total) << "one approach per balloon, no second UAV";
+  // Each balloon was some UAV's target, and one UAV's only (a UAV may approach its own
+  // target more than once: the upwind guard sends it round in this scenario's 3 m/s wind).
+  std::map<int, std::set<int>> targeted_by;  // true balloon -> UAVs whose target it was
+  std::ifstream world_trace(request.trace_path);
+  for (std::string line; std::getline(world_trace, line);) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    if (record.at("type") != "world") continue;
+    for (const nlohmann::json& target : record.at("targets")) {
+      const int uav = target.at("uav");
+      for (const nlohmann::json& belief : record.at("beliefs")) {
+        if (belief.at("uav") != uav || belief.at("id") != target.at("id")) continue;
+        const auto p_belief = belief.at("p").get<std::vector<double>>();
+        int nearest = -1;
+        double nearest_m = 3.0;  // the balloons stand 8 m or more apart
+        for (const nlohmann::json& balloon : record.at("balloons")) {
+          const auto p_true = balloon.at("p").get<std::vector<double>>();
+          const double distance_m = std::hypot(p_true[0] - p_belief[0], p_true[1] - p_belief[1]);
+          if (distance_m < nearest_m) {
+            nearest_m = distance_m;
+            nearest = balloon.at("id");
+          }
+        }
+        if (nearest >= 0) targeted_by[nearest].insert(uav);
+      }
+    }
+  }
+  EXPECT_EQ(targeted_by.size(), static_cast<std::size_t>(summary.balloons_total));
+  for (const auto& [balloon, uavs] : targeted_by)
+    EXPECT_EQ(uavs.size(), 1u) << "balloon " << balloon << " was the target of several UAVs";
   EXPECT_GE(summary.min_separation_m, 3.0);
   int popped_by_uavs = 0;
   for (const UavSummary& uav : summary.uavs)
