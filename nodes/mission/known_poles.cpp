@@ -42,10 +42,11 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
       continue;
     }
     // Clutter further off than the belief: no pole stands there. A popped one was a balloon,
-    // and so, most likely, was one refuted only after an approach flew at it: popped, the
-    // depth camera sees the background where it stood (seed 12169 flew into such a pole
-    // when the look back never confirmed the pop).
-    const bool popped_unconfirmed = belief.refuted && belief.attempts > 0;
+    // and so, most likely, was one refuted only after the vehicle came within reach of it:
+    // popped, the depth camera sees the background where it stood (seeds 12169 and 13136
+    // flew into such poles when the look back never confirmed the pop).
+    const bool popped_unconfirmed =
+        belief.refuted && belief.closest_approach_m <= params.popped_unseen_reach_m;
     if (belief.refuted && !belief.popped && !popped_unconfirmed) continue;
     add_pole(belief.p_W, belief.popped || popped_unconfirmed, belief.last_seen_s);
   }

@@ -37,6 +37,7 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
   if (!start_pose_) start_pose_ = pose;
   pose_ = pose;
   health_ = health;
+  world_model_.NoteVehicleAt(pose.p_WB);
 }
 
 double MissionContext::ground_z_W() const {

@@ -23,6 +23,8 @@ void MissionParams::Validate() const {
   require(max_pole_lean_m >= 0.0 && std::isfinite(max_pole_lean_m),
           "max_pole_lean_m must be finite and >= 0");
   require(positive(pole_lean_step_m), "pole_lean_step_m must be positive");
+  require(popped_unseen_reach_m >= 0.0 && std::isfinite(popped_unseen_reach_m),
+          "popped_unseen_reach_m must be finite and not negative");
   require(max_pole_lean_m / pole_lean_step_m <= 100.0,
           "max_pole_lean_m / pole_lean_step_m must be at most 100 (points per sighting)");
   require(same_balloon_across_uavs_m >= 0.0 && std::isfinite(same_balloon_across_uavs_m),

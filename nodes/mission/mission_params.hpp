@@ -44,6 +44,11 @@ struct MissionParams {
   /// for the target itself, seen once with a range error: its pole is not kept from (a phantom
   /// pole under the vehicle would stop its descent to a low balloon).
   double same_balloon_as_target_m = 3.0;
+  /// A belief refuted (the depth camera sees further there) after the vehicle came this close
+  /// to it (horizontally) may be a balloon popped unseen, the background now seen through
+  /// where it stood: its pole is kept from, bare upwind, as a popped one's. The spike's tip is
+  /// 1.75 m ahead of the body; an accidental pop (seed 13136, while aligning) happens closer.
+  double popped_unseen_reach_m = 3.0;
   /// The navigation estimate's position error walks (a GNSS bias: 0.02 m/sqrt(s) is 0.55 m
   /// over 750 s), while a pole stays where the estimate put it when its balloon was last
   /// seen: a pole last seen t ago gets this times sqrt(t) more clearance. Off (0) by default:

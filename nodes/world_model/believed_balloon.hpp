@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 
 namespace talon::nodes {
 
@@ -29,7 +30,10 @@ struct BelievedBalloon {
   /// places far enough apart triangulated it where its size says (WorldModel::Params::
   /// parallax_agree_ratio). A far sighting of clutter can pass for a balloon until then.
   bool verified = false;
-  int attempts = 0;     ///< Approaches flown at it.
+  int attempts = 0;  ///< Approaches flown at it.
+  /// The least horizontal distance the vehicle has come to it (WorldModel::NoteVehicleAt):
+  /// close enough, a balloon refuted since may have been popped unseen, its pole left bare.
+  double closest_approach_m = std::numeric_limits<double>::infinity();
   bool popped = false;  ///< Believed popped (MarkPopped), so never chased again.
   /// Believed popped because the team said so, not from this UAV's own attempt: it is not
   /// reported back (the report's estimate would differ and count the balloon twice).

@@ -36,6 +36,13 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
   }
 }
 
+void WorldModel::NoteVehicleAt(const Eigen::Vector3d& p_W_vehicle) {
+  for (BelievedBalloon& belief : balloons_) {
+    const double horizontal_m = (belief.p_W - p_W_vehicle).head<2>().norm();
+    belief.closest_approach_m = std::min(belief.closest_approach_m, horizontal_m);
+  }
+}
+
 void WorldModel::LoseSight() {
   for (BelievedBalloon& belief : balloons_)
     belief.in_view = false;
@@ -108,6 +115,7 @@ void WorldModel::MergeDuplicates() {
         keep.sightings += other.sightings;
         keep.sigma_m = std::min(keep.sigma_m, other.sigma_m);
         keep.attempts = std::max(keep.attempts, other.attempts);
+        keep.closest_approach_m = std::min(keep.closest_approach_m, other.closest_approach_m);
         // Clutter and a balloon close together: the balloon's evidence wins.
         keep.refuted = keep.refuted && other.refuted;
         keep.verified = keep.verified || other.verified;

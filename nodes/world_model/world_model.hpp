@@ -83,6 +83,9 @@ class WorldModel {
   /// further than its size says is refuted the same way.
   void Update(const std::vector<perception::BalloonEstimate>& estimates, double time_s);
 
+  /// The vehicle is at p_W_vehicle: each belief's closest_approach_m takes it in.
+  void NoteVehicleAt(const Eigen::Vector3d& p_W_vehicle);
+
   /// The camera has stopped (a dropout, a stalled driver): nothing is in view until a frame
   /// says so again. Beliefs are otherwise untouched.
   void LoseSight();

@@ -77,14 +77,17 @@ TEST_F(KnownPolesTest, APoppedBeliefNearTheTargetStaysAPoleAndStandsBareUpwind) 
   EXPECT_EQ(poles.size(), 5u);
 }
 
-TEST_F(KnownPolesTest, ClutterIsNoPoleButABeliefRefutedAfterAnApproachStandsBareUpwind) {
-  // Refuted before any approach: clutter further off than it looked, no pole.
+TEST_F(KnownPolesTest, ClutterIsNoPoleButABeliefRefutedOnceWithinReachStandsBareUpwind) {
+  // Refuted, the vehicle never nearer than 3.1 m (popped_unseen_reach_m 3): clutter further
+  // off than it looked, no pole.
   world_.Find(2)->refuted = true;
+  world_.NoteVehicleAt({22.0, 14.4, 4.0});
   input_.downwind_W = Eigen::Vector2d::UnitX();
   EXPECT_FALSE(HasPoleAt(KnownPoles(input_), {22.0, 11.3}));
-  // Refuted after an approach flew at it: a pop the look back never confirmed, the depth
+  // Refuted after the vehicle came within reach: maybe a pop never confirmed, the depth
   // camera seeing the background where the balloon stood; its pole stands, bare, upwind.
-  world_.Find(2)->attempts = 1;
+  world_.NoteVehicleAt({22.0, 13.0, 4.0});
+  EXPECT_DOUBLE_EQ(world_.Find(2)->closest_approach_m, 1.7);
   const std::vector<control::PoleObstacle> poles = KnownPoles(input_);
   EXPECT_TRUE(HasPoleAt(poles, {22.0, 11.3}));
   EXPECT_TRUE(HasPoleAt(poles, {19.75, 11.3}));

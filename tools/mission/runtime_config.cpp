@@ -23,6 +23,7 @@ const std::vector<ParamField<Params>>& RuntimeFields() {
       {"kept_depth_images", &Params::kept_depth_images},
       {"max_pole_lean_m", &Params::max_pole_lean_m},
       {"pole_lean_step_m", &Params::pole_lean_step_m},
+      {"popped_unseen_reach_m", &Params::popped_unseen_reach_m},
       {"same_balloon_across_uavs_m", &Params::same_balloon_across_uavs_m},
       {"same_balloon_as_target_m", &Params::same_balloon_as_target_m},
       {"position_drift_m_sqrt_s", &Params::position_drift_m_sqrt_s},
