@@ -47,7 +47,17 @@
          11141  clutter under a popped balloon's spot unconfirmed the pop; searching on to the
                 time limit, it met a pole placed 750 s earlier by an estimate that had drifted
          11197  a look back missed a balloon merged with another behind it: a miss believed
-                popped (found on this stop's own changes) -->
-  <expect seeds="9022,10053,11006,11141,11197" max_crashes="0" max_geofence_violations="0"
+                popped (found on this stop's own changes)
+         12092  a track slid 1.6 m off its balloon, that spot was believed popped, then the
+                balloon itself: five pops believed, four made, the mission went home
+         12162  two balloons 2.2 m up were seen lower than balloon_min_height_m through a GNSS
+                height 0.7-1.3 m low, and taken for clutter: never popped (heights are now
+                judged above the ground where the first pose put it)
+         12169  a pop never confirmed (the look back stuck above a pole), its belief refuted by
+                the background seen through: no pole kept, met 160 s later
+         13136  a balloon popped by accident while aligning on it, its belief refuted: met its
+                bare pole 340 s later -->
+  <expect seeds="9022,10053,11006,11141,11197,12092,12162,12169,13136" max_crashes="0"
+          max_geofence_violations="0"
           result="success" all_popped_by_s="420"/>
 </scenario>
