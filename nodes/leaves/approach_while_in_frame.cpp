@@ -130,7 +130,7 @@ bool ApproachWhileInFrame::UpwindOfTarget(const MissionContext& mission,
   if (wind_W_m_s.norm() < std::max(strong_wind_m_s_.Get(), 1e-6)) return false;
   // A wind this strong along the only lane flown so far is told late (its direction is
   // confounded with the drag slope there), but its best estimate already points the right
-  // way: seed 11006 met the pole that way, 40 s into the flight, before the direction was told.
+  // way, and an approach from upwind early in the flight meets the same springing pole.
   const Eigen::Vector2d downwind_W = mission.downwind_W().value_or(wind_W_m_s.normalized());
   // Only close in: further out the pixel law still has room to swing the vehicle back round.
   const Eigen::Vector2d from_target_W = mission.pose().p_WB.head<2>() - target.p_W.head<2>();

@@ -1,6 +1,5 @@
 #include "nodes/leaves/balloons_remaining.hpp"
 
-
 #include "nodes/leaves/mission_leaf.hpp"
 
 namespace talon::nodes {

@@ -43,8 +43,8 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
     }
     // Clutter further off than the belief: no pole stands there. A popped one was a balloon,
     // and so, most likely, was one refuted only after the vehicle came within reach of it:
-    // popped, the depth camera sees the background where it stood (seeds 12169 and 13136
-    // flew into such poles when the look back never confirmed the pop).
+    // popped unseen (the look back never confirmed it), the depth camera sees the background
+    // where it stood, and its pole stands bare.
     const bool popped_unconfirmed =
         belief.refuted && belief.closest_approach_m <= params.popped_unseen_reach_m;
     if (belief.refuted && !belief.popped && !popped_unconfirmed) continue;

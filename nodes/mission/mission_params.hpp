@@ -47,7 +47,7 @@ struct MissionParams {
   /// A belief refuted (the depth camera sees further there) after the vehicle came this close
   /// to it (horizontally) may be a balloon popped unseen, the background now seen through
   /// where it stood: its pole is kept from, bare upwind, as a popped one's. The spike's tip is
-  /// 1.75 m ahead of the body; an accidental pop (seed 13136, while aligning) happens closer.
+  /// 1.75 m ahead of the body; a pop by accident (while aligning on it) happens closer.
   double popped_unseen_reach_m = 3.0;
   /// The navigation estimate's position error walks (a GNSS bias: 0.02 m/sqrt(s) is 0.55 m
   /// over 750 s), while a pole stays where the estimate put it when its balloon was last
