@@ -1,5 +1,7 @@
 #include "bench_leaves.hpp"
 
+#include <benchmark/benchmark.h>
+
 namespace talon::bench {
 
 Counters& GlobalCounters() {
@@ -112,8 +114,12 @@ class BBSetInt : public bt::SyncActionNode {
 
  private:
   NodeStatus OnTick() override {
-    for (int i = 0; i < kRepetitions; ++i)
+    for (int i = 0; i < kRepetitions; ++i) {
       out_.Set(i);
+      // Every write must reach the blackboard: without this the compiler may keep only the
+      // last of the 1000.
+      benchmark::ClobberMemory();
+    }
     return NodeStatus::kSuccess;
   }
   Output<int> out_;
@@ -129,8 +135,14 @@ class BBGetInt : public bt::SyncActionNode {
  private:
   NodeStatus OnTick() override {
     std::int64_t sum = 0;
-    for (int i = 0; i < kRepetitions; ++i)
-      sum += in_.Get();
+    for (int i = 0; i < kRepetitions; ++i) {
+      int value = in_.Get();
+      // Each read is a read: a literal port's value would otherwise be lifted out of the
+      // loop (the disassembly showed only an add per iteration).
+      benchmark::DoNotOptimize(value);
+      benchmark::ClobberMemory();
+      sum += value;
+    }
     GlobalCounters().checksum += sum;
     return NodeStatus::kSuccess;
   }
@@ -149,6 +161,7 @@ class BBSetVec3 : public bt::SyncActionNode {
     for (int i = 0; i < kRepetitions; ++i) {
       const double v = i;
       out_.Set(Vec3{v, v, v});
+      benchmark::ClobberMemory();
     }
     return NodeStatus::kSuccess;
   }
@@ -165,8 +178,12 @@ class BBGetVec3 : public bt::SyncActionNode {
  private:
   NodeStatus OnTick() override {
     double sum = 0.0;
-    for (int i = 0; i < kRepetitions; ++i)
-      sum += in_.Get().y;
+    for (int i = 0; i < kRepetitions; ++i) {
+      Vec3 value = in_.Get();
+      benchmark::DoNotOptimize(value);
+      benchmark::ClobberMemory();
+      sum += value.y;
+    }
     GlobalCounters().checksum += static_cast<std::int64_t>(sum);
     return NodeStatus::kSuccess;
   }
