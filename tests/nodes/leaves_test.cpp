@@ -723,6 +723,54 @@ TEST_F(ConfirmPoppedTest, FramesWithTheSpotOutOfViewDoNotCount) {
   EXPECT_EQ(Tick(8.0), NodeStatus::kFailure);
 }
 
+TEST_F(LeafTest, RevisitFliesToTheStandOffOnItsSideAndSucceedsThereFacingTheBalloon) {
+  // The balloon at (15, 20, 3), the vehicle 5 m west of it: the viewpoint is 4 m west of the
+  // balloon (on the vehicle's side), height_above_m 0.5 over it, facing east.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.5), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1)});
+  const Eigen::Vector3d p_W_belief = Belief(1).p_W;
+  Load("<Revisit target=\"1\" standoff_m=\"4.0\" height_above_m=\"0.5\" timeout_s=\"25\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  const control::VelocityCommand toward = context().TakeCommand();
+  EXPECT_GT(toward.v_WB.x(), 0.0) << "toward the viewpoint, east";
+  const Eigen::Vector3d p_W_viewpoint(p_W_belief.x() - 4.0, p_W_belief.y(), p_W_belief.z() + 0.5);
+  SetPose(p_W_viewpoint + Eigen::Vector3d(0.1, 0.0, 0.0), 0.0, 1.0);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kSuccess);
+  EXPECT_EQ(context().current_target(), 1);
+}
+
+TEST_F(LeafTest, RevisitKeepsFlyingWhileAwayOrFacingElsewhereAndFailsAtTheTimeout) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.5), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1)});
+  const Eigen::Vector3d p_W_belief = Belief(1).p_W;
+  Load("<Revisit target=\"1\" timeout_s=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  // At the viewpoint but facing north: not yet arrived, and it turns (yaw rate) toward east.
+  const Eigen::Vector3d p_W_viewpoint(p_W_belief.x() - 4.0, p_W_belief.y(), p_W_belief.z() + 0.5);
+  SetPose(p_W_viewpoint, std::numbers::pi / 2.0, 1.0);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kRunning);
+  EXPECT_LT(context().TakeCommand().yaw_rate_rad_s, 0.0);
+  // Never there: FAILURE once timeout_s has passed, saying why.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.5), 0.0, 5.0);
+  EXPECT_EQ(Tick(5.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "not at the viewpoint by the timeout");
+}
+
+TEST_F(LeafTest, BalloonInViewWantsMinConsecutiveFramesAndSkipsPoppedAndOverAttemptedOnes) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1)});
+  Load("<BalloonInView min_consecutive=\"2\" max_attempts=\"3\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure) << "seen in one frame of the two needed";
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.1);
+  Frame({Seen(Eigen::Vector3d(15.0, 20.0, 3.0), 1)});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
+  context().world_model().Find(1)->attempts = 3;
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure) << "approached max_attempts times";
+  context().world_model().Find(1)->attempts = 0;
+  context().world_model().Find(1)->popped = true;
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure) << "believed popped";
+}
+
 TEST_F(LeafTest, LeafWithoutAMissionFailsSayingItNeedsOne) {
   for (const char* body : {"<TakeOff/>", "<GeofenceOK/>", "<SelectTarget target=\"{t}\"/>"}) {
     Load(body, /*provide_context=*/false);
