@@ -771,6 +771,30 @@ TEST_F(LeafTest, BalloonInViewWantsMinConsecutiveFramesAndSkipsPoppedAndOverAtte
   EXPECT_EQ(Tick(0.1), NodeStatus::kFailure) << "believed popped";
 }
 
+TEST_F(LeafTest, SelectRouteTargetTakesTheNearestBeliefInViewOrNotAndSkipsTheSpentOnes) {
+  // Three beliefs, none in view by the time it runs: the nearest (2, about 5 m) is taken;
+  // popped, then refuted, then approached max_attempts times, the next nearest is.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(19.0, 20.5, 3.0), 1), Seen(Eigen::Vector3d(15.0, 19.0, 3.0), 2),
+         Seen(Eigen::Vector3d(17.0, 22.0, 3.0), 3)});
+  ASSERT_EQ(context().world_model().balloons().size(), 3u);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.1);
+  Frame({});
+  Load("<SelectRouteTarget target=\"{target}\" max_attempts=\"2\"/>");
+  EXPECT_EQ(Tick(0.1), NodeStatus::kSuccess);
+  EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 2);
+  EXPECT_EQ(context().current_target(), 2);
+  context().world_model().Find(2)->popped = true;
+  EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
+  EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 3);
+  context().world_model().Find(3)->refuted = true;
+  EXPECT_EQ(Tick(0.3), NodeStatus::kSuccess);
+  EXPECT_EQ(tree_->root_blackboard().Get<int>("target"), 1);
+  context().world_model().Find(1)->attempts = 2;
+  EXPECT_EQ(Tick(0.4), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "no balloon left on the route");
+}
+
 TEST_F(LeafTest, LeafWithoutAMissionFailsSayingItNeedsOne) {
   for (const char* body : {"<TakeOff/>", "<GeofenceOK/>", "<SelectTarget target=\"{t}\"/>"}) {
     Load(body, /*provide_context=*/false);
