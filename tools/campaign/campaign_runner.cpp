@@ -10,6 +10,7 @@
 #include "tools/campaign/campaign_worker.hpp"
 #include "tools/campaign/child_process.hpp"
 #include "tools/campaign/run_key.hpp"
+#include "tools/mission/detector_choice.hpp"
 
 namespace talon::tools {
 
@@ -25,9 +26,8 @@ std::vector<PlannedRun> PlanCampaign(const std::vector<std::string>& trees,
   std::string detector_bytes;
   if (detector != "colour") {
     detector_bytes = detector;
-    constexpr std::string_view kDnn = "dnn:";
-    if (detector.starts_with(kDnn)) {
-      detector_bytes += '\n' + ReadFileBytes(detector.substr(kDnn.size()), "detector model");
+    if (const std::optional<std::string> model_path = DnnModelPathOf(detector)) {
+      detector_bytes += '\n' + ReadFileBytes(*model_path, "detector model");
     }
   }
   std::map<std::uint64_t, double> wind_by_seed_m_s;

@@ -13,14 +13,20 @@ void DetectorChoice::ApplyTo(perception::BalloonPipelineParams& params) const {
                                      : perception::BoxLocalisation::kSegmentColour;
 }
 
+std::optional<std::string> DnnModelPathOf(const std::string& text) {
+  constexpr std::string_view kPrefix = "dnn:";
+  if (!text.starts_with(kPrefix)) return std::nullopt;
+  return text.substr(kPrefix.size());
+}
+
 DetectorChoice ParseDetectorChoice(const std::string& text) {
-  const std::string prefix = "dnn:";
   if (text == "colour") return {};
-  if (text.rfind(prefix, 0) != 0) {
+  const std::optional<std::string> model_path = DnnModelPathOf(text);
+  if (!model_path) {
     throw std::invalid_argument("--detector: '" + text +
                                 "' is neither 'colour' nor 'dnn:MODEL.onnx'");
   }
-  DetectorChoice choice{text.substr(prefix.size())};
+  DetectorChoice choice{*model_path};
   if (choice.dnn_model_path.empty() || !std::filesystem::is_regular_file(choice.dnn_model_path)) {
     throw std::invalid_argument("--detector: cannot read model '" + choice.dnn_model_path +
                                 "' (missing or not a file)");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "perception/pipeline/balloon_pipeline.hpp"
@@ -17,6 +18,10 @@ struct DetectorChoice {
   /// Sets the pipeline's detector and how its box-only detections are localised.
   void ApplyTo(perception::BalloonPipelineParams& params) const;
 };
+
+/// The model path of a "dnn:MODEL.onnx" --detector text; nullopt for any other text. Unchecked:
+/// ParseDetectorChoice checks it.
+std::optional<std::string> DnnModelPathOf(const std::string& text);
 
 /// Parses and checks --detector before take-off: an unknown kind, or a model that is missing
 /// or that OpenCV cannot load, throws std::invalid_argument saying which and what was expected.
