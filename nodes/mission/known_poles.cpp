@@ -15,7 +15,10 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
   std::vector<control::PoleObstacle> poles;
   const auto add_pole = [&](const Eigen::Vector3d& p_W_balloon, bool may_stand_bare,
                             double last_seen_s) {
-    const double top_z_m = p_W_balloon.z() + balloon_radius_m;
+    const double seen_top_z_m = p_W_balloon.z() + balloon_radius_m;
+    const double top_z_m =
+        may_stand_bare ? std::max(seen_top_z_m, input.ground_z_W + params.bare_pole_height_m)
+                       : seen_top_z_m;
     const double drift_m =
         params.position_drift_m_sqrt_s * std::sqrt(std::max(input.now_s - last_seen_s, 0.0));
     poles.push_back({p_W_balloon.head<2>(), top_z_m, drift_m});

@@ -14,11 +14,15 @@ namespace talon::nodes {
 /// believes in, and of those only teammates saw.
 struct KnownPolesInput {
   const WorldModel* world = nullptr;
-  /// max_pole_lean_m, pole_lean_step_m, same_balloon_across_uavs_m, same_balloon_as_target_m,
-  /// position_drift_m_sqrt_s and the balloon's size (perception.localiser.diameter_m).
+  /// max_pole_lean_m, pole_lean_step_m, bare_pole_height_m, same_balloon_across_uavs_m,
+  /// same_balloon_as_target_m, position_drift_m_sqrt_s and the balloon's size
+  /// (perception.localiser.diameter_m).
   const MissionParams* params = nullptr;
   /// Mission time, for how long ago each pole's balloon was last seen.
   double now_s = 0.0;
+  /// The ground's height in the estimate's frame (MissionContext::ground_z_W), under a bare
+  /// pole's full height.
+  double ground_z_W = 0.0;
   /// The target the leaves work on, and whether an approach flies at it this tick.
   std::optional<int> target;
   bool approaching = false;

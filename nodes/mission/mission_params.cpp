@@ -25,6 +25,8 @@ void MissionParams::Validate() const {
   require(positive(pole_lean_step_m), "pole_lean_step_m must be positive");
   require(popped_unseen_reach_m >= 0.0 && std::isfinite(popped_unseen_reach_m),
           "popped_unseen_reach_m must be finite and not negative");
+  require(bare_pole_height_m >= 0.0 && std::isfinite(bare_pole_height_m),
+          "bare_pole_height_m must be finite and not negative");
   require(max_pole_lean_m / pole_lean_step_m <= 100.0,
           "max_pole_lean_m / pole_lean_step_m must be at most 100 (points per sighting)");
   require(same_balloon_across_uavs_m >= 0.0 && std::isfinite(same_balloon_across_uavs_m),

@@ -49,6 +49,11 @@ struct MissionParams {
   /// where it stood: its pole is kept from, bare upwind, as a popped one's. The spike's tip is
   /// 1.75 m ahead of the body; a pop by accident (while aligning on it) happens closer.
   double popped_unseen_reach_m = 3.0;
+  /// A pole freed of its balloon springs upright to its full length, which the balloon's
+  /// height when seen does not tell (wind and the spike lean it, a 3.8 m pole's balloon seen
+  /// at 1.9 m): a bare pole is kept from up to this height above the ground, the rules' highest
+  /// balloon (MBZIRC 2020: below 5 m).
+  double bare_pole_height_m = 5.0;
   /// The navigation estimate's position error walks (a GNSS bias: 0.02 m/sqrt(s) is 0.55 m
   /// over 750 s), while a pole stays where the estimate put it when its balloon was last
   /// seen: a pole last seen t ago gets this times sqrt(t) more clearance. Off (0) by default:

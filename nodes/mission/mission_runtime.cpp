@@ -184,6 +184,7 @@ std::vector<control::PoleObstacle> MissionRuntime::KnownPoles() const {
   input.downwind_W = context_.downwind_W();
   input.params = &params_;
   input.now_s = platform_.time_s();
+  input.ground_z_W = context_.ground_z_W();
   if (team_) {
     input.team_sighted_W = team_->TeamSighted_W();
     input.claim_radius_m = team_->claim_radius_m();

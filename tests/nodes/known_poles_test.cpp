@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -75,6 +76,24 @@ TEST_F(KnownPolesTest, APoppedBeliefNearTheTargetStaysAPoleAndStandsBareUpwind) 
   EXPECT_TRUE(HasPoleAt(poles, {21.25, 11.3}));
   EXPECT_TRUE(HasPoleAt(poles, {19.75, 11.3}));
   EXPECT_EQ(poles.size(), 5u);
+}
+
+TEST_F(KnownPolesTest, ABarePoleIsKeptFromUpToItsFullHeightAboveTheGround) {
+  // Belief 2 seen at 2.3 m, leaning: popped, its pole springs up to its full length, as high
+  // as the rules' highest balloon (5 m), above the ground where the estimate puts it.
+  world_.Find(2)->popped = true;
+  input_.downwind_W = Eigen::Vector2d::UnitX();
+  input_.ground_z_W = -0.4;
+  for (const control::PoleObstacle& pole : KnownPoles(input_)) {
+    const bool bare = std::abs(pole.p_W.y() - 11.3) < 1e-9;
+    EXPECT_DOUBLE_EQ(pole.top_z_m, bare                  ? -0.4 + 5.0
+                                   : pole.p_W.x() < 25.0 ? 2.725
+                                                         : 3.225)
+        << pole.p_W.transpose();
+  }
+  // A balloon seen higher than that keeps its seen top.
+  params_.bare_pole_height_m = 2.0;
+  EXPECT_DOUBLE_EQ(KnownPoles(input_)[1].top_z_m, 2.3 + 0.225);
 }
 
 TEST_F(KnownPolesTest, ClutterIsNoPoleButABeliefRefutedOnceWithinReachStandsBareUpwind) {

@@ -176,6 +176,8 @@ TEST(MissionConfig, BadRuntimeAndPoleClearanceParametersAreErrorsNamingTheKey) {
       {R"({"runtime": {"kept_depth_images": 0}})", "kept_depth_images must be in 1..64"},
       {R"({"runtime": {"kept_depth_images": 1.5}})", "kept_depth_images must be a whole number"},
       {R"({"runtime": {"pole_lean_step_m": 0.001}})", "at most 100"},
+      {R"({"runtime": {"bare_pole_height_m": -1}})",
+       "bare_pole_height_m must be finite and not negative"},
       {R"({"runtime": {"max_view_age_s": "soon"}})", "max_view_age_s must be a finite number"},
       {R"({"pole_clearance": {"clearance_m": -1}})",
        "m.json: pole_clearance: control/safety/pole_clearance.cpp"},

@@ -24,6 +24,7 @@ const std::vector<ParamField<Params>>& RuntimeFields() {
       {"max_pole_lean_m", &Params::max_pole_lean_m},
       {"pole_lean_step_m", &Params::pole_lean_step_m},
       {"popped_unseen_reach_m", &Params::popped_unseen_reach_m},
+      {"bare_pole_height_m", &Params::bare_pole_height_m},
       {"same_balloon_across_uavs_m", &Params::same_balloon_across_uavs_m},
       {"same_balloon_as_target_m", &Params::same_balloon_as_target_m},
       {"position_drift_m_sqrt_s", &Params::position_drift_m_sqrt_s},
