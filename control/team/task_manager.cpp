@@ -1,5 +1,6 @@
 #include "control/team/task_manager.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/common/require.hpp"
@@ -29,6 +30,8 @@ TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d
     : params_(params), coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
   TALON_CONTROL_REQUIRE(!starts_W.empty(), "a team needs at least one UAV");
   TALON_CONTROL_REQUIRE(params.silence_timeout_s > 0.0, "silence_timeout_s must be positive");
+  TALON_CONTROL_REQUIRE(params.silence_gaps >= 0.0 && std::isfinite(params.silence_gaps),
+                        "silence_gaps must be finite and not negative");
   TALON_CONTROL_REQUIRE(params.claim_radius_m > 0.0 && params.popped_radius_m > 0.0,
                         "claim and popped radii must be positive");
   initial_cells_ = FirstPartition(search_area, lane_direction_W, starts_W);
@@ -59,12 +62,25 @@ bool TaskManager::NearPopped(const Eigen::Vector3d& p_W) const {
   return NearOneOf(popped_W_, p_W);
 }
 
-void TaskManager::Receive(const UavReport& report) {
+void TaskManager::Receive(const UavReport& report, double received_s) {
   if (report.uav_id < 0 || report.uav_id >= static_cast<int>(members_.size())) return;
   Member& member = members_[report.uav_id];
-  if (!member.alive || (member.heard && report.time_s < member.last_report_s)) return;
+  if (member.failed_for_good || (member.heard && report.time_s < member.last_report_s)) return;
+  if (member.heard) {
+    // A slow average: one long gap must not stretch the timeout that would catch the next.
+    const double gap_s = std::max(received_s - member.last_arrival_s, 0.0);
+    member.mean_arrival_gap_s =
+        member.mean_arrival_gap_s == 0.0 ? gap_s : 0.9 * member.mean_arrival_gap_s + 0.1 * gap_s;
+  }
   member.heard = true;
   member.last_report_s = report.time_s;
+  member.last_arrival_s = received_s;
+  if (!member.alive && report.healthy) {
+    member.alive = true;
+    ++counters_.rejoins;
+    member.queue.push_back(NextForIdle(report.uav_id));
+  }
+  if (!member.alive) return;
   member.p_W = report.p_W.head<2>();
   for (const Eigen::Vector3d& popped : report.popped_W) {
     if (!NearPopped(popped)) popped_W_.push_back(popped);
@@ -73,6 +89,7 @@ void TaskManager::Receive(const UavReport& report) {
     if (!NearOneOf(sighted_W_, sighted)) sighted_W_.push_back(sighted);
   }
   if (!report.healthy) {
+    member.failed_for_good = true;
     Fail(report.uav_id);
     return;
   }
@@ -142,10 +159,14 @@ void TaskManager::Update(double time_s) {
   for (std::size_t k = 0; k < members_.size(); ++k) {
     const Member& member = members_[k];
     // Silence counts from the start too: a UAV never heard from has failed as surely.
-    if (member.alive && time_s - member.last_report_s > params_.silence_timeout_s) {
+    if (member.alive && time_s - member.last_arrival_s > SilenceTimeout_s(member)) {
       Fail(static_cast<int>(k));
     }
   }
+}
+
+double TaskManager::SilenceTimeout_s(const Member& member) const {
+  return std::max(params_.silence_timeout_s, params_.silence_gaps * member.mean_arrival_gap_s);
 }
 
 void TaskManager::Fail(int uav_id) {

@@ -26,13 +26,20 @@ namespace talon::control {
 /// Claims: one per UAV; a claim within claim_radius_m of another live UAV's granted claim,
 /// or within popped_radius_m of a balloon popped, is refused. Decisions are made in the order
 /// reports arrive, so of two UAVs claiming one balloon at once the first heard wins.
-/// Failure: a UAV that reports itself unhealthy, or is silent for silence_timeout_s, is
-/// failed for good; its claim lapses and the uncovered hull of its current area, plus its
-/// queued areas, are split by Voronoi among the live UAVs' positions and queued for them.
+/// Failure: a UAV that reports itself unhealthy is failed for good; one silent for longer than
+/// its silence timeout is failed until it is heard again. Either way its claim lapses and the
+/// uncovered hull of its current area, plus its queued areas, are split by Voronoi among the
+/// live UAVs' positions and queued for them. A UAV failed by silence and heard again, healthy
+/// (its radio lost or late for a while), rejoins as one done with its area: it helps.
+/// Silence is judged on when reports arrive, not when they were sent, so a late radio is not a
+/// silent one; and a lossy radio's gaps are long: the timeout is silence_timeout_s or
+/// silence_gaps times the member's mean gap between arrivals, whichever is longer (at 90 %
+/// loss of 5 Hz reports, a 20 s gap comes once in 40,000 from a live UAV).
 class TaskManager {
  public:
   struct Params {
     double silence_timeout_s = 2.0;
+    double silence_gaps = 10.0;
     /// Two UAVs' estimates of one balloon seen from 10 m or more differ by up to 5 m or so
     /// (5.3 m seen in a sweep): wider than that. Balloons closer than this to a held one wait
     /// until it is popped or released, which also keeps two UAVs out of each other's way.
@@ -49,7 +56,8 @@ class TaskManager {
     int claims_refused = 0;
     int handovers = 0;  ///< Areas handed from a failed UAV to another.
     int failures_detected = 0;
-    int helps = 0;  ///< Areas given to a UAV done with its own, out of another's.
+    int rejoins = 0;  ///< UAVs failed by silence and heard again.
+    int helps = 0;    ///< Areas given to a UAV done with its own, out of another's.
   };
 
   /// One member per start position (UAV ids are their indices). Throws std::invalid_argument
@@ -57,9 +65,11 @@ class TaskManager {
   TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
               const std::vector<Eigen::Vector2d>& starts_W, const Params& params);
 
-  /// A report as it arrives. Reports older than the member's latest are ignored (a radio may
-  /// reorder); reports of failed members too.
-  void Receive(const UavReport& report);
+  /// A report as it arrives at received_s. Reports older than the member's latest are ignored
+  /// (a radio may reorder); reports of members failed for good too.
+  void Receive(const UavReport& report, double received_s);
+  /// A report arriving the moment it was sent.
+  void Receive(const UavReport& report) { Receive(report, report.time_s); }
   /// Detects silent members and hands their work over. Call at the manager's rate.
   void Update(double time_s);
   TeamState State(double time_s) const;
@@ -72,14 +82,18 @@ class TaskManager {
  private:
   struct Member {
     bool alive = true;
+    bool failed_for_good = false;  ///< It said it was unhealthy.
     bool heard = false;
-    double last_report_s = 0.0;
+    double last_report_s = 0.0;  ///< Sent, by its own stamp.
+    double last_arrival_s = 0.0;
+    double mean_arrival_gap_s = 0.0;  ///< 0 until two reports have arrived.
     Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
     std::deque<Assignment> queue;
     std::optional<ClaimDecision> claim;
   };
 
   void Fail(int uav_id);
+  double SilenceTimeout_s(const Member& member) const;
   void Decide(Member& member, int uav_id, const ClaimRequest& request);
   Assignment NewAssignment(const ConvexPolygon& area);
   /// What a UAV that has swept its queue does next.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace talon::control {
@@ -198,9 +199,65 @@ TEST(TaskManagerTest, ASilentUavFailsAndItsUnsweptAreaAndClaimGoToTheOthers) {
   EXPECT_NEAR(inherited.area.Centroid_W().y(), 20.0, 0.5);
   EXPECT_FALSE(inherited.area.Contains({30.0, 20.0}));
 
-  // A failed UAV stays failed: its late reports are ignored.
+  // Heard again, healthy (its radio was out): it rejoins as one done with its area, and takes
+  // back what waits in another's queue, its own strip's east.
   manager.Receive(Report(1, 29.0, {50, 20}));
+  EXPECT_TRUE(manager.alive(1));
+  EXPECT_EQ(manager.counters().rejoins, 1);
+  EXPECT_TRUE(StatusOf(manager.State(29.1), 1).assignment.has_value());
+}
+
+TEST(TaskManagerTest, AUavThatSaidItWasUnhealthyStaysFailed) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  UavReport sick = Report(1, 3.0, {30, 20});
+  sick.healthy = false;
+  manager.Receive(sick);
+  manager.Receive(Report(1, 3.2, {30, 20}));
   EXPECT_FALSE(manager.alive(1));
+  EXPECT_EQ(manager.counters().rejoins, 0);
+}
+
+TEST(TaskManagerTest, ALateRadioIsNotASilentOne) {
+  // Every report arrives 2.5 s after it was sent, longer than silence_timeout_s (2 s): silence
+  // counts from arrivals.
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  for (double t = 2.5; t <= 60.0; t += 0.2) {
+    for (int uav = 0; uav < 3; ++uav)
+      manager.Receive(Report(uav, t - 2.5, {20.0 + 20.0 * uav, 20}), t);
+    manager.Update(t);
+  }
+  EXPECT_EQ(manager.counters().failures_detected, 0);
+}
+
+TEST(TaskManagerTest, ALossyRadiosGapsStretchTheSilenceTimeout) {
+  // Reports from UAV 0 arrive every 2 s (most lost): silence_gaps (10) mean gaps, 20 s, is
+  // silence; a 12 s gap is not.
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  double t = 0.0;
+  const auto others_report = [&](double until_s) {
+    for (; t <= until_s + 1e-9; t += 0.2) {
+      manager.Receive(Report(1, t, {40, 20}), t);
+      manager.Receive(Report(2, t, {70, 30}), t);
+      if (std::fmod(t + 1e-9, 2.0) < 0.1) manager.Receive(Report(0, t, {20, 10}), t);
+      manager.Update(t);
+    }
+  };
+  others_report(30.0);
+  for (double silent_until = t + 12.0; t <= silent_until; t += 0.2) {
+    manager.Receive(Report(1, t, {40, 20}), t);
+    manager.Receive(Report(2, t, {70, 30}), t);
+    manager.Update(t);
+  }
+  EXPECT_TRUE(manager.alive(0));
+  for (double silent_until = t + 10.0; t <= silent_until; t += 0.2)
+    manager.Update(t);
+  EXPECT_FALSE(manager.alive(0));
+  TaskManager::Params strict;
+  strict.silence_gaps = 0.0;
+  EXPECT_NO_THROW(TaskManager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, strict));
+  strict.silence_gaps = -1.0;
+  EXPECT_THROW(TaskManager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, strict),
+               std::invalid_argument);
 }
 
 TEST(TaskManagerTest, AUavReportingItselfUnhealthyFailsAtOnce) {

@@ -51,7 +51,7 @@ class SimTaskManager {
     next_s_ += period_s_;
     for (control::TeamMessage& message : bus_.Receive(TaskManagerEndpoint(), time_s)) {
       if (const auto* report = std::get_if<control::UavReport>(&message)) {
-        manager_.Receive(*report);
+        manager_.Receive(*report, time_s);
       }
     }
     manager_.Update(time_s);
