@@ -10,13 +10,19 @@ bt::PortList ClaimTarget::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon to claim"),
       bt::InputPort<double>("timeout_s", "3", "fail if the task manager has not answered by then")
-          .Positive()};
+          .Positive(),
+      bt::InputPort<bool>(
+          "take_own_unanswered", "true",
+          "unanswered by timeout_s (a lossy or late radio), take the balloon anyway "
+          "when it lies in this UAV's own area and no other UAV's claim is heard "
+          "near it")};
 }
 
 ClaimTarget::ClaimTarget(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
-      timeout_s_(config, "timeout_s") {}
+      timeout_s_(config, "timeout_s"),
+      take_own_unanswered_(config, "take_own_unanswered") {}
 
 bt::NodeStatus ClaimTarget::OnStart() {
   MissionContext& mission = MissionOf(*this);
@@ -51,8 +57,15 @@ bt::NodeStatus ClaimTarget::OnRunning() {
       break;
   }
   if (now_s() >= give_up_s_) {
+    // The claim stays in this UAV's reports, so the manager holds it once it hears.
+    const BelievedBalloon& target = TargetOf(MissionOf(*this), target_.Get());
+    if (take_own_unanswered_.Get() && team.MayTakeUnanswered(target.p_W)) {
+      return bt::NodeStatus::kSuccess;
+    }
     team.Release();
-    SetFailureReason("the task manager did not answer in time");
+    SetFailureReason(
+        "the task manager did not answer in time, and the balloon is not this UAV's to take "
+        "alone");
     return bt::NodeStatus::kFailure;
   }
   return bt::NodeStatus::kRunning;

@@ -25,6 +25,7 @@ class ClaimTarget : public bt::StatefulActionNode {
 
   bt::Input<int> target_;
   bt::Input<double> timeout_s_;
+  bt::Input<bool> take_own_unanswered_;
   double give_up_s_ = 0.0;
 };
 

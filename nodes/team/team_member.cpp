@@ -1,5 +1,6 @@
 #include "nodes/team/team_member.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -82,6 +83,30 @@ bool TeamMember::ClaimedByOther(const Eigen::Vector3d& p_W) const {
     }
   }
   return false;
+}
+
+bool TeamMember::MayTakeUnanswered(const Eigen::Vector3d& p_W) const {
+  if (!state_) return false;
+  const auto own = std::find_if(state_->members.begin(), state_->members.end(),
+                                [&](const control::MemberStatus& member) {
+                                  return member.uav_id == uav_id_ && member.assignment;
+                                });
+  if (own == state_->members.end() || !own->assignment->area.Contains(p_W.head<2>())) {
+    return false;
+  }
+  const double radius_m = state_->claim_radius_m;
+  for (const control::ClaimDecision& decision : state_->claims) {
+    if (decision.uav_id != uav_id_ && (decision.p_W_target - p_W).norm() <= radius_m) {
+      return false;
+    }
+  }
+  for (const auto& [id, report] : peers_) {
+    if (report.claim && (report.claim->p_W_target - p_W).norm() <= radius_m) return false;
+  }
+  for (const Eigen::Vector3d& popped_W : state_->popped_W) {
+    if ((popped_W - p_W).norm() <= radius_m) return false;
+  }
+  return true;
 }
 
 std::vector<Eigen::Vector3d> TeamMember::TeamPopped_W() const {

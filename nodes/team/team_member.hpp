@@ -48,6 +48,12 @@ class TeamMember {
 
   /// True when another live UAV holds a granted claim within the manager's claim radius of p_W.
   bool ClaimedByOther(const Eigen::Vector3d& p_W) const;
+  /// Whether this UAV may take the balloon at p_W though the manager has not answered its
+  /// claim (its radio lossy or late): the balloon lies inside the area the manager last gave
+  /// this UAV, which the plan gives no other; no other UAV's claim this UAV has heard of, from
+  /// the manager or in the others' own reports, granted or asked, lies within the claim radius
+  /// of it; and the team has not said it is popped.
+  bool MayTakeUnanswered(const Eigen::Vector3d& p_W) const;
   /// Every balloon the team believes popped, as the manager last said.
   std::vector<Eigen::Vector3d> TeamPopped_W() const;
   /// Every balloon the team has seen, popped or not, as the manager last said.

@@ -223,6 +223,48 @@ TEST_F(TeamLeafTest, ClaimTargetGivesUpWhenTheManagerDoesNotAnswer) {
   EXPECT_FALSE(member_.claimed_target().has_value());
 }
 
+TEST_F(TeamLeafTest, UnansweredClaimTargetTakesABalloonInItsOwnAreaNobodyElseClaims) {
+  // The manager gave this UAV kStrip (y 5..15) and then went quiet (a lossy or late radio).
+  link_.Deliver(StateWith(0.0));
+  member_.Receive();
+  // Each balloon a belief of its own, the id as its track's.
+  const auto claim_at = [&](int id, const Eigen::Vector3d& p_W, double t0_s,
+                            const char* extra = "") -> NodeStatus {
+    Load("<ClaimTarget target=\"" + std::to_string(id) + "\" timeout_s=\"1\" " + extra + "/>");
+    Frame({Seen(p_W, id)});
+    EXPECT_EQ(Tick(t0_s), NodeStatus::kRunning);
+    Frame({Seen(p_W, id)});
+    return Tick(t0_s + 1.0);
+  };
+  EXPECT_EQ(claim_at(1, {18.0, 13.0, 3.0}, 1.0), NodeStatus::kSuccess);
+  EXPECT_EQ(member_.claimed_target(), 1);  // still asked for in its reports
+  member_.Release();
+  // Outside its strip: another UAV's area.
+  EXPECT_EQ(claim_at(2, {18.0, 20.0, 3.0}, 3.0), NodeStatus::kFailure);
+  EXPECT_FALSE(member_.claimed_target().has_value());
+  // Off by the tree's choice.
+  EXPECT_EQ(claim_at(1, {18.0, 13.0, 3.0}, 5.0, "take_own_unanswered=\"false\""),
+            NodeStatus::kFailure);
+  // Another UAV asks for a balloon 4.5 m off, within the claim radius: not taken.
+  control::UavReport other = ReportOf(1, 6.5, {25, 12, 4});
+  other.claim = control::ClaimRequest{1, {22.0, 11.0, 3.0}};
+  link_.Deliver(other);
+  member_.Receive();
+  EXPECT_EQ(claim_at(1, {18.0, 13.0, 3.0}, 7.0), NodeStatus::kFailure);
+}
+
+TEST(TeamMemberTest, MayTakeUnansweredNeedsTheManagersAreaAndNoClaimOrPopNearby) {
+  FakeTeamLink link;
+  TeamMember member(0, link, {});
+  EXPECT_FALSE(member.MayTakeUnanswered({40, 10, 3}));  // the manager never heard
+  link.Deliver(StateWith(1.0, {{1, 4, true, {60, 10, 3}}}, {{20, 10, 3}}));
+  member.Receive();
+  EXPECT_TRUE(member.MayTakeUnanswered({40, 10, 3}));
+  EXPECT_FALSE(member.MayTakeUnanswered({55, 10, 3}));  // 5 m from UAV 1's granted claim
+  EXPECT_FALSE(member.MayTakeUnanswered({25, 10, 3}));  // 5 m from a pop
+  EXPECT_FALSE(member.MayTakeUnanswered({40, 30, 3}));  // outside kStrip
+}
+
 TEST_F(TeamLeafTest, ReleaseTargetDropsTheClaim) {
   member_.Claim(4, {30, 10, 3});
   Load("<ReleaseTarget/>");
