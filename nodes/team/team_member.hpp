@@ -17,8 +17,10 @@ class TeamMember {
  public:
   struct Params {
     double report_period_s = 0.2;
-    /// A UAV not heard from for this long is no neighbour (it fell, or its radio died).
-    double neighbour_timeout_s = 2.0;
+    /// A UAV not heard from for this long is no neighbour. One that fell says so (its last
+    /// report is unhealthy); one whose radio is lost or late flies on: keep away from where it
+    /// was told to be (the separation filter extrapolates, then holds, its last report).
+    double neighbour_timeout_s = 10.0;
   };
   enum class ClaimStatus { kNone, kPending, kGranted, kRefused };
 

@@ -24,9 +24,9 @@
   <comms latency_ms="100" jitter_ms="20" loss="0.9"/>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
-  <!-- Three fixed seeds, none chosen: each UAV goes on with its own area when the manager is
-       slow to answer, so the team pops all five no later than one UAV alone must (6 min), and
+  <!-- Five fixed seeds, none chosen: each UAV goes on with its own area when the manager is
+       slow to answer, so most runs pop all five no later than one UAV alone must (6 min), and
        stays safe and never chases one balloon twice. -->
-  <expect seeds="1..3" min_success_rate="0.66" result="success" all_popped_by_s="360"/>
-  <expect seeds="1..3" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
+  <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="360"/>
+  <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
 </scenario>
