@@ -118,6 +118,7 @@
       <output_port name="area" type="string">the area, as polygon text for SearchArea</output_port>
       <output_port name="area_id" type="int">its id, for AreaSearched</output_port>
       <input_port name="timeout_s" type="double" default="10">fail if the task manager gives none by then</input_port>
+      <input_port name="alone_sweeps_arena" type="bool" default="false">with the task manager silent, after its own cell sweep the whole search area (a teammate may have failed unseen) rather than its own cell again; with no radio nothing keeps the UAVs apart</input_port>
       <description>Write the area the task manager has given this UAV to search.</description>
       <MetadataFields>
         <Metadata constraint_timeout_s="&gt; 0"/>

@@ -27,7 +27,9 @@ std::vector<ConvexPolygon> FirstPartition(const ConvexPolygon& area,
 
 TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
                          const std::vector<Eigen::Vector2d>& starts_W, const Params& params)
-    : params_(params), coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
+    : params_(params),
+      search_area_(search_area),
+      coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
   TALON_CONTROL_REQUIRE(!starts_W.empty(), "a team needs at least one UAV");
   TALON_CONTROL_REQUIRE(params.silence_timeout_s > 0.0, "silence_timeout_s must be positive");
   TALON_CONTROL_REQUIRE(params.silence_gaps >= 0.0 && std::isfinite(params.silence_gaps),

@@ -76,6 +76,7 @@ class TaskManager {
 
   /// The cells of the first partition, by UAV (for `talon plan` and the trace).
   const std::vector<ConvexPolygon>& initial_cells() const { return initial_cells_; }
+  const ConvexPolygon& search_area() const { return search_area_; }
   const Counters& counters() const { return counters_; }
   bool alive(int uav_id) const;
 
@@ -103,6 +104,7 @@ class TaskManager {
   bool NearPopped(const Eigen::Vector3d& p_W) const;
 
   Params params_;
+  ConvexPolygon search_area_;
   CoverageGrid coverage_;
   std::vector<ConvexPolygon> initial_cells_;
   std::vector<Member> members_;

@@ -11,14 +11,19 @@ bt::PortList AssignedArea::Ports() {
   return {bt::OutputPort<std::string>("area", "the area, as polygon text for SearchArea"),
           bt::OutputPort<int>("area_id", "its id, for AreaSearched"),
           bt::InputPort<double>("timeout_s", "10", "fail if the task manager gives none by then")
-              .Positive()};
+              .Positive(),
+          bt::InputPort<bool>("alone_sweeps_arena", "false",
+                              "with the task manager silent, after its own cell sweep the whole "
+                              "search area (a teammate may have failed unseen) rather than its "
+                              "own cell again; with no radio nothing keeps the UAVs apart")};
 }
 
 AssignedArea::AssignedArea(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       area_(config, "area"),
       area_id_(config, "area_id"),
-      timeout_s_(config, "timeout_s") {}
+      timeout_s_(config, "timeout_s"),
+      alone_sweeps_arena_(config, "alone_sweeps_arena") {}
 
 bt::NodeStatus AssignedArea::OnStart() {
   give_up_s_ = now_s() + timeout_s_.Get();
@@ -32,7 +37,11 @@ bt::NodeStatus AssignedArea::OnRunning() {
         "this UAV flies alone: no task manager assigns areas (a team tree needs a scenario with "
         "several UAVs)");
   }
-  if (const std::optional<control::Assignment> assignment = team->assignment()) {
+  std::optional<control::Assignment> assignment = team->assignment();
+  if (!assignment && team->ManagerSilent(now_s())) {
+    assignment = team->AloneAssignment(alone_sweeps_arena_.Get());
+  }
+  if (assignment) {
     area_.Set(FormatPolygonText(assignment->area));
     area_id_.Set(assignment->id);
     return bt::NodeStatus::kSuccess;

@@ -32,7 +32,7 @@ MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const Mission
   context_.set_tick_period_s(params.tick_period_s);
   if (team) {
     if (team->link == nullptr) throw std::invalid_argument("MissionRuntime: a team needs a link");
-    team_.emplace(team->uav_id, *team->link, params.team);
+    team_.emplace(team->uav_id, *team->link, params.team, std::move(team->plan));
     context_.set_team(&*team_);
   }
   tree_.Provide(&context_);

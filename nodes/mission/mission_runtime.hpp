@@ -20,6 +20,8 @@ namespace talon::nodes {
 struct TeamMembership {
   int uav_id = 0;
   TeamLink* link = nullptr;
+  /// Its cell of the team's first partition and the search area, for flying on alone.
+  TeamMember::Plan plan;
 };
 
 /// Counts the loop keeps for the summary.

@@ -3,13 +3,43 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace talon::nodes {
 
-TeamMember::TeamMember(int uav_id, TeamLink& link, const Params& params)
-    : uav_id_(uav_id), link_(link), params_(params) {
+TeamMember::TeamMember(int uav_id, TeamLink& link, const Params& params, Plan plan)
+    : uav_id_(uav_id), link_(link), params_(params), plan_(std::move(plan)) {
   if (!(params.report_period_s > 0.0) || !std::isfinite(params.report_period_s)) {
     throw std::invalid_argument("TeamMember: report_period_s must be positive");
+  }
+  if (!(params.manager_silence_s > 0.0) || !std::isfinite(params.manager_silence_s)) {
+    throw std::invalid_argument("TeamMember: manager_silence_s must be positive");
+  }
+}
+
+bool TeamMember::ManagerSilent(double time_s) const {
+  return time_s - (state_ ? state_->time_s : 0.0) > params_.manager_silence_s;
+}
+
+std::optional<control::Assignment> TeamMember::AloneAssignment(bool sweep_arena) const {
+  const std::optional<control::ConvexPolygon>* area = nullptr;
+  if (alone_areas_swept_ == 0 && !state_ && plan_.own_cell) {
+    area = &plan_.own_cell;
+  } else if (sweep_arena && plan_.search_area) {
+    area = &plan_.search_area;
+  } else if (plan_.own_cell) {
+    area = &plan_.own_cell;
+  } else {
+    return std::nullopt;
+  }
+  return control::Assignment{kFirstAloneAreaId - alone_areas_swept_, **area};
+}
+
+void TeamMember::MarkAreaSwept(int assignment_id) {
+  if (assignment_id <= kFirstAloneAreaId) {
+    alone_areas_swept_ = std::max(alone_areas_swept_, kFirstAloneAreaId - assignment_id + 1);
+  } else {
+    area_done_id_ = assignment_id;
   }
 }
 
@@ -86,27 +116,26 @@ bool TeamMember::ClaimedByOther(const Eigen::Vector3d& p_W) const {
 }
 
 bool TeamMember::MayTakeUnanswered(const Eigen::Vector3d& p_W) const {
-  if (!state_) return false;
-  const auto own = std::find_if(state_->members.begin(), state_->members.end(),
-                                [&](const control::MemberStatus& member) {
-                                  return member.uav_id == uav_id_ && member.assignment;
-                                });
-  if (own == state_->members.end() || !own->assignment->area.Contains(p_W.head<2>())) {
-    return false;
-  }
-  const double radius_m = state_->claim_radius_m;
-  for (const control::ClaimDecision& decision : state_->claims) {
-    if (decision.uav_id != uav_id_ && (decision.p_W_target - p_W).norm() <= radius_m) {
-      return false;
+  bool own = plan_.own_cell && plan_.own_cell->Contains(p_W.head<2>());
+  if (state_) {
+    for (const control::MemberStatus& member : state_->members) {
+      own = own || (member.uav_id == uav_id_ && member.assignment &&
+                    member.assignment->area.Contains(p_W.head<2>()));
     }
   }
+  if (!own) return false;
+  const double radius_m = claim_radius_m();
+  const auto near = [&](const Eigen::Vector3d& other_W) {
+    return (other_W - p_W).norm() <= radius_m;
+  };
   for (const auto& [id, report] : peers_) {
-    if (report.claim && (report.claim->p_W_target - p_W).norm() <= radius_m) return false;
+    if (report.claim && near(report.claim->p_W_target)) return false;
   }
-  for (const Eigen::Vector3d& popped_W : state_->popped_W) {
-    if ((popped_W - p_W).norm() <= radius_m) return false;
+  if (!state_) return true;
+  for (const control::ClaimDecision& decision : state_->claims) {
+    if (decision.uav_id != uav_id_ && near(decision.p_W_target)) return false;
   }
-  return true;
+  return std::none_of(state_->popped_W.begin(), state_->popped_W.end(), near);
 }
 
 std::vector<Eigen::Vector3d> TeamMember::TeamPopped_W() const {

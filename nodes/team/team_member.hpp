@@ -21,11 +21,20 @@ class TeamMember {
     /// report is unhealthy); one whose radio is lost or late flies on: keep away from where it
     /// was told to be (the separation filter extrapolates, then holds, its last report).
     double neighbour_timeout_s = 10.0;
+    /// The manager not heard from for this long (its state this old, or none since the
+    /// start), the UAV goes on alone (AloneAssignment).
+    double manager_silence_s = 5.0;
+  };
+  /// What every UAV knows before the flight: the team's first partition (the manager's, worked
+  /// out the same way from the starts and the search area) and the search area itself.
+  struct Plan {
+    std::optional<control::ConvexPolygon> own_cell;
+    std::optional<control::ConvexPolygon> search_area;
   };
   enum class ClaimStatus { kNone, kPending, kGranted, kRefused };
 
-  /// Throws std::invalid_argument on a non-positive report period.
-  TeamMember(int uav_id, TeamLink& link, const Params& params);
+  /// Throws std::invalid_argument on a non-positive report period or manager silence.
+  TeamMember(int uav_id, TeamLink& link, const Params& params, Plan plan = {});
 
   int uav_id() const { return uav_id_; }
 
@@ -38,7 +47,17 @@ class TeamMember {
   /// The area to search now: the manager's latest assignment, unless this UAV has already
   /// swept it (the manager's next one is on its way). nullopt before the manager is heard.
   std::optional<control::Assignment> assignment() const;
-  void MarkAreaSwept(int assignment_id) { area_done_id_ = assignment_id; }
+  /// Whether the manager has been silent for manager_silence_s at time_s.
+  bool ManagerSilent(double time_s) const;
+  /// The area to search alone, the manager silent: its own cell of the plan (unless the
+  /// manager was heard, whose last assignment stood for it), then the whole search area when
+  /// sweep_arena (a teammate may have failed unseen, but with no radio nothing keeps the UAVs
+  /// apart) or else its own cell again, and so on. Ids are negative, kFirstAloneAreaId down.
+  /// nullopt without a plan.
+  std::optional<control::Assignment> AloneAssignment(bool sweep_arena) const;
+  static constexpr int kFirstAloneAreaId = -2;
+  /// An area's sweep is done: the manager's (reported to it) or one swept alone.
+  void MarkAreaSwept(int assignment_id);
 
   /// Asks for the balloon believed at p_W_target; any earlier claim is replaced.
   void Claim(int target_id, const Eigen::Vector3d& p_W_target);
@@ -51,10 +70,10 @@ class TeamMember {
   /// True when another live UAV holds a granted claim within the manager's claim radius of p_W.
   bool ClaimedByOther(const Eigen::Vector3d& p_W) const;
   /// Whether this UAV may take the balloon at p_W though the manager has not answered its
-  /// claim (its radio lossy or late): the balloon lies inside the area the manager last gave
-  /// this UAV, which the plan gives no other; no other UAV's claim this UAV has heard of, from
-  /// the manager or in the others' own reports, granted or asked, lies within the claim radius
-  /// of it; and the team has not said it is popped.
+  /// claim (its radio lossy, late or gone): the balloon lies inside the area the manager last
+  /// gave this UAV, or its own cell of the plan, which no other UAV is given; no other UAV's
+  /// claim this UAV has heard of, from the manager or in the others' own reports, granted or
+  /// asked, lies within the claim radius of it; and the team has not said it is popped.
   bool MayTakeUnanswered(const Eigen::Vector3d& p_W) const;
   /// Every balloon the team believes popped, as the manager last said.
   std::vector<Eigen::Vector3d> TeamPopped_W() const;
@@ -80,7 +99,9 @@ class TeamMember {
   std::map<int, control::UavReport> peers_;
   std::optional<OwnClaim> claim_;
   int next_claim_seq_ = 1;
+  Plan plan_;
   int area_done_id_ = -1;
+  int alone_areas_swept_ = 0;
   double next_report_s_ = -1.0;
 };
 

@@ -139,7 +139,7 @@ TEST(AssignedAreaLeaf, WaitsForTheManagerThenWritesTheAreaAndAreaSearchedReports
   MissionHarness mission(
       "<Sequence><AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"5\"/>"
       "<AreaSearched area_id=\"{id}\"/></Sequence>",
-      {}, {}, TeamMembership{0, &link});
+      {}, {}, TeamMembership{0, &link, {}});
   mission.platform().SetPose({7, 20, 4});
   EXPECT_EQ(mission.runtime().Update(), NodeStatus::kRunning);
   link.Deliver(StateWith(0.05));
@@ -165,9 +165,53 @@ TEST(AssignedAreaLeaf, IsAFaultAloneAndFailsWhenTheManagerIsSilent) {
   EXPECT_NE(alone.tree().last_error()->message.find("flies alone"), std::string::npos);
   FakeTeamLink link;
   MissionHarness silent("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"1\"/>", {}, {},
-                        TeamMembership{0, &link});
+                        TeamMembership{0, &link, {}});
   EXPECT_EQ(silent.RunFor(3.0), NodeStatus::kFailure);
   EXPECT_LT(silent.platform().time_s(), 1.2);
+}
+
+TEST(AssignedAreaLeaf, WithTheManagerSilentGivesItsOwnCellOfThePlan) {
+  // Nothing from the manager (the radio gone): after manager_silence_s (5 s) the UAV sweeps
+  // its own cell of the plan, worked out before the flight.
+  FakeTeamLink link;
+  const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
+  MissionHarness mission("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"10\"/>", {},
+                         {}, TeamMembership{0, &link, {own_cell, kStrip}});
+  EXPECT_EQ(mission.RunFor(4.9), NodeStatus::kRunning);
+  EXPECT_EQ(mission.RunFor(0.3), NodeStatus::kSuccess);
+  EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
+            "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
+  EXPECT_EQ(mission.tree().root_blackboard().Get<int>("id"), TeamMember::kFirstAloneAreaId);
+}
+
+TEST(TeamMemberTest, AloneItSweepsItsOwnCellThenTheArenaOrItsCellAgain) {
+  FakeTeamLink link;
+  const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
+  const control::ConvexPolygon arena = control::ConvexPolygon::Box({5, 5}, {95, 35});
+  EXPECT_FALSE(TeamMember(0, link, {}).AloneAssignment(true).has_value());  // no plan
+  TeamMember member(0, link, {}, {own_cell, arena});
+  EXPECT_FALSE(member.ManagerSilent(5.0));
+  EXPECT_TRUE(member.ManagerSilent(5.1));
+  ASSERT_TRUE(member.AloneAssignment(true).has_value());
+  EXPECT_EQ(member.AloneAssignment(true)->id, -2);
+  EXPECT_DOUBLE_EQ(member.AloneAssignment(true)->area.Area_m2(), 900.0);
+  member.MarkAreaSwept(-2);
+  EXPECT_EQ(member.AloneAssignment(true)->id, -3);
+  EXPECT_DOUBLE_EQ(member.AloneAssignment(true)->area.Area_m2(), 2700.0);
+  EXPECT_DOUBLE_EQ(member.AloneAssignment(false)->area.Area_m2(), 900.0);
+  // A swept area of its own leaves the manager's last assignment as it was.
+  link.Deliver(StateWith(6.0));
+  member.Receive();
+  EXPECT_EQ(member.assignment()->id, 7);
+  EXPECT_FALSE(member.ManagerSilent(11.0));
+  EXPECT_TRUE(member.ManagerSilent(11.1));
+  // Its own cell of the plan is its to take from, the manager heard or not.
+  EXPECT_TRUE(member.MayTakeUnanswered({40, 20, 3}));
+  EXPECT_FALSE(member.MayTakeUnanswered({40, 30, 3}));
+  EXPECT_THROW(
+      TeamMember(0, link,
+                 {.report_period_s = 0.2, .neighbour_timeout_s = 10.0, .manager_silence_s = 0.0}),
+      std::invalid_argument);
 }
 
 TEST(ReleaseTargetLeaf, SucceedsAloneAndInATeam) {
@@ -278,7 +322,7 @@ TEST(TeamRuntime, BalloonsPoppedByOthersCountAsPoppedHere) {
   FakeTeamLink link;
   MissionSetup setup;
   setup.balloons_expected = 2;
-  MissionHarness mission("<BalloonsRemaining/>", setup, {}, TeamMembership{0, &link});
+  MissionHarness mission("<BalloonsRemaining/>", setup, {}, TeamMembership{0, &link, {}});
   EXPECT_EQ(mission.runtime().Update(), NodeStatus::kSuccess);
   link.Deliver(StateWith(0.1, {}, {{40, 10, 3}, {60, 30, 3}}));
   mission.platform().Fly(0.05);
@@ -308,7 +352,7 @@ TEST(TeamRuntime, ABalloonOnlyAnotherUavSawIsAPoleToKeepClearOf) {
     MissionSetup setup;
     setup.p_W_home = {60, 20, 0};
     MissionHarness mission("<ReturnHome speed_m_s=\"2\" altitude_m=\"4\" timeout_s=\"100\"/>",
-                           setup, {}, TeamMembership{0, &link});
+                           setup, {}, TeamMembership{0, &link, {}});
     mission.platform().SetPose({30, 20, 4});
     control::TeamState state = StateWith(0.0, {}, std::move(popped_W));
     state.sighted_W = std::move(sighted_W);
@@ -335,7 +379,7 @@ TEST(TeamRuntime, ReportsItsStateAndKeepsApartFromANeighbourClosingIn) {
   MissionHarness mission(
       "<KeepRunningUntilFailure><ReturnHome speed_m_s=\"2\" timeout_s=\"100\"/>"
       "</KeepRunningUntilFailure>",
-      EastHome(), {}, TeamMembership{0, &link});
+      EastHome(), {}, TeamMembership{0, &link, {}});
   mission.platform().SetPose({30, 20, 4});
   link.Deliver(ReportOf(1, 0.0, {36, 20, 4}, {-2, 0, 0}));
   mission.runtime().Update();

@@ -180,7 +180,11 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   std::vector<const nodes::MissionRuntime*> runtime_views;
   for (int k = 0; k < uav_count; ++k) {
     std::optional<nodes::TeamMembership> membership;
-    if (team) membership = nodes::TeamMembership{k, links[k].get()};
+    if (team) {
+      const control::ConvexPolygon& search_area = task_manager->manager().search_area();
+      membership = nodes::TeamMembership{
+          k, links[k].get(), {task_manager->manager().initial_cells()[k], search_area}};
+    }
     runtimes.push_back(std::make_unique<nodes::MissionRuntime>(*platforms[k], trees[k], setups[k],
                                                                params, membership));
     runtime_views.push_back(runtimes.back().get());
