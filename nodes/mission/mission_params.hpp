@@ -51,9 +51,11 @@ struct MissionParams {
   double popped_unseen_reach_m = 3.0;
   /// A pole freed of its balloon springs upright to its full length, which the balloon's
   /// height when seen does not tell (wind and the spike lean it, a 3.8 m pole's balloon seen
-  /// at 1.9 m): a bare pole is kept from up to this height above the ground, the rules' highest
-  /// balloon (MBZIRC 2020: below 5 m).
-  double bare_pole_height_m = 5.0;
+  /// at 1.9 m): a bare pole may be kept from up to this height above the ground, the rules'
+  /// highest balloon (MBZIRC 2020: below 5 m). Off (0: the seen height) by default: at 5 the
+  /// detours round popped poles moved later approaches, and as many runs crashed elsewhere
+  /// (white 1-50: one crash either way; known_failures seed 12092) as were saved.
+  double bare_pole_height_m = 0.0;
   /// The navigation estimate's position error walks (a GNSS bias: 0.02 m/sqrt(s) is 0.55 m
   /// over 750 s), while a pole stays where the estimate put it when its balloon was last
   /// seen: a pole last seen t ago gets this times sqrt(t) more clearance. Off (0) by default:

@@ -80,10 +80,13 @@ TEST_F(KnownPolesTest, APoppedBeliefNearTheTargetStaysAPoleAndStandsBareUpwind) 
 
 TEST_F(KnownPolesTest, ABarePoleIsKeptFromUpToItsFullHeightAboveTheGround) {
   // Belief 2 seen at 2.3 m, leaning: popped, its pole springs up to its full length, as high
-  // as the rules' highest balloon (5 m), above the ground where the estimate puts it.
+  // as the rules' highest balloon (5 m, when set), above the ground where the estimate puts it.
   world_.Find(2)->popped = true;
   input_.downwind_W = Eigen::Vector2d::UnitX();
   input_.ground_z_W = -0.4;
+  // Off by default: the seen top.
+  EXPECT_DOUBLE_EQ(KnownPoles(input_)[1].top_z_m, 2.3 + 0.225);
+  params_.bare_pole_height_m = 5.0;
   for (const control::PoleObstacle& pole : KnownPoles(input_)) {
     const bool bare = std::abs(pole.p_W.y() - 11.3) < 1e-9;
     EXPECT_DOUBLE_EQ(pole.top_z_m, bare                  ? -0.4 + 5.0
