@@ -158,6 +158,7 @@
       <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="timeout_s" type="double" default="30">fail if it is not in view in range by then</input_port>
       <input_port name="from_downwind" type="bool" default="true">come at it from downwind when the wind is known, so that its pole, freed by the pop, springs away from the vehicle</input_port>
+      <input_port name="untold_wind_m_s" type="double" default="1.0">with the wind&apos;s direction not yet told, its best estimate stands for it from this speed (0: never)</input_port>
       <input_port name="standoff_fraction" type="double" default="0.7">stand this fraction of range_m from the balloon</input_port>
       <input_port name="stand_tolerance_m" type="double" default="1.5">within this of the stand-off point counts as standing there</input_port>
       <input_port name="fence_margin_m" type="double" default="1.0">a side whose stand-off point is not this far inside the fence is skipped</input_port>
@@ -176,6 +177,7 @@
         <Metadata constraint_range_m="&gt; 0"/>
         <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
+        <Metadata constraint_untold_wind_m_s="&gt;= 0"/>
         <Metadata constraint_standoff_fraction="&gt; 0 and &lt;= 1"/>
         <Metadata constraint_stand_tolerance_m="&gt; 0"/>
         <Metadata constraint_fence_margin_m="&gt;= 0"/>

@@ -30,7 +30,15 @@ Eigen::Vector2d TurnedToward(const Eigen::Vector2d& direction_W, const Eigen::Ve
 std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(
     const MissionContext& mission, const Eigen::Vector3d& p_WT, double range_m,
     const ApproachCone& cone) const {
-  const std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
+  std::optional<Eigen::Vector2d> downwind_W = mission.downwind_W();
+  // A light, gusty wind is never told (its direction wanders), yet a gust leans a soft pole
+  // as far as a steady wind does, and the estimate follows the gusts: its best guess beats
+  // coming from any side.
+  const Eigen::Vector2d wind_W_m_s = mission.wind().wind_W_m_s();
+  const double untold_m_s = untold_wind_m_s_.Get();
+  if (!downwind_W && untold_m_s > 0.0 && wind_W_m_s.norm() >= untold_m_s) {
+    downwind_W = wind_W_m_s.normalized();
+  }
   if (!downwind_W || !from_downwind_.Get()) return std::nullopt;
   // Downwind first: a pole freed by the pop springs upwind, away. Then round from downwind in
   // side_step_deg steps to across the wind (the freed pole swings along the wind's line, past
@@ -77,6 +85,10 @@ bt::PortList ChangeCourse::Ports() {
           bt::InputPort<bool>("from_downwind", "true",
                               "come at it from downwind when the wind is known, so that its pole, "
                               "freed by the pop, springs away from the vehicle"),
+          bt::InputPort<double>("untold_wind_m_s", "1.0",
+                                "with the wind's direction not yet told, its best estimate "
+                                "stands for it from this speed (0: never)")
+              .NonNegative(),
           bt::InputPort<double>("standoff_fraction", "0.7",
                                 "stand this fraction of range_m from the balloon")
               .Above(0.0)
@@ -156,6 +168,7 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
       speed_m_s_(config, "speed_m_s"),
       timeout_s_(config, "timeout_s"),
       from_downwind_(config, "from_downwind"),
+      untold_wind_m_s_(config, "untold_wind_m_s"),
       standoff_fraction_(config, "standoff_fraction"),
       stand_tolerance_m_(config, "stand_tolerance_m"),
       fence_margin_m_(config, "fence_margin_m"),

@@ -55,6 +55,7 @@ class ChangeCourse : public bt::StatefulActionNode {
   bt::Input<double> speed_m_s_;
   bt::Input<double> timeout_s_;
   bt::Input<bool> from_downwind_;
+  bt::Input<double> untold_wind_m_s_;
   bt::Input<double> standoff_fraction_;
   bt::Input<double> stand_tolerance_m_;
   bt::Input<double> fence_margin_m_;

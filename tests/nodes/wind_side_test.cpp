@@ -21,12 +21,14 @@ class InWind : public MissionContextTest {
  protected:
   /// lean_deg 1.5: b = sin(1.5 deg) = 0.026 over the prior's k of 0.008 rad per m/s, a
   /// 3.3 m/s wind; 3.5 deg tells 7.6 m/s, a strong one.
-  explicit InWind(double lean_deg = 1.5) {
-    // A new context whose first pose stands on the ground, so the lean error is measured.
+  /// stand_first: the vehicle stands on the ground for a second, so the lean error is
+  /// measured; without, it takes off at once, and the lean error blurs a light wind's
+  /// direction.
+  explicit InWind(double lean_deg = 1.5, bool stand_first = true) {
     pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, 0.0);
     UseSetup(MissionSetup{});
     double t = 0.0;
-    for (; t < 1.0; t += 0.02)
+    for (; t < (stand_first ? 1.0 : 0.01); t += 0.02)
       SetPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, t);
     // Hovering at 4 m leaning toward -y (a turn about +x tips z toward -y): the wind blows
     // toward +y.
@@ -206,6 +208,36 @@ TEST_F(InWind, ApproachGivesUpFromUpwindFromTheDefaultStrongWind) {
   // a true 4.5 m/s about that low, a wind whose freed pole springs far.
   EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kFailure);
   EXPECT_EQ(ApproachFrom(120.0, " strong_wind_m_s=\"4.5\""), NodeStatus::kRunning);
+}
+
+class InUntoldWind : public InWind {
+ protected:
+  // sin(0.6 deg) / 0.008: a 1.3 m/s wind, its direction uncertain by more than 0.35 rad
+  // with the lean error unmeasured: not told.
+  InUntoldWind() : InWind(0.6, false) {}
+};
+
+TEST_F(InUntoldWind, ChangeCourseTakesTheBestEstimateForTheWindFromUntoldWindSpeed) {
+  ASSERT_FALSE(context().downwind_W().has_value());
+  const double wind_m_s = context().wind().wind_W_m_s().norm();
+  ASSERT_GT(wind_m_s, 1.0);
+  // As across a told wind: the stand-off point 5.6 m from the balloon, downwind (+y) turned
+  // 70 degrees toward the vehicle.
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d downwind_W = context().wind().wind_W_m_s().normalized();
+  ASSERT_LT(DegreesBetween(downwind_W, Eigen::Vector2d::UnitY()), 10.0);
+  const Eigen::Vector2d aim_W = p_WT.head<2>() + 5.6 * (Eigen::Rotation2Dd(70 * kDeg) * downwind_W);
+  const Eigen::Vector2d heading = HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT);
+  EXPECT_LT(DegreesBetween(heading, aim_W - Eigen::Vector2d(20.0, 20.0)), 1.0);
+  // Above the estimate, or off: straight at the balloon.
+  const std::string above = " untold_wind_m_s=\"" + std::to_string(wind_m_s + 0.1) + "\"";
+  EXPECT_LT(DegreesBetween(HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT, above),
+                           Eigen::Vector2d::UnitX()),
+            1.0);
+  EXPECT_LT(
+      DegreesBetween(HeadingFrom(Eigen::Vector3d(20.0, 20.0, 4.0), p_WT, " untold_wind_m_s=\"0\""),
+                     Eigen::Vector2d::UnitX()),
+      1.0);
 }
 
 }  // namespace
