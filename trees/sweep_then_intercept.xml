@@ -79,7 +79,7 @@
       <input_port name="target" type="int">the balloon to intercept</input_port>
       <input_port name="speed_m_s" type="double" default="2.0">approach speed</input_port>
       <input_port name="terminal_speed_m_s" type="double" default="0.8">speed over the last metres</input_port>
-      <input_port name="close_range_m" type="double" default="2.5">losing the target closer than this ends the approach</input_port>
+      <input_port name="close_range_m" type="double" default="3.0">losing the target closer than this ends the approach</input_port>
       <input_port name="pass_range_m" type="double" default="1.5">camera-to-balloon range at which the spike has reached it</input_port>
       <input_port name="contact_range_m" type="double" default="1.75">camera-to-balloon range from which the spike&apos;s tip may be touching it (1.65 m on the default airframe, plus the range&apos;s error)</input_port>
       <input_port name="max_push_s" type="double" default="0.4">this long inside contact_range_m without a pop, the tip is pushing the balloon (it sways away, or the tip glanced): stop, as pass_range_m does, before the pole is loaded enough to spring back into the vehicle</input_port>

@@ -17,7 +17,7 @@ bt::PortList ApproachWhileInFrame::Ports() {
       bt::InputPort<int>("target", "the balloon to intercept"),
       bt::InputPort<double>("speed_m_s", "2.0", "approach speed").Positive(),
       bt::InputPort<double>("terminal_speed_m_s", "0.8", "speed over the last metres").Positive(),
-      bt::InputPort<double>("close_range_m", "2.5",
+      bt::InputPort<double>("close_range_m", "3.0",
                             "losing the target closer than this ends the approach")
           .Positive(),
       bt::InputPort<double>("pass_range_m", "1.5",
