@@ -3,18 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace talon::nodes {
 
+void TeamMember::Params::Validate() const {
+  const auto require_positive = [](double value, const char* name) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("TeamMember: ") + name +
+                                  " must be positive and finite");
+    }
+  };
+  require_positive(report_period_s, "report_period_s");
+  require_positive(neighbour_timeout_s, "neighbour_timeout_s");
+  require_positive(manager_silence_s, "manager_silence_s");
+}
+
 TeamMember::TeamMember(int uav_id, TeamLink& link, const Params& params, Plan plan)
     : uav_id_(uav_id), link_(link), params_(params), plan_(std::move(plan)) {
-  if (!(params.report_period_s > 0.0) || !std::isfinite(params.report_period_s)) {
-    throw std::invalid_argument("TeamMember: report_period_s must be positive");
-  }
-  if (!(params.manager_silence_s > 0.0) || !std::isfinite(params.manager_silence_s)) {
-    throw std::invalid_argument("TeamMember: manager_silence_s must be positive");
-  }
+  params.Validate();
 }
 
 bool TeamMember::ManagerSilent(double time_s) const {

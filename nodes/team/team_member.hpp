@@ -24,6 +24,8 @@ class TeamMember {
     /// The manager not heard from for this long (its state this old, or none since the
     /// start), the UAV goes on alone (AloneAssignment).
     double manager_silence_s = 5.0;
+    /// Throws std::invalid_argument naming the field unless every time is positive and finite.
+    void Validate() const;
   };
   /// What every UAV knows before the flight: the team's first partition (the manager's, worked
   /// out the same way from the starts and the search area) and the search area itself.
@@ -33,7 +35,7 @@ class TeamMember {
   };
   enum class ClaimStatus { kNone, kPending, kGranted, kRefused };
 
-  /// Throws std::invalid_argument on a non-positive report period or manager silence.
+  /// Throws std::invalid_argument as Params::Validate does.
   TeamMember(int uav_id, TeamLink& link, const Params& params, Plan plan = {});
 
   int uav_id() const { return uav_id_; }

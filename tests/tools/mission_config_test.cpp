@@ -59,8 +59,8 @@ TEST(MissionConfig, BadInputIsAnErrorNamingTheFileAndTheProblem) {
       {"[1, 2]", "m.json: expected a JSON object"},
       {R"({"balloon_colors": ["red"]})",
        "unknown key 'balloon_colors'; expected balloon_colours, balloon_count, world_model, "
-       "runtime, pole_clearance, detector, tracker, box_filter or localiser; did you mean "
-       "'balloon_colours'?"},
+       "runtime, pole_clearance, team, separation, detector, tracker, box_filter or "
+       "localiser; did you mean 'balloon_colours'?"},
       {R"({"balloons": 5})", "unknown key 'balloons'"},
       {R"({"balloon_colours": []})", "balloon_colours must be a non-empty list"},
       {R"({"balloon_colours": "red"})", "balloon_colours must be a non-empty list"},
@@ -153,6 +153,10 @@ TEST(MissionConfig, EveryRuntimeAndPoleClearanceKeyReadsBackWhatWasWritten) {
   ExpectEveryKeyReadsBack(
       "pole_clearance", PoleClearanceParamsJson(defaults), PoleClearanceParamKeys(),
       [](const MissionConfig& c) { return PoleClearanceParamsJson(c.runtime); });
+  ExpectEveryKeyReadsBack("team", TeamParamsJson(defaults), TeamParamKeys(),
+                          [](const MissionConfig& c) { return TeamParamsJson(c.runtime); });
+  ExpectEveryKeyReadsBack("separation", SeparationParamsJson(defaults), SeparationParamKeys(),
+                          [](const MissionConfig& c) { return SeparationParamsJson(c.runtime); });
 }
 
 TEST(MissionConfig, RuntimeDefaultsAreMissionParamsDefaults) {
@@ -182,6 +186,10 @@ TEST(MissionConfig, BadRuntimeAndPoleClearanceParametersAreErrorsNamingTheKey) {
       {R"({"pole_clearance": {"clearance_m": -1}})",
        "m.json: pole_clearance: control/safety/pole_clearance.cpp"},
       {R"({"pole_clearance": {"clearence_m": 2}})", "did you mean 'clearance_m'?"},
+      {R"({"team": {"manager_silence_s": 0}})",
+       "m.json: team: TeamMember: manager_silence_s must be positive and finite"},
+      {R"({"team": {"neighbor_timeout_s": 5}})", "did you mean 'neighbour_timeout_s'?"},
+      {R"({"separation": {"influence_m": 4}})", "m.json: separation:"},
       {R"({"pole_clerance": {}})", "unknown key 'pole_clerance'"},
   };
   for (const Case& c : cases) {

@@ -117,10 +117,12 @@ TEST(TalonTest, ABadMissionConfigurationIsBadInputNamingTheFile) {
 
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_TRUE(Contains(
-      run.output, mission + ": unknown key 'balloon_colors'; expected "
-                            "balloon_colours, balloon_count, world_model, runtime, pole_clearance, "
-                            "detector, tracker, box_filter or localiser; "
-                            "did you mean 'balloon_colours'?"))
+      run.output,
+      mission +
+          ": unknown key 'balloon_colors'; expected "
+          "balloon_colours, balloon_count, world_model, runtime, pole_clearance, team, separation, "
+          "detector, tracker, box_filter or localiser; "
+          "did you mean 'balloon_colours'?"))
       << run.output;
 }
 

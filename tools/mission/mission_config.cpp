@@ -20,6 +20,8 @@ constexpr const char* kCount = "balloon_count";
 constexpr const char* kWorldModel = "world_model";
 constexpr const char* kRuntime = "runtime";
 constexpr const char* kPoleClearance = "pole_clearance";
+constexpr const char* kTeam = "team";
+constexpr const char* kSeparation = "separation";
 
 [[noreturn]] void Fail(const std::string& source, const std::string& what) {
   throw std::invalid_argument(source + ": " + what);
@@ -54,7 +56,8 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   if (!json.is_object()) Fail(source_name, "expected a JSON object");
   MissionConfig config;
   config.source_path = source_name;
-  std::vector<std::string> keys = {kColours, kCount, kWorldModel, kRuntime, kPoleClearance};
+  std::vector<std::string> keys = {kColours,       kCount, kWorldModel, kRuntime,
+                                   kPoleClearance, kTeam,  kSeparation};
   keys.insert(keys.end(), PerceptionSectionNames().begin(), PerceptionSectionNames().end());
   for (const auto& [key, value] : json.items()) {
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
@@ -95,6 +98,10 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   if (json.contains(kRuntime)) ApplyRuntimeParams(json[kRuntime], source_name, config.runtime);
   if (json.contains(kPoleClearance)) {
     ApplyPoleClearanceParams(json[kPoleClearance], source_name, config.runtime);
+  }
+  if (json.contains(kTeam)) ApplyTeamParams(json[kTeam], source_name, config.runtime);
+  if (json.contains(kSeparation)) {
+    ApplySeparationParams(json[kSeparation], source_name, config.runtime);
   }
   for (const std::string& section : PerceptionSectionNames()) {
     if (json.contains(section)) {

@@ -84,6 +84,8 @@ nlohmann::json MissionJson(const MissionConfig& mission) {
           {"world_model", WorldModelParamsJson(mission.world_model)},
           {"runtime", RuntimeParamsJson(mission.runtime)},
           {"pole_clearance", PoleClearanceParamsJson(mission.runtime)},
+          {"team", TeamParamsJson(mission.runtime)},
+          {"separation", SeparationParamsJson(mission.runtime)},
           {"perception", PerceptionParamsJson(mission.runtime.perception)},
           {"file", mission.source_path}};
 }

@@ -3,6 +3,8 @@
 #include <stdexcept>
 
 #include "control/safety/pole_clearance.hpp"
+#include "control/team/separation_filter.hpp"
+#include "nodes/team/team_member.hpp"
 #include "tools/mission/param_section.hpp"
 
 namespace talon::tools {
@@ -10,6 +12,8 @@ namespace {
 
 using Params = nodes::MissionParams;
 using PoleParams = control::PoleClearance::Params;
+using TeamParams = nodes::TeamMember::Params;
+using SeparationParams = control::SeparationFilter::Params;
 
 // One row per scalar MissionParams field: a new field without a row here cannot be configured.
 const std::vector<ParamField<Params>>& RuntimeFields() {
@@ -43,7 +47,52 @@ const std::vector<ParamField<PoleParams>>& PoleFields() {
   return fields;
 }
 
+const std::vector<ParamField<TeamParams>>& TeamFields() {
+  static const std::vector<ParamField<TeamParams>> fields = {
+      {"report_period_s", &TeamParams::report_period_s},
+      {"neighbour_timeout_s", &TeamParams::neighbour_timeout_s},
+      {"manager_silence_s", &TeamParams::manager_silence_s},
+  };
+  return fields;
+}
+
+const std::vector<ParamField<SeparationParams>>& SeparationFields() {
+  static const std::vector<ParamField<SeparationParams>> fields = {
+      {"separation_m", &SeparationParams::separation_m},
+      {"horizon_s", &SeparationParams::horizon_s},
+      {"influence_m", &SeparationParams::influence_m},
+      {"escape_speed_m_s", &SeparationParams::escape_speed_m_s},
+      {"sidestep_speed_m_s", &SeparationParams::sidestep_speed_m_s},
+      {"max_report_age_s", &SeparationParams::max_report_age_s},
+  };
+  return fields;
+}
+
 }  // namespace
+
+void ApplyTeamParams(const nlohmann::json& section, const std::string& source,
+                     nodes::MissionParams& params) {
+  TeamParams changed = params.team;
+  ApplyParamSection(section, source, "team", TeamFields(), changed);
+  try {
+    changed.Validate();
+  } catch (const std::exception& error) {
+    throw std::invalid_argument(source + ": team: " + error.what());
+  }
+  params.team = changed;
+}
+
+void ApplySeparationParams(const nlohmann::json& section, const std::string& source,
+                           nodes::MissionParams& params) {
+  SeparationParams changed = params.separation;
+  ApplyParamSection(section, source, "separation", SeparationFields(), changed);
+  try {
+    const control::SeparationFilter accepts(changed);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument(source + ": separation: " + error.what());
+  }
+  params.separation = changed;
+}
 
 void ApplyRuntimeParams(const nlohmann::json& section, const std::string& source,
                         nodes::MissionParams& params) {
@@ -77,11 +126,25 @@ nlohmann::json PoleClearanceParamsJson(const nodes::MissionParams& params) {
   return ParamSectionJson(PoleFields(), params.poles);
 }
 
+nlohmann::json TeamParamsJson(const nodes::MissionParams& params) {
+  return ParamSectionJson(TeamFields(), params.team);
+}
+
+nlohmann::json SeparationParamsJson(const nodes::MissionParams& params) {
+  return ParamSectionJson(SeparationFields(), params.separation);
+}
+
 std::vector<std::string> RuntimeParamKeys() {
   return ParamKeys(RuntimeFields());
 }
 std::vector<std::string> PoleClearanceParamKeys() {
   return ParamKeys(PoleFields());
+}
+std::vector<std::string> TeamParamKeys() {
+  return ParamKeys(TeamFields());
+}
+std::vector<std::string> SeparationParamKeys() {
+  return ParamKeys(SeparationFields());
 }
 
 }  // namespace talon::tools

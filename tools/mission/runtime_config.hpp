@@ -22,12 +22,28 @@ void ApplyRuntimeParams(const nlohmann::json& section, const std::string& source
 void ApplyPoleClearanceParams(const nlohmann::json& section, const std::string& source,
                               nodes::MissionParams& params);
 
-/// Both sections' fields with their values, for traces and summaries.
+/// The "team" section: nodes::TeamMember::Params by key (report_period_s,
+/// neighbour_timeout_s, manager_silence_s), applied over params.team and checked as
+/// TeamMember checks them. Read by UAVs flying in a team only.
+void ApplyTeamParams(const nlohmann::json& section, const std::string& source,
+                     nodes::MissionParams& params);
+
+/// The "separation" section: control::SeparationFilter::Params by key (separation_m,
+/// horizon_s, influence_m, escape_speed_m_s, sidestep_speed_m_s, max_report_age_s), applied
+/// over params.separation and checked as SeparationFilter checks them.
+void ApplySeparationParams(const nlohmann::json& section, const std::string& source,
+                           nodes::MissionParams& params);
+
+/// Each section's fields with their values, for traces and summaries.
 nlohmann::json RuntimeParamsJson(const nodes::MissionParams& params);
 nlohmann::json PoleClearanceParamsJson(const nodes::MissionParams& params);
+nlohmann::json TeamParamsJson(const nodes::MissionParams& params);
+nlohmann::json SeparationParamsJson(const nodes::MissionParams& params);
 
 /// The keys each section knows, in declaration order.
 std::vector<std::string> RuntimeParamKeys();
 std::vector<std::string> PoleClearanceParamKeys();
+std::vector<std::string> TeamParamKeys();
+std::vector<std::string> SeparationParamKeys();
 
 }  // namespace talon::tools
