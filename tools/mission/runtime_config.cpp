@@ -68,54 +68,48 @@ const std::vector<ParamField<SeparationParams>>& SeparationFields() {
   return fields;
 }
 
+// Applies a section over a copy of target, checks the copy as its owner would (check throws),
+// and keeps it only if accepted: a bad file leaves the parameters as they were.
+template <class Section, class Check>
+void ApplyCheckedSection(const nlohmann::json& section, const std::string& source, const char* name,
+                         const std::vector<ParamField<Section>>& fields, Section& target,
+                         Check check) {
+  Section changed = target;
+  ApplyParamSection(section, source, name, fields, changed);
+  try {
+    check(changed);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument(source + ": " + name + ": " + error.what());
+  }
+  target = changed;
+}
+
 }  // namespace
 
 void ApplyTeamParams(const nlohmann::json& section, const std::string& source,
                      nodes::MissionParams& params) {
-  TeamParams changed = params.team;
-  ApplyParamSection(section, source, "team", TeamFields(), changed);
-  try {
-    changed.Validate();
-  } catch (const std::exception& error) {
-    throw std::invalid_argument(source + ": team: " + error.what());
-  }
-  params.team = changed;
+  ApplyCheckedSection(section, source, "team", TeamFields(), params.team,
+                      [](const TeamParams& team) { team.Validate(); });
 }
 
 void ApplySeparationParams(const nlohmann::json& section, const std::string& source,
                            nodes::MissionParams& params) {
-  SeparationParams changed = params.separation;
-  ApplyParamSection(section, source, "separation", SeparationFields(), changed);
-  try {
-    const control::SeparationFilter accepts(changed);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument(source + ": separation: " + error.what());
-  }
-  params.separation = changed;
+  ApplyCheckedSection(section, source, "separation", SeparationFields(), params.separation,
+                      [](const SeparationParams& separation) {
+                        const control::SeparationFilter accepts(separation);
+                      });
 }
 
 void ApplyRuntimeParams(const nlohmann::json& section, const std::string& source,
                         nodes::MissionParams& params) {
-  Params changed = params;
-  ApplyParamSection(section, source, "runtime", RuntimeFields(), changed);
-  try {
-    changed.Validate();
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(source + ": runtime: " + error.what());
-  }
-  params = changed;
+  ApplyCheckedSection(section, source, "runtime", RuntimeFields(), params,
+                      [](const Params& runtime) { runtime.Validate(); });
 }
 
 void ApplyPoleClearanceParams(const nlohmann::json& section, const std::string& source,
                               nodes::MissionParams& params) {
-  PoleParams changed = params.poles;
-  ApplyParamSection(section, source, "pole_clearance", PoleFields(), changed);
-  try {
-    const control::PoleClearance accepts(changed);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument(source + ": pole_clearance: " + error.what());
-  }
-  params.poles = changed;
+  ApplyCheckedSection(section, source, "pole_clearance", PoleFields(), params.poles,
+                      [](const PoleParams& poles) { const control::PoleClearance accepts(poles); });
 }
 
 nlohmann::json RuntimeParamsJson(const nodes::MissionParams& params) {
