@@ -36,9 +36,11 @@ TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d
                         "silence_gaps must be finite and not negative");
   TALON_CONTROL_REQUIRE(params.claim_radius_m > 0.0 && params.popped_radius_m > 0.0,
                         "claim and popped radii must be positive");
+  TALON_CONTROL_REQUIRE(params.min_help_distance_m >= 0.0 && std::isfinite(params.min_help_distance_m),
+                        "min_help_distance_m must be finite and not negative");
   initial_cells_ = FirstPartition(search_area, lane_direction_W, starts_W);
   for (std::size_t k = 0; k < starts_W.size(); ++k) {
-    Member member{.p_W = starts_W[k], .queue = {}, .claim = {}};
+    Member member{.p_W = starts_W[k], .queue = {}, .kept_W = {}, .claim = {}};
     member.queue.push_back(NewAssignment(initial_cells_[k]));
     members_.push_back(std::move(member));
   }
@@ -97,7 +99,7 @@ void TaskManager::Receive(const UavReport& report, double received_s) {
   }
   if (report.searching) coverage_.MarkSeenFrom(member.p_W);
   if (!member.queue.empty() && report.area_done_id == member.queue.front().id) {
-    member.queue.pop_front();
+    PopFront(member);
     if (member.queue.empty()) member.queue.push_back(NextForIdle(report.uav_id));
   }
   if (!report.claim) {
@@ -108,6 +110,11 @@ void TaskManager::Receive(const UavReport& report, double received_s) {
   } else {
     Decide(member, report.uav_id, *report.claim);
   }
+}
+
+void TaskManager::PopFront(Member& member) {
+  member.queue.pop_front();
+  member.kept_W.clear();
 }
 
 Assignment TaskManager::NextForIdle(int uav_id) {
@@ -122,12 +129,21 @@ Assignment TaskManager::NextForIdle(int uav_id) {
     return waiting;
   }
   std::optional<ConvexPolygon> best;
-  const Member* owner = nullptr;
-  for (const Member& other : members_) {
-    if (&other == &idle || !other.alive || other.queue.empty()) continue;
+  Member* owner = nullptr;
+  for (Member& other : members_) {
+    if (&other == &idle || !other.alive || other.queue.empty() ||
+        help_ids_.count(other.queue.front().id) > 0 ||
+        (other.p_W - idle.p_W).norm() < params_.min_help_distance_m) {
+      continue;
+    }
     std::optional<ConvexPolygon> rest =
         coverage_.UncoveredHull(other.queue.front().area, params_.min_handover_area_m2);
-    if (rest && (!best || rest->Area_m2() > best->Area_m2())) {
+    // What earlier helpers took is theirs, though still uncovered: they have only begun it.
+    for (const HalfPlane& kept : other.kept_W) {
+      if (rest) rest = rest->Clip(kept);
+    }
+    if (rest && rest->Area_m2() >= params_.min_handover_area_m2 &&
+        (!best || rest->Area_m2() > best->Area_m2())) {
       best = std::move(rest);
       owner = &other;
     }
@@ -135,9 +151,16 @@ Assignment TaskManager::NextForIdle(int uav_id) {
   if (best) {
     const std::vector<std::optional<ConvexPolygon>> halves =
         VoronoiCells(*best, {owner->p_W, idle.p_W});
-    if (halves[1] && halves[1]->Area_m2() >= params_.min_handover_area_m2) {
+    const Eigen::Vector2d owner_to_idle_W = idle.p_W - owner->p_W;
+    if (halves[1] && halves[1]->Area_m2() >= params_.min_handover_area_m2 &&
+        owner_to_idle_W.norm() > 1e-9) {
+      // The bisector, the owner's side inside: the same line VoronoiCells cut along.
+      owner->kept_W.push_back(
+          HalfPlane::Through(0.5 * (owner->p_W + idle.p_W), owner_to_idle_W));
       ++counters_.helps;
-      return NewAssignment(*halves[1]);
+      const Assignment help = NewAssignment(*halves[1]);
+      help_ids_.insert(help.id);
+      return help;
     }
   }
   return NewAssignment(initial_cells_[uav_id]);
@@ -195,6 +218,7 @@ void TaskManager::Fail(int uav_id) {
     }
   }
   failed.queue.clear();
+  failed.kept_W.clear();
   if (heirs.empty()) return;
   for (const ConvexPolygon& area : left) {
     const std::vector<std::optional<ConvexPolygon>> pieces = VoronoiCells(area, heirs_W);

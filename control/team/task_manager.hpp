@@ -3,9 +3,11 @@
 #include <Eigen/Core>
 #include <deque>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "control/geometry/convex_polygon.hpp"
+#include "control/geometry/half_plane.hpp"
 #include "control/team/coverage_grid.hpp"
 #include "control/team/team_messages.hpp"
 
@@ -22,7 +24,11 @@ namespace talon::control {
 /// A UAV that has swept its queue helps the UAV with the most left to search: it takes an
 /// area waiting in that UAV's queue, or else the part of the unswept rest of its current area
 /// nearer to the helper (a Voronoi split of the two), which the owner sweeps too but reaches
-/// later. With nothing left unswept anywhere, it sweeps its own cell again.
+/// later. The owner keeps only its side of that split for the next helper, so two UAVs done
+/// at once are never both sent to the same end of one strip; an area lent to a helper is not
+/// split again, nor is one whose owner is within min_help_distance_m of the helper (the split
+/// would start the two sweeping side by side). With nothing left unswept anywhere, it sweeps
+/// its own cell again.
 /// Claims: one per UAV; a claim within claim_radius_m of another live UAV's granted claim,
 /// or within popped_radius_m of a balloon popped, is refused. Decisions are made in the order
 /// reports arrive, so of two UAVs claiming one balloon at once the first heard wins.
@@ -49,6 +55,9 @@ class TaskManager {
     double coverage_cell_m = 2.0;
     double coverage_reach_m = 5.0;       ///< Half the lane spacing.
     double min_handover_area_m2 = 30.0;  ///< Less than this left unsearched is not handed over.
+    /// A UAV done helps no owner nearer than this: split between two UAVs side by side, both
+    /// halves start at the bisector between them (three of SeparationFilter's 5 m).
+    double min_help_distance_m = 15.0;
   };
 
   struct Counters {
@@ -90,8 +99,14 @@ class TaskManager {
     double mean_arrival_gap_s = 0.0;  ///< 0 until two reports have arrived.
     Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
     std::deque<Assignment> queue;
+    /// The owner's side of each split of its current area lent to a helper (cleared when the
+    /// area is done): the next helper splits only what is left inside them.
+    std::vector<HalfPlane> kept_W;
     std::optional<ClaimDecision> claim;
   };
+
+  /// The member's current area is done or gone: the next in its queue stands.
+  static void PopFront(Member& member);
 
   void Fail(int uav_id);
   double SilenceTimeout_s(const Member& member) const;
@@ -112,6 +127,7 @@ class TaskManager {
   std::vector<Eigen::Vector3d> sighted_W_;
   Counters counters_;
   int next_assignment_id_ = 1;
+  std::set<int> help_ids_;  ///< Assignments lent to a UAV done, out of another's area.
 };
 
 }  // namespace talon::control

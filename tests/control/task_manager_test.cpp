@@ -146,6 +146,70 @@ TEST(TaskManagerTest, AUavDoneHelpsTheOneWithMostLeftFromTheFarSide) {
   EXPECT_NEAR(help.area.Centroid_W().y(), 20.0, 0.5);
 }
 
+TEST(TaskManagerTest, TwoUavsDoneAtOneEndOfAStripAreNotBothSentToHelpThere) {
+  // Seed 2 of the late-radio team scenario: UAVs 0 and 2, done with their strips near x = 95,
+  // were both given the east end of UAV 1's strip, each split against UAV 1 alone, and
+  // collided sweeping it together.
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  for (double x = 5.0; x <= 40.0; x += 0.5) {
+    UavReport report = Report(1, x / 2.0, {x, 20});
+    report.searching = true;
+    manager.Receive(report);
+  }
+  UavReport first_done = Report(0, 50.0, {94, 12});
+  first_done.area_done_id = StatusOf(manager.State(0), 0).assignment->id;
+  manager.Receive(first_done);
+  UavReport second_done = Report(2, 50.5, {92, 28});
+  second_done.area_done_id = StatusOf(manager.State(0), 2).assignment->id;
+  manager.Receive(second_done);
+  const Assignment help0 = *StatusOf(manager.State(51), 0).assignment;
+  const Assignment help2 = *StatusOf(manager.State(51), 2).assignment;
+  // UAV 0 takes the east part of UAV 1's rest, cut at the bisector of the two;
+  EXPECT_GT(help0.area.ExtentAlong(Eigen::Vector2d::UnitX())[0], 45.0);
+  EXPECT_NEAR(help0.area.ExtentAlong(Eigen::Vector2d::UnitX())[1], 95.0, 1e-6);
+  // UAV 2 gets a part of UAV 1's side of that split (UAV 0's is not split again), never UAV
+  // 0's part;
+  const double overlap_m2 = [&] {
+    std::optional<ConvexPolygon> common = help2.area;
+    for (const HalfPlane& edge : help0.area.EdgeHalfPlanes()) {
+      if (common) common = common->Clip(edge);
+    }
+    return common ? common->Area_m2() : 0.0;
+  }();
+  EXPECT_LT(overlap_m2, 1.0);
+  EXPECT_NEAR(help2.area.Centroid_W().y(), 20.0, 5.0);
+  EXPECT_EQ(manager.counters().helps, 2);
+  // and once UAV 1 is done with its strip, its next helper splits what is left afresh.
+  UavReport owner_done = Report(1, 60.0, {60, 20});
+  owner_done.area_done_id = StatusOf(manager.State(0), 1).assignment->id;
+  manager.Receive(owner_done);
+  EXPECT_NE(StatusOf(manager.State(61), 1).assignment->id, owner_done.area_done_id);
+}
+
+TEST(TaskManagerTest, AUavDoneBesideTheOwnerSweepsItsOwnCellAgain) {
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
+  for (double x = 5.0; x <= 40.0; x += 0.5) {
+    UavReport report = Report(1, x / 2.0, {x, 20});
+    report.searching = true;
+    manager.Receive(report);
+  }
+  for (double x = 5.0; x <= 95.0; x += 0.5) {
+    UavReport report = Report(2, x / 2.0, {x, 30});
+    report.searching = true;
+    manager.Receive(report);
+  }
+  // UAV 0 is done 12 m from UAV 1, closer than min_help_distance_m (15 m): halving UAV 1's
+  // rest between them would start both sweeping at the line between them.
+  const Assignment own = *StatusOf(manager.State(0), 0).assignment;
+  UavReport done = Report(0, 50.0, {50, 14});
+  done.area_done_id = own.id;
+  manager.Receive(done);
+  const Assignment next = *StatusOf(manager.State(50.1), 0).assignment;
+  EXPECT_EQ(manager.counters().helps, 0);
+  EXPECT_NEAR(next.area.Area_m2(), own.area.Area_m2(), 1e-9);
+  EXPECT_NEAR(next.area.Centroid_W().y(), own.area.Centroid_W().y(), 1e-9);
+}
+
 TEST(TaskManagerTest, ASweptAreaIsFollowedByTheSameCellAgainWhenAllIsSwept) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
   for (int k = 1; k < 3; ++k) {
