@@ -14,6 +14,8 @@ struct Encounter {
   double distance_m = 0.0;
   Eigen::Vector3d u_W = Eigen::Vector3d::UnitX();  // Unit, from the neighbour to us.
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();   // The neighbour's reported velocity.
+  double age_s = 0.0;                              // Of its report, as extrapolated.
+  bool mission_over = false;
 };
 
 bool PositiveFinite(double x) {
@@ -47,6 +49,8 @@ SeparationFilter::SeparationFilter(const Params& params) : params_(params) {
       "sidestep_speed_m_s must be finite and > 0, got " << params.sidestep_speed_m_s);
   TALON_CONTROL_REQUIRE(PositiveFinite(params.max_report_age_s),
                         "max_report_age_s must be finite and > 0, got " << params.max_report_age_s);
+  TALON_CONTROL_REQUIRE(std::isfinite(params.stale_margin_m_s) && params.stale_margin_m_s >= 0.0,
+                        "stale_margin_m_s must be finite and >= 0, got " << params.stale_margin_m_s);
 }
 
 SeparationFilter::Result SeparationFilter::Filter(const UavState& own, double time_s,
@@ -64,10 +68,19 @@ SeparationFilter::Result SeparationFilter::Filter(const UavState& own, double ti
     // A report from the future (clocks apart) is taken as fresh; a stale one is not carried
     // past max_report_age_s, where its velocity no longer says much.
     const double age_s = std::clamp(time_s - n.time_s, 0.0, params_.max_report_age_s);
-    const Eigen::Vector3d p_NB_W = own.p_WB - (n.p_W + age_s * n.v_W);
+    // Since its report the neighbour may have stopped or flown on: it is somewhere on the
+    // path from where it was to where its velocity would have carried it, so take the point
+    // of that path nearest to us.
+    const Eigen::Vector3d path_W = age_s * n.v_W;
+    const double along = path_W.squaredNorm() > 1e-12
+                             ? std::clamp((own.p_WB - n.p_W).dot(path_W) / path_W.squaredNorm(),
+                                          0.0, 1.0)
+                             : 0.0;
+    const Eigen::Vector3d p_NB_W = own.p_WB - (n.p_W + along * path_W);
     const double d = p_NB_W.norm();
     if (d > params_.influence_m) continue;
-    encounters.push_back(Encounter{n.id, d, UnitAway(p_NB_W, command.v_WB - n.v_W), n.v_W});
+    encounters.push_back(
+        Encounter{n.id, d, UnitAway(p_NB_W, command.v_WB - n.v_W), n.v_W, age_s, n.mission_over});
   }
   // Farthest first, so that the nearest neighbour's constraint is applied last and holds.
   std::stable_sort(
@@ -85,9 +98,16 @@ SeparationFilter::Result SeparationFilter::Filter(const UavState& own, double ti
     const double closing_m_s = -e.u_W.dot(v_W);
     // Our half of the gap's closing over the horizon, no faster than escape when inside it,
     // plus whatever the neighbour itself opens by flying away (its approach is its own half).
-    const double share_m_s = std::max(
-        0.5 * (e.distance_m - params_.separation_m) / params_.horizon_s, -params_.escape_speed_m_s);
-    const double away_m_s = std::max(0.0, -e.u_W.dot(e.v_W));
+    const double gap_m = e.distance_m - params_.separation_m;
+    const double stale_m = e.mission_over ? 0.0 : params_.stale_margin_m_s * e.age_s;
+    const double stale_gap_m = std::max(gap_m - stale_m, 0.0);
+    const double share_m_s =
+        gap_m > 0.0 ? 0.5 * stale_gap_m / params_.horizon_s
+                    : std::max(0.5 * gap_m / params_.horizon_s, -params_.escape_speed_m_s);
+    // Its speed away is credited only as far as its report is fresh: an old one says little
+    // of what it does now.
+    const double fresh = std::max(0.0, 1.0 - e.age_s / params_.horizon_s);
+    const double away_m_s = fresh * std::max(0.0, -e.u_W.dot(e.v_W));
     const double cap_m_s = share_m_s + away_m_s;
     if (closing_m_s <= cap_m_s) continue;
     const double removed_m_s = closing_m_s - cap_m_s;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -104,15 +105,60 @@ TEST(SeparationFilter, VeersRightWhenTheCapTakesMostOfAHeadOnCommand) {
   ExpectVelocity(result.command, {0.125, -0.5, 0});
 }
 
-TEST(SeparationFilter, ExtrapolatesReportsByTheirAgeUpToTheLimit) {
-  // given a report 1 s old of a neighbour at 2 m moving east at 1 m/s: now 3 m away
+TEST(SeparationFilter, TakesTheNearestPointOfTheNeighboursPathSinceItsReport) {
+  // given a report 1 s old of a neighbour 5 m east flying west at 1 m/s: it may be 4 m off now
   auto result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(0, 0, 0),
-                               {Reported(5, {2, 0, 5}, {1, 0, 0}, 9.0)});
-  EXPECT_NEAR(result.nearest_distance_m, 3.0, 1e-12);
-  // and a report 10 s old is carried only max_report_age_s = 3 s: 2 + 3 = 5 m
+                               {Reported(5, {5, 0, 5}, {-1, 0, 0}, 9.0)});
+  EXPECT_NEAR(result.nearest_distance_m, 4.0, 1e-12);
+  // and a report 10 s old is carried only max_report_age_s = 3 s: 5 - 3 = 2 m
   result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(0, 0, 0),
-                          {Reported(5, {2, 0, 5}, {1, 0, 0}, 0.0)});
-  EXPECT_NEAR(result.nearest_distance_m, 5.0, 1e-12);
+                          {Reported(5, {5, 0, 5}, {-1, 0, 0}, 0.0)});
+  EXPECT_NEAR(result.nearest_distance_m, 2.0, 1e-12);
+  // flying away it may as well have stopped where it was: 2 m, not the 3 m it would be now
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(0, 0, 0),
+                          {Reported(5, {2, 0, 5}, {1, 0, 0}, 9.0)});
+  EXPECT_NEAR(result.nearest_distance_m, 2.0, 1e-12);
+  // flying past, the path's nearest point: 3 m south of us, crossing x = 0 within the age
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(0, 0, 0),
+                          {Reported(5, {-2, -3, 5}, {2, 0, 0}, 8.0)});
+  EXPECT_NEAR(result.nearest_distance_m, 3.0, 1e-12);
+}
+
+TEST(SeparationFilter, CreditsANeighboursSpeedAwayOnlyAsFarAsItsReportIsFresh) {
+  // as CreditsTheNeighboursOwnSpeedAway, the report 1 s old (half the horizon): half the
+  // 1 m/s credited, and the gap from where it was, 6 m, less the 1 m stale margin (the cap
+  // took more than half of the command head-on: it veers right, south, too)
+  auto result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(2, 0, 0),
+                               {Reported(2, {6, 0, 5}, {1, 0, 0}, 9.0)});
+  ExpectVelocity(result.command, {0.0 + 0.5, -0.5, 0});
+  // and 2 s old, nothing
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(2, 0, 0),
+                          {Reported(2, {6, 0, 5}, {1, 0, 0}, 8.0)});
+  ExpectVelocity(result.command, {0, -0.5, 0});
+}
+
+TEST(SeparationFilter, AnOldReportKeepsAWiderGapBeforeClosingButPushesNoHarder) {
+  // given a neighbour hovering 6.5 m east by a report 1 s old, and a command east: the gap is
+  // 1.5 m, less the stale margin of 1 m per second of age, so the cap is 0.5 * 0.5 / 2
+  auto result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(1, 0, 0),
+                               {Reported(6, {6.5, 0, 5}, {0, 0, 0}, 9.0)});
+  EXPECT_NEAR(result.command.v_WB.x(), 0.125, 1e-12);
+  // a report 2 s old takes the whole gap: no closing, but no pushing apart either,
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(1, 0, 0),
+                          {Reported(6, {6.5, 0, 5}, {0, 0, 0}, 8.0)});
+  EXPECT_NEAR(result.command.v_WB.x(), 0.0, 1e-12);
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(0, 0, 0),
+                          {Reported(6, {6.5, 0, 5}, {0, 0, 0}, 8.0)});
+  ExpectVelocity(result.command, {0, 0, 0});
+  // inside separation it moves apart as fast as for a fresh report (0.5 * (3 - 5) / 2),
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(0, 0, 0),
+                          {Reported(6, {3, 0, 5}, {0, 0, 0}, 8.0)});
+  ExpectVelocity(result.command, {-0.5, 0, 0});
+  // and a neighbour whose mission is over costs no margin, however old its report.
+  Neighbour landed = Reported(6, {6.5, 0, 5}, {0, 0, 0}, 0.0);
+  landed.mission_over = true;
+  result = kFilter.Filter(At({0, 0, 5}), 10.0, Velocity(1, 0, 0), {landed});
+  EXPECT_NEAR(result.command.v_WB.x(), 0.375, 1e-12);
 }
 
 TEST(SeparationFilter, ReportsTheNearestNeighbour) {
@@ -142,6 +188,9 @@ TEST(SeparationFilter, RejectsBadParametersAndInputs) {
   EXPECT_THROW(SeparationFilter(with(
                    [](P& p) { p.max_report_age_s = std::numeric_limits<double>::infinity(); })),
                std::invalid_argument);
+  EXPECT_THROW(SeparationFilter(with([](P& p) { p.stale_margin_m_s = -0.1; })),
+               std::invalid_argument);
+  EXPECT_NO_THROW(SeparationFilter(with([](P& p) { p.stale_margin_m_s = 0.0; })));
   const double nan = std::nan("");
   EXPECT_THROW(kFilter.Filter(At({nan, 0, 0}), 0.0, Velocity(0, 0, 0), {}), std::invalid_argument);
   EXPECT_THROW(kFilter.Filter(At({0, 0, 0}), nan, Velocity(0, 0, 0), {}), std::invalid_argument);
@@ -162,10 +211,16 @@ struct Flight {
 constexpr double kDt_s = 0.05;
 constexpr double kReportDelay_s = 0.2;
 
-Flight Fly(const std::vector<Eigen::Vector3d>& start_W, const std::vector<Eigen::Vector3d>& want_W,
-           double duration_s) {
+// What UAV i wants to fly at time_s.
+using Wants = std::function<Eigen::Vector3d(size_t i, double time_s)>;
+
+Flight Fly(const std::vector<Eigen::Vector3d>& start_W, const Wants& wants, double duration_s,
+           double report_delay_s = kReportDelay_s) {
   const size_t n = start_W.size();
-  const int delay_steps = static_cast<int>(std::lround(kReportDelay_s / kDt_s));
+  std::vector<Eigen::Vector3d> want_W(n);
+  for (size_t i = 0; i < n; ++i)
+    want_W[i] = wants(i, 0.0);
+  const int delay_steps = static_cast<int>(std::lround(report_delay_s / kDt_s));
   std::vector<UavState> uavs(n);
   for (size_t i = 0; i < n; ++i) {
     uavs[i].p_WB = start_W[i];
@@ -194,7 +249,7 @@ Flight Fly(const std::vector<Eigen::Vector3d>& start_W, const std::vector<Eigen:
         if (r.id != static_cast<int>(i)) others.push_back(r);
       }
       VelocityCommand want;
-      want.v_WB = want_W[i];
+      want.v_WB = wants(i, time_s);
       commands[i] = kFilter.Filter(uavs[i], time_s, want, others).command;
     }
     for (size_t i = 0; i < n; ++i) {
@@ -213,6 +268,12 @@ Flight Fly(const std::vector<Eigen::Vector3d>& start_W, const std::vector<Eigen:
   for (const auto& uav : uavs)
     flight.end_W.push_back(uav.p_WB);
   return flight;
+}
+
+Flight Fly(const std::vector<Eigen::Vector3d>& start_W, const std::vector<Eigen::Vector3d>& want_W,
+           double duration_s, double report_delay_s = kReportDelay_s) {
+  return Fly(
+      start_W, [&](size_t i, double) { return want_W[i]; }, duration_s, report_delay_s);
 }
 
 TEST(SeparationFilter, HeadOnPairKeepsApartAndPasses) {
@@ -248,6 +309,40 @@ TEST(SeparationFilter, ThreeConvergingOnOnePointKeepApartAndGetThrough) {
     const Eigen::Vector3d out = (start_W[i] - Eigen::Vector3d(0, 0, 5)).normalized();
     EXPECT_LT(out.dot(flight.end_W[i]), -20.0) << "UAV " << i;
   }
+}
+
+// The late radio of the team scenario: every report 2 s old when heard.
+TEST(SeparationFilter, OnALateRadioHeadOnCrossingAndThreeWaysKeepApart) {
+  const Flight head_on = Fly({{-20, 0, 5}, {20, 0, 5}}, {{2, 0, 0}, {-2, 0, 0}}, 40.0, 2.0);
+  EXPECT_GE(head_on.min_distance_m, 3.0);
+  EXPECT_GT(head_on.end_W[0].x(), 20.0);
+  const Flight crossing = Fly({{-20, 0, 5}, {0, -20, 5}}, {{2, 0, 0}, {0, 2, 0}}, 40.0, 2.0);
+  EXPECT_GE(crossing.min_distance_m, 3.0);
+  std::vector<Eigen::Vector3d> start_W;
+  std::vector<Eigen::Vector3d> want_W;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 3.0;
+    const Eigen::Vector3d out(std::cos(a), std::sin(a), 0.0);
+    start_W.push_back(20.0 * out + Eigen::Vector3d(0, 0, 5));
+    want_W.push_back(-2.0 * out);
+  }
+  const Flight three = Fly(start_W, want_W, 60.0, 2.0);
+  EXPECT_GE(three.min_distance_m, 3.0);
+}
+
+TEST(SeparationFilter, OnALateRadioANeighbourTurningTowardUsIsKeptOff) {
+  // Seed 1 of the late-radio team scenario: UAV 2 sweeps east at 1.6 m/s; UAV 1, done with a
+  // balloon 5 m to the side, turns toward UAV 2's lane at 2 m/s to look back at it. Each
+  // hears the other 2 s late, so neither knows of the turn until it is well under way.
+  const Wants wants = [](size_t i, double time_s) -> Eigen::Vector3d {
+    if (i == 0) return {1.6, 0, 0};
+    return time_s < 6.0 ? Eigen::Vector3d(0, 0, 0) : Eigen::Vector3d(0, -2.0, 0);
+  };
+  const Flight flight = Fly({{-10, 0, 4}, {2, 7, 4}}, wants, 20.0, 2.0);
+  EXPECT_GE(flight.min_distance_m, 3.0);
+  // and both get on: UAV 0 past the crossing, UAV 1 across the lane
+  EXPECT_GT(flight.end_W[0].x(), 10.0);
+  EXPECT_LT(flight.end_W[1].y(), -3.0);
 }
 
 }  // namespace

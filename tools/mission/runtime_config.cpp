@@ -64,6 +64,7 @@ const std::vector<ParamField<SeparationParams>>& SeparationFields() {
       {"escape_speed_m_s", &SeparationParams::escape_speed_m_s},
       {"sidestep_speed_m_s", &SeparationParams::sidestep_speed_m_s},
       {"max_report_age_s", &SeparationParams::max_report_age_s},
+      {"stale_margin_m_s", &SeparationParams::stale_margin_m_s},
   };
   return fields;
 }

@@ -29,7 +29,8 @@ void ApplyTeamParams(const nlohmann::json& section, const std::string& source,
                      nodes::MissionParams& params);
 
 /// The "separation" section: control::SeparationFilter::Params by key (separation_m,
-/// horizon_s, influence_m, escape_speed_m_s, sidestep_speed_m_s, max_report_age_s), applied
+/// horizon_s, influence_m, escape_speed_m_s, sidestep_speed_m_s, max_report_age_s,
+/// stale_margin_m_s), applied
 /// over params.separation and checked as SeparationFilter checks them.
 void ApplySeparationParams(const nlohmann::json& section, const std::string& source,
                            nodes::MissionParams& params);
