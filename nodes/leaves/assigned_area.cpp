@@ -38,7 +38,9 @@ bt::NodeStatus AssignedArea::OnRunning() {
         "several UAVs)");
   }
   std::optional<control::Assignment> assignment = team->assignment();
-  if (!assignment && team->ManagerSilent(now_s())) {
+  // Counted failed, the manager gives this UAV nothing until it hears from it again, which on
+  // a lossy radio may be long after timeout_s: go on alone meanwhile, as with no manager.
+  if (!assignment && (team->ManagerSilent(now_s()) || team->CountedFailed())) {
     assignment = team->AloneAssignment(alone_sweeps_arena_.Get());
   }
   if (assignment) {

@@ -8,8 +8,9 @@ namespace talon::nodes {
 /// Writes the area the task manager has given this UAV to search (its Voronoi cell, or an
 /// area handed over from a failed UAV) as polygon text for SearchArea's `area` port, with
 /// its id for AreaSearched. RUNNING until the manager has said (at the start, and between
-/// an area swept and the next); with the manager silent (TeamMember::ManagerSilent), the area
-/// to sweep alone (TeamMember::AloneAssignment); FAILURE when nothing comes by timeout_s; a
+/// an area swept and the next); with the manager silent (TeamMember::ManagerSilent) or
+/// counting this UAV failed (TeamMember::CountedFailed), the area to sweep alone
+/// (TeamMember::AloneAssignment); FAILURE when nothing comes by timeout_s; a
 /// fault of the tree (bt::RuntimeError) when the UAV flies alone.
 class AssignedArea : public bt::StatefulActionNode {
  public:

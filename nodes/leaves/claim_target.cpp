@@ -1,5 +1,7 @@
 #include "nodes/leaves/claim_target.hpp"
 
+#include <algorithm>
+
 #include "bt/core/errors.hpp"
 #include "bt/core/port_info.hpp"
 #include "nodes/leaves/mission_leaf.hpp"
@@ -9,7 +11,9 @@ namespace talon::nodes {
 bt::PortList ClaimTarget::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon to claim"),
-      bt::InputPort<double>("timeout_s", "3", "fail if the task manager has not answered by then")
+      bt::InputPort<double>("timeout_s", "3",
+                            "fail if the task manager has not answered by then, or by the "
+                            "radio's measured round trip when that is longer")
           .Positive(),
       bt::InputPort<bool>(
           "take_own_unanswered", "true",
@@ -37,7 +41,7 @@ bt::NodeStatus ClaimTarget::OnStart() {
       team->claim_status() == TeamMember::ClaimStatus::kRefused) {
     team->Claim(target_id, target.p_W);
   }
-  give_up_s_ = now_s() + timeout_s_.Get();
+  started_s_ = now_s();
   return OnRunning();
 }
 
@@ -56,7 +60,9 @@ bt::NodeStatus ClaimTarget::OnRunning() {
     case TeamMember::ClaimStatus::kPending:
       break;
   }
-  if (now_s() >= give_up_s_) {
+  // On a late radio the answer cannot come back within timeout_s: giving up then would
+  // release the claim the manager is about to grant, and ask again, forever.
+  if (now_s() >= started_s_ + std::max(timeout_s_.Get(), team.ClaimRoundTrip_s())) {
     // The claim stays in this UAV's reports, so the manager holds it once it hears.
     const BelievedBalloon& target = TargetOf(MissionOf(*this), target_.Get());
     if (take_own_unanswered_.Get() && team.MayTakeUnanswered(target.p_W)) {

@@ -8,7 +8,8 @@ namespace talon::nodes {
 /// Asks the task manager for the target before turning to it, so that two UAVs never chase
 /// one balloon. RUNNING while the answer is on its way (the UAV holds still); SUCCESS when
 /// granted; FAILURE when refused (another UAV holds it, or it is popped: the selection then
-/// leaves it out) or unanswered by timeout_s. The claim is held until ReleaseTarget, the
+/// leaves it out) or unanswered by timeout_s, or by the round trip the radio has shown when
+/// that is longer (TeamMember::ClaimRoundTrip_s). The claim is held until ReleaseTarget, the
 /// target is popped, or the leaves move on to something else. A fault of the tree when the UAV
 /// flies alone.
 class ClaimTarget : public bt::StatefulActionNode {
@@ -26,7 +27,7 @@ class ClaimTarget : public bt::StatefulActionNode {
   bt::Input<int> target_;
   bt::Input<double> timeout_s_;
   bt::Input<bool> take_own_unanswered_;
-  double give_up_s_ = 0.0;
+  double started_s_ = 0.0;
 };
 
 }  // namespace talon::nodes

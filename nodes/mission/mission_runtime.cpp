@@ -146,7 +146,7 @@ void MissionRuntime::Tick() {
 }
 
 void MissionRuntime::TakeInTeam() {
-  team_->Receive();
+  team_->Receive(platform_.time_s());
   for (const Eigen::Vector3d& p_W : team_->TeamPopped_W()) {
     context_.world_model().MarkPoppedElsewhere(p_W);
   }
@@ -171,6 +171,7 @@ void MissionRuntime::ReportToTeam() {
   report.v_W = context_.pose().v_WB;
   report.healthy = context_.health().flying_ok;
   report.searching = context_.searching();
+  report.mission_over = finished_;
   report.popped_W = context_.world_model().PoppedHere_W();
   report.sighted_W = context_.world_model().Standing_W();
   team_->ReportIfDue(platform_.time_s(), std::move(report));

@@ -29,6 +29,14 @@ bool TeamMember::ManagerSilent(double time_s) const {
   return time_s - (state_ ? state_->time_s : 0.0) > params_.manager_silence_s;
 }
 
+bool TeamMember::CountedFailed() const {
+  if (!state_) return false;
+  return std::any_of(state_->members.begin(), state_->members.end(),
+                     [&](const control::MemberStatus& member) {
+                       return member.uav_id == uav_id_ && !member.alive;
+                     });
+}
+
 std::optional<control::Assignment> TeamMember::AloneAssignment(bool sweep_arena) const {
   const std::optional<control::ConvexPolygon>* area = nullptr;
   if (alone_areas_swept_ == 0 && !state_ && plan_.own_cell) {
@@ -61,6 +69,27 @@ void TeamMember::Receive() {
       if (!inserted && report->time_s >= it->second.time_s) it->second = std::move(*report);
     }
   }
+}
+
+void TeamMember::Receive(double received_s) {
+  const double previous_state_s = state_ ? state_->time_s : -1.0;
+  const bool heard_before = state_.has_value();
+  Receive();
+  if (!state_ || state_->time_s == previous_state_s) return;
+  // Quick to learn a longer delay, slow to forget it: a claim that gives up before its answer
+  // can arrive is asked again and again, and never granted.
+  const double delay_s = std::max(received_s - state_->time_s, 0.0);
+  state_delay_s_ = std::max(delay_s, 0.9 * state_delay_s_ + 0.1 * delay_s);
+  if (heard_before && last_state_arrival_s_ >= 0.0) {
+    const double gap_s = std::max(received_s - last_state_arrival_s_, 0.0);
+    state_gap_s_ = state_gap_s_ == 0.0 ? gap_s : 0.9 * state_gap_s_ + 0.1 * gap_s;
+  }
+  last_state_arrival_s_ = received_s;
+}
+
+double TeamMember::ClaimRoundTrip_s() const {
+  if (last_state_arrival_s_ < 0.0) return 0.0;
+  return params_.report_period_s + 2.0 * state_delay_s_ + state_gap_s_;
 }
 
 void TeamMember::ReportIfDue(double time_s, control::UavReport report) {
@@ -162,7 +191,7 @@ std::vector<control::Neighbour> TeamMember::Neighbours(double time_s) const {
   std::vector<control::Neighbour> neighbours;
   for (const auto& [id, report] : peers_) {
     if (!report.healthy || time_s - report.time_s > params_.neighbour_timeout_s) continue;
-    neighbours.push_back({id, report.p_W, report.v_W, report.time_s});
+    neighbours.push_back({id, report.p_W, report.v_W, report.time_s, report.mission_over});
   }
   return neighbours;
 }

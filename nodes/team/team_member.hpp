@@ -42,6 +42,14 @@ class TeamMember {
 
   /// Takes in every message that has arrived: the manager's latest state, the others' reports.
   void Receive();
+  /// The same at received_s, also learning how late the manager's states arrive and how far
+  /// apart (ClaimRoundTrip_s).
+  void Receive(double received_s);
+  /// How long the answer to a claim asked now takes, as the radio has behaved: the wait for the
+  /// next report, the way there and back (the manager's states' delay on arrival, taken as
+  /// the same each way), and the gap between the states arriving. 0 before any state came
+  /// through Receive(received_s). A lossy radio stretches the gap, a late one the delay.
+  double ClaimRoundTrip_s() const;
   /// Sends report (the vehicle's fields filled by the caller) with this member's claim and
   /// swept area added, when a report is due at time_s.
   void ReportIfDue(double time_s, control::UavReport report);
@@ -51,6 +59,9 @@ class TeamMember {
   std::optional<control::Assignment> assignment() const;
   /// Whether the manager has been silent for manager_silence_s at time_s.
   bool ManagerSilent(double time_s) const;
+  /// Whether the manager's latest state counts this UAV failed (its reports lost for a
+  /// while): it gives it no area until it hears from it again.
+  bool CountedFailed() const;
   /// The area to search alone, the manager silent: its own cell of the plan (unless the
   /// manager was heard, whose last assignment stood for it), then the whole search area when
   /// sweep_arena (a teammate may have failed unseen, but with no radio nothing keeps the UAVs
@@ -105,6 +116,9 @@ class TeamMember {
   int area_done_id_ = -1;
   int alone_areas_swept_ = 0;
   double next_report_s_ = -1.0;
+  double state_delay_s_ = 0.0;
+  double state_gap_s_ = 0.0;
+  double last_state_arrival_s_ = -1.0;
 };
 
 }  // namespace talon::nodes

@@ -184,6 +184,24 @@ TEST(AssignedAreaLeaf, WithTheManagerSilentGivesItsOwnCellOfThePlan) {
   EXPECT_EQ(mission.tree().root_blackboard().Get<int>("id"), TeamMember::kFirstAloneAreaId);
 }
 
+TEST(AssignedAreaLeaf, CountedFailedByTheManagerGivesItsOwnCellOfThePlan) {
+  // Seed 12 of the team scenario with 90 % of messages lost: the manager, its first reports
+  // from UAV 0 lost, counted it failed and gave it no area; AssignedArea failed after 10 s and
+  // the UAV landed, one balloon-hunter short for the rest of the mission.
+  FakeTeamLink link;
+  const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
+  control::TeamState failed = StateWith(0.0);
+  failed.members.front().alive = false;
+  failed.members.front().assignment.reset();
+  link.Deliver(failed);
+  MissionHarness mission("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"10\"/>", {},
+                         {}, TeamMembership{0, &link, {own_cell, kStrip}});
+  EXPECT_EQ(mission.RunFor(0.1), NodeStatus::kSuccess);
+  EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
+            "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
+  EXPECT_EQ(mission.tree().root_blackboard().Get<int>("id"), TeamMember::kFirstAloneAreaId);
+}
+
 TEST(TeamMemberTest, AloneItSweepsItsOwnCellThenTheArenaOrItsCellAgain) {
   FakeTeamLink link;
   const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
@@ -265,6 +283,52 @@ TEST_F(TeamLeafTest, ClaimTargetGivesUpWhenTheManagerDoesNotAnswer) {
   EXPECT_EQ(Tick(0.5), NodeStatus::kRunning);
   EXPECT_EQ(Tick(1.0), NodeStatus::kFailure);
   EXPECT_FALSE(member_.claimed_target().has_value());
+}
+
+TEST(TeamMemberTest, ClaimRoundTripIsTheReportWaitTwiceTheStatesDelayAndTheirGap) {
+  FakeTeamLink link;
+  TeamMember member(0, link, {.report_period_s = 0.2});
+  EXPECT_EQ(member.ClaimRoundTrip_s(), 0.0);  // nothing heard yet
+  // The manager's states, sent every 0.2 s, arrive 2 s late: a claim's answer takes the wait
+  // for the next report, 2 s there, the manager's period and 2 s back.
+  for (int k = 0; k < 50; ++k) {
+    link.Deliver(StateWith(0.2 * k));
+    member.Receive(0.2 * k + 2.0);
+  }
+  EXPECT_NEAR(member.ClaimRoundTrip_s(), 0.2 + 2.0 * 2.0 + 0.2, 1e-9);
+  // A state stamped later than it arrives (clocks apart) counts as no delay.
+  TeamMember early(0, link, {.report_period_s = 0.2});
+  link.Deliver(StateWith(5.0));
+  early.Receive(4.0);
+  EXPECT_NEAR(early.ClaimRoundTrip_s(), 0.2, 1e-9);
+  // The delay is learnt at once when it grows and forgotten slowly when it shrinks.
+  link.Deliver(StateWith(10.0));
+  member.Receive(10.5);
+  EXPECT_GT(member.ClaimRoundTrip_s(), 0.2 + 2.0 * 1.8);
+}
+
+TEST_F(TeamLeafTest, ClaimTargetWaitsOutTheRadiosRoundTripBeforeGivingUp) {
+  // States 2 s late: the answer to a claim cannot come back within 3 s (seed 2 of the
+  // late-radio scenario, where two UAVs claimed one balloon, gave up before either answer
+  // arrived, and asked again for 60 s).
+  for (int k = 0; k <= 10; ++k) {
+    link_.Deliver(StateWith(0.2 * k));
+    member_.Receive(0.2 * k + 2.0);
+  }
+  Load("<ClaimTarget target=\"1\" timeout_s=\"3\" take_own_unanswered=\"false\"/>");
+  Frame({Seen({18.0, 30.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(4.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(7.5), NodeStatus::kRunning);  // past timeout_s, within the round trip
+  link_.Deliver(StateWith(6.3, {{0, 1, true, {18, 30, 3}}}));
+  member_.Receive(8.3);
+  EXPECT_EQ(Tick(8.3), NodeStatus::kSuccess);
+  // Unanswered past the round trip (0.2 + 4 s, and the states' mean gap, stretched to 0.6 s
+  // by the 4.3 s one just now), it gives up.
+  Load("<ClaimTarget target=\"1\" timeout_s=\"3\" take_own_unanswered=\"false\"/>");
+  member_.Release();
+  EXPECT_EQ(Tick(10.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(14.3), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(15.0), NodeStatus::kFailure);
 }
 
 TEST_F(TeamLeafTest, UnansweredClaimTargetTakesABalloonInItsOwnAreaNobodyElseClaims) {
