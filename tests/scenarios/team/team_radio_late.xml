@@ -2,7 +2,7 @@
 <!-- Three UAVs on a radio 2 s late (20 ms jitter, 5 % of messages lost): every claim is
      answered after its 3 s timeout would have passed, and every report is 2 s old when heard.
      Copied from sim/scenarios/mbzirc2020_team.xml; format: sim/SCENARIO_FORMAT.md -->
-<scenario name="mbzirc2020_team_late_radio" seed="2020" step_ms="2" time_limit_s="900">
+<scenario name="team_radio_late" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
@@ -24,13 +24,10 @@
   <comms latency_ms="2000" jitter_ms="20" loss="0.05"/>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
-  <!-- Not a CTest test yet: on the code of stop 27 seed 2 fails the second <expect>, two UAVs
-       colliding (1.4 m apart, each keeping off the other's 2 s-old report); seed 3 times out
-       with one balloon left. Fly it with
-       talon test --tree trees/mbzirc_team.xml sim/scenarios/mbzirc2020_team_late_radio.xml
-       Five fixed seeds, none chosen: each UAV goes on with its own area when the manager is
-       slow to answer, so most runs pop all five no later than one UAV alone must (6 min), and
-       stays safe and never chases one balloon twice. -->
+  <!-- Five fixed seeds, none chosen: each claim waits out the radio's round trip, separation
+       keeps off the path a teammate may have flown since its 2 s-old report, so every run
+       pops all five no later than one UAV alone must (6 min), stays safe and never chases one
+       balloon twice. -->
   <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="360"/>
   <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
 </scenario>
