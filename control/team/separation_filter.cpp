@@ -49,8 +49,9 @@ SeparationFilter::SeparationFilter(const Params& params) : params_(params) {
       "sidestep_speed_m_s must be finite and > 0, got " << params.sidestep_speed_m_s);
   TALON_CONTROL_REQUIRE(PositiveFinite(params.max_report_age_s),
                         "max_report_age_s must be finite and > 0, got " << params.max_report_age_s);
-  TALON_CONTROL_REQUIRE(std::isfinite(params.stale_margin_m_s) && params.stale_margin_m_s >= 0.0,
-                        "stale_margin_m_s must be finite and >= 0, got " << params.stale_margin_m_s);
+  TALON_CONTROL_REQUIRE(
+      std::isfinite(params.stale_margin_m_s) && params.stale_margin_m_s >= 0.0,
+      "stale_margin_m_s must be finite and >= 0, got " << params.stale_margin_m_s);
 }
 
 SeparationFilter::Result SeparationFilter::Filter(const UavState& own, double time_s,
@@ -72,10 +73,10 @@ SeparationFilter::Result SeparationFilter::Filter(const UavState& own, double ti
     // path from where it was to where its velocity would have carried it, so take the point
     // of that path nearest to us.
     const Eigen::Vector3d path_W = age_s * n.v_W;
-    const double along = path_W.squaredNorm() > 1e-12
-                             ? std::clamp((own.p_WB - n.p_W).dot(path_W) / path_W.squaredNorm(),
-                                          0.0, 1.0)
-                             : 0.0;
+    const double along =
+        path_W.squaredNorm() > 1e-12
+            ? std::clamp((own.p_WB - n.p_W).dot(path_W) / path_W.squaredNorm(), 0.0, 1.0)
+            : 0.0;
     const Eigen::Vector3d p_NB_W = own.p_WB - (n.p_W + along * path_W);
     const double d = p_NB_W.norm();
     if (d > params_.influence_m) continue;

@@ -25,19 +25,32 @@ std::vector<ConvexPolygon> FirstPartition(const ConvexPolygon& area,
 
 }  // namespace
 
+void TaskManager::Params::Validate() const {
+  const auto positive = [](double value, const char* name) {
+    TALON_CONTROL_REQUIRE(std::isfinite(value) && value > 0.0,
+                          name << " must be finite and > 0, got " << value);
+  };
+  const auto not_negative = [](double value, const char* name) {
+    TALON_CONTROL_REQUIRE(std::isfinite(value) && value >= 0.0,
+                          name << " must be finite and >= 0, got " << value);
+  };
+  positive(silence_timeout_s, "silence_timeout_s");
+  not_negative(silence_gaps, "silence_gaps");
+  positive(claim_radius_m, "claim_radius_m");
+  positive(popped_radius_m, "popped_radius_m");
+  positive(coverage_cell_m, "coverage_cell_m");
+  positive(coverage_reach_m, "coverage_reach_m");
+  not_negative(min_handover_area_m2, "min_handover_area_m2");
+  not_negative(min_help_distance_m, "min_help_distance_m");
+}
+
 TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
                          const std::vector<Eigen::Vector2d>& starts_W, const Params& params)
     : params_(params),
       search_area_(search_area),
       coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
   TALON_CONTROL_REQUIRE(!starts_W.empty(), "a team needs at least one UAV");
-  TALON_CONTROL_REQUIRE(params.silence_timeout_s > 0.0, "silence_timeout_s must be positive");
-  TALON_CONTROL_REQUIRE(params.silence_gaps >= 0.0 && std::isfinite(params.silence_gaps),
-                        "silence_gaps must be finite and not negative");
-  TALON_CONTROL_REQUIRE(params.claim_radius_m > 0.0 && params.popped_radius_m > 0.0,
-                        "claim and popped radii must be positive");
-  TALON_CONTROL_REQUIRE(params.min_help_distance_m >= 0.0 && std::isfinite(params.min_help_distance_m),
-                        "min_help_distance_m must be finite and not negative");
+  params.Validate();
   initial_cells_ = FirstPartition(search_area, lane_direction_W, starts_W);
   for (std::size_t k = 0; k < starts_W.size(); ++k) {
     Member member{.p_W = starts_W[k], .queue = {}, .kept_W = {}, .claim = {}};
@@ -155,8 +168,7 @@ Assignment TaskManager::NextForIdle(int uav_id) {
     if (halves[1] && halves[1]->Area_m2() >= params_.min_handover_area_m2 &&
         owner_to_idle_W.norm() > 1e-9) {
       // The bisector, the owner's side inside: the same line VoronoiCells cut along.
-      owner->kept_W.push_back(
-          HalfPlane::Through(0.5 * (owner->p_W + idle.p_W), owner_to_idle_W));
+      owner->kept_W.push_back(HalfPlane::Through(0.5 * (owner->p_W + idle.p_W), owner_to_idle_W));
       ++counters_.helps;
       const Assignment help = NewAssignment(*halves[1]);
       help_ids_.insert(help.id);

@@ -58,6 +58,9 @@ class TaskManager {
     /// A UAV done helps no owner nearer than this: split between two UAVs side by side, both
     /// halves start at the bisector between them (three of SeparationFilter's 5 m).
     double min_help_distance_m = 15.0;
+    /// Throws std::invalid_argument naming the first field that is not finite, or not
+    /// positive (silence_gaps, min_handover_area_m2 and min_help_distance_m may be 0).
+    void Validate() const;
   };
 
   struct Counters {
@@ -70,7 +73,7 @@ class TaskManager {
   };
 
   /// One member per start position (UAV ids are their indices). Throws std::invalid_argument
-  /// when there is no UAV or a parameter is not positive.
+  /// when there is no UAV or as Params::Validate does.
   TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
               const std::vector<Eigen::Vector2d>& starts_W, const Params& params);
 

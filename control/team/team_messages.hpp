@@ -28,7 +28,7 @@ struct UavReport {
   bool searching = false;  ///< Flying its search pattern now: what it passes over is covered.
   /// Its tree has finished: it flies no more manoeuvres (landed, or holding where it stopped).
   bool mission_over = false;
-  int area_done_id = -1;   ///< The latest assignment it has swept to the end, -1 for none.
+  int area_done_id = -1;  ///< The latest assignment it has swept to the end, -1 for none.
   std::optional<ClaimRequest> claim;      ///< The claim it holds or asks for; none releases it.
   std::vector<Eigen::Vector3d> popped_W;  ///< Balloons it believes popped.
   /// Balloons it believes in and not popped. A pole stands at each, whether or not the

@@ -2,6 +2,7 @@
 
 #include "control/safety/pole_clearance.hpp"
 #include "control/team/separation_filter.hpp"
+#include "control/team/task_manager.hpp"
 #include "nodes/team/team_member.hpp"
 #include "nodes/world_model/world_model.hpp"
 #include "perception/pipeline/balloon_pipeline.hpp"
@@ -67,6 +68,8 @@ struct MissionParams {
   /// In a team: distance kept from the other UAVs, and how they report.
   control::SeparationFilter::Params separation;
   TeamMember::Params team;
+  /// In a team: the task manager's rules (it runs beside the UAVs, read from the same file).
+  control::TaskManager::Params task_manager;
 
   /// Throws std::invalid_argument naming the first field out of its range (the loop's own
   /// fields; perception, the world model and the filters check theirs when built).

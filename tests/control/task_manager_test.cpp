@@ -358,5 +358,37 @@ TEST(TaskManagerTest, NeedsAUav) {
   EXPECT_THROW(TaskManager(kSearchArea, Eigen::Vector2d::UnitX(), {}, {}), std::invalid_argument);
 }
 
+TEST(TaskManagerTest, RejectsParametersOutOfRangeNamingTheField) {
+  const auto message = [](auto change) -> std::string {
+    TaskManager::Params params;
+    change(params);
+    try {
+      params.Validate();
+    } catch (const std::invalid_argument& error) {
+      return error.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message([](TaskManager::Params&) {}), "");
+  EXPECT_EQ(message([](TaskManager::Params& p) { p.silence_gaps = 0.0; }), "");
+  EXPECT_EQ(message([](TaskManager::Params& p) { p.min_help_distance_m = 0.0; }), "");
+  using P = TaskManager::Params;
+  EXPECT_NE(message([](P& p) { p.silence_timeout_s = 0.0; }).find("silence_timeout_s"),
+            std::string::npos);
+  EXPECT_NE(message([](P& p) { p.silence_gaps = -1.0; }).find("silence_gaps"), std::string::npos);
+  EXPECT_NE(message([](P& p) { p.claim_radius_m = std::nan(""); }).find("claim_radius_m"),
+            std::string::npos);
+  EXPECT_NE(message([](P& p) { p.coverage_cell_m = 0.0; }).find("coverage_cell_m"),
+            std::string::npos);
+  EXPECT_NE(message([](P& p) { p.min_handover_area_m2 = -1.0; }).find("min_handover_area_m2"),
+            std::string::npos);
+  EXPECT_NE(message([](P& p) { p.min_help_distance_m = INFINITY; }).find("min_help_distance_m"),
+            std::string::npos);
+  P bad;
+  bad.popped_radius_m = -2.0;
+  EXPECT_THROW(TaskManager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, bad),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace talon::control

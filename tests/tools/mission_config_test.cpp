@@ -59,8 +59,8 @@ TEST(MissionConfig, BadInputIsAnErrorNamingTheFileAndTheProblem) {
       {"[1, 2]", "m.json: expected a JSON object"},
       {R"({"balloon_colors": ["red"]})",
        "unknown key 'balloon_colors'; expected balloon_colours, balloon_count, world_model, "
-       "runtime, pole_clearance, team, separation, detector, tracker, box_filter or "
-       "localiser; did you mean 'balloon_colours'?"},
+       "runtime, pole_clearance, team, separation, task_manager, detector, tracker, box_filter "
+       "or localiser; did you mean 'balloon_colours'?"},
       {R"({"balloons": 5})", "unknown key 'balloons'"},
       {R"({"balloon_colours": []})", "balloon_colours must be a non-empty list"},
       {R"({"balloon_colours": "red"})", "balloon_colours must be a non-empty list"},
@@ -157,6 +157,8 @@ TEST(MissionConfig, EveryRuntimeAndPoleClearanceKeyReadsBackWhatWasWritten) {
                           [](const MissionConfig& c) { return TeamParamsJson(c.runtime); });
   ExpectEveryKeyReadsBack("separation", SeparationParamsJson(defaults), SeparationParamKeys(),
                           [](const MissionConfig& c) { return SeparationParamsJson(c.runtime); });
+  ExpectEveryKeyReadsBack("task_manager", TaskManagerParamsJson(defaults), TaskManagerParamKeys(),
+                          [](const MissionConfig& c) { return TaskManagerParamsJson(c.runtime); });
 }
 
 TEST(MissionConfig, RuntimeDefaultsAreMissionParamsDefaults) {
@@ -190,6 +192,9 @@ TEST(MissionConfig, BadRuntimeAndPoleClearanceParametersAreErrorsNamingTheKey) {
        "m.json: team: TeamMember: manager_silence_s must be positive and finite"},
       {R"({"team": {"neighbor_timeout_s": 5}})", "did you mean 'neighbour_timeout_s'?"},
       {R"({"separation": {"influence_m": 4}})", "m.json: separation:"},
+      {R"({"task_manager": {"silence_gaps": -1}})",
+       "m.json: task_manager: control/team/task_manager.cpp"},
+      {R"({"task_manager": {"claim_radius": 8}})", "did you mean 'claim_radius_m'?"},
       {R"({"pole_clerance": {}})", "unknown key 'pole_clerance'"},
   };
   for (const Case& c : cases) {

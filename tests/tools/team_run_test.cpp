@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario_loader.hpp"
 #include "tools/mission/mission_config.hpp"
 #include "tools/mission/mission_run.hpp"
+#include "tools/mission/mission_setup_from_scenario.hpp"
 
 namespace talon::tools {
 namespace {
@@ -88,11 +90,29 @@ TEST(TeamRun, TwoUavsSeeingOneBalloonLeaveItToOneAndTheSummaryHasTheTeamFigures)
   for (std::string line; std::getline(trace, line);) {
     const nlohmann::json record = nlohmann::json::parse(line);
     const std::string type = record.at("type");
-    if (type == "header") headers.insert(record.at("uav").get<int>());
+    if (type == "header") {
+      headers.insert(record.at("uav").get<int>());
+      // Every value flown is in the header, the task manager's too.
+      EXPECT_DOUBLE_EQ(
+          record.at("run").at("mission").at("task_manager").at("claim_radius_m").get<double>(),
+          8.0);
+    }
     if (type == "tick") ticking.insert(record.at("uav").get<int>());
   }
   EXPECT_EQ(headers, (std::set<int>{0, 1, 2}));
   EXPECT_EQ(ticking, (std::set<int>{0, 1, 2}));
+}
+
+TEST(TeamRun, TheTaskManagerSectionReachesTheManagerAndTheTraceHeader) {
+  const sim::Scenario scenario =
+      sim::LoadScenario(kSource + "/sim/scenarios/mbzirc2020_team.xml", 1);
+  const nodes::MissionSetup setup = MissionSetupFor(scenario, 0, 5);
+  const MissionConfig config =
+      ParseMissionConfig(R"({"task_manager": {"claim_radius_m": 6.5}})", "m.json");
+  EXPECT_DOUBLE_EQ(config.runtime.task_manager.claim_radius_m, 6.5);
+  EXPECT_DOUBLE_EQ(
+      TaskManagerFor(scenario, setup, config.runtime.task_manager).State(0.0).claim_radius_m, 6.5);
+  EXPECT_DOUBLE_EQ(TaskManagerFor(scenario, setup).State(0.0).claim_radius_m, 8.0);
 }
 
 TEST(TeamRun, AOneUavSummaryCarriesNoTeamFields) {

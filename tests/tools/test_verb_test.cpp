@@ -121,7 +121,7 @@ TEST(TalonTest, ABadMissionConfigurationIsBadInputNamingTheFile) {
       mission +
           ": unknown key 'balloon_colors'; expected "
           "balloon_colours, balloon_count, world_model, runtime, pole_clearance, team, separation, "
-          "detector, tracker, box_filter or localiser; "
+          "task_manager, detector, tracker, box_filter or localiser; "
           "did you mean 'balloon_colours'?"))
       << run.output;
 }

@@ -22,6 +22,7 @@ constexpr const char* kRuntime = "runtime";
 constexpr const char* kPoleClearance = "pole_clearance";
 constexpr const char* kTeam = "team";
 constexpr const char* kSeparation = "separation";
+constexpr const char* kTaskManager = "task_manager";
 
 [[noreturn]] void Fail(const std::string& source, const std::string& what) {
   throw std::invalid_argument(source + ": " + what);
@@ -57,7 +58,7 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   MissionConfig config;
   config.source_path = source_name;
   std::vector<std::string> keys = {kColours,       kCount, kWorldModel, kRuntime,
-                                   kPoleClearance, kTeam,  kSeparation};
+                                   kPoleClearance, kTeam,  kSeparation, kTaskManager};
   keys.insert(keys.end(), PerceptionSectionNames().begin(), PerceptionSectionNames().end());
   for (const auto& [key, value] : json.items()) {
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
@@ -102,6 +103,9 @@ MissionConfig ParseMissionConfig(const std::string& text, const std::string& sou
   if (json.contains(kTeam)) ApplyTeamParams(json[kTeam], source_name, config.runtime);
   if (json.contains(kSeparation)) {
     ApplySeparationParams(json[kSeparation], source_name, config.runtime);
+  }
+  if (json.contains(kTaskManager)) {
+    ApplyTaskManagerParams(json[kTaskManager], source_name, config.runtime);
   }
   for (const std::string& section : PerceptionSectionNames()) {
     if (json.contains(section)) {

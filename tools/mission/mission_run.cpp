@@ -86,6 +86,7 @@ nlohmann::json MissionJson(const MissionConfig& mission) {
           {"pole_clearance", PoleClearanceParamsJson(mission.runtime)},
           {"team", TeamParamsJson(mission.runtime)},
           {"separation", SeparationParamsJson(mission.runtime)},
+          {"task_manager", TaskManagerParamsJson(mission.runtime)},
           {"perception", PerceptionParamsJson(mission.runtime.perception)},
           {"file", mission.source_path}};
 }
@@ -174,7 +175,8 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
   if (team) {
     // The radio draws its losses from a stream of its own, so the UAVs' noise is unchanged.
     bus.emplace(uav_count + 1, scenario.comms, scenario.seed ^ 0x7465616d72616469ULL);
-    task_manager.emplace(*bus, TaskManagerFor(scenario, setups[0]), kTaskManagerPeriod_s);
+    task_manager.emplace(*bus, TaskManagerFor(scenario, setups[0], params.task_manager),
+                         kTaskManagerPeriod_s);
     for (int k = 0; k < uav_count; ++k)
       links.push_back(std::make_unique<SimTeamLink>(*bus, world, k));
   }

@@ -19,13 +19,13 @@ nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index
   return setup;
 }
 
-control::TaskManager TaskManagerFor(const sim::Scenario& scenario,
-                                    const nodes::MissionSetup& setup) {
+control::TaskManager TaskManagerFor(const sim::Scenario& scenario, const nodes::MissionSetup& setup,
+                                    const control::TaskManager::Params& params) {
   const control::ConvexPolygon search_area = setup.arena.Inset(setup.search_margin_m);
   std::vector<Eigen::Vector2d> starts_W;
   for (const sim::UavSpec& uav : scenario.uavs)
     starts_W.push_back(uav.p_WB.head<2>());
-  return control::TaskManager(search_area, search_area.LongestEdgeDirection_W(), starts_W, {});
+  return control::TaskManager(search_area, search_area.LongestEdgeDirection_W(), starts_W, params);
 }
 
 }  // namespace talon::tools

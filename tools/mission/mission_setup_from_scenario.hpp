@@ -16,8 +16,9 @@ nodes::MissionSetup MissionSetupFor(const sim::Scenario& scenario, int uav_index
 
 /// The team's task manager for a scenario with several UAVs: the search area each UAV would
 /// sweep alone (setup's arena less its search margin), split among the UAVs from their
-/// take-off spots, lanes along its longest edge.
-control::TaskManager TaskManagerFor(const sim::Scenario& scenario,
-                                    const nodes::MissionSetup& setup);
+/// take-off spots, lanes along its longest edge, with params (the mission configuration's
+/// task_manager section).
+control::TaskManager TaskManagerFor(const sim::Scenario& scenario, const nodes::MissionSetup& setup,
+                                    const control::TaskManager::Params& params = {});
 
 }  // namespace talon::tools

@@ -14,6 +14,7 @@ using Params = nodes::MissionParams;
 using PoleParams = control::PoleClearance::Params;
 using TeamParams = nodes::TeamMember::Params;
 using SeparationParams = control::SeparationFilter::Params;
+using TaskManagerParams = control::TaskManager::Params;
 
 // One row per scalar MissionParams field: a new field without a row here cannot be configured.
 const std::vector<ParamField<Params>>& RuntimeFields() {
@@ -69,6 +70,20 @@ const std::vector<ParamField<SeparationParams>>& SeparationFields() {
   return fields;
 }
 
+const std::vector<ParamField<TaskManagerParams>>& TaskManagerFields() {
+  static const std::vector<ParamField<TaskManagerParams>> fields = {
+      {"silence_timeout_s", &TaskManagerParams::silence_timeout_s},
+      {"silence_gaps", &TaskManagerParams::silence_gaps},
+      {"claim_radius_m", &TaskManagerParams::claim_radius_m},
+      {"popped_radius_m", &TaskManagerParams::popped_radius_m},
+      {"coverage_cell_m", &TaskManagerParams::coverage_cell_m},
+      {"coverage_reach_m", &TaskManagerParams::coverage_reach_m},
+      {"min_handover_area_m2", &TaskManagerParams::min_handover_area_m2},
+      {"min_help_distance_m", &TaskManagerParams::min_help_distance_m},
+  };
+  return fields;
+}
+
 // Applies a section over a copy of target, checks the copy as its owner would (check throws),
 // and keeps it only if accepted: a bad file leaves the parameters as they were.
 template <class Section, class Check>
@@ -101,6 +116,12 @@ void ApplySeparationParams(const nlohmann::json& section, const std::string& sou
                       });
 }
 
+void ApplyTaskManagerParams(const nlohmann::json& section, const std::string& source,
+                            nodes::MissionParams& params) {
+  ApplyCheckedSection(section, source, "task_manager", TaskManagerFields(), params.task_manager,
+                      [](const TaskManagerParams& manager) { manager.Validate(); });
+}
+
 void ApplyRuntimeParams(const nlohmann::json& section, const std::string& source,
                         nodes::MissionParams& params) {
   ApplyCheckedSection(section, source, "runtime", RuntimeFields(), params,
@@ -129,6 +150,10 @@ nlohmann::json SeparationParamsJson(const nodes::MissionParams& params) {
   return ParamSectionJson(SeparationFields(), params.separation);
 }
 
+nlohmann::json TaskManagerParamsJson(const nodes::MissionParams& params) {
+  return ParamSectionJson(TaskManagerFields(), params.task_manager);
+}
+
 std::vector<std::string> RuntimeParamKeys() {
   return ParamKeys(RuntimeFields());
 }
@@ -137,6 +162,9 @@ std::vector<std::string> PoleClearanceParamKeys() {
 }
 std::vector<std::string> TeamParamKeys() {
   return ParamKeys(TeamFields());
+}
+std::vector<std::string> TaskManagerParamKeys() {
+  return ParamKeys(TaskManagerFields());
 }
 std::vector<std::string> SeparationParamKeys() {
   return ParamKeys(SeparationFields());

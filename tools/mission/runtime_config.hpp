@@ -35,16 +35,25 @@ void ApplyTeamParams(const nlohmann::json& section, const std::string& source,
 void ApplySeparationParams(const nlohmann::json& section, const std::string& source,
                            nodes::MissionParams& params);
 
+/// The "task_manager" section: control::TaskManager::Params by key (silence_timeout_s,
+/// silence_gaps, claim_radius_m, popped_radius_m, coverage_cell_m, coverage_reach_m,
+/// min_handover_area_m2, min_help_distance_m), applied over params.task_manager and checked
+/// as TaskManager checks them. Read by the task manager of a team only.
+void ApplyTaskManagerParams(const nlohmann::json& section, const std::string& source,
+                            nodes::MissionParams& params);
+
 /// Each section's fields with their values, for traces and summaries.
 nlohmann::json RuntimeParamsJson(const nodes::MissionParams& params);
 nlohmann::json PoleClearanceParamsJson(const nodes::MissionParams& params);
 nlohmann::json TeamParamsJson(const nodes::MissionParams& params);
 nlohmann::json SeparationParamsJson(const nodes::MissionParams& params);
+nlohmann::json TaskManagerParamsJson(const nodes::MissionParams& params);
 
 /// The keys each section knows, in declaration order.
 std::vector<std::string> RuntimeParamKeys();
 std::vector<std::string> PoleClearanceParamKeys();
 std::vector<std::string> TeamParamKeys();
 std::vector<std::string> SeparationParamKeys();
+std::vector<std::string> TaskManagerParamKeys();
 
 }  // namespace talon::tools
