@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace talon::control {
@@ -276,6 +277,20 @@ Flight Fly(const std::vector<Eigen::Vector3d>& start_W, const std::vector<Eigen:
       start_W, [&](size_t i, double) { return want_W[i]; }, duration_s, report_delay_s);
 }
 
+// Three UAVs 20 m from the origin at 120 degrees, each wanting to fly through it at 2 m/s:
+// their starts and wanted velocities.
+std::pair<std::vector<Eigen::Vector3d>, std::vector<Eigen::Vector3d>> ThreeThroughTheOrigin() {
+  std::vector<Eigen::Vector3d> start_W;
+  std::vector<Eigen::Vector3d> want_W;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 3.0;
+    const Eigen::Vector3d out(std::cos(a), std::sin(a), 0.0);
+    start_W.push_back(20.0 * out + Eigen::Vector3d(0, 0, 5));
+    want_W.push_back(-2.0 * out);
+  }
+  return {start_W, want_W};
+}
+
 TEST(SeparationFilter, HeadOnPairKeepsApartAndPasses) {
   // given two UAVs 40 m apart on one line flying at each other at 2 m/s
   const Flight flight = Fly({{-20, 0, 5}, {20, 0, 5}}, {{2, 0, 0}, {-2, 0, 0}}, 40.0);
@@ -294,14 +309,7 @@ TEST(SeparationFilter, RightAngleCrossingKeepsApartAndBothGetThrough) {
 
 TEST(SeparationFilter, ThreeConvergingOnOnePointKeepApartAndGetThrough) {
   // given three UAVs 20 m from the origin at 120 degrees, each flying through it at 2 m/s
-  std::vector<Eigen::Vector3d> start_W;
-  std::vector<Eigen::Vector3d> want_W;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d out(std::cos(a), std::sin(a), 0.0);
-    start_W.push_back(20.0 * out + Eigen::Vector3d(0, 0, 5));
-    want_W.push_back(-2.0 * out);
-  }
+  const auto [start_W, want_W] = ThreeThroughTheOrigin();
   const Flight flight = Fly(start_W, want_W, 60.0);
   EXPECT_GE(flight.min_distance_m, 3.0);
   // then each has crossed to the far side of the origin
@@ -318,14 +326,7 @@ TEST(SeparationFilter, OnALateRadioHeadOnCrossingAndThreeWaysKeepApart) {
   EXPECT_GT(head_on.end_W[0].x(), 20.0);
   const Flight crossing = Fly({{-20, 0, 5}, {0, -20, 5}}, {{2, 0, 0}, {0, 2, 0}}, 40.0, 2.0);
   EXPECT_GE(crossing.min_distance_m, 3.0);
-  std::vector<Eigen::Vector3d> start_W;
-  std::vector<Eigen::Vector3d> want_W;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d out(std::cos(a), std::sin(a), 0.0);
-    start_W.push_back(20.0 * out + Eigen::Vector3d(0, 0, 5));
-    want_W.push_back(-2.0 * out);
-  }
+  const auto [start_W, want_W] = ThreeThroughTheOrigin();
   const Flight three = Fly(start_W, want_W, 60.0, 2.0);
   EXPECT_GE(three.min_distance_m, 3.0);
 }

@@ -21,6 +21,15 @@ UavReport Report(int uav, double t_s, Eigen::Vector2d p_W) {
   return report;
 }
 
+// UAV uav reports itself searching along y_m from x = 5 to x_end_m at 2 m/s.
+void SweepAlong(TaskManager& manager, int uav, double x_end_m, double y_m) {
+  for (double x = 5.0; x <= x_end_m; x += 0.5) {
+    UavReport report = Report(uav, x / 2.0, {x, y_m});
+    report.searching = true;
+    manager.Receive(report);
+  }
+}
+
 const MemberStatus& StatusOf(const TeamState& state, int uav) {
   return state.members.at(uav);
 }
@@ -124,16 +133,8 @@ TEST(TaskManagerTest, SightingsOfOneBalloonFromTwoUavsAreOneAndAreBroadcast) {
 TEST(TaskManagerTest, AUavDoneHelpsTheOneWithMostLeftFromTheFarSide) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
   // UAV 1 has swept its strip (y 15..25) up to x = 40; UAV 2 all of its own (y 25..35).
-  for (double x = 5.0; x <= 40.0; x += 0.5) {
-    UavReport report = Report(1, x / 2.0, {x, 20});
-    report.searching = true;
-    manager.Receive(report);
-  }
-  for (double x = 5.0; x <= 95.0; x += 0.5) {
-    UavReport report = Report(2, x / 2.0, {x, 30});
-    report.searching = true;
-    manager.Receive(report);
-  }
+  SweepAlong(manager, 1, 40.0, 20.0);
+  SweepAlong(manager, 2, 95.0, 30.0);
   // UAV 0 is done at the east end of its strip: it gets the east part of what UAV 1 has left
   // (x from 45 to 95), split at the bisector of the two UAVs (x = 65 for UAVs at x = 40 and 90).
   UavReport done = Report(0, 50.0, {90, 20});
@@ -151,11 +152,7 @@ TEST(TaskManagerTest, TwoUavsDoneAtOneEndOfAStripAreNotBothSentToHelpThere) {
   // were both given the east end of UAV 1's strip, each split against UAV 1 alone, and
   // collided sweeping it together.
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
-  for (double x = 5.0; x <= 40.0; x += 0.5) {
-    UavReport report = Report(1, x / 2.0, {x, 20});
-    report.searching = true;
-    manager.Receive(report);
-  }
+  SweepAlong(manager, 1, 40.0, 20.0);
   UavReport first_done = Report(0, 50.0, {94, 12});
   first_done.area_done_id = StatusOf(manager.State(0), 0).assignment->id;
   manager.Receive(first_done);
@@ -188,16 +185,8 @@ TEST(TaskManagerTest, TwoUavsDoneAtOneEndOfAStripAreNotBothSentToHelpThere) {
 
 TEST(TaskManagerTest, AUavDoneBesideTheOwnerSweepsItsOwnCellAgain) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
-  for (double x = 5.0; x <= 40.0; x += 0.5) {
-    UavReport report = Report(1, x / 2.0, {x, 20});
-    report.searching = true;
-    manager.Receive(report);
-  }
-  for (double x = 5.0; x <= 95.0; x += 0.5) {
-    UavReport report = Report(2, x / 2.0, {x, 30});
-    report.searching = true;
-    manager.Receive(report);
-  }
+  SweepAlong(manager, 1, 40.0, 20.0);
+  SweepAlong(manager, 2, 95.0, 30.0);
   // UAV 0 is done 12 m from UAV 1, closer than min_help_distance_m (15 m): halving UAV 1's
   // rest between them would start both sweeping at the line between them.
   const Assignment own = *StatusOf(manager.State(0), 0).assignment;
@@ -212,13 +201,8 @@ TEST(TaskManagerTest, AUavDoneBesideTheOwnerSweepsItsOwnCellAgain) {
 
 TEST(TaskManagerTest, ASweptAreaIsFollowedByTheSameCellAgainWhenAllIsSwept) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
-  for (int k = 1; k < 3; ++k) {
-    for (double x = 5.0; x <= 95.0; x += 0.5) {
-      UavReport report = Report(k, x / 2.0, {x, 10.0 + 10.0 * k});
-      report.searching = true;
-      manager.Receive(report);
-    }
-  }
+  for (int k = 1; k < 3; ++k)
+    SweepAlong(manager, k, 95.0, 10.0 + 10.0 * k);
   const Assignment first = *StatusOf(manager.State(0), 0).assignment;
   UavReport done = Report(0, 60.0, {90, 10});
   done.area_done_id = first.id;
