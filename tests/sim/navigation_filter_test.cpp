@@ -23,19 +23,6 @@ Eigen::Vector3d AttitudeError_W(const Eigen::Quaterniond& q_estimated,
   return error.angle() * error.axis();
 }
 
-// An M600 hovering far from any net, its navigation otherwise perfect, its accelerometer's
-// bias drawn with this std and held for the whole flight.
-Scenario HoverWithAConstantAccelerometerBias(double accel_bias_std_m_s2) {
-  Scenario scenario = testing::HoveringUav({500, 500, 10});
-  scenario.arena.length_m = 1000.0;
-  scenario.arena.width_m = 1000.0;
-  EstimatorParams& params = scenario.uavs.front().estimator;
-  params = testing::PerfectNavigation();
-  params.imu.accel_bias_std_m_s2 = accel_bias_std_m_s2;
-  params.imu.bias_correlation_s = 1e9;
-  return scenario;
-}
-
 TEST(NavigationFilter, VerticalErrorIsTheRiccatiSolutionWithTheBiasState) {
   // given a vehicle at rest, an accelerometer with white noise s per 2 ms sample and no bias,
   // a 10 Hz GNSS with white noise, and a filter told exactly these noises (its bias held
@@ -135,8 +122,13 @@ TEST(NavigationFilter, AttitudeSettlesAtTheErrorItsBiasesLeave) {
 TEST(NavigationFilter, HoverWithATiltBiasStaysWithinTheFiltersOwnErrorAndDoesNotDrift) {
   // given an M600 commanded to hover (zero velocity) whose accelerometer has a large bias
   // (a tilt error of about a degree), flying on its filter with a noisy GNSS
-  Scenario scenario = HoverWithAConstantAccelerometerBias(0.2);
+  Scenario scenario = testing::HoveringUav({500, 500, 10});
+  scenario.arena.length_m = 1000.0;
+  scenario.arena.width_m = 1000.0;
   EstimatorParams& params = scenario.uavs.front().estimator;
+  params = testing::PerfectNavigation();
+  params.imu.accel_bias_std_m_s2 = 0.2;
+  params.imu.bias_correlation_s = 1e9;
   params.gnss.horizontal_noise_std_m = 0.15;
   params.gnss.velocity_noise_std_m_s = 0.05;
   World world(scenario);
@@ -192,8 +184,13 @@ struct VerticalHover {
 };
 
 VerticalHover HoverWithAVerticalBias(bool learn_bias) {
-  Scenario scenario = HoverWithAConstantAccelerometerBias(0.4);
+  Scenario scenario = testing::HoveringUav({500, 500, 10});
+  scenario.arena.length_m = 1000.0;
+  scenario.arena.width_m = 1000.0;
   EstimatorParams& params = scenario.uavs.front().estimator;
+  params = testing::PerfectNavigation();
+  params.imu.accel_bias_std_m_s2 = 0.4;
+  params.imu.bias_correlation_s = 1e9;
   params.gnss.vertical_noise_std_m = 0.5;
   params.gnss.velocity_noise_std_m_s = 0.05;
   if (!learn_bias) {
