@@ -9,27 +9,22 @@
 namespace talon::nodes {
 
 bt::PortList ClaimTarget::Ports() {
-  return {
-      bt::InputPort<int>("target", "the balloon to claim"),
-      bt::InputPort<double>("timeout_s", "3",
-                            "fail if the task manager has not answered by then, or by the "
-                            "radio's measured round trip when that is longer")
-          .Positive(),
-      bt::InputPort<double>("max_wait_s", "10",
-                            "never wait longer than this for the answer, whatever the "
-                            "radio's round trip (the UAV holds still while it waits)")
-          .Positive(),
-      bt::InputPort<bool>("take_own_unanswered", "true",
-                          "unanswered in time (a lossy or late radio), take the balloon anyway "
-                          "when it lies in this UAV's own area and no other UAV's claim is heard "
-                          "near it")};
+  return {bt::InputPort<int>("target", "the balloon to claim"),
+          bt::InputPort<double>("timeout_s", "3",
+                                "fail if the task manager has not answered by then, or by the "
+                                "radio's measured round trip when that is longer")
+              .Positive(),
+          bt::InputPort<bool>(
+              "take_own_unanswered", "true",
+              "unanswered by timeout_s (a lossy or late radio), take the balloon anyway "
+              "when it lies in this UAV's own area and no other UAV's claim is heard "
+              "near it")};
 }
 
 ClaimTarget::ClaimTarget(std::string name, const bt::NodeConfig& config)
     : StatefulActionNode(std::move(name), config),
       target_(config, "target"),
       timeout_s_(config, "timeout_s"),
-      max_wait_s_(config, "max_wait_s"),
       take_own_unanswered_(config, "take_own_unanswered") {}
 
 bt::NodeStatus ClaimTarget::OnStart() {
@@ -66,9 +61,7 @@ bt::NodeStatus ClaimTarget::OnRunning() {
   }
   // On a late radio the answer cannot come back within timeout_s: giving up then would
   // release the claim the manager is about to grant, and ask again, forever.
-  const double wait_s =
-      std::min(std::max(timeout_s_.Get(), team.ClaimRoundTrip_s()), max_wait_s_.Get());
-  if (now_s() >= started_s_ + wait_s) {
+  if (now_s() >= started_s_ + std::max(timeout_s_.Get(), team.ClaimRoundTrip_s())) {
     // The claim stays in this UAV's reports, so the manager holds it once it hears.
     const BelievedBalloon& target = TargetOf(MissionOf(*this), target_.Get());
     if (take_own_unanswered_.Get() && team.MayTakeUnanswered(target.p_W)) {

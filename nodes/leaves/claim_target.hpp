@@ -9,10 +9,9 @@ namespace talon::nodes {
 /// one balloon. RUNNING while the answer is on its way (the UAV holds still); SUCCESS when
 /// granted; FAILURE when refused (another UAV holds it, or it is popped: the selection then
 /// leaves it out) or unanswered by timeout_s, or by the round trip the radio has shown when
-/// that is longer (TeamMember::ClaimRoundTrip_s), but never longer than max_wait_s: one long
-/// silence would otherwise hold the UAV still for as long at every claim. The claim is held until
-/// ReleaseTarget, the target is popped, or the leaves move on to something else. A fault of the
-/// tree when the UAV flies alone.
+/// that is longer (TeamMember::ClaimRoundTrip_s). The claim is held until ReleaseTarget, the
+/// target is popped, or the leaves move on to something else. A fault of the tree when the UAV
+/// flies alone.
 class ClaimTarget : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =
@@ -27,7 +26,6 @@ class ClaimTarget : public bt::StatefulActionNode {
 
   bt::Input<int> target_;
   bt::Input<double> timeout_s_;
-  bt::Input<double> max_wait_s_;
   bt::Input<bool> take_own_unanswered_;
   double started_s_ = 0.0;
 };

@@ -39,7 +39,7 @@ bool TeamMember::CountedFailed() const {
 
 std::optional<control::Assignment> TeamMember::AloneAssignment(bool sweep_arena) const {
   const std::optional<control::ConvexPolygon>* area = nullptr;
-  if (alone_areas_swept_ == 0 && !ever_assigned_ && plan_.own_cell) {
+  if (alone_areas_swept_ == 0 && !state_ && plan_.own_cell) {
     area = &plan_.own_cell;
   } else if (sweep_arena && plan_.search_area) {
     area = &plan_.search_area;
@@ -63,8 +63,6 @@ void TeamMember::Receive() {
   for (control::TeamMessage& message : link_.Receive()) {
     if (auto* state = std::get_if<control::TeamState>(&message)) {
       if (!state_ || state->time_s >= state_->time_s) state_ = std::move(*state);
-      for (const control::MemberStatus& member : state_->members)
-        ever_assigned_ = ever_assigned_ || (member.uav_id == uav_id_ && member.assignment);
     } else if (auto* report = std::get_if<control::UavReport>(&message)) {
       if (report->uav_id == uav_id_) continue;
       auto [it, inserted] = peers_.try_emplace(report->uav_id, *report);

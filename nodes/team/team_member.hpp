@@ -62,11 +62,11 @@ class TeamMember {
   /// Whether the manager's latest state counts this UAV failed (its reports lost for a
   /// while): it gives it no area until it hears from it again.
   bool CountedFailed() const;
-  /// The area to search alone, the manager silent or counting this UAV failed: its own cell
-  /// of the plan (unless the manager once gave it an area, which stood for it), then the whole
-  /// search area when sweep_arena (a teammate may have failed unseen, but with no radio nothing
-  /// keeps the UAVs apart) or else its own cell again, and so on. Ids are negative,
-  /// kFirstAloneAreaId down. nullopt without a plan.
+  /// The area to search alone, the manager silent: its own cell of the plan (unless the
+  /// manager was heard, whose last assignment stood for it), then the whole search area when
+  /// sweep_arena (a teammate may have failed unseen, but with no radio nothing keeps the UAVs
+  /// apart) or else its own cell again, and so on. Ids are negative, kFirstAloneAreaId down.
+  /// nullopt without a plan.
   std::optional<control::Assignment> AloneAssignment(bool sweep_arena) const;
   static constexpr int kFirstAloneAreaId = -2;
   /// An area's sweep is done: the manager's (reported to it) or one swept alone.
@@ -119,7 +119,6 @@ class TeamMember {
   double state_delay_s_ = 0.0;
   double state_gap_s_ = 0.0;
   double last_state_arrival_s_ = -1.0;
-  bool ever_assigned_ = false;  ///< The manager has given this UAV an area at least once.
 };
 
 }  // namespace talon::nodes

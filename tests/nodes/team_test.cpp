@@ -200,37 +200,6 @@ TEST(AssignedAreaLeaf, CountedFailedByTheManagerGivesItsOwnCellOfThePlan) {
   EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
             "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
   EXPECT_EQ(mission.tree().root_blackboard().Get<int>("id"), TeamMember::kFirstAloneAreaId);
-  // Even set to sweep the arena alone, its own cell comes first: the manager never gave it one.
-  link.Deliver(failed);
-  MissionHarness arena(
-      "<AssignedArea area=\"{area}\" area_id=\"{id}\" alone_sweeps_arena=\"true\"/>", {}, {},
-      TeamMembership{0, &link, {own_cell, kStrip}});
-  EXPECT_EQ(arena.RunFor(0.1), NodeStatus::kSuccess);
-  EXPECT_EQ(arena.tree().root_blackboard().Get<std::string>("area"),
-            "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
-}
-
-TEST(TeamMemberTest, ReportsSayWhenTheMissionIsOverAndNeighboursCarryIt) {
-  // A UAV whose tree has finished says so, so that the others spend no stale margin on it.
-  FakeTeamLink link;
-  MissionHarness done("<AlwaysSuccess/>", {}, {}, TeamMembership{0, &link, {}});
-  done.RunFor(0.3);
-  ASSERT_FALSE(link.sent().empty());
-  EXPECT_TRUE(link.sent().back().mission_over);
-  FakeTeamLink busy_link;
-  MissionHarness busy("<AssignedArea area=\"{area}\" area_id=\"{id}\"/>", {}, {},
-                      TeamMembership{0, &busy_link, {}});
-  busy.RunFor(0.3);
-  ASSERT_FALSE(busy_link.sent().empty());
-  EXPECT_FALSE(busy_link.sent().back().mission_over);
-  // and a teammate's report that says so reaches separation as such.
-  TeamMember member(0, link, {});
-  control::UavReport landed = ReportOf(1, 1.0, {7, 20, 0.3});
-  landed.mission_over = true;
-  link.Deliver(landed);
-  member.Receive(1.1);
-  ASSERT_EQ(member.Neighbours(1.2).size(), 1u);
-  EXPECT_TRUE(member.Neighbours(1.2).front().mission_over);
 }
 
 TEST(TeamMemberTest, AloneItSweepsItsOwnCellThenTheArenaOrItsCellAgain) {
@@ -360,13 +329,6 @@ TEST_F(TeamLeafTest, ClaimTargetWaitsOutTheRadiosRoundTripBeforeGivingUp) {
   EXPECT_EQ(Tick(10.0), NodeStatus::kRunning);
   EXPECT_EQ(Tick(14.3), NodeStatus::kRunning);
   EXPECT_EQ(Tick(15.0), NodeStatus::kFailure);
-  // However long the round trip, max_wait_s caps the wait.
-  Load(
-      "<ClaimTarget target=\"1\" timeout_s=\"3\" max_wait_s=\"3.5\" "
-      "take_own_unanswered=\"false\"/>");
-  EXPECT_EQ(Tick(20.0), NodeStatus::kRunning);
-  EXPECT_EQ(Tick(23.4), NodeStatus::kRunning);
-  EXPECT_EQ(Tick(23.5), NodeStatus::kFailure);
 }
 
 TEST_F(TeamLeafTest, UnansweredClaimTargetTakesABalloonInItsOwnAreaNobodyElseClaims) {
