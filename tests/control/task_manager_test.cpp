@@ -152,35 +152,33 @@ TEST(TaskManagerTest, TwoUavsDoneAtOneEndOfAStripAreNotBothSentToHelpThere) {
   // were both given the east end of UAV 1's strip, each split against UAV 1 alone, and
   // collided sweeping it together.
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
-  SweepAlong(manager, 1, 40.0, 20.0);
-  UavReport first_done = Report(0, 50.0, {94, 12});
+  SweepAlong(manager, 1, 40.0, 20.0);  // UAV 1 at x = 40 of its strip, y 15..25
+  SweepAlong(manager, 2, 95.0, 30.0);  // UAV 2 all of its own
+  const Eigen::Vector2d p0_W(94, 12), p1_W(40, 20), p2_W(92, 28);
+  UavReport first_done = Report(0, 50.0, p0_W);
   first_done.area_done_id = StatusOf(manager.State(0), 0).assignment->id;
   manager.Receive(first_done);
-  UavReport second_done = Report(2, 50.5, {92, 28});
+  const Assignment help0 = *StatusOf(manager.State(50.1), 0).assignment;
+  UavReport second_done = Report(2, 50.5, p2_W);
   second_done.area_done_id = StatusOf(manager.State(0), 2).assignment->id;
   manager.Receive(second_done);
-  const Assignment help0 = *StatusOf(manager.State(51), 0).assignment;
   const Assignment help2 = *StatusOf(manager.State(51), 2).assignment;
   // UAV 0 takes the east part of UAV 1's rest, cut at the bisector of the two;
-  EXPECT_GT(help0.area.ExtentAlong(Eigen::Vector2d::UnitX())[0], 45.0);
+  EXPECT_NEAR(help0.area.Centroid_W().y(), 20.0, 0.5);
   EXPECT_NEAR(help0.area.ExtentAlong(Eigen::Vector2d::UnitX())[1], 95.0, 1e-6);
-  // UAV 2 gets a part of UAV 1's side of that split (UAV 0's is not split again), never UAV
-  // 0's part;
-  const double overlap_m2 = [&] {
-    std::optional<ConvexPolygon> common = help2.area;
-    for (const HalfPlane& edge : help0.area.EdgeHalfPlanes()) {
-      if (common) common = common->Clip(edge);
-    }
-    return common ? common->Area_m2() : 0.0;
-  }();
-  EXPECT_LT(overlap_m2, 1.0);
-  EXPECT_NEAR(help2.area.Centroid_W().y(), 20.0, 5.0);
-  EXPECT_EQ(manager.counters().helps, 2);
-  // and once UAV 1 is done with its strip, its next helper splits what is left afresh.
-  UavReport owner_done = Report(1, 60.0, {60, 20});
-  owner_done.area_done_id = StatusOf(manager.State(0), 1).assignment->id;
-  manager.Receive(owner_done);
-  EXPECT_NE(StatusOf(manager.State(61), 1).assignment->id, owner_done.area_done_id);
+  for (const Eigen::Vector2d& corner : help0.area.corners_W())
+    EXPECT_LE((corner - p0_W).norm(), (corner - p1_W).norm() + 1e-6);
+  // UAV 2, also at the east end, is not sent there: UAV 0's lent area is not split again, and
+  // what UAV 1 kept, split between UAV 1 and UAV 2, leaves UAV 2 less than
+  // min_handover_area_m2. It sweeps its own cell again, nothing in common with UAV 0's part.
+  EXPECT_EQ(manager.counters().helps, 1);
+  EXPECT_NEAR(help2.area.Area_m2(), 900.0, 1e-6);
+  EXPECT_NEAR(help2.area.Centroid_W().y(), 30.0, 1e-6);
+  std::optional<ConvexPolygon> common = help2.area;
+  for (const HalfPlane& edge : help0.area.EdgeHalfPlanes()) {
+    if (common) common = common->Clip(edge);
+  }
+  EXPECT_LT(common ? common->Area_m2() : 0.0, 1.0);
 }
 
 TEST(TaskManagerTest, AUavDoneBesideTheOwnerSweepsItsOwnCellAgain) {
