@@ -182,7 +182,7 @@
     <Action ID="ClaimTarget">
       <input_port name="target" type="int">the balloon to claim</input_port>
       <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then, or by the radio&apos;s measured round trip when that is longer</input_port>
-      <input_port name="take_own_unanswered" type="bool" default="true">unanswered by timeout_s (a lossy or late radio), take the balloon anyway when it lies in this UAV&apos;s own area and no other UAV&apos;s claim is heard near it</input_port>
+      <input_port name="take_own_unanswered" type="bool" default="true">unanswered in time (a lossy or late radio), take the balloon anyway when it lies in this UAV&apos;s own area and no other UAV&apos;s claim is heard near it</input_port>
       <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
       <MetadataFields>
         <Metadata constraint_timeout_s="&gt; 0"/>

@@ -65,7 +65,7 @@ class SeparationFilter {
     VelocityCommand command;
     bool acted = false;
     int nearest_id = -1;            ///< The neighbour nearest now, -1 when none in influence.
-    double nearest_distance_m = 0;  ///< Its distance after extrapolation.
+    double nearest_distance_m = 0;  ///< From the nearest point of its path since its report.
   };
 
   /// Throws std::invalid_argument when a parameter is not positive or not finite (

@@ -9,16 +9,16 @@
 namespace talon::nodes {
 
 bt::PortList ClaimTarget::Ports() {
-  return {bt::InputPort<int>("target", "the balloon to claim"),
-          bt::InputPort<double>("timeout_s", "3",
-                                "fail if the task manager has not answered by then, or by the "
-                                "radio's measured round trip when that is longer")
-              .Positive(),
-          bt::InputPort<bool>(
-              "take_own_unanswered", "true",
-              "unanswered by timeout_s (a lossy or late radio), take the balloon anyway "
-              "when it lies in this UAV's own area and no other UAV's claim is heard "
-              "near it")};
+  return {
+      bt::InputPort<int>("target", "the balloon to claim"),
+      bt::InputPort<double>("timeout_s", "3",
+                            "fail if the task manager has not answered by then, or by the "
+                            "radio's measured round trip when that is longer")
+          .Positive(),
+      bt::InputPort<bool>("take_own_unanswered", "true",
+                          "unanswered in time (a lossy or late radio), take the balloon anyway "
+                          "when it lies in this UAV's own area and no other UAV's claim is heard "
+                          "near it")};
 }
 
 ClaimTarget::ClaimTarget(std::string name, const bt::NodeConfig& config)

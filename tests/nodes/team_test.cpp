@@ -202,6 +202,29 @@ TEST(AssignedAreaLeaf, CountedFailedByTheManagerGivesItsOwnCellOfThePlan) {
   EXPECT_EQ(mission.tree().root_blackboard().Get<int>("id"), TeamMember::kFirstAloneAreaId);
 }
 
+TEST(TeamMemberTest, ReportsSayWhenTheMissionIsOverAndNeighboursCarryIt) {
+  // A UAV whose tree has finished says so, so that the others spend no stale margin on it.
+  FakeTeamLink link;
+  MissionHarness done("<AlwaysSuccess/>", {}, {}, TeamMembership{0, &link, {}});
+  done.RunFor(0.3);
+  ASSERT_FALSE(link.sent().empty());
+  EXPECT_TRUE(link.sent().back().mission_over);
+  FakeTeamLink busy_link;
+  MissionHarness busy("<AssignedArea area=\"{area}\" area_id=\"{id}\"/>", {}, {},
+                      TeamMembership{0, &busy_link, {}});
+  busy.RunFor(0.3);
+  ASSERT_FALSE(busy_link.sent().empty());
+  EXPECT_FALSE(busy_link.sent().back().mission_over);
+  // and a teammate's report that says so reaches separation as such.
+  TeamMember member(0, link, {});
+  control::UavReport landed = ReportOf(1, 1.0, {7, 20, 0.3});
+  landed.mission_over = true;
+  link.Deliver(landed);
+  member.Receive(1.1);
+  ASSERT_EQ(member.Neighbours(1.2).size(), 1u);
+  EXPECT_TRUE(member.Neighbours(1.2).front().mission_over);
+}
+
 TEST(TeamMemberTest, AloneItSweepsItsOwnCellThenTheArenaOrItsCellAgain) {
   FakeTeamLink link;
   const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
