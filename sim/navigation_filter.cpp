@@ -31,12 +31,21 @@ NavigationFilter::NavigationFilter(const NavigationFilterParams& params,
     : params_(params) {
   TALON_SIM_CHECK(params.tilt_gain_per_s >= 0.0 && params.yaw_gain_per_s >= 0.0 &&
                   params.accel_reference_time_constant_s > 0.0 &&
-                  params.accel_noise_std_m_s2 > 0.0);
+                  params.accel_noise_std_m_s2 > 0.0 && params.vertical_accel_bias_std_m_s2 > 0.0 &&
+                  params.vertical_accel_bias_walk_m_s2_sqrt_s >= 0.0);
   measurement_noise_[0] = MeasurementNoise(gnss_datasheet.horizontal_noise_std_m,
                                            gnss_datasheet.velocity_noise_std_m_s);
   measurement_noise_[1] =
       MeasurementNoise(gnss_datasheet.vertical_noise_std_m, gnss_datasheet.velocity_noise_std_m_s);
-  covariance_ = measurement_noise_;
+  ResetCovariance();
+}
+
+void NavigationFilter::ResetCovariance() {
+  horizontal_covariance_ = measurement_noise_[0];
+  vertical_covariance_.setZero();
+  vertical_covariance_.topLeftCorner<2, 2>() = measurement_noise_[1];
+  vertical_covariance_(2, 2) =
+      params_.vertical_accel_bias_std_m_s2 * params_.vertical_accel_bias_std_m_s2;
 }
 
 void NavigationFilter::Initialise(const ImuSample& imu, const GnssFix& fix) {
@@ -58,7 +67,8 @@ void NavigationFilter::Initialise(const ImuSample& imu, const GnssFix& fix) {
   f_low_pass_W_ = estimate_.q_WB * imu.f_B;
   a_reference_W_.setZero();
   gyro_bias_B_.setZero();
-  covariance_ = measurement_noise_;
+  vertical_accel_bias_m_s2_ = 0.0;
+  ResetCovariance();
   last_fix_ = fix;
   initialised_ = true;
 }
@@ -70,7 +80,8 @@ void NavigationFilter::Predict(const ImuSample& imu) {
   const Eigen::Vector3d w_WB_B = imu.w_WB_B - gyro_bias_B_;
   estimate_.q_WB = (estimate_.q_WB * RotationOf(w_WB_B * dt_s)).normalized();
   CorrectAttitude(imu, dt_s);
-  const Eigen::Vector3d a_WB = estimate_.q_WB * imu.f_B - Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
+  const Eigen::Vector3d a_WB = estimate_.q_WB * imu.f_B -
+                               Eigen::Vector3d(0.0, 0.0, kGravity_m_s2 + vertical_accel_bias_m_s2_);
   estimate_.p_WB += estimate_.v_WB * dt_s + 0.5 * dt_s * dt_s * a_WB;
   estimate_.v_WB += a_WB * dt_s;
   estimate_.w_WB_B = w_WB_B;
@@ -107,13 +118,20 @@ void NavigationFilter::PropagateCovariance(double dt_s) {
   // P' = F P F^T + s^2 G G^T with F = [1 dt; 0 1], G = [dt^2/2; dt], written out.
   const double s2 = params_.accel_noise_std_m_s2 * params_.accel_noise_std_m_s2;
   const double dt2 = dt_s * dt_s;
-  for (Eigen::Matrix2d& P : covariance_) {
-    const double p00 = P(0, 0) + 2.0 * dt_s * P(0, 1) + dt2 * P(1, 1) + 0.25 * s2 * dt2 * dt2;
-    const double p01 = P(0, 1) + dt_s * P(1, 1) + 0.5 * s2 * dt2 * dt_s;
-    P(0, 0) = p00;
-    P(0, 1) = P(1, 0) = p01;
-    P(1, 1) += s2 * dt2;
-  }
+  Eigen::Matrix2d& P = horizontal_covariance_;
+  const double p00 = P(0, 0) + 2.0 * dt_s * P(0, 1) + dt2 * P(1, 1) + 0.25 * s2 * dt2 * dt2;
+  const double p01 = P(0, 1) + dt_s * P(1, 1) + 0.5 * s2 * dt2 * dt_s;
+  P(0, 0) = p00;
+  P(0, 1) = P(1, 0) = p01;
+  P(1, 1) += s2 * dt2;
+  // Vertically the bias enters as a = f - g - b.
+  Eigen::Matrix3d F;
+  F << 1.0, dt_s, -0.5 * dt2, 0.0, 1.0, -dt_s, 0.0, 0.0, 1.0;
+  const Eigen::Vector3d G(0.5 * dt2, dt_s, 0.0);
+  const double w2 =
+      params_.vertical_accel_bias_walk_m_s2_sqrt_s * params_.vertical_accel_bias_walk_m_s2_sqrt_s;
+  vertical_covariance_ = F * vertical_covariance_ * F.transpose() + s2 * G * G.transpose();
+  vertical_covariance_(2, 2) += w2 * dt_s;
 }
 
 void NavigationFilter::Correct(const GnssFix& fix) {
@@ -124,19 +142,31 @@ void NavigationFilter::Correct(const GnssFix& fix) {
     a_reference_W_ += blend * ((fix.v_WB - last_fix_.v_WB) / since_last_s - a_reference_W_);
   }
   last_fix_ = fix;
-  for (int k = 0; k < 2; ++k) {
-    Eigen::Matrix2d& P = covariance_[k];
-    const Eigen::Matrix2d K = P * (P + measurement_noise_[k]).inverse();
-    for (int axis = k == 0 ? 0 : 2; axis < (k == 0 ? 2 : 3); ++axis) {
-      const Eigen::Vector2d x(estimate_.p_WB(axis), estimate_.v_WB(axis));
-      const Eigen::Vector2d z(fix.p_WB(axis), fix.v_WB(axis));
-      const Eigen::Vector2d corrected = x + K * (z - x);
-      estimate_.p_WB(axis) = corrected(0);
-      estimate_.v_WB(axis) = corrected(1);
-    }
-    P = (Eigen::Matrix2d::Identity() - K) * P;
-    P(1, 0) = P(0, 1) = 0.5 * (P(0, 1) + P(1, 0));
+  Eigen::Matrix2d& P = horizontal_covariance_;
+  const Eigen::Matrix2d K = P * (P + measurement_noise_[0]).inverse();
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::Vector2d x(estimate_.p_WB(axis), estimate_.v_WB(axis));
+    const Eigen::Vector2d z(fix.p_WB(axis), fix.v_WB(axis));
+    const Eigen::Vector2d corrected = x + K * (z - x);
+    estimate_.p_WB(axis) = corrected(0);
+    estimate_.v_WB(axis) = corrected(1);
   }
+  P = (Eigen::Matrix2d::Identity() - K) * P;
+  P(1, 0) = P(0, 1) = 0.5 * (P(0, 1) + P(1, 0));
+
+  // Vertically H = [I 0]: the fix measures height and climb rate, not the bias.
+  Eigen::Matrix3d& V = vertical_covariance_;
+  const Eigen::Matrix<double, 3, 2> VHt = V.leftCols<2>();
+  const Eigen::Matrix<double, 3, 2> Kz =
+      VHt * (V.topLeftCorner<2, 2>() + measurement_noise_[1]).inverse();
+  const Eigen::Vector2d innovation(fix.p_WB.z() - estimate_.p_WB.z(),
+                                   fix.v_WB.z() - estimate_.v_WB.z());
+  const Eigen::Vector3d correction = Kz * innovation;
+  estimate_.p_WB.z() += correction(0);
+  estimate_.v_WB.z() += correction(1);
+  vertical_accel_bias_m_s2_ += correction(2);
+  V -= Kz * VHt.transpose();
+  V = 0.5 * (V + V.transpose()).eval();
 }
 
 }  // namespace talon::sim

@@ -25,6 +25,8 @@ namespace talon::sim {
 ///     sample with a = R_WB * f_B - g (F = [1 dt; 0 1], Q = s^2 [dt^2/2; dt][dt^2/2; dt]^T,
 ///     s = params.accel_noise_std_m_s2); correct at each fix with z = [p, v], H = I,
 ///     R = diag(GNSS position noise^2, velocity noise^2) from the receiver's datasheet.
+///     Vertically x = [p, v, b], b the accelerometer's bias along world z: a = f_z - g - b,
+///     F = [1 dt -dt^2/2; 0 1 -dt; 0 0 1], Q adds w^2 dt to b (w the bias walk), H = [I 0].
 ///     The GNSS bias is not observable: the estimate follows it, as a real one does.
 class NavigationFilter {
  public:
@@ -43,7 +45,14 @@ class NavigationFilter {
   /// (the rate loop's input).
   const EstimatedState& estimate() const { return estimate_; }
   /// Covariance of [p, v] along world axis 0, 1 or 2 (x and y share one).
-  const Eigen::Matrix2d& covariance(int axis) const { return covariance_[axis < 2 ? 0 : 1]; }
+  Eigen::Matrix2d covariance(int axis) const {
+    return axis < 2 ? horizontal_covariance_
+                    : Eigen::Matrix2d(vertical_covariance_.topLeftCorner<2, 2>());
+  }
+  /// Covariance of the vertical [p, v, b].
+  const Eigen::Matrix3d& vertical_covariance() const { return vertical_covariance_; }
+  /// The vertical accelerometer bias the filter has learnt, m/s^2 along world z.
+  double vertical_accel_bias_m_s2() const { return vertical_accel_bias_m_s2_; }
   /// The gyro bias the attitude filter has learnt.
   const Eigen::Vector3d& gyro_bias_B() const { return gyro_bias_B_; }
   const NavigationFilterParams& params() const { return params_; }
@@ -51,11 +60,14 @@ class NavigationFilter {
  private:
   void CorrectAttitude(const ImuSample& imu, double dt_s);
   void PropagateCovariance(double dt_s);
+  void ResetCovariance();
 
   NavigationFilterParams params_;
   /// Measurement noise of [p, v]: horizontal and vertical.
   std::array<Eigen::Matrix2d, 2> measurement_noise_;
-  std::array<Eigen::Matrix2d, 2> covariance_;
+  Eigen::Matrix2d horizontal_covariance_;
+  Eigen::Matrix3d vertical_covariance_;
+  double vertical_accel_bias_m_s2_ = 0.0;
   bool initialised_ = false;
   EstimatedState estimate_;
   Eigen::Vector3d f_low_pass_W_ = Eigen::Vector3d::Zero();

@@ -79,7 +79,9 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
                           "tilt_gain_per_s",
                           "yaw_gain_per_s",
                           "accel_reference_time_constant_s",
-                          "filter_accel_noise_std_m_s2"});
+                          "filter_accel_noise_std_m_s2",
+                          "filter_vertical_accel_bias_std_m_s2",
+                          "filter_vertical_accel_bias_walk_m_s2_sqrt_s"});
   p.rate_hz = xml.Number(e, "rate_hz", p.rate_hz, 1.0, 1000.0);
   p.latency_s = 1e-3 * xml.Number(e, "latency_ms", 1e3 * p.latency_s, 0.0, 500.0);
   p.gnss_noise_scale = xml.Number(e, "gnss_noise_scale", p.gnss_noise_scale, 0.0, 100.0);
@@ -111,6 +113,11 @@ void ReadEstimator(const XmlReader& xml, const XMLElement& e, EstimatorParams& p
                                                  f.accel_reference_time_constant_s, 0.01, 10.0);
   f.accel_noise_std_m_s2 =
       xml.Number(e, "filter_accel_noise_std_m_s2", f.accel_noise_std_m_s2, 1e-4, 10.0);
+  f.vertical_accel_bias_std_m_s2 = xml.Number(e, "filter_vertical_accel_bias_std_m_s2",
+                                              f.vertical_accel_bias_std_m_s2, 1e-4, 10.0);
+  f.vertical_accel_bias_walk_m_s2_sqrt_s =
+      xml.Number(e, "filter_vertical_accel_bias_walk_m_s2_sqrt_s",
+                 f.vertical_accel_bias_walk_m_s2_sqrt_s, 0.0, 1.0);
 }
 
 void ReadDepthCamera(const XmlReader& xml, const XMLElement& e,

@@ -28,7 +28,9 @@ StepResponse MeasureStep(const Eigen::Vector3d& v_target_W, int axis, CommandFra
   scenario.arena.length_m = 1000.0;
   scenario.arena.width_m = 1000.0;
   World world(scenario);
-  world.StepFor(2.0);
+  // The navigation filter learns its vertical accelerometer bias over its first seconds: a
+  // step from a filter 2 s old would measure that learning, not the loops.
+  world.StepFor(20.0);
   VelocityCommand command;
   command.v = v_target_W;
   command.frame = frame;
@@ -95,8 +97,8 @@ TEST(Autopilot, VerticalVelocityStepSettlesWithinStatedTime) {
   const AutopilotParams limits;
   const StepResponse r = MeasureStep({0, 0, 2}, 2, CommandFrame::kWorld, 0.0, 6.0);
   const double stated_s = Autopilot::StatedSettlingTime_s(limits, 2.0, false);
-  std::printf("vertical 2 m/s step: settled in %.3f s (stated %.3f s)\n", r.settling_time_s,
-              stated_s);
+  std::printf("vertical 2 m/s step: settled in %.3f s (stated %.3f s), final error %.4f m/s\n",
+              r.settling_time_s, stated_s, r.final_error_m_s);
   EXPECT_LE(r.settling_time_s, stated_s);
   EXPECT_LE(r.max_accel_m_s2, 1.1 * limits.max_vertical_accel_m_s2);
   EXPECT_LT(r.final_error_m_s, 0.05);
