@@ -65,6 +65,26 @@ TEST(ReturnHomeLeaf, FliesTowardHomeAndSucceedsNearIt) {
   EXPECT_LE((mission.platform().pose().p_WB - p_W_goal).norm(), 0.5);
 }
 
+TEST(ReturnHomeLeaf, HoldsItsHeightOnItsOwnHoweverFarHomeIs) {
+  // Seed 85 of the team scenario: 80 m from home and 2 m low, the straight line to the goal
+  // asked 2 * 2 / 80 = 0.05 m/s of climb; the climb-rate estimate, 0.2 m/s off, made that a
+  // descent and the UAV settled on the ground halfway home. Now the height error is flown
+  // out at altitude_gain_per_s (1 per s) up to climb_speed_m_s (1 m/s), the horizontal part
+  // at the cruise speed: 2 m low asks 1 m/s up, 0.3 m high 0.3 m/s down.
+  MissionHarness low("<ReturnHome altitude_m=\"4\" speed_m_s=\"2\"/>");
+  low.platform().SetPose(Eigen::Vector3d(87.0, 20.0, 2.0));
+  low.runtime().Update();
+  ASSERT_EQ(low.platform().commands().size(), 1u);
+  const control::VelocityCommand& climb = low.platform().commands().front();
+  EXPECT_NEAR(climb.v_WB.z(), 1.0, 1e-9);
+  EXPECT_NEAR(climb.v_WB.head<2>().norm(), 2.0, 1e-9);
+  EXPECT_LT(climb.v_WB.x(), 0.0);
+  MissionHarness high("<ReturnHome altitude_m=\"4\" speed_m_s=\"2\" altitude_gain_per_s=\"1\"/>");
+  high.platform().SetPose(Eigen::Vector3d(87.0, 20.0, 4.3));
+  high.runtime().Update();
+  EXPECT_NEAR(high.platform().commands().front().v_WB.z(), -0.3, 1e-9);
+}
+
 TEST(MissionRuntimeWithFakePlatform, TheWorldModelTakesTheMissionsParameters) {
   MissionParams params;
   params.world_model.gate_m = 0.7;
