@@ -148,6 +148,7 @@
       <input_port name="standoff_fraction" type="double" default="0.7">stand this fraction of range_m from the balloon</input_port>
       <input_port name="stand_tolerance_m" type="double" default="1.5">within this of the stand-off point counts as standing there</input_port>
       <input_port name="fence_margin_m" type="double" default="1.0">a side whose stand-off point is not this far inside the fence is skipped</input_port>
+      <input_port name="alone_in_own_cell" type="bool" default="true">in a team with the task manager silent (the radio gone), a side whose stand-off point lies outside this UAV&apos;s own cell of the plan is skipped as one outside the fence is: the others sweep there unseen</input_port>
       <input_port name="side_step_deg" type="double" default="15">when the fence leaves no stand downwind, the sides tried next step round from downwind by this much, up to across the wind</input_port>
       <input_port name="side_waived_after" type="double" default="0.5">past this fraction of timeout_s any side will do</input_port>
       <input_port name="ghost_after_s" type="double" default="4.0">standing there this long with nothing in view makes the belief a ghost</input_port>
@@ -182,10 +183,12 @@
     <Action ID="ClaimTarget">
       <input_port name="target" type="int">the balloon to claim</input_port>
       <input_port name="timeout_s" type="double" default="3">fail if the task manager has not answered by then, or by the radio&apos;s measured round trip when that is longer</input_port>
-      <input_port name="take_own_unanswered" type="bool" default="true">unanswered in time (a lossy or late radio), take the balloon anyway when it lies in this UAV&apos;s own area and no other UAV&apos;s claim is heard near it</input_port>
+      <input_port name="max_wait_s" type="double" default="10">never wait longer than this for the answer, whatever the radio&apos;s round trip (the UAV holds still while it waits)</input_port>
+      <input_port name="take_own_unanswered" type="bool" default="true">unanswered in time (a lossy or late radio), take the balloon anyway when it lies in this UAV&apos;s own area and no other UAV&apos;s claim is heard near it; with the manager already silent, decide so at once</input_port>
       <description>Claim the target from the task manager; SUCCESS when granted, FAILURE when refused.</description>
       <MetadataFields>
         <Metadata constraint_timeout_s="&gt; 0"/>
+        <Metadata constraint_max_wait_s="&gt; 0"/>
       </MetadataFields>
     </Action>
     <Action ID="ConfirmPopped">
@@ -235,11 +238,15 @@
       <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
       <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
+      <input_port name="climb_speed_m_s" type="double" default="1.0">fastest climb or descent toward altitude_m on the way</input_port>
+      <input_port name="altitude_gain_per_s" type="double" default="1.0">vertical speed per metre of height error, up to climb_speed_m_s</input_port>
       <description>Fly to above the take-off spot; SUCCESS within tolerance_m.</description>
       <MetadataFields>
         <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_tolerance_m="&gt; 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
+        <Metadata constraint_climb_speed_m_s="&gt; 0"/>
+        <Metadata constraint_altitude_gain_per_s="&gt; 0"/>
       </MetadataFields>
     </Action>
     <Action ID="Revisit">

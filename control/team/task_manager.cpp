@@ -23,6 +23,13 @@ std::vector<ConvexPolygon> FirstPartition(const ConvexPolygon& area,
   return by_uav;
 }
 
+// Checked before the coverage grid is built from them, so a bad cell size is reported as
+// the parameter it is.
+const TaskManager::Params& Validated(const TaskManager::Params& params) {
+  params.Validate();
+  return params;
+}
+
 }  // namespace
 
 void TaskManager::Params::Validate() const {
@@ -46,11 +53,10 @@ void TaskManager::Params::Validate() const {
 
 TaskManager::TaskManager(const ConvexPolygon& search_area, const Eigen::Vector2d& lane_direction_W,
                          const std::vector<Eigen::Vector2d>& starts_W, const Params& params)
-    : params_(params),
+    : params_(Validated(params)),
       search_area_(search_area),
       coverage_(search_area, params.coverage_cell_m, params.coverage_reach_m) {
   TALON_CONTROL_REQUIRE(!starts_W.empty(), "a team needs at least one UAV");
-  params.Validate();
   initial_cells_ = FirstPartition(search_area, lane_direction_W, starts_W);
   for (std::size_t k = 0; k < starts_W.size(); ++k) {
     Member member{.p_W = starts_W[k], .queue = {}, .kept_W = {}, .claim = {}};
@@ -95,6 +101,8 @@ void TaskManager::Receive(const UavReport& report, double received_s) {
   if (!member.alive && report.healthy) {
     member.alive = true;
     ++counters_.rejoins;
+    // Where it is now, not where it was last heard: the help is split from there.
+    member.p_W = report.p_W.head<2>();
     member.queue.push_back(NextForIdle(report.uav_id));
   }
   if (!member.alive) return;

@@ -11,6 +11,7 @@
 #include "control/guidance/go_to_point.hpp"
 #include "control/guidance/yaw_controller.hpp"
 #include "nodes/leaves/mission_leaf.hpp"
+#include "nodes/team/team_member.hpp"
 
 namespace talon::nodes {
 namespace {
@@ -50,9 +51,14 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(
   const double near_sign = to_vehicle_W.dot(across_W) >= 0.0 ? 1.0 : -1.0;
   const double standoff_m = standoff_fraction_.Get() * range_m;
   const double fence_margin_m = fence_margin_m_.Get();
+  // With the radio gone nothing keeps the teammates off; they sweep their own cells unseen.
+  const std::optional<control::ConvexPolygon> own_cell =
+      mission.team() != nullptr && alone_in_own_cell_.Get() ? mission.team()->AloneCell(now_s())
+                                                            : std::nullopt;
   const auto inside_fence = [&](const Eigen::Vector2d& side_W) {
     const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * standoff_m;
-    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m;
+    return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m &&
+           (!own_cell || own_cell->Contains(p_W_stand));
   };
   const auto try_side = [&](const Eigen::Vector2d& side_W) -> std::optional<ApproachSide> {
     const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, cone.aim_turn_rad);
@@ -100,6 +106,11 @@ bt::PortList ChangeCourse::Ports() {
                                 "a side whose stand-off point is not this far inside the fence "
                                 "is skipped")
               .NonNegative(),
+          bt::InputPort<bool>("alone_in_own_cell", "true",
+                              "in a team with the task manager silent (the radio gone), a side "
+                              "whose stand-off point lies outside this UAV's own cell of the "
+                              "plan is skipped as one outside the fence is: the others sweep "
+                              "there unseen"),
           bt::InputPort<double>("side_step_deg", "15",
                                 "when the fence leaves no stand downwind, the sides tried next "
                                 "step round from downwind by this much, up to across the wind")
@@ -172,6 +183,7 @@ ChangeCourse::ChangeCourse(std::string name, const bt::NodeConfig& config)
       standoff_fraction_(config, "standoff_fraction"),
       stand_tolerance_m_(config, "stand_tolerance_m"),
       fence_margin_m_(config, "fence_margin_m"),
+      alone_in_own_cell_(config, "alone_in_own_cell"),
       side_step_deg_(config, "side_step_deg"),
       side_waived_after_(config, "side_waived_after"),
       ghost_after_s_(config, "ghost_after_s"),

@@ -59,6 +59,7 @@ class ChangeCourse : public bt::StatefulActionNode {
   bt::Input<double> standoff_fraction_;
   bt::Input<double> stand_tolerance_m_;
   bt::Input<double> fence_margin_m_;
+  bt::Input<bool> alone_in_own_cell_;
   bt::Input<double> side_step_deg_;
   bt::Input<double> side_waived_after_;
   bt::Input<double> ghost_after_s_;

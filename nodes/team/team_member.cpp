@@ -18,6 +18,9 @@ void TeamMember::Params::Validate() const {
   require_positive(report_period_s, "report_period_s");
   require_positive(neighbour_timeout_s, "neighbour_timeout_s");
   require_positive(manager_silence_s, "manager_silence_s");
+  if (!(shared_edge_m >= 0.0) || !std::isfinite(shared_edge_m)) {
+    throw std::invalid_argument("TeamMember: shared_edge_m must be finite and >= 0");
+  }
 }
 
 TeamMember::TeamMember(int uav_id, TeamLink& link, const Params& params, Plan plan)
@@ -27,6 +30,11 @@ TeamMember::TeamMember(int uav_id, TeamLink& link, const Params& params, Plan pl
 
 bool TeamMember::ManagerSilent(double time_s) const {
   return time_s - (state_ ? state_->time_s : 0.0) > params_.manager_silence_s;
+}
+
+std::optional<control::ConvexPolygon> TeamMember::AloneCell(double time_s) const {
+  if (!ManagerSilent(time_s)) return std::nullopt;
+  return plan_.own_cell;
 }
 
 bool TeamMember::CountedFailed() const {
@@ -39,7 +47,7 @@ bool TeamMember::CountedFailed() const {
 
 std::optional<control::Assignment> TeamMember::AloneAssignment(bool sweep_arena) const {
   const std::optional<control::ConvexPolygon>* area = nullptr;
-  if (alone_areas_swept_ == 0 && !state_ && plan_.own_cell) {
+  if (alone_areas_swept_ == 0 && !ever_assigned_ && plan_.own_cell) {
     area = &plan_.own_cell;
   } else if (sweep_arena && plan_.search_area) {
     area = &plan_.search_area;
@@ -63,6 +71,8 @@ void TeamMember::Receive() {
   for (control::TeamMessage& message : link_.Receive()) {
     if (auto* state = std::get_if<control::TeamState>(&message)) {
       if (!state_ || state->time_s >= state_->time_s) state_ = std::move(*state);
+      for (const control::MemberStatus& member : state_->members)
+        ever_assigned_ = ever_assigned_ || (member.uav_id == uav_id_ && member.assignment);
     } else if (auto* report = std::get_if<control::UavReport>(&message)) {
       if (report->uav_id == uav_id_) continue;
       auto [it, inserted] = peers_.try_emplace(report->uav_id, *report);
@@ -152,8 +162,37 @@ bool TeamMember::ClaimedByOther(const Eigen::Vector3d& p_W) const {
   return false;
 }
 
+bool TeamMember::LentToAnother(const Eigen::Vector2d& p_W) const {
+  if (!state_) return false;
+  for (const control::MemberStatus& member : state_->members) {
+    const bool in_its_cell = member.uav_id >= 0 &&
+                             member.uav_id < static_cast<int>(plan_.cells.size()) &&
+                             plan_.cells[member.uav_id].Contains(p_W);
+    if (member.uav_id != uav_id_ && member.alive && member.assignment && !in_its_cell &&
+        member.assignment->area.Contains(p_W)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool TeamMember::OwnCellHolds(const Eigen::Vector2d& p_W) const {
+  if (!plan_.own_cell) return false;
+  const bool inside = plan_.own_cell->Contains(p_W);
+  if (plan_.cells.empty()) return inside;
+  bool beside_lower = false;
+  for (int k = 0; k < std::min(uav_id_, static_cast<int>(plan_.cells.size())); ++k) {
+    beside_lower = beside_lower || plan_.cells[k].SignedDistance_m(p_W) >= -params_.shared_edge_m;
+  }
+  if (beside_lower) return false;
+  return plan_.own_cell->SignedDistance_m(p_W) >= -params_.shared_edge_m;
+}
+
 bool TeamMember::MayTakeUnanswered(const Eigen::Vector3d& p_W) const {
-  bool own = plan_.own_cell && plan_.own_cell->Contains(p_W.head<2>());
+  // The manager keeps the owner's assignment whole when it lends part of it to a helper
+  // heard while the owner was not: the lent part is the helper's now.
+  if (LentToAnother(p_W.head<2>())) return false;
+  bool own = OwnCellHolds(p_W.head<2>());
   if (state_) {
     for (const control::MemberStatus& member : state_->members) {
       own = own || (member.uav_id == uav_id_ && member.assignment &&

@@ -24,7 +24,15 @@ class TeamMember {
     /// The manager not heard from for this long (its state this old, or none since the
     /// start), the UAV goes on alone (AloneAssignment).
     double manager_silence_s = 5.0;
-    /// Throws std::invalid_argument naming the field unless every time is positive and finite.
+    /// A balloon believed within this of a lower-numbered UAV's cell of the plan is that UAV's
+    /// to take unanswered (it may reach this far into this UAV's cell), never this one's. Two
+    /// UAVs' beliefs of one balloon differ by their navigation and range errors, so a balloon
+    /// near a shared edge can look inside both cells, and both would chase it with the radio
+    /// gone; they still may when the two beliefs are further apart than this. 0: the edge
+    /// itself decides.
+    double shared_edge_m = 2.0;
+    /// Throws std::invalid_argument naming the field unless every time is positive and finite
+    /// and shared_edge_m is finite and not negative.
     void Validate() const;
   };
   /// What every UAV knows before the flight: the team's first partition (the manager's, worked
@@ -32,6 +40,9 @@ class TeamMember {
   struct Plan {
     std::optional<control::ConvexPolygon> own_cell;
     std::optional<control::ConvexPolygon> search_area;
+    /// Every UAV's cell of the first partition, by UAV id (own_cell among them), for the
+    /// shared edges (Params::shared_edge_m). Empty: only its own cell is known.
+    std::vector<control::ConvexPolygon> cells;
   };
   enum class ClaimStatus { kNone, kPending, kGranted, kRefused };
 
@@ -57,16 +68,20 @@ class TeamMember {
   /// The area to search now: the manager's latest assignment, unless this UAV has already
   /// swept it (the manager's next one is on its way). nullopt before the manager is heard.
   std::optional<control::Assignment> assignment() const;
+  /// With the manager silent at time_s (ManagerSilent), this UAV's own cell of the plan: the
+  /// one place it knows no teammate is sent, so where it stands to engage. nullopt when the
+  /// manager is heard or there is no plan.
+  std::optional<control::ConvexPolygon> AloneCell(double time_s) const;
   /// Whether the manager has been silent for manager_silence_s at time_s.
   bool ManagerSilent(double time_s) const;
   /// Whether the manager's latest state counts this UAV failed (its reports lost for a
   /// while): it gives it no area until it hears from it again.
   bool CountedFailed() const;
-  /// The area to search alone, the manager silent: its own cell of the plan (unless the
-  /// manager was heard, whose last assignment stood for it), then the whole search area when
-  /// sweep_arena (a teammate may have failed unseen, but with no radio nothing keeps the UAVs
-  /// apart) or else its own cell again, and so on. Ids are negative, kFirstAloneAreaId down.
-  /// nullopt without a plan.
+  /// The area to search alone, the manager silent or counting this UAV failed: its own cell
+  /// of the plan (unless the manager once gave it an area, which stood for it), then the whole
+  /// search area when sweep_arena (a teammate may have failed unseen, but with no radio nothing
+  /// keeps the UAVs apart) or else its own cell again, and so on. Ids are negative,
+  /// kFirstAloneAreaId down. nullopt without a plan.
   std::optional<control::Assignment> AloneAssignment(bool sweep_arena) const;
   static constexpr int kFirstAloneAreaId = -2;
   /// An area's sweep is done: the manager's (reported to it) or one swept alone.
@@ -84,9 +99,11 @@ class TeamMember {
   bool ClaimedByOther(const Eigen::Vector3d& p_W) const;
   /// Whether this UAV may take the balloon at p_W though the manager has not answered its
   /// claim (its radio lossy, late or gone): the balloon lies inside the area the manager last
-  /// gave this UAV, or its own cell of the plan, which no other UAV is given; no other UAV's
-  /// claim this UAV has heard of, from the manager or in the others' own reports, granted or
-  /// asked, lies within the claim radius of it; and the team has not said it is popped.
+  /// gave this UAV, or in its own cell of the plan as the shared edges allow
+  /// (Params::shared_edge_m), and in no area the manager last gave another UAV out of that
+  /// UAV's own cell (lent to it as a helper); no other UAV's claim this UAV has heard of, from the
+  /// manager or in the others' own reports, granted or asked, lies within the claim radius of it;
+  /// and the team has not said it is popped.
   bool MayTakeUnanswered(const Eigen::Vector3d& p_W) const;
   /// Every balloon the team believes popped, as the manager last said.
   std::vector<Eigen::Vector3d> TeamPopped_W() const;
@@ -119,6 +136,12 @@ class TeamMember {
   double state_delay_s_ = 0.0;
   double state_gap_s_ = 0.0;
   double last_state_arrival_s_ = -1.0;
+  bool ever_assigned_ = false;  ///< The manager has given this UAV an area at least once.
+
+  /// The own-cell part of MayTakeUnanswered.
+  bool OwnCellHolds(const Eigen::Vector2d& p_W) const;
+  /// p_W lies in an area the manager last gave another UAV out of that UAV's own cell.
+  bool LentToAnother(const Eigen::Vector2d& p_W) const;
 };
 
 }  // namespace talon::nodes

@@ -200,6 +200,14 @@ TEST(AssignedAreaLeaf, CountedFailedByTheManagerGivesItsOwnCellOfThePlan) {
   EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
             "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
   EXPECT_EQ(mission.tree().root_blackboard().Get<int>("id"), TeamMember::kFirstAloneAreaId);
+  // Even set to sweep the arena alone, its own cell comes first: the manager never gave it one.
+  link.Deliver(failed);
+  MissionHarness arena(
+      "<AssignedArea area=\"{area}\" area_id=\"{id}\" alone_sweeps_arena=\"true\"/>", {}, {},
+      TeamMembership{0, &link, {own_cell, kStrip}});
+  EXPECT_EQ(arena.RunFor(0.1), NodeStatus::kSuccess);
+  EXPECT_EQ(arena.tree().root_blackboard().Get<std::string>("area"),
+            "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
 }
 
 TEST(TeamMemberTest, ReportsSayWhenTheMissionIsOverAndNeighboursCarryIt) {
@@ -352,6 +360,13 @@ TEST_F(TeamLeafTest, ClaimTargetWaitsOutTheRadiosRoundTripBeforeGivingUp) {
   EXPECT_EQ(Tick(10.0), NodeStatus::kRunning);
   EXPECT_EQ(Tick(14.3), NodeStatus::kRunning);
   EXPECT_EQ(Tick(15.0), NodeStatus::kFailure);
+  // However long the round trip, max_wait_s caps the wait.
+  Load(
+      "<ClaimTarget target=\"1\" timeout_s=\"3\" max_wait_s=\"3.5\" "
+      "take_own_unanswered=\"false\"/>");
+  EXPECT_EQ(Tick(20.0), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(23.4), NodeStatus::kRunning);
+  EXPECT_EQ(Tick(23.5), NodeStatus::kFailure);
 }
 
 TEST_F(TeamLeafTest, UnansweredClaimTargetTakesABalloonInItsOwnAreaNobodyElseClaims) {
@@ -380,8 +395,30 @@ TEST_F(TeamLeafTest, UnansweredClaimTargetTakesABalloonInItsOwnAreaNobodyElseCla
   control::UavReport other = ReportOf(1, 6.5, {25, 12, 4});
   other.claim = control::ClaimRequest{1, {22.0, 11.0, 3.0}};
   link_.Deliver(other);
+  link_.Deliver(StateWith(6.5));
   member_.Receive();
   EXPECT_EQ(claim_at(1, {18.0, 13.0, 3.0}, 7.0), NodeStatus::kFailure);
+}
+
+TEST_F(TeamLeafTest, WithTheManagerSilentClaimTargetDecidesAtOnce) {
+  // Seed 1 of team_radio_gone: holding still 3 s at each sight of a balloon not its own, a UAV
+  // swept nothing for 20 s.
+  link_.Deliver(StateWith(0.0));
+  member_.Receive();
+  Load("<ClaimTarget target=\"1\" timeout_s=\"3\"/>");
+  Frame({Seen({18.0, 13.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(6.0), NodeStatus::kSuccess);  // silent since 5 s; in its strip
+  EXPECT_EQ(member_.claimed_target(), 1);
+  member_.Release();
+  Load("<ClaimTarget target=\"2\" timeout_s=\"3\"/>");
+  Frame({Seen({18.0, 20.0, 3.0}, 2)});
+  EXPECT_EQ(Tick(7.0), NodeStatus::kFailure);  // outside its strip
+  EXPECT_FALSE(member_.claimed_target().has_value());
+  // Heard again, it waits for the answer.
+  link_.Deliver(StateWith(7.5));
+  member_.Receive();
+  Frame({Seen({18.0, 13.0, 3.0}, 1)});
+  EXPECT_EQ(Tick(8.0), NodeStatus::kRunning);
 }
 
 TEST(TeamMemberTest, MayTakeUnansweredNeedsTheManagersAreaAndNoClaimOrPopNearby) {
@@ -394,6 +431,73 @@ TEST(TeamMemberTest, MayTakeUnansweredNeedsTheManagersAreaAndNoClaimOrPopNearby)
   EXPECT_FALSE(member.MayTakeUnanswered({55, 10, 3}));  // 5 m from UAV 1's granted claim
   EXPECT_FALSE(member.MayTakeUnanswered({25, 10, 3}));  // 5 m from a pop
   EXPECT_FALSE(member.MayTakeUnanswered({40, 30, 3}));  // outside kStrip
+}
+
+TEST(TeamMemberTest, ABalloonBesideASharedEdgeIsTheLowerNumberedUavsToTakeAlone) {
+  // Three strips of the plan, 10 m wide; the radio gone. Seed 1 of team_radio_gone: a balloon
+  // 0.8 m inside UAV 1's strip looked inside UAV 2's to UAV 2, and both chased it.
+  FakeTeamLink link;
+  const std::vector<control::ConvexPolygon> cells = {
+      control::ConvexPolygon::Box({5, 5}, {95, 15}), control::ConvexPolygon::Box({5, 15}, {95, 25}),
+      control::ConvexPolygon::Box({5, 25}, {95, 35})};
+  const control::ConvexPolygon arena = control::ConvexPolygon::Box({5, 5}, {95, 35});
+  TeamMember first(0, link, {}, {cells[0], arena, cells});
+  TeamMember middle(1, link, {}, {cells[1], arena, cells});
+  TeamMember last(2, link, {}, {cells[2], arena, cells});
+  // 1 m inside the middle strip, beside the first: the first's, up to shared_edge_m (2 m) in.
+  EXPECT_TRUE(first.MayTakeUnanswered({40, 16, 3}));
+  EXPECT_FALSE(middle.MayTakeUnanswered({40, 16, 3}));
+  EXPECT_FALSE(first.MayTakeUnanswered({40, 17.5, 3}));
+  EXPECT_TRUE(middle.MayTakeUnanswered({40, 17.5, 3}));
+  // The middle one's beside the last.
+  EXPECT_TRUE(middle.MayTakeUnanswered({40, 26, 3}));
+  EXPECT_FALSE(last.MayTakeUnanswered({40, 26, 3}));
+  EXPECT_FALSE(last.MayTakeUnanswered({40, 24, 3}));
+  EXPECT_TRUE(last.MayTakeUnanswered({40, 28, 3}));
+  // Its own strip swept, still not: seed 2, the lower-numbered UAV had not popped such a
+  // balloon on its first sweep, and the two met at it on their second.
+  middle.MarkAreaSwept(TeamMember::kFirstAloneAreaId);
+  EXPECT_FALSE(middle.MayTakeUnanswered({40, 16, 3}));
+  EXPECT_TRUE(middle.MayTakeUnanswered({40, 17.5, 3}));
+  // With the edge at 0 each strip is its own, to the line.
+  TeamMember strict(1, link, {.shared_edge_m = 0.0}, {cells[1], arena, cells});
+  EXPECT_TRUE(strict.MayTakeUnanswered({40, 15.5, 3}));
+  EXPECT_FALSE(strict.MayTakeUnanswered({40, 14.5, 3}));
+  EXPECT_THROW(TeamMember(0, link, {.shared_edge_m = -1.0}), std::invalid_argument);
+}
+
+TEST(TeamMemberTest, PartOfItsCellTheManagerLentToAHelperIsNotItsToTakeAlone) {
+  // Seed 4 of team_radio_mostly_lost: the manager, hearing little from UAV 2, lent the far end
+  // of its strip to UAV 0; UAV 2, unanswered, took a balloon there as its own, and UAV 0,
+  // granted it, chased it too.
+  FakeTeamLink link;
+  const std::vector<control::ConvexPolygon> cells = {
+      control::ConvexPolygon::Box({5, 5}, {95, 15}), control::ConvexPolygon::Box({5, 15}, {95, 25}),
+      control::ConvexPolygon::Box({5, 25}, {95, 35})};
+  TeamMember last(2, link, {}, {cells[2], control::ConvexPolygon::Box({5, 5}, {95, 35}), cells});
+  EXPECT_TRUE(last.MayTakeUnanswered({85, 32, 3}));
+  control::TeamState state;
+  state.time_s = 1.0;
+  control::MemberStatus helper;
+  helper.uav_id = 0;
+  helper.assignment = control::Assignment{7, control::ConvexPolygon::Box({79, 25}, {95, 35})};
+  control::MemberStatus middle;
+  middle.uav_id = 1;
+  middle.assignment = control::Assignment{2, cells[1]};
+  control::MemberStatus owner;
+  owner.uav_id = 2;
+  owner.assignment = control::Assignment{3, cells[2]};  // the manager keeps it whole
+  state.members = {helper, middle, owner};
+  link.Deliver(state);
+  last.Receive();
+  EXPECT_FALSE(last.MayTakeUnanswered({85, 32, 3}));
+  EXPECT_TRUE(last.MayTakeUnanswered({60, 32, 3}));
+  // An area the manager gives a UAV out of its own cell takes nothing from the lower-numbered
+  // neighbour's reach across the shared edge.
+  TeamMember beside(1, link, {}, {cells[1], control::ConvexPolygon::Box({5, 5}, {95, 35}), cells});
+  link.Deliver(state);
+  beside.Receive();
+  EXPECT_TRUE(beside.MayTakeUnanswered({60, 26, 3}));
 }
 
 TEST_F(TeamLeafTest, ReleaseTargetDropsTheClaim) {

@@ -8,7 +8,9 @@
 #include <numbers>
 #include <string>
 
+#include "fake_team_link.hpp"
 #include "mission_test_support.hpp"
+#include "nodes/team/team_member.hpp"
 
 namespace talon::nodes::test {
 namespace {
@@ -118,6 +120,28 @@ TEST_F(InWind, ChangeCourseABalloonAlreadyFromTheDownwindSideIsFlownStraightAt) 
                              4.0);
   const Eigen::Vector2d heading = HeadingFrom(p_WB, p_WT);
   EXPECT_LT(DegreesBetween(heading, -from_target), 1.0);
+}
+
+TEST_F(InWind, ChangeCourseWithTheRadioGoneStandsInsideItsOwnCell) {
+  // Seed 3 of team_radio_gone: a UAV stood downwind of a balloon by the edge of its cell, 4 m
+  // into its neighbour's, where the neighbour swept unseen, and they collided. Here the cell
+  // ends 1 m north of the balloon and the wind blows north: the downwind stand (70 degrees
+  // turned toward the vehicle, y 21.9) is past the edge; one step round toward the vehicle,
+  // 15 + 70 degrees off downwind, is the first inside.
+  FakeTeamLink link;
+  TeamMember member(0, link, {}, {control::ConvexPolygon::Box({5, 5}, {95, 21}), {}, {}});
+  context().set_team(&member);  // never heard from the manager: silent since 5 s
+  const Eigen::Vector3d p_WB(20.0, 20.0, 4.0);
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  const Eigen::Vector2d stand_W =
+      p_WT.head<2>() + 5.6 * Eigen::Vector2d(-std::sin(85 * kDeg), std::cos(85 * kDeg));
+  EXPECT_LT(DegreesBetween(HeadingFrom(p_WB, p_WT), stand_W - p_WB.head<2>()), 1.0);
+  const Eigen::Vector2d downwind_stand_W =
+      p_WT.head<2>() + 5.6 * Eigen::Vector2d(-std::sin(70 * kDeg), std::cos(70 * kDeg));
+  EXPECT_LT(DegreesBetween(HeadingFrom(p_WB, p_WT, " alone_in_own_cell=\"false\""),
+                           downwind_stand_W - p_WB.head<2>()),
+            1.0);
+  context().set_team(nullptr);
 }
 
 class InStrongWind : public InWind {

@@ -191,9 +191,11 @@ TEST(MissionConfig, BadRuntimeAndPoleClearanceParametersAreErrorsNamingTheKey) {
       {R"({"team": {"manager_silence_s": 0}})",
        "m.json: team: TeamMember: manager_silence_s must be positive and finite"},
       {R"({"team": {"neighbor_timeout_s": 5}})", "did you mean 'neighbour_timeout_s'?"},
+      {R"({"team": {"shared_edge_m": -1}})",
+       "m.json: team: TeamMember: shared_edge_m must be finite and >= 0"},
       {R"({"separation": {"influence_m": 4}})", "m.json: separation:"},
-      {R"({"task_manager": {"silence_gaps": -1}})",
-       "m.json: task_manager: control/team/task_manager.cpp"},
+      {R"({"task_manager": {"silence_gaps": -1}})", "silence_gaps must be finite and >= 0, got -1"},
+      {R"({"task_manager": {"coverage_cell_m": 0}})", "m.json: task_manager:"},
       {R"({"task_manager": {"claim_radius": 8}})", "did you mean 'claim_radius_m'?"},
       {R"({"pole_clerance": {}})", "unknown key 'pole_clerance'"},
   };

@@ -186,8 +186,10 @@ MissionSummary RunMission(const MissionRunRequest& request, const sim::Scenario&
     std::optional<nodes::TeamMembership> membership;
     if (team) {
       const control::ConvexPolygon& search_area = task_manager->manager().search_area();
-      membership = nodes::TeamMembership{
-          k, links[k].get(), {task_manager->manager().initial_cells()[k], search_area}};
+      membership = nodes::TeamMembership{k,
+                                         links[k].get(),
+                                         {task_manager->manager().initial_cells()[k], search_area,
+                                          task_manager->manager().initial_cells()}};
     }
     runtimes.push_back(std::make_unique<nodes::MissionRuntime>(*platforms[k], trees[k], setups[k],
                                                                params, membership));

@@ -53,6 +53,7 @@ const std::vector<ParamField<TeamParams>>& TeamFields() {
       {"report_period_s", &TeamParams::report_period_s},
       {"neighbour_timeout_s", &TeamParams::neighbour_timeout_s},
       {"manager_silence_s", &TeamParams::manager_silence_s},
+      {"shared_edge_m", &TeamParams::shared_edge_m},
   };
   return fields;
 }

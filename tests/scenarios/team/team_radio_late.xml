@@ -25,8 +25,8 @@
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
   <!-- Five fixed seeds, none chosen: each claim waits out the radio's round trip, separation
-       keeps off the path a teammate may have flown since its 2 s-old report, so every run
-       pops all five no later than one UAV alone must (6 min), stays safe and never chases one
+       keeps off the path a teammate may have flown since its 2 s-old report, so most runs
+       pop all five no later than one UAV alone must (6 min), stays safe and never chases one
        balloon twice. -->
   <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="360"/>
   <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
