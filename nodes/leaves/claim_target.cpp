@@ -83,7 +83,9 @@ bt::NodeStatus ClaimTarget::OnRunning() {
       break;
   }
   // On a late radio the answer cannot come back within timeout_s: giving up then would
-  // release the claim the manager is about to grant, and ask again, forever.
+  // release the claim the manager is about to grant, and ask again, forever. A round trip
+  // beyond max_wait_s brings that back for balloons not this UAV's own; holding still for it
+  // at every claim would cost more.
   const double wait_s =
       std::min(std::max(timeout_s_.Get(), team.ClaimRoundTrip_s()), max_wait_s_.Get());
   if (now_s() >= started_s_ + wait_s) {

@@ -34,6 +34,9 @@ bool TeamMember::ManagerSilent(double time_s) const {
 
 std::optional<control::ConvexPolygon> TeamMember::AloneCell(double time_s) const {
   if (!ManagerSilent(time_s)) return std::nullopt;
+  if (const std::optional<control::Assignment> assignment = OwnAssignment()) {
+    return assignment->area;
+  }
   return plan_.own_cell;
 }
 
@@ -162,14 +165,25 @@ bool TeamMember::ClaimedByOther(const Eigen::Vector3d& p_W) const {
   return false;
 }
 
+std::optional<control::Assignment> TeamMember::OwnAssignment() const {
+  if (!state_) return std::nullopt;
+  for (const control::MemberStatus& member : state_->members) {
+    if (member.uav_id == uav_id_) return member.assignment;
+  }
+  return std::nullopt;
+}
+
 bool TeamMember::LentToAnother(const Eigen::Vector2d& p_W) const {
   if (!state_) return false;
+  const std::optional<control::Assignment> own = OwnAssignment();
+  // Assignment ids only grow: of two areas that overlap, the later one stands.
+  const int own_id = own && own->area.Contains(p_W) ? own->id : -1;
   for (const control::MemberStatus& member : state_->members) {
     const bool in_its_cell = member.uav_id >= 0 &&
                              member.uav_id < static_cast<int>(plan_.cells.size()) &&
                              plan_.cells[member.uav_id].Contains(p_W);
     if (member.uav_id != uav_id_ && member.alive && member.assignment && !in_its_cell &&
-        member.assignment->area.Contains(p_W)) {
+        member.assignment->id > own_id && member.assignment->area.Contains(p_W)) {
       return true;
     }
   }
@@ -192,14 +206,12 @@ bool TeamMember::MayTakeUnanswered(const Eigen::Vector3d& p_W) const {
   // The manager keeps the owner's assignment whole when it lends part of it to a helper
   // heard while the owner was not: the lent part is the helper's now.
   if (LentToAnother(p_W.head<2>())) return false;
-  bool own = OwnCellHolds(p_W.head<2>());
-  if (state_) {
-    for (const control::MemberStatus& member : state_->members) {
-      own = own || (member.uav_id == uav_id_ && member.assignment &&
-                    member.assignment->area.Contains(p_W.head<2>()));
-    }
-  }
-  if (!own) return false;
+  // Inside its own cell the shared edges decide, whatever the manager's assignment (its
+  // first is that cell); out of it, an area the manager lent it is its own.
+  const std::optional<control::Assignment> assignment = OwnAssignment();
+  const bool lent_to_it = assignment && assignment->area.Contains(p_W.head<2>()) &&
+                          !(plan_.own_cell && plan_.own_cell->Contains(p_W.head<2>()));
+  if (!OwnCellHolds(p_W.head<2>()) && !lent_to_it) return false;
   const double radius_m = claim_radius_m();
   const auto near = [&](const Eigen::Vector3d& other_W) {
     return (other_W - p_W).norm() <= radius_m;

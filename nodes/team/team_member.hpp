@@ -28,8 +28,9 @@ class TeamMember {
     /// to take unanswered (it may reach this far into this UAV's cell), never this one's. Two
     /// UAVs' beliefs of one balloon differ by their navigation and range errors, so a balloon
     /// near a shared edge can look inside both cells, and both would chase it with the radio
-    /// gone; they still may when the two beliefs are further apart than this. 0: the edge
-    /// itself decides.
+    /// gone; they still may when the two beliefs are further apart than this. Near a corner
+    /// of the other cell the band is wider (the distance is to the nearest edge's line).
+    /// 0: the edge itself decides.
     double shared_edge_m = 2.0;
     /// Throws std::invalid_argument naming the field unless every time is positive and finite
     /// and shared_edge_m is finite and not negative.
@@ -68,9 +69,10 @@ class TeamMember {
   /// The area to search now: the manager's latest assignment, unless this UAV has already
   /// swept it (the manager's next one is on its way). nullopt before the manager is heard.
   std::optional<control::Assignment> assignment() const;
-  /// With the manager silent at time_s (ManagerSilent), this UAV's own cell of the plan: the
-  /// one place it knows no teammate is sent, so where it stands to engage. nullopt when the
-  /// manager is heard or there is no plan.
+  /// With the manager silent at time_s (ManagerSilent), the area it last gave this UAV, or
+  /// without one its own cell of the plan: where no teammate was sent (as far as this UAV
+  /// knows), so where it stands to engage. nullopt when the manager is heard or there is
+  /// neither.
   std::optional<control::ConvexPolygon> AloneCell(double time_s) const;
   /// Whether the manager has been silent for manager_silence_s at time_s.
   bool ManagerSilent(double time_s) const;
@@ -140,8 +142,11 @@ class TeamMember {
 
   /// The own-cell part of MayTakeUnanswered.
   bool OwnCellHolds(const Eigen::Vector2d& p_W) const;
-  /// p_W lies in an area the manager last gave another UAV out of that UAV's own cell.
+  /// p_W lies in an area the manager last gave another UAV out of that UAV's own cell, later
+  /// than any area it gave this one there.
   bool LentToAnother(const Eigen::Vector2d& p_W) const;
+  /// This UAV's assignment in the manager's last state.
+  std::optional<control::Assignment> OwnAssignment() const;
 };
 
 }  // namespace talon::nodes

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace talon::control {
 namespace {
@@ -51,6 +52,17 @@ TEST(TaskManagerTest, ThreeUavsGetThreeStripsAlongTheLanesNearestFirst) {
     EXPECT_NEAR(area.Area_m2(), 900.0, 1.0) << k;
     EXPECT_NEAR(area.Centroid_W().y(), 10.0 + 10.0 * k, 0.1) << k;
     EXPECT_NEAR(area.Centroid_W().x(), 50.0, 0.1) << k;
+  }
+}
+
+TEST(TaskManagerTest, BadParametersAreNamedBeforeTheCoverageGridIsBuiltFromThem) {
+  TaskManager::Params zero_cell;
+  zero_cell.coverage_cell_m = 0.0;
+  try {
+    TaskManager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, zero_cell);
+    FAIL() << "a zero coverage cell was accepted";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("coverage_cell_m"), std::string::npos) << error.what();
   }
 }
 

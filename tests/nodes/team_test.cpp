@@ -460,6 +460,23 @@ TEST(TeamMemberTest, ABalloonBesideASharedEdgeIsTheLowerNumberedUavsToTakeAlone)
   EXPECT_FALSE(middle.MayTakeUnanswered({40, 16, 3}));
   EXPECT_TRUE(middle.MayTakeUnanswered({40, 17.5, 3}));
   // With the edge at 0 each strip is its own, to the line.
+  // Heard from, the manager's first assignments are these cells: the edges still decide.
+  control::TeamState state;
+  state.time_s = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    control::MemberStatus member;
+    member.uav_id = k;
+    member.assignment = control::Assignment{k + 1, cells[k]};
+    state.members.push_back(member);
+  }
+  for (TeamMember* member : {&first, &middle, &last}) {
+    link.Deliver(state);
+    member->Receive();
+  }
+  EXPECT_TRUE(first.MayTakeUnanswered({40, 16, 3}));
+  EXPECT_FALSE(middle.MayTakeUnanswered({40, 16, 3}));
+  EXPECT_TRUE(middle.MayTakeUnanswered({40, 26, 3}));
+  EXPECT_FALSE(last.MayTakeUnanswered({40, 26, 3}));
   TeamMember strict(1, link, {.shared_edge_m = 0.0}, {cells[1], arena, cells});
   EXPECT_TRUE(strict.MayTakeUnanswered({40, 15.5, 3}));
   EXPECT_FALSE(strict.MayTakeUnanswered({40, 14.5, 3}));
@@ -492,6 +509,17 @@ TEST(TeamMemberTest, PartOfItsCellTheManagerLentToAHelperIsNotItsToTakeAlone) {
   last.Receive();
   EXPECT_FALSE(last.MayTakeUnanswered({85, 32, 3}));
   EXPECT_TRUE(last.MayTakeUnanswered({60, 32, 3}));
+  // The helper's side: one owner.
+  TeamMember first(0, link, {}, {cells[0], control::ConvexPolygon::Box({5, 5}, {95, 35}), cells});
+  link.Deliver(state);
+  first.Receive();
+  EXPECT_TRUE(first.MayTakeUnanswered({85, 32, 3}));
+  // The owner given part of it back later (it rejoined): the later assignment stands.
+  state.members[2].assignment =
+      control::Assignment{9, control::ConvexPolygon::Box({84, 25}, {95, 35})};
+  link.Deliver(state);
+  last.Receive();
+  EXPECT_TRUE(last.MayTakeUnanswered({85, 32, 3}));
   // An area the manager gives a UAV out of its own cell takes nothing from the lower-numbered
   // neighbour's reach across the shared edge.
   TeamMember beside(1, link, {}, {cells[1], control::ConvexPolygon::Box({5, 5}, {95, 35}), cells});

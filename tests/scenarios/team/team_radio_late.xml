@@ -26,8 +26,8 @@
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
   <!-- Five fixed seeds, none chosen: each claim waits out the radio's round trip, separation
        keeps off the path a teammate may have flown since its 2 s-old report, so most runs
-       pop all five no later than one UAV alone must (6 min), stays safe and never chases one
-       balloon twice. -->
+       pop all five no later than one UAV alone must (6 min), and every run stays safe and
+       never has two UAVs chase one balloon. -->
   <expect seeds="1..5" min_success_rate="0.6" result="success" all_popped_by_s="360"/>
   <expect seeds="1..5" max_crashes="0" max_geofence_violations="0" min_separation_m="3" max_claim_conflicts="0"/>
 </scenario>
