@@ -13,6 +13,13 @@ using bt::NodeStatus;
 
 const control::ConvexPolygon kStrip = control::ConvexPolygon::Box({5, 5}, {95, 15});
 
+/// A plan of three 10 m strips along x, UAV 0's the southmost.
+std::vector<control::ConvexPolygon> ThreeStrips() {
+  return {control::ConvexPolygon::Box({5, 5}, {95, 15}),
+          control::ConvexPolygon::Box({5, 15}, {95, 25}),
+          control::ConvexPolygon::Box({5, 25}, {95, 35})};
+}
+
 /// The manager's state with UAV 0 assigned kStrip (id 7) and these claim decisions.
 control::TeamState StateWith(double time_s, std::vector<control::ClaimDecision> claims = {},
                              std::vector<Eigen::Vector3d> popped_W = {}) {
@@ -437,9 +444,7 @@ TEST(TeamMemberTest, ABalloonBesideASharedEdgeIsTheLowerNumberedUavsToTakeAlone)
   // Three strips of the plan, 10 m wide; the radio gone. Seed 1 of team_radio_gone: a balloon
   // 0.8 m inside UAV 1's strip looked inside UAV 2's to UAV 2, and both chased it.
   FakeTeamLink link;
-  const std::vector<control::ConvexPolygon> cells = {
-      control::ConvexPolygon::Box({5, 5}, {95, 15}), control::ConvexPolygon::Box({5, 15}, {95, 25}),
-      control::ConvexPolygon::Box({5, 25}, {95, 35})};
+  const std::vector<control::ConvexPolygon> cells = ThreeStrips();
   const control::ConvexPolygon arena = control::ConvexPolygon::Box({5, 5}, {95, 35});
   TeamMember first(0, link, {}, {cells[0], arena, cells});
   TeamMember middle(1, link, {}, {cells[1], arena, cells});
@@ -488,9 +493,7 @@ TEST(TeamMemberTest, PartOfItsCellTheManagerLentToAHelperIsNotItsToTakeAlone) {
   // of its strip to UAV 0; UAV 2, unanswered, took a balloon there as its own, and UAV 0,
   // granted it, chased it too.
   FakeTeamLink link;
-  const std::vector<control::ConvexPolygon> cells = {
-      control::ConvexPolygon::Box({5, 5}, {95, 15}), control::ConvexPolygon::Box({5, 15}, {95, 25}),
-      control::ConvexPolygon::Box({5, 25}, {95, 35})};
+  const std::vector<control::ConvexPolygon> cells = ThreeStrips();
   TeamMember last(2, link, {}, {cells[2], control::ConvexPolygon::Box({5, 5}, {95, 35}), cells});
   EXPECT_TRUE(last.MayTakeUnanswered({85, 32, 3}));
   control::TeamState state;
