@@ -265,6 +265,32 @@ TEST(TaskManagerTest, ASilentUavFailsAndItsUnsweptAreaAndClaimGoToTheOthers) {
   EXPECT_TRUE(StatusOf(manager.State(29.1), 1).assignment.has_value());
 }
 
+TEST(TaskManagerTest, ARejoiningUavsHelpIsSplitFromWhereItIsNowNotWhereItFellSilent) {
+  TaskManager::Params params;
+  params.silence_timeout_s = 2.0;
+  TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, params);
+  SweepAlong(manager, 1, 50.0, 20.0);
+  for (double t = 25.0; t <= 28.0; t += 0.2) {
+    manager.Receive(Report(0, t, {20, 10}));
+    manager.Receive(Report(2, t, {80, 30}));
+    manager.Update(t);
+  }
+  ASSERT_FALSE(manager.alive(1));
+  // UAV 2, done, inherits the unswept east of strip 1: a rejoining UAV 1 must help another.
+  UavReport done = Report(2, 28.2, {80, 30});
+  done.area_done_id = StatusOf(manager.State(28.0), 2).assignment->id;
+  manager.Receive(done);
+  // It flew on east unheard. Heard again at x = 93, it helps UAV 0 (most left) with the east
+  // of strip 0 beyond their bisector (x about 56); split from x = 50, where it fell silent, it
+  // would have been given from x = 35.
+  manager.Receive(Report(1, 29.0, {93, 16}));
+  ASSERT_TRUE(manager.alive(1));
+  const Assignment help = *StatusOf(manager.State(29.1), 1).assignment;
+  EXPECT_GT(help.area.ExtentAlong(Eigen::Vector2d::UnitX())[0], 50.0)
+      << "split from x = 50, where it fell silent";
+  EXPECT_TRUE(help.area.Contains({90.0, help.area.Centroid_W().y()}));
+}
+
 TEST(TaskManagerTest, AUavThatSaidItWasUnhealthyStaysFailed) {
   TaskManager manager(kSearchArea, Eigen::Vector2d::UnitX(), kStarts, {});
   UavReport sick = Report(1, 3.0, {30, 20});
