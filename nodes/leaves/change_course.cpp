@@ -52,13 +52,13 @@ std::optional<ChangeCourse::ApproachSide> ChangeCourse::PreferredSide(
   const double standoff_m = standoff_fraction_.Get() * range_m;
   const double fence_margin_m = fence_margin_m_.Get();
   // With the radio gone nothing keeps the teammates off; they sweep their own cells unseen.
-  const std::optional<control::ConvexPolygon> own_cell =
-      mission.team() != nullptr && alone_in_own_cell_.Get() ? mission.team()->AloneCell(now_s())
-                                                            : std::nullopt;
+  const control::ConvexPolygon* own_cell = mission.team() != nullptr && alone_in_own_cell_.Get()
+                                               ? mission.team()->AloneCell(now_s())
+                                               : nullptr;
   const auto inside_fence = [&](const Eigen::Vector2d& side_W) {
     const Eigen::Vector2d p_W_stand = p_WT.head<2>() + side_W * standoff_m;
     return mission.geofence().params().area.SignedDistance_m(p_W_stand) >= fence_margin_m &&
-           (!own_cell || own_cell->Contains(p_W_stand));
+           (own_cell == nullptr || own_cell->Contains(p_W_stand));
   };
   const auto try_side = [&](const Eigen::Vector2d& side_W) -> std::optional<ApproachSide> {
     const Eigen::Vector2d aim_W = TurnedToward(side_W, to_vehicle_W, cone.aim_turn_rad);

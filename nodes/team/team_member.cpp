@@ -32,12 +32,10 @@ bool TeamMember::ManagerSilent(double time_s) const {
   return time_s - (state_ ? state_->time_s : 0.0) > params_.manager_silence_s;
 }
 
-std::optional<control::ConvexPolygon> TeamMember::AloneCell(double time_s) const {
-  if (!ManagerSilent(time_s)) return std::nullopt;
-  if (const std::optional<control::Assignment> assignment = OwnAssignment()) {
-    return assignment->area;
-  }
-  return plan_.own_cell;
+const control::ConvexPolygon* TeamMember::AloneCell(double time_s) const {
+  if (!ManagerSilent(time_s)) return nullptr;
+  if (const control::Assignment* assignment = OwnAssignment()) return &assignment->area;
+  return plan_.own_cell ? &*plan_.own_cell : nullptr;
 }
 
 bool TeamMember::CountedFailed() const {
@@ -74,8 +72,7 @@ void TeamMember::Receive() {
   for (control::TeamMessage& message : link_.Receive()) {
     if (auto* state = std::get_if<control::TeamState>(&message)) {
       if (!state_ || state->time_s >= state_->time_s) state_ = std::move(*state);
-      for (const control::MemberStatus& member : state_->members)
-        ever_assigned_ = ever_assigned_ || (member.uav_id == uav_id_ && member.assignment);
+      ever_assigned_ = ever_assigned_ || OwnAssignment() != nullptr;
     } else if (auto* report = std::get_if<control::UavReport>(&message)) {
       if (report->uav_id == uav_id_) continue;
       auto [it, inserted] = peers_.try_emplace(report->uav_id, *report);
@@ -116,13 +113,9 @@ void TeamMember::ReportIfDue(double time_s, control::UavReport report) {
 }
 
 std::optional<control::Assignment> TeamMember::assignment() const {
-  if (!state_) return std::nullopt;
-  for (const control::MemberStatus& member : state_->members) {
-    if (member.uav_id != uav_id_ || !member.assignment) continue;
-    if (member.assignment->id == area_done_id_) return std::nullopt;
-    return member.assignment;
-  }
-  return std::nullopt;
+  const control::Assignment* own = OwnAssignment();
+  if (own == nullptr || own->id == area_done_id_) return std::nullopt;
+  return *own;
 }
 
 void TeamMember::Claim(int target_id, const Eigen::Vector3d& p_W_target) {
@@ -165,19 +158,19 @@ bool TeamMember::ClaimedByOther(const Eigen::Vector3d& p_W) const {
   return false;
 }
 
-std::optional<control::Assignment> TeamMember::OwnAssignment() const {
-  if (!state_) return std::nullopt;
+const control::Assignment* TeamMember::OwnAssignment() const {
+  if (!state_) return nullptr;
   for (const control::MemberStatus& member : state_->members) {
-    if (member.uav_id == uav_id_) return member.assignment;
+    if (member.uav_id == uav_id_) return member.assignment ? &*member.assignment : nullptr;
   }
-  return std::nullopt;
+  return nullptr;
 }
 
 bool TeamMember::LentToAnother(const Eigen::Vector2d& p_W) const {
   if (!state_) return false;
-  const std::optional<control::Assignment> own = OwnAssignment();
+  const control::Assignment* own = OwnAssignment();
   // Assignment ids only grow: of two areas that overlap, the later one stands.
-  const int own_id = own && own->area.Contains(p_W) ? own->id : -1;
+  const int own_id = own != nullptr && own->area.Contains(p_W) ? own->id : -1;
   for (const control::MemberStatus& member : state_->members) {
     const bool in_its_cell = member.uav_id >= 0 &&
                              member.uav_id < static_cast<int>(plan_.cells.size()) &&
@@ -194,11 +187,9 @@ bool TeamMember::OwnCellHolds(const Eigen::Vector2d& p_W) const {
   if (!plan_.own_cell) return false;
   const bool inside = plan_.own_cell->Contains(p_W);
   if (plan_.cells.empty()) return inside;
-  bool beside_lower = false;
   for (int k = 0; k < std::min(uav_id_, static_cast<int>(plan_.cells.size())); ++k) {
-    beside_lower = beside_lower || plan_.cells[k].SignedDistance_m(p_W) >= -params_.shared_edge_m;
+    if (plan_.cells[k].SignedDistance_m(p_W) >= -params_.shared_edge_m) return false;
   }
-  if (beside_lower) return false;
   return plan_.own_cell->SignedDistance_m(p_W) >= -params_.shared_edge_m;
 }
 
@@ -208,8 +199,8 @@ bool TeamMember::MayTakeUnanswered(const Eigen::Vector3d& p_W) const {
   if (LentToAnother(p_W.head<2>())) return false;
   // Inside its own cell the shared edges decide, whatever the manager's assignment (its
   // first is that cell); out of it, an area the manager lent it is its own.
-  const std::optional<control::Assignment> assignment = OwnAssignment();
-  const bool lent_to_it = assignment && assignment->area.Contains(p_W.head<2>()) &&
+  const control::Assignment* assignment = OwnAssignment();
+  const bool lent_to_it = assignment != nullptr && assignment->area.Contains(p_W.head<2>()) &&
                           !(plan_.own_cell && plan_.own_cell->Contains(p_W.head<2>()));
   if (!OwnCellHolds(p_W.head<2>()) && !lent_to_it) return false;
   const double radius_m = claim_radius_m();

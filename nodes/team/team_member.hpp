@@ -71,9 +71,9 @@ class TeamMember {
   std::optional<control::Assignment> assignment() const;
   /// With the manager silent at time_s (ManagerSilent), the area it last gave this UAV, or
   /// without one its own cell of the plan: where no teammate was sent (as far as this UAV
-  /// knows), so where it stands to engage. nullopt when the manager is heard or there is
-  /// neither.
-  std::optional<control::ConvexPolygon> AloneCell(double time_s) const;
+  /// knows), so where it stands to engage. nullptr when the manager is heard or there is
+  /// neither; valid until the next Receive.
+  const control::ConvexPolygon* AloneCell(double time_s) const;
   /// Whether the manager has been silent for manager_silence_s at time_s.
   bool ManagerSilent(double time_s) const;
   /// Whether the manager's latest state counts this UAV failed (its reports lost for a
@@ -145,8 +145,8 @@ class TeamMember {
   /// p_W lies in an area the manager last gave another UAV out of that UAV's own cell, later
   /// than any area it gave this one there.
   bool LentToAnother(const Eigen::Vector2d& p_W) const;
-  /// This UAV's assignment in the manager's last state.
-  std::optional<control::Assignment> OwnAssignment() const;
+  /// This UAV's assignment in the manager's last state, swept or not; nullptr without one.
+  const control::Assignment* OwnAssignment() const;
 };
 
 }  // namespace talon::nodes
