@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -165,20 +166,21 @@ std::optional<DepthReading> BalloonLocaliser::SampleDepth(const RegisteredDepth&
     return std::nullopt;
   }
   const double radius_m = 0.5 * params_.diameter_m;
+  // From inside the balloon's sphere the core would span every direction.
+  if (!(estimate.vision_range_m > radius_m)) return std::nullopt;
   const Eigen::Isometry3d X_DC = depth.X_WC.inverse() * X_WC;
   const Eigen::Vector3d p_DT = X_DC * (estimate.vision_range_m * estimate.o_CT);
   if (!(p_DT.z() > radius_m)) return std::nullopt;
   // The depth image is an ideal pinhole: its pixels are its normalised coordinates scaled.
   const double u_c = k.cx_px + k.fx_px * p_DT.x() / p_DT.z();
   const double v_c = k.cy_px + k.fy_px * p_DT.y() / p_DT.z();
-  const double tan_a = std::tan(std::asin(std::min(1.0, radius_m / estimate.vision_range_m)));
+  const double tan_a = std::tan(std::asin(radius_m / estimate.vision_range_m));
   const double r_u = params_.depth_core_fraction * k.fx_px * tan_a;
   const double r_v = params_.depth_core_fraction * k.fy_px * tan_a;
   std::vector<float> values;
-  int core_pixels = 0;
+  double core_pixels = 0.0;
   int pixels = 0;  // of the core, inside the image
   const auto take = [&](int row, int col) {
-    ++core_pixels;
     if (row < 0 || row >= image.rows || col < 0 || col >= image.cols) return;
     ++pixels;
     const float value = image.at<float>(row, col);
@@ -188,13 +190,24 @@ std::optional<DepthReading> BalloonLocaliser::SampleDepth(const RegisteredDepth&
   };
   if (r_u < 0.5 || r_v < 0.5) {
     // A core smaller than a pixel: the pixel it falls in.
+    core_pixels = 1.0;
     take(static_cast<int>(std::lround(v_c)), static_cast<int>(std::lround(u_c)));
   } else {
-    for (int row = static_cast<int>(std::ceil(v_c - r_v)); row <= v_c + r_v; ++row) {
-      for (int col = static_cast<int>(std::ceil(u_c - r_u)); col <= u_c + r_u; ++col) {
+    // A core much larger than the image (a balloon a hair's breadth from the camera spans
+    // millions of pixels) is visited only inside the image, the rest counted by its area.
+    const bool huge = (2.0 * r_u) * (2.0 * r_v) > 4.0 * image.rows * image.cols;
+    if (huge) core_pixels = std::numbers::pi * r_u * r_v;
+    const double row_first = huge ? std::max(std::ceil(v_c - r_v), 0.0) : std::ceil(v_c - r_v);
+    const double row_last = huge ? std::min(v_c + r_v, image.rows - 1.0) : v_c + r_v;
+    const double col_first = huge ? std::max(std::ceil(u_c - r_u), 0.0) : std::ceil(u_c - r_u);
+    const double col_last = huge ? std::min(u_c + r_u, image.cols - 1.0) : u_c + r_u;
+    for (double row = row_first; row <= row_last; ++row) {
+      for (double col = col_first; col <= col_last; ++col) {
         const double du = (col - u_c) / r_u;
         const double dv = (row - v_c) / r_v;
-        if (du * du + dv * dv <= 1.0) take(row, col);
+        if (du * du + dv * dv > 1.0) continue;
+        if (!huge) core_pixels += 1.0;
+        take(static_cast<int>(row), static_cast<int>(col));
       }
     }
   }

@@ -215,6 +215,32 @@ TEST(BalloonLocaliser, TakesTheCameraMotionBetweenTheTwoExposuresOut) {
   EXPECT_NEAR(reading->depth_m, (p_CT.norm() - kRadius_m) * p_CT.normalized().z(), 0.03);
 }
 
+// Found flying trees/fly_through.xml (seed 22): the spike passed through the target's spot,
+// the camera came within the balloon's radius of it, and the core's half-width,
+// tan(asin(min(1, R / range))), was 1e16 pixels: the loop over it never ended.
+TEST(BalloonLocaliser, ASpotInsideTheBalloonsRadiusReadsNothingAndOneJustOutsideReadsTheImage) {
+  const BalloonLocaliser localiser(Camera640(), {});
+  // The depth camera 0.1 m behind the colour camera: the spot is further from it.
+  Eigen::Isometry3d X_CD = Eigen::Isometry3d::Identity();
+  X_CD.translation() = Eigen::Vector3d(0.0, 0.0, -0.1);
+  RegisteredDepth depth;
+  depth.intrinsics = testing::D435Depth();
+  depth.X_WC = X_CD;
+  depth.depth_m =
+      cv::Mat(depth.intrinsics.height_px, depth.intrinsics.width_px, CV_32FC1, cv::Scalar(0.4f));
+  const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  EXPECT_FALSE(localiser.SampleDepth(depth, X_WC, VisionEstimate(Eigen::Vector3d(0, 0, 0.2), 0))
+                   .has_value());
+  EXPECT_FALSE(
+      localiser.SampleDepth(depth, X_WC, VisionEstimate(Eigen::Vector3d(0, 0, kRadius_m), 0))
+          .has_value());
+  // A hair's breadth outside: a core of thousands of pixels across, the whole image in it.
+  const auto reading = localiser.SampleDepth(
+      depth, X_WC, VisionEstimate(Eigen::Vector3d(0, 0, kRadius_m * 1.0001), 0));
+  ASSERT_TRUE(reading.has_value());
+  EXPECT_TRUE(std::isfinite(reading->depth_m));
+}
+
 TEST(BalloonLocaliser, ReadsACoreWithoutValidPixelsAsNothingWithinTheSpan) {
   const BalloonLocaliser localiser(Camera640(), {});
   const Eigen::Vector3d p_CT(0.5, 0.2, 4.0);
