@@ -9,6 +9,7 @@
 #include "nodes/leaves/change_course.hpp"
 #include "nodes/leaves/claim_target.hpp"
 #include "nodes/leaves/confirm_popped.hpp"
+#include "nodes/leaves/fly_through.hpp"
 #include "nodes/leaves/geofence_ok.hpp"
 #include "nodes/leaves/land.hpp"
 #include "nodes/leaves/mark_popped.hpp"
@@ -33,6 +34,7 @@ void RegisterMissionNodes(bt::NodeFactory& factory) {
   factory.Register<ChangeCourse>("ChangeCourse");
   factory.Register<ClaimTarget>("ClaimTarget");
   factory.Register<ConfirmPopped>("ConfirmPopped");
+  factory.Register<FlyThrough>("FlyThrough");
   factory.Register<GeofenceOK>("GeofenceOK");
   factory.Register<Land>("Land");
   factory.Register<MarkPopped>("MarkPopped");

@@ -5,6 +5,7 @@ talon_add_test(NAME nodes_tests
   SOURCES
     wind_side_test.cpp
     leaves_test.cpp
+    fly_through_test.cpp
     register_mission_nodes_test.cpp
     platform_boundary_test.cpp
     team_test.cpp

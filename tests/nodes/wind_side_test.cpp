@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -232,6 +233,30 @@ TEST_F(InWind, ApproachGivesUpFromUpwindFromTheDefaultStrongWind) {
   // a true 4.5 m/s about that low, a wind whose freed pole springs far.
   EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kFailure);
   EXPECT_EQ(ApproachFrom(120.0, " strong_wind_m_s=\"4.5\""), NodeStatus::kRunning);
+}
+
+TEST_F(InWind, FlyThroughIsNotStartedInAWindAtMaxWindOrMore) {
+  // The 3.3 m/s wind of the hover: at the default max_wind_m_s (2) the attack is not started
+  // and counts no attempt; with the gate at 5 m/s, or off (0), it flies.
+  const double wind_m_s = context().wind().wind_W_m_s().norm();
+  ASSERT_GT(wind_m_s, 2.5);
+  ASSERT_LT(wind_m_s, 5.0);
+  const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
+  SetPose(Eigen::Vector3d(22.0, 20.0, 4.0), 0.0, now_s_);
+  Frame({Seen(p_WT, 1)});
+  Load("<FlyThrough target=\"1\"/>");
+  EXPECT_EQ(Tick(now_s_), NodeStatus::kFailure);
+  char reason[96];
+  std::snprintf(reason, sizeof reason, "the estimated wind, %.1f m/s, is at max_wind_m_s or more",
+                wind_m_s);
+  EXPECT_EQ(tree_->root().failure_reason(), reason);
+  EXPECT_EQ(Belief(1).attempts, 0);
+  for (const char* gate : {"5", "0"}) {
+    Load(std::string("<FlyThrough target=\"1\" max_wind_m_s=\"") + gate + "\"/>");
+    Frame({Seen(p_WT, 1)});
+    EXPECT_EQ(Tick(now_s_), NodeStatus::kRunning) << gate << ": " << tree_->root().failure_reason();
+  }
+  EXPECT_EQ(Belief(1).attempts, 2);
 }
 
 class InUntoldWind : public InWind {

@@ -1,0 +1,258 @@
+#include "nodes/leaves/fly_through.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "bt/core/port_info.hpp"
+#include "control/frames/angles.hpp"
+#include "control/frames/attitude.hpp"
+#include "control/guidance/yaw_controller.hpp"
+#include "nodes/leaves/mission_leaf.hpp"
+
+namespace talon::nodes {
+namespace {
+
+// Once frozen, the tip's cross-line error is nulled by the time it reaches the aim point; closer
+// than this to it a correction could no longer act through the autopilot's lag, so the time left is
+// taken as no shorter.
+constexpr double kMinTimeToGo_s = 0.5;
+
+double HorizontalBearing_rad(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) {
+  const Eigen::Vector3d d = to_W - from_W;
+  return std::atan2(d.y(), d.x());
+}
+
+}  // namespace
+
+bt::PortList FlyThrough::Ports() {
+  return {
+      bt::InputPort<int>("target", "the balloon to fly through"),
+      bt::InputPort<double>("speed_m_s", "2.5", "speed along the line, held through the balloon")
+          .Positive(),
+      bt::InputPort<double>("aim_above_m", "0.0",
+                            "aim the spike's tip this far above the balloon's centre (the "
+                            "climb, begun pull_up_before_m short, lifts it a little more by "
+                            "the touch)")
+          .AtLeast(-1.0)
+          .AtMost(1.0),
+      bt::InputPort<double>("commit_distance_m", "1.0",
+                            "the tip this close to the aim point (horizontally), the line is "
+                            "frozen: the camera loses the balloon close in, and its gates no "
+                            "longer apply")
+          .NonNegative(),
+      bt::InputPort<double>("height_gain_per_s", "2.0",
+                            "until the climb, the tip's height is held on the aim point's with "
+                            "this gain: the line is flown level, for a vehicle still sinking "
+                            "when it passes the balloon cannot climb over the pole in time")
+          .Positive(),
+      bt::InputPort<double>("max_descent_m_s", "1.0",
+                            "the height hold descends no faster than this")
+          .Positive(),
+      bt::InputPort<double>("pull_up_before_m", "1.0",
+                            "the climb starts when the tip is this far short of the aim point "
+                            "along the line: at 2.5 m/s 0.4 s before it touches the balloon, "
+                            "so that the airframe has risen by the time it passes over the pole")
+          .NonNegative(),
+      bt::InputPort<double>("climb_m_s", "2.0",
+                            "climb rate from the pull-up on, so that the airframe passes over "
+                            "the pole's top as the freed pole springs upright")
+          .NonNegative(),
+      bt::InputPort<double>("climb_height_m", "1.0",
+                            "the climb stops with the tip this far above the aim point: the "
+                            "pole's top is about 0.25 m under the balloon's centre and the "
+                            "airframe 0.3 m deep under the spike")
+          .NonNegative(),
+      bt::InputPort<double>("overshoot_m", "1.0",
+                            "fly on this far past the aim point (the tip's horizontal distance) "
+                            "before succeeding: braking at the balloon would leave the body "
+                            "where the freed pole springs")
+          .NonNegative(),
+      bt::InputPort<double>("max_heading_error_deg", "30",
+                            "until the line is frozen, a heading (yaw) or course (velocity) "
+                            "further than this from the target's bearing aborts the attack")
+          .AtLeast(0.0)
+          .AtMost(180.0),
+      bt::InputPort<double>("course_settle_s", "1.0",
+                            "the course is judged only this long after the start: the vehicle "
+                            "may still be moving as the node before left it")
+          .NonNegative(),
+      bt::InputPort<double>("min_course_speed_m_s", "0.5",
+                            "the course is judged only at this horizontal speed or more")
+          .NonNegative(),
+      bt::InputPort<double>("min_inside_arena_m", "1.0",
+                            "a target believed outside the arena, or closer to its nets than "
+                            "this, aborts the attack: a detection beyond the nets, or one whose "
+                            "overshoot would meet them")
+          .AtLeast(-10.0)
+          .AtMost(20.0),
+      bt::InputPort<double>("max_wind_m_s", "2.0",
+                            "with the estimated wind this strong or more the attack is not "
+                            "started (FAILURE, no attempt counted): the pole it bends springs "
+                            "back further and higher than the climb clears; a Fallback to "
+                            "ApproachWhileInFrame takes such a balloon (0: any wind)")
+          .NonNegative(),
+      bt::InputPort<double>("lost_timeout_s", "0.5",
+                            "out of frame this long before the line is frozen is lost")
+          .Positive(),
+      bt::InputPort<double>("timeout_s", "20", "fail if the attack takes longer").Positive()};
+}
+
+FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
+    : StatefulActionNode(std::move(name), config),
+      target_(config, "target"),
+      speed_m_s_(config, "speed_m_s"),
+      aim_above_m_(config, "aim_above_m"),
+      commit_distance_m_(config, "commit_distance_m"),
+      height_gain_per_s_(config, "height_gain_per_s"),
+      max_descent_m_s_(config, "max_descent_m_s"),
+      pull_up_before_m_(config, "pull_up_before_m"),
+      climb_m_s_(config, "climb_m_s"),
+      climb_height_m_(config, "climb_height_m"),
+      overshoot_m_(config, "overshoot_m"),
+      max_heading_error_deg_(config, "max_heading_error_deg"),
+      course_settle_s_(config, "course_settle_s"),
+      min_course_speed_m_s_(config, "min_course_speed_m_s"),
+      min_inside_arena_m_(config, "min_inside_arena_m"),
+      max_wind_m_s_(config, "max_wind_m_s"),
+      lost_timeout_s_(config, "lost_timeout_s"),
+      timeout_s_(config, "timeout_s") {}
+
+double FlyThrough::HoldHeight_m_s(const Eigen::Vector3d& p_W_tip,
+                                  const Eigen::Vector3d& p_W_aim) const {
+  return std::clamp(height_gain_per_s_.Get() * (p_W_aim.z() - p_W_tip.z()), -max_descent_m_s_.Get(),
+                    climb_m_s_.Get());
+}
+
+Eigen::Vector3d FlyThrough::AimPoint_W(const BelievedBalloon& target) const {
+  return target.p_W + Eigen::Vector3d(0.0, 0.0, aim_above_m_.Get());
+}
+
+std::string FlyThrough::GateFailure(const MissionContext& mission, const BelievedBalloon& target,
+                                    const Eigen::Vector3d& p_W_aim) const {
+  char reason[128];
+  if (target.refuted) {
+    return "the depth camera found the target further off than a balloon: clutter";
+  }
+  const double inside_m = mission.setup().arena.SignedDistance_m(target.p_W.head<2>());
+  if (inside_m < min_inside_arena_m_.Get()) {
+    std::snprintf(reason, sizeof reason,
+                  "the target is believed %.1f m inside the arena, less than "
+                  "min_inside_arena_m",
+                  inside_m);
+    return reason;
+  }
+  const control::UavState state = mission.state();
+  const double bearing_rad = HorizontalBearing_rad(state.p_WB, p_W_aim);
+  const double max_rad = control::DegToRad(max_heading_error_deg_.Get());
+  const double heading_error_rad =
+      std::abs(control::WrapAngle(bearing_rad - control::Attitude::YawOf(state.R_WB)));
+  if (heading_error_rad > max_rad) {
+    std::snprintf(reason, sizeof reason,
+                  "heading %.0f deg off the target's bearing, past max_heading_error_deg",
+                  control::RadToDeg(heading_error_rad));
+    return reason;
+  }
+  const Eigen::Vector2d v_xy = state.v_WB.head<2>();
+  if (now_s() - start_s_ >= course_settle_s_.Get() && v_xy.norm() >= min_course_speed_m_s_.Get() &&
+      v_xy.norm() > 1e-6) {
+    const double course_error_rad =
+        std::abs(control::WrapAngle(bearing_rad - std::atan2(v_xy.y(), v_xy.x())));
+    if (course_error_rad > max_rad) {
+      std::snprintf(reason, sizeof reason,
+                    "course %.0f deg off the target's bearing, past max_heading_error_deg",
+                    control::RadToDeg(course_error_rad));
+      return reason;
+    }
+  }
+  return {};
+}
+
+bt::NodeStatus FlyThrough::OnStart() {
+  MissionContext& mission = MissionOf(*this);
+  BelievedBalloon& target = TargetOf(mission, target_.Get());
+  if (!target.in_view) {
+    SetFailureReason("the target is not in view");
+    return bt::NodeStatus::kFailure;
+  }
+  const double wind_m_s = mission.wind().wind_W_m_s().norm();
+  if (max_wind_m_s_.Get() > 0.0 && wind_m_s >= max_wind_m_s_.Get()) {
+    char reason[96];
+    std::snprintf(reason, sizeof reason, "the estimated wind, %.1f m/s, is at max_wind_m_s or more",
+                  wind_m_s);
+    SetFailureReason(reason);
+    return bt::NodeStatus::kFailure;
+  }
+  ++target.attempts;
+  mission.RecordApproach(target.id, target.p_W);
+  mission.SetCurrentTarget(target.id);
+  start_s_ = now_s();
+  frozen_p_W_aim_.reset();
+  climbing_ = false;
+  return OnRunning();
+}
+
+bt::NodeStatus FlyThrough::OnRunning() {
+  MissionContext& mission = MissionOf(*this);
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  const control::UavState state = mission.state();
+  const Eigen::Vector3d p_W_tip = state.p_WB + state.R_WB.matrix() * mission.description().p_BS;
+  const double speed_m_s = speed_m_s_.Get();
+  control::VelocityCommand command;
+
+  if (!frozen_p_W_aim_) {
+    const Eigen::Vector3d p_W_aim = AimPoint_W(target);
+    if (const std::string failure = GateFailure(mission, target, p_W_aim); !failure.empty()) {
+      SetFailureReason(failure);
+      return bt::NodeStatus::kFailure;
+    }
+    if (!target.in_view && now_s() - target.last_seen_s >= lost_timeout_s_.Get()) {
+      char reason[96];
+      std::snprintf(reason, sizeof reason, "lost the target with the tip %.1f m from it",
+                    (p_W_aim - p_W_tip).head<2>().norm());
+      SetFailureReason(reason);
+      return bt::NodeStatus::kFailure;
+    }
+    const Eigen::Vector2d to_aim_xy = (p_W_aim - p_W_tip).head<2>();
+    if (to_aim_xy.norm() <= commit_distance_m_.Get() && to_aim_xy.norm() > 1e-6) {
+      frozen_p_W_aim_ = p_W_aim;
+      frozen_direction_W_ = to_aim_xy.normalized();
+    } else {
+      if (to_aim_xy.norm() > 1e-6) command.v_WB.head<2>() = speed_m_s * to_aim_xy.normalized();
+      command.v_WB.z() = HoldHeight_m_s(p_W_tip, p_W_aim);
+      const double yaw_rad = control::Attitude::YawOf(state.R_WB);
+      command.yaw_rate_rad_s =
+          control::YawController{}.Command(yaw_rad, HorizontalBearing_rad(state.p_WB, p_W_aim));
+    }
+  }
+
+  if (frozen_p_W_aim_) {
+    const Eigen::Vector3d from_aim = p_W_tip - *frozen_p_W_aim_;
+    const Eigen::Vector2d& along_W = frozen_direction_W_;
+    const double along_m = from_aim.head<2>().dot(along_W);
+    if (along_m >= overshoot_m_.Get()) return bt::NodeStatus::kSuccess;
+    if (along_m >= -pull_up_before_m_.Get()) climbing_ = true;
+    const Eigen::Vector2d across_W(-along_W.y(), along_W.x());
+    const double time_to_go_s = std::max(-along_m / speed_m_s, kMinTimeToGo_s);
+    command.v_WB.head<2>() = speed_m_s * along_W;
+    if (along_m < 0.0) {
+      command.v_WB.head<2>() -= from_aim.head<2>().dot(across_W) / time_to_go_s * across_W;
+    }
+    if (!climbing_) {
+      command.v_WB.z() = HoldHeight_m_s(p_W_tip, *frozen_p_W_aim_);
+    } else if (from_aim.z() < climb_height_m_.Get()) {
+      command.v_WB.z() = climb_m_s_.Get();
+    }
+  }
+
+  if (now_s() - start_s_ >= timeout_s_.Get()) {
+    SetFailureReason("the attack took longer than timeout_s");
+    return bt::NodeStatus::kFailure;
+  }
+  mission.Command(command);
+  mission.SetCurrentTarget(target.id);
+  mission.SetApproaching(true);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace talon::nodes

@@ -1,0 +1,210 @@
+// FlyThrough against the geometry of a straight line through the aim point: the tip's
+// offset p_BS on the default airframe (1.75 m ahead), the frozen line's cross-track and
+// height corrections nulled by arrival, the climb and overshoot measured along the line, and
+// each abort gate with the figure it reports.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "mission_test_support.hpp"
+
+namespace talon::nodes::test {
+namespace {
+
+using bt::NodeStatus;
+
+class FlyThroughTest : public MissionContextTest {
+ protected:
+  FlyThroughTest() {
+    description_.p_BS = Eigen::Vector3d(1.75, 0.0, 0.0);
+    UseSetup(MissionSetup{});
+  }
+
+  /// The command the last tick asked for.
+  control::VelocityCommand Command() { return context().TakeCommand(); }
+
+  static constexpr const char* kFlyThrough =
+      "<FlyThrough target=\"1\" speed_m_s=\"2.5\" aim_above_m=\"0.1\" commit_distance_m=\"1.0\" "
+      "height_gain_per_s=\"2.0\" max_descent_m_s=\"1.0\" pull_up_before_m=\"0.25\" "
+      "climb_m_s=\"1.5\" climb_height_m=\"0.8\" overshoot_m=\"2.5\" "
+      "max_heading_error_deg=\"30\" course_settle_s=\"1.0\" min_course_speed_m_s=\"0.5\" "
+      "min_inside_arena_m=\"1.0\" lost_timeout_s=\"0.5\" timeout_s=\"20\"/>";
+};
+
+TEST_F(FlyThroughTest, AimsTheTipAtTheRaisedCentreAtFullSpeedAndCountsAnAttempt) {
+  // Body at x 10, tip at 11.75; balloon at 18: 2.5 m/s along x toward (18, 20, 3.1), the
+  // 0.1 m of height closed at height_gain_per_s 2 (0.2 m/s), facing it already (no yaw rate).
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_EQ(Belief(1).attempts, 1);
+  ASSERT_EQ(context().approaches().size(), 1u);
+  EXPECT_EQ(context().current_target(), 1);
+  EXPECT_TRUE(context().approaching());
+  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+  const control::VelocityCommand command = Command();
+  EXPECT_LT((command.v_WB - Eigen::Vector3d(2.5, 0.0, 2.0 * (aim_W.z() - 3.0))).norm(), 1e-9);
+  EXPECT_NEAR(command.yaw_rate_rad_s, 0.0, 1e-9);
+}
+
+TEST_F(FlyThroughTest, DescendsToABalloonBelowNoFasterThanMaxDescent) {
+  // 1.5 m above the balloon: the gain would ask 2 x 1.4 = 2.8 m/s down; max_descent_m_s is 1.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 4.5), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  const control::VelocityCommand command = Command();
+  EXPECT_NEAR(command.v_WB.z(), -1.0, 1e-12);
+  EXPECT_NEAR(command.v_WB.head<2>().norm(), 2.5, 1e-9);
+}
+
+TEST_F(FlyThroughTest, TurnsTowardATargetOffItsNose) {
+  // 20 deg left of the nose (counter-clockwise), inside the 30 deg gate: yaw rate positive.
+  const double bearing_rad = 20.0 * std::numbers::pi / 180.0;
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(
+      Eigen::Vector3d(10.0 + 8.0 * std::cos(bearing_rad), 20.0 + 8.0 * std::sin(bearing_rad), 3.0),
+      1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_GT(Command().yaw_rate_rad_s, 0.0);
+}
+
+TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOvershoot) {
+  // tick t    tip from the aim point (along x)   FlyThrough
+  //  1   0.0  -3.0 m                             RUNNING, tracking the belief
+  //  2   0.1  -0.9 m                             frozen along +x
+  //  3   0.2  -0.5 m, 0.1 m left, 0.1 m under    2.5 m/s along x; the offset nulled over the
+  //           the belief moved 0.5 m aside        0.5 s floor of the time to go (v_y -0.2),
+  //                                              the height at gain 2 (v_z +0.2), both from
+  //                                              the frozen aim point
+  //  4   0.3  -0.2 m, out of view                climbing at 1.5 m/s (within 0.25 m)
+  //  5   0.4  +1.0 m, 0.5 m above the aim        RUNNING, still climbing
+  //  6   0.5  +2.4 m, 0.8 m above the aim        RUNNING, level: climbed climb_height_m
+  //  7   0.6  +2.5 m                             SUCCESS: the overshoot is flown
+  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
+  SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(kFlyThrough);
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  Command();
+  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+  const auto body_for_tip = [&](double along_m, double left_m, double above_m) {
+    return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y() + left_m, aim_W.z() + above_m);
+  };
+
+  SetPose(body_for_tip(-0.9, 0.0, 0.0), 0.0, 0.1);
+  Frame({Seen(p_WT, 1)});
+  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+  control::VelocityCommand command = Command();
+  EXPECT_LT((command.v_WB - Eigen::Vector3d(2.5, 0.0, 0.0)).norm(), 1e-9);
+  EXPECT_NEAR(command.yaw_rate_rad_s, 0.0, 1e-12);
+
+  SetPose(body_for_tip(-0.5, 0.1, -0.1), 0.0, 0.2);
+  Frame({Seen(p_WT + Eigen::Vector3d(0.0, 0.5, 0.0), 1)});
+  ASSERT_EQ(Tick(0.2), NodeStatus::kRunning) << tree_->root().failure_reason();
+  ASSERT_GT(Belief(1).p_W.y(), aim_W.y() + 0.01);  // the belief moved; the line did not
+  command = Command();
+  EXPECT_LT((command.v_WB - Eigen::Vector3d(2.5, -0.2, 0.2)).norm(), 1e-9);
+
+  SetPose(body_for_tip(-0.2, 0.0, 0.0), 0.0, 0.3);
+  Frame({});
+  ASSERT_EQ(Tick(0.3), NodeStatus::kRunning) << tree_->root().failure_reason();
+  command = Command();
+  EXPECT_LT((command.v_WB - Eigen::Vector3d(2.5, 0.0, 1.5)).norm(), 1e-9);
+
+  SetPose(body_for_tip(1.0, 0.0, 0.5), 0.0, 0.4);
+  ASSERT_EQ(Tick(0.4), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_LT((Command().v_WB - Eigen::Vector3d(2.5, 0.0, 1.5)).norm(), 1e-9);
+
+  SetPose(body_for_tip(2.4, 0.0, 0.8), 0.0, 0.5);
+  ASSERT_EQ(Tick(0.5), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_LT((Command().v_WB - Eigen::Vector3d(2.5, 0.0, 0.0)).norm(), 1e-9);
+
+  SetPose(body_for_tip(2.5 + 1e-6, 0.0, 0.8), 0.0, 0.6);
+  EXPECT_EQ(Tick(0.6), NodeStatus::kSuccess);
+  EXPECT_EQ(Belief(1).attempts, 1);
+}
+
+TEST_F(FlyThroughTest, AHeadingPastTheGateAbortsAndSaysBy) {
+  // The balloon 40 deg right of the nose: past the 30 deg gate at once.
+  const double bearing_rad = -40.0 * std::numbers::pi / 180.0;
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(
+      Eigen::Vector3d(10.0 + 8.0 * std::cos(bearing_rad), 20.0 + 8.0 * std::sin(bearing_rad), 3.0),
+      1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "heading 40 deg off the target's bearing, past max_heading_error_deg");
+}
+
+TEST_F(FlyThroughTest, ACourseOffTheBearingAbortsOnlyOnceSettledAndAtSpeed) {
+  // Facing the balloon 8 m ahead but moving 45 deg off: judged from course_settle_s (1 s) on,
+  // and at min_course_speed_m_s (0.5) or more.
+  const Eigen::Vector3d p_WT(18.0, 20.0, 3.0);
+  const Eigen::Vector3d v_off_W(1.0, 1.0, 0.0);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0, v_off_W);
+  Frame({Seen(p_WT, 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 1.0, 0.3 * v_off_W.normalized());
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(1.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 1.1, v_off_W);
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(1.1), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "course 45 deg off the target's bearing, past max_heading_error_deg");
+}
+
+TEST_F(FlyThroughTest, ATargetBelievedByTheNetsAborts) {
+  // The arena is x 0..100: a balloon at x 99.5 is 0.5 m inside, less than the 1 m asked.
+  SetPose(Eigen::Vector3d(92.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(99.5, 20.0, 3.0), 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "the target is believed 0.5 m inside the arena, less than min_inside_arena_m");
+}
+
+TEST_F(FlyThroughTest, LostBeforeTheLineIsFrozenFailsAfterTheTimeout) {
+  const Eigen::Vector3d p_WT(18.0, 20.0, 3.0);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning);
+  SetPose(Eigen::Vector3d(10.5, 20.0, 3.0), 0.0, 0.4);
+  Frame({});
+  EXPECT_EQ(Tick(0.4), NodeStatus::kRunning);  // 0.4 s unseen < lost_timeout_s 0.5
+  EXPECT_GT(Command().v_WB.x(), 2.0);          // still flying at the belief
+  SetPose(Eigen::Vector3d(10.75, 20.0, 3.0), 0.0, 0.5);
+  EXPECT_EQ(Tick(0.5), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "lost the target with the tip 5.5 m from it");
+}
+
+TEST_F(FlyThroughTest, FailsAtOnceWithTheTargetOutOfViewAndAfterTheTimeout) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  Frame({});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "the target is not in view");
+  EXPECT_EQ(Belief(1).attempts, 0);
+
+  // Hovering in place, the target in view 8 m off: the attack gives up at timeout_s.
+  Load("<FlyThrough target=\"1\" timeout_s=\"2\"/>");
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 1.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  EXPECT_EQ(Tick(1.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  EXPECT_EQ(Tick(2.9), NodeStatus::kRunning);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  EXPECT_EQ(Tick(3.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "the attack took longer than timeout_s");
+}
+
+}  // namespace
+}  // namespace talon::nodes::test
