@@ -13,11 +13,6 @@
 namespace talon::nodes {
 namespace {
 
-// Once frozen, the tip's cross-line error is nulled by the time it reaches the aim point; closer
-// than this to it a correction could no longer act through the autopilot's lag, so the time left is
-// taken as no shorter.
-constexpr double kMinTimeToGo_s = 0.5;
-
 double HorizontalBearing_rad(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) {
   const Eigen::Vector3d d = to_W - from_W;
   return std::atan2(d.y(), d.x());
@@ -40,6 +35,15 @@ bt::PortList FlyThrough::Ports() {
                             "the tip this close to the aim point (horizontally), the line is "
                             "frozen: the camera loses the balloon close in, and its gates no "
                             "longer apply")
+          .Positive(),
+      bt::InputPort<double>("max_height_error_m", "0.2",
+                            "the tip further above or below the aim point than this where the "
+                            "line is frozen aborts: it would pass over or under the balloon "
+                            "(0.225 m in radius)")
+          .Positive(),
+      bt::InputPort<double>("cross_track_gain_per_s", "2.0",
+                            "once the line is frozen, the tip's distance off it is closed with "
+                            "this gain: the wind pushes the vehicle off in the last metre")
           .NonNegative(),
       bt::InputPort<double>("height_gain_per_s", "2.0",
                             "until the climb, the tip's height is held on the aim point's with "
@@ -47,16 +51,18 @@ bt::PortList FlyThrough::Ports() {
                             "when it passes the balloon cannot climb over the pole in time")
           .Positive(),
       bt::InputPort<double>("max_descent_m_s", "1.0",
-                            "the height hold descends no faster than this")
+                            "the height hold descends no faster than this (and climbs no faster "
+                            "than climb_m_s)")
           .Positive(),
       bt::InputPort<double>("pull_up_before_m", "1.0",
                             "the climb starts when the tip is this far short of the aim point "
                             "along the line: at 2.5 m/s 0.4 s before it touches the balloon, "
-                            "so that the airframe has risen by the time it passes over the pole")
+                            "so that the airframe has risen by the time it reaches the pole")
           .NonNegative(),
       bt::InputPort<double>("climb_m_s", "2.0",
-                            "climb rate from the pull-up on, so that the airframe passes over "
-                            "the pole's top as the freed pole springs upright")
+                            "climb rate from the pull-up on, so that the airframe clears the "
+                            "pole's top as the freed pole springs upright; also the height "
+                            "hold's fastest climb")
           .NonNegative(),
       bt::InputPort<double>("climb_height_m", "1.0",
                             "the climb stops with the tip this far above the aim point: the "
@@ -65,12 +71,15 @@ bt::PortList FlyThrough::Ports() {
           .NonNegative(),
       bt::InputPort<double>("overshoot_m", "1.0",
                             "fly on this far past the aim point (the tip's horizontal distance) "
-                            "before succeeding: braking at the balloon would leave the body "
-                            "where the freed pole springs")
+                            "before succeeding, so the tip passes through the balloon at full "
+                            "speed; a dash whose end could not stop inside the geofence is not "
+                            "flown")
           .NonNegative(),
       bt::InputPort<double>("max_heading_error_deg", "30",
-                            "until the line is frozen, a heading (yaw) or course (velocity) "
-                            "further than this from the target's bearing aborts the attack")
+                            "until the line is frozen, a heading (the yaw, against the bearing "
+                            "from the body) or a course (the velocity, against the bearing from "
+                            "the tip, which the line is flown along) further than this from "
+                            "the target aborts the attack")
           .AtLeast(0.0)
           .AtMost(180.0),
       bt::InputPort<double>("course_settle_s", "1.0",
@@ -82,13 +91,12 @@ bt::PortList FlyThrough::Ports() {
           .NonNegative(),
       bt::InputPort<double>("min_inside_arena_m", "1.0",
                             "a target believed outside the arena, or closer to its nets than "
-                            "this, aborts the attack: a detection beyond the nets, or one whose "
-                            "overshoot would meet them")
+                            "this, aborts the attack: a detection beyond the nets")
           .AtLeast(-10.0)
           .AtMost(20.0),
       bt::InputPort<double>("max_wind_m_s", "2.0",
                             "with the estimated wind this strong or more the attack is not "
-                            "started (FAILURE, no attempt counted): the pole it bends springs "
+                            "started (FAILURE): the pole it bends springs "
                             "back further and higher than the climb clears; a Fallback to "
                             "ApproachWhileInFrame takes such a balloon (0: any wind)")
           .NonNegative(),
@@ -104,6 +112,8 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
       speed_m_s_(config, "speed_m_s"),
       aim_above_m_(config, "aim_above_m"),
       commit_distance_m_(config, "commit_distance_m"),
+      max_height_error_m_(config, "max_height_error_m"),
+      cross_track_gain_per_s_(config, "cross_track_gain_per_s"),
       height_gain_per_s_(config, "height_gain_per_s"),
       max_descent_m_s_(config, "max_descent_m_s"),
       pull_up_before_m_(config, "pull_up_before_m"),
@@ -118,9 +128,8 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
       lost_timeout_s_(config, "lost_timeout_s"),
       timeout_s_(config, "timeout_s") {}
 
-double FlyThrough::HoldHeight_m_s(const Eigen::Vector3d& p_W_tip,
-                                  const Eigen::Vector3d& p_W_aim) const {
-  return std::clamp(height_gain_per_s_.Get() * (p_W_aim.z() - p_W_tip.z()), -max_descent_m_s_.Get(),
+double FlyThrough::HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const {
+  return std::clamp(height_gain_per_s_.Get() * (p_WG.z() - p_WS.z()), -max_descent_m_s_.Get(),
                     climb_m_s_.Get());
 }
 
@@ -129,25 +138,39 @@ Eigen::Vector3d FlyThrough::AimPoint_W(const BelievedBalloon& target) const {
 }
 
 std::string FlyThrough::GateFailure(const MissionContext& mission, const BelievedBalloon& target,
-                                    const Eigen::Vector3d& p_W_aim) const {
-  char reason[128];
+                                    const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG,
+                                    const Eigen::Vector2d& line_W) const {
+  char reason[160];
   if (target.refuted) {
     return "the depth camera found the target further off than a balloon: clutter";
   }
   const double inside_m = mission.setup().arena.SignedDistance_m(target.p_W.head<2>());
-  if (inside_m < min_inside_arena_m_.Get()) {
-    std::snprintf(reason, sizeof reason,
-                  "the target is believed %.1f m inside the arena, less than "
-                  "min_inside_arena_m",
-                  inside_m);
+  if (!(inside_m >= min_inside_arena_m_.Get())) {
+    if (inside_m < 0.0) {
+      std::snprintf(reason, sizeof reason, "the target is believed %.2f m outside the arena",
+                    -inside_m);
+    } else {
+      std::snprintf(reason, sizeof reason,
+                    "the target is believed %.2f m inside the arena, less than "
+                    "min_inside_arena_m (%.2f)",
+                    inside_m, min_inside_arena_m_.Get());
+    }
     return reason;
   }
   const control::UavState state = mission.state();
-  const double bearing_rad = HorizontalBearing_rad(state.p_WB, p_W_aim);
+  // Where the body is at the dash's end, and how fast: it must be able to stop inside.
+  const double tip_ahead_m = mission.description().p_BS.head<2>().norm();
+  const Eigen::Vector2d end_xy = p_WG.head<2>() + (overshoot_m_.Get() - tip_ahead_m) * line_W;
+  Eigen::Vector3d v_end = Eigen::Vector3d::Zero();
+  v_end.head<2>() = speed_m_s_.Get() * line_W;
+  if (!mission.geofence().IsSafe(Eigen::Vector3d(end_xy.x(), end_xy.y(), state.p_WB.z()), v_end)) {
+    return "the dash's end could not stop inside the geofence: the target is too near the nets "
+           "to fly through";
+  }
   const double max_rad = control::DegToRad(max_heading_error_deg_.Get());
-  const double heading_error_rad =
-      std::abs(control::WrapAngle(bearing_rad - control::Attitude::YawOf(state.R_WB)));
-  if (heading_error_rad > max_rad) {
+  const double heading_error_rad = std::abs(control::WrapAngle(
+      HorizontalBearing_rad(state.p_WB, p_WG) - control::Attitude::YawOf(state.R_WB)));
+  if (!(heading_error_rad <= max_rad)) {
     std::snprintf(reason, sizeof reason,
                   "heading %.0f deg off the target's bearing, past max_heading_error_deg",
                   control::RadToDeg(heading_error_rad));
@@ -156,9 +179,9 @@ std::string FlyThrough::GateFailure(const MissionContext& mission, const Believe
   const Eigen::Vector2d v_xy = state.v_WB.head<2>();
   if (now_s() - start_s_ >= course_settle_s_.Get() && v_xy.norm() >= min_course_speed_m_s_.Get() &&
       v_xy.norm() > 1e-6) {
-    const double course_error_rad =
-        std::abs(control::WrapAngle(bearing_rad - std::atan2(v_xy.y(), v_xy.x())));
-    if (course_error_rad > max_rad) {
+    const double course_error_rad = std::abs(
+        control::WrapAngle(HorizontalBearing_rad(p_WS, p_WG) - std::atan2(v_xy.y(), v_xy.x())));
+    if (!(course_error_rad <= max_rad)) {
       std::snprintf(reason, sizeof reason,
                     "course %.0f deg off the target's bearing, past max_heading_error_deg",
                     control::RadToDeg(course_error_rad));
@@ -170,7 +193,7 @@ std::string FlyThrough::GateFailure(const MissionContext& mission, const Believe
 
 bt::NodeStatus FlyThrough::OnStart() {
   MissionContext& mission = MissionOf(*this);
-  BelievedBalloon& target = TargetOf(mission, target_.Get());
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
   if (!target.in_view) {
     SetFailureReason("the target is not in view");
     return bt::NodeStatus::kFailure;
@@ -183,66 +206,80 @@ bt::NodeStatus FlyThrough::OnStart() {
     SetFailureReason(reason);
     return bt::NodeStatus::kFailure;
   }
-  ++target.attempts;
-  mission.RecordApproach(target.id, target.p_W);
   mission.SetCurrentTarget(target.id);
   start_s_ = now_s();
-  frozen_p_W_aim_.reset();
+  attempt_counted_ = false;
+  frozen_p_WG_.reset();
   climbing_ = false;
   return OnRunning();
 }
 
 bt::NodeStatus FlyThrough::OnRunning() {
   MissionContext& mission = MissionOf(*this);
-  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  BelievedBalloon& target = TargetOf(mission, target_.Get());
   const control::UavState state = mission.state();
-  const Eigen::Vector3d p_W_tip = state.p_WB + state.R_WB.matrix() * mission.description().p_BS;
+  const Eigen::Vector3d p_WS = state.p_WB + state.R_WB.matrix() * mission.description().p_BS;
   const double speed_m_s = speed_m_s_.Get();
-  control::VelocityCommand command;
+  const double yaw_rad = control::Attitude::YawOf(state.R_WB);
+  const Eigen::Vector2d heading_W(std::cos(yaw_rad), std::sin(yaw_rad));
 
-  if (!frozen_p_W_aim_) {
-    const Eigen::Vector3d p_W_aim = AimPoint_W(target);
-    if (const std::string failure = GateFailure(mission, target, p_W_aim); !failure.empty()) {
+  if (!frozen_p_WG_) {
+    const Eigen::Vector3d p_WG = AimPoint_W(target);
+    const Eigen::Vector2d to_aim_xy = (p_WG - p_WS).head<2>();
+    line_W_ = to_aim_xy.norm() > 1e-6 ? Eigen::Vector2d(to_aim_xy.normalized()) : heading_W;
+    if (const std::string failure = GateFailure(mission, target, p_WS, p_WG, line_W_);
+        !failure.empty()) {
       SetFailureReason(failure);
       return bt::NodeStatus::kFailure;
     }
     if (!target.in_view && now_s() - target.last_seen_s >= lost_timeout_s_.Get()) {
       char reason[96];
       std::snprintf(reason, sizeof reason, "lost the target with the tip %.1f m from it",
-                    (p_W_aim - p_W_tip).head<2>().norm());
+                    to_aim_xy.norm());
       SetFailureReason(reason);
       return bt::NodeStatus::kFailure;
     }
-    const Eigen::Vector2d to_aim_xy = (p_W_aim - p_W_tip).head<2>();
-    if (to_aim_xy.norm() <= commit_distance_m_.Get() && to_aim_xy.norm() > 1e-6) {
-      frozen_p_W_aim_ = p_W_aim;
-      frozen_direction_W_ = to_aim_xy.normalized();
-    } else {
-      if (to_aim_xy.norm() > 1e-6) command.v_WB.head<2>() = speed_m_s * to_aim_xy.normalized();
-      command.v_WB.z() = HoldHeight_m_s(p_W_tip, p_W_aim);
-      const double yaw_rad = control::Attitude::YawOf(state.R_WB);
-      command.yaw_rate_rad_s =
-          control::YawController{}.Command(yaw_rad, HorizontalBearing_rad(state.p_WB, p_W_aim));
+    if (to_aim_xy.norm() <= commit_distance_m_.Get()) {
+      const double above_m = p_WS.z() - p_WG.z();
+      if (!climbing_ && !(std::abs(above_m) <= max_height_error_m_.Get())) {
+        char reason[128];
+        std::snprintf(reason, sizeof reason,
+                      "the tip is %.2f m %s the aim point where the line is frozen, past "
+                      "max_height_error_m",
+                      std::abs(above_m), above_m > 0.0 ? "above" : "below");
+        SetFailureReason(reason);
+        return bt::NodeStatus::kFailure;
+      }
+      frozen_p_WG_ = p_WG;
     }
+    aim_p_WG_ = p_WG;
+  }
+  if (!attempt_counted_) {
+    // Counted once the gates let the attack begin: one that never flew is no attempt.
+    ++target.attempts;
+    mission.RecordApproach(target.id, target.p_W);
+    attempt_counted_ = true;
   }
 
-  if (frozen_p_W_aim_) {
-    const Eigen::Vector3d from_aim = p_W_tip - *frozen_p_W_aim_;
-    const Eigen::Vector2d& along_W = frozen_direction_W_;
-    const double along_m = from_aim.head<2>().dot(along_W);
-    if (along_m >= overshoot_m_.Get()) return bt::NodeStatus::kSuccess;
-    if (along_m >= -pull_up_before_m_.Get()) climbing_ = true;
-    const Eigen::Vector2d across_W(-along_W.y(), along_W.x());
-    const double time_to_go_s = std::max(-along_m / speed_m_s, kMinTimeToGo_s);
-    command.v_WB.head<2>() = speed_m_s * along_W;
-    if (along_m < 0.0) {
-      command.v_WB.head<2>() -= from_aim.head<2>().dot(across_W) / time_to_go_s * across_W;
-    }
-    if (!climbing_) {
-      command.v_WB.z() = HoldHeight_m_s(p_W_tip, *frozen_p_W_aim_);
-    } else if (from_aim.z() < climb_height_m_.Get()) {
-      command.v_WB.z() = climb_m_s_.Get();
-    }
+  const Eigen::Vector3d p_GS_W = p_WS - aim_p_WG_;
+  const double along_m = p_GS_W.head<2>().dot(line_W_);
+  if (frozen_p_WG_ && along_m >= overshoot_m_.Get()) return bt::NodeStatus::kSuccess;
+  if (along_m >= -pull_up_before_m_.Get()) climbing_ = true;
+  control::VelocityCommand command;
+  command.v_WB.head<2>() = speed_m_s * line_W_;
+  if (frozen_p_WG_ && along_m < 0.0) {
+    const Eigen::Vector2d across_W(-line_W_.y(), line_W_.x());
+    command.v_WB.head<2>() -=
+        cross_track_gain_per_s_.Get() * p_GS_W.head<2>().dot(across_W) * across_W;
+  }
+  if (!climbing_) {
+    command.v_WB.z() = HoldHeight_m_s(p_WS, aim_p_WG_);
+  } else if (p_GS_W.z() < climb_height_m_.Get()) {
+    command.v_WB.z() = climb_m_s_.Get();
+  }
+  if (!frozen_p_WG_) {
+    command.yaw_rate_rad_s =
+        control::YawController{}.Command(yaw_rad, HorizontalBearing_rad(state.p_WB, aim_p_WG_));
   }
 
   if (now_s() - start_s_ >= timeout_s_.Get()) {

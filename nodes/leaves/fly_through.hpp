@@ -9,19 +9,23 @@
 
 namespace talon::nodes {
 
-/// The CTU-MRS terminal phase: fly the spike's tip straight through the target's 3-D estimate
-/// at full speed, with no slow-down, and on past it, level at the aim point's height (held
-/// with height_gain_per_s, descending no faster than max_descent_m_s). The line is aimed at
-/// the believed centre
-/// (raised by aim_above_m) while the camera still refines it; inside commit_distance_m it is
-/// frozen, for the camera loses the balloon close in. From pull_up_before_m short of the aim
-/// point the vehicle climbs by climb_height_m, so that its airframe passes over the pole's top,
-/// and it overshoots by overshoot_m. Abort gates, checked until the line is frozen: the heading
-/// (yaw) or the course (velocity) further than max_heading_error_deg from the target's bearing, and
-/// a target believed outside the arena or within min_inside_arena_m of its nets. SUCCESS at
-/// the end of the overshoot (Revisit and ConfirmPopped tell whether it burst); FAILURE at a
-/// gate, at the start in an estimated wind of max_wind_m_s or more, when the target is lost before
-/// the line is frozen, or after timeout_s. Each start counts as an attempt on the target.
+/// The CTU-MRS terminal phase: fly the spike's tip S straight through the target's 3-D
+/// estimate at speed_m_s, with no slow-down, and on past it by overshoot_m, level at the aim
+/// point G's height (held with height_gain_per_s, descending no faster than
+/// max_descent_m_s). G is the believed centre raised by aim_above_m; while the camera still
+/// refines it the line runs from the tip to it and the yaw turns the body toward it. Inside
+/// commit_distance_m the line is frozen (the camera loses the balloon close in) and the tip's
+/// distance off it is closed with cross_track_gain_per_s. From pull_up_before_m short of G
+/// the vehicle climbs at climb_m_s by climb_height_m, to clear the pole's top.
+/// Gates, until the line is frozen (FAILURE with the reason): the target refuted by the depth
+/// camera; believed outside the arena or within min_inside_arena_m of its nets; a dash whose
+/// end could not stop inside the geofence; a heading (yaw) or course (velocity) further than
+/// max_heading_error_deg from the target; the target out of frame for lost_timeout_s; and,
+/// where the line is frozen, the tip further than max_height_error_m above or below G. Not
+/// started with the target out of view or an estimated wind of max_wind_m_s or more. An
+/// attempt on the target is counted once the gates let the attack begin. SUCCESS at the end
+/// of the overshoot (Revisit and ConfirmPopped tell whether it burst); FAILURE after
+/// timeout_s. Halted, it asks for nothing more; a start begins afresh.
 class FlyThrough : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =
@@ -37,16 +41,20 @@ class FlyThrough : public bt::StatefulActionNode {
 
   /// Where the spike's tip is aimed: the target's centre, raised by aim_above_m.
   Eigen::Vector3d AimPoint_W(const BelievedBalloon& target) const;
-  /// The climb rate that holds the tip at the aim point's height.
-  double HoldHeight_m_s(const Eigen::Vector3d& p_W_tip, const Eigen::Vector3d& p_W_aim) const;
-  /// The abort gates, until the line is frozen; the failure reason, or empty.
+  /// The climb rate that holds the tip S at the aim point G's height.
+  double HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const;
+  /// The abort gates, until the line is frozen; the failure reason, or empty. line_W is the
+  /// horizontal direction the tip flies toward G.
   std::string GateFailure(const MissionContext& mission, const BelievedBalloon& target,
-                          const Eigen::Vector3d& p_W_aim) const;
+                          const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG,
+                          const Eigen::Vector2d& line_W) const;
 
   bt::Input<int> target_;
   bt::Input<double> speed_m_s_;
   bt::Input<double> aim_above_m_;
   bt::Input<double> commit_distance_m_;
+  bt::Input<double> max_height_error_m_;
+  bt::Input<double> cross_track_gain_per_s_;
   bt::Input<double> height_gain_per_s_;
   bt::Input<double> max_descent_m_s_;
   bt::Input<double> pull_up_before_m_;
@@ -62,9 +70,12 @@ class FlyThrough : public bt::StatefulActionNode {
   bt::Input<double> timeout_s_;
 
   double start_s_ = 0.0;
-  /// Once frozen: the aim point and the horizontal direction the tip passes it along.
-  std::optional<Eigen::Vector3d> frozen_p_W_aim_;
-  Eigen::Vector2d frozen_direction_W_ = Eigen::Vector2d::UnitX();
+  bool attempt_counted_ = false;
+  /// The aim point and the horizontal direction the tip flies toward it: the latest, or, once
+  /// the line is frozen, those of that moment (frozen_p_WG_ set).
+  Eigen::Vector3d aim_p_WG_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d line_W_ = Eigen::Vector2d::UnitX();
+  std::optional<Eigen::Vector3d> frozen_p_WG_;
   bool climbing_ = false;
 };
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "bt/core/errors.hpp"
+#include "control/guidance/yaw_controller.hpp"
 #include "mission_test_support.hpp"
 
 namespace talon::nodes::test {
@@ -26,7 +28,8 @@ class FlyThroughTest : public MissionContextTest {
 
   static constexpr const char* kFlyThrough =
       "<FlyThrough target=\"1\" speed_m_s=\"2.5\" aim_above_m=\"0.1\" commit_distance_m=\"1.0\" "
-      "height_gain_per_s=\"2.0\" max_descent_m_s=\"1.0\" pull_up_before_m=\"0.25\" "
+      "max_height_error_m=\"0.2\" cross_track_gain_per_s=\"2.0\" height_gain_per_s=\"2.0\" "
+      "max_descent_m_s=\"1.0\" pull_up_before_m=\"0.25\" "
       "climb_m_s=\"1.5\" climb_height_m=\"0.8\" overshoot_m=\"2.5\" "
       "max_heading_error_deg=\"30\" course_settle_s=\"1.0\" min_course_speed_m_s=\"0.5\" "
       "min_inside_arena_m=\"1.0\" lost_timeout_s=\"0.5\" timeout_s=\"20\"/>";
@@ -49,15 +52,21 @@ TEST_F(FlyThroughTest, AimsTheTipAtTheRaisedCentreAtFullSpeedAndCountsAnAttempt)
   EXPECT_NEAR(command.yaw_rate_rad_s, 0.0, 1e-9);
 }
 
-TEST_F(FlyThroughTest, DescendsToABalloonBelowNoFasterThanMaxDescent) {
+TEST_F(FlyThroughTest, HoldsTheHeightNoFasterThanMaxDescentDownOrClimbUp) {
   // 1.5 m above the balloon: the gain would ask 2 x 1.4 = 2.8 m/s down; max_descent_m_s is 1.
   SetPose(Eigen::Vector3d(10.0, 20.0, 4.5), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
   Load(kFlyThrough);
   EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
-  const control::VelocityCommand command = Command();
+  control::VelocityCommand command = Command();
   EXPECT_NEAR(command.v_WB.z(), -1.0, 1e-12);
   EXPECT_NEAR(command.v_WB.head<2>().norm(), 2.5, 1e-9);
+  // 1.5 m below it: 2 x 1.6 = 3.2 m/s up asked, climb_m_s 1.5 given.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 1.5), 0.0, 0.1);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+  command = Command();
+  EXPECT_NEAR(command.v_WB.z(), 1.5, 1e-12);
 }
 
 TEST_F(FlyThroughTest, TurnsTowardATargetOffItsNose) {
@@ -69,21 +78,25 @@ TEST_F(FlyThroughTest, TurnsTowardATargetOffItsNose) {
       1)});
   Load(kFlyThrough);
   EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_GT(Command().yaw_rate_rad_s, 0.0);
+  const double bearing_now_rad = std::atan2(Belief(1).p_W.y() - 20.0, Belief(1).p_W.x() - 10.0);
+  EXPECT_NEAR(Command().yaw_rate_rad_s, control::YawController{}.Command(0.0, bearing_now_rad),
+              1e-12);
+  EXPECT_GT(bearing_now_rad, 0.0);
 }
 
 TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOvershoot) {
   // tick t    tip from the aim point (along x)   FlyThrough
   //  1   0.0  -3.0 m                             RUNNING, tracking the belief
   //  2   0.1  -0.9 m                             frozen along +x
-  //  3   0.2  -0.5 m, 0.1 m left, 0.1 m under    2.5 m/s along x; the offset nulled over the
-  //           the belief moved 0.5 m aside        0.5 s floor of the time to go (v_y -0.2),
-  //                                              the height at gain 2 (v_z +0.2), both from
-  //                                              the frozen aim point
+  //  3   0.2  -0.5 m, 0.1 m left, 0.1 m under    2.5 m/s along x; the offset closed at
+  //           the belief moved 0.5 m aside        cross_track_gain_per_s 2 (v_y -0.2), the
+  //                                              height at gain 2 (v_z +0.2), both from the
+  //                                              frozen aim point
   //  4   0.3  -0.2 m, out of view                climbing at 1.5 m/s (within 0.25 m)
-  //  5   0.4  +1.0 m, 0.5 m above the aim        RUNNING, still climbing
-  //  6   0.5  +2.4 m, 0.8 m above the aim        RUNNING, level: climbed climb_height_m
-  //  7   0.6  +2.5 m                             SUCCESS: the overshoot is flown
+  //  5   0.8  +1.0 m, 0.5 m above the aim        RUNNING, still climbing (unseen 0.6 s, past
+  //                                              lost_timeout_s: the frozen line needs no view)
+  //  6   0.9  +2.4 m, 0.8 m above the aim        RUNNING, level: climbed climb_height_m
+  //  7   1.0  +2.5 m                             SUCCESS: the overshoot is flown
   const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
   SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(p_WT, 1)});
@@ -115,16 +128,16 @@ TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOversho
   command = Command();
   EXPECT_LT((command.v_WB - Eigen::Vector3d(2.5, 0.0, 1.5)).norm(), 1e-9);
 
-  SetPose(body_for_tip(1.0, 0.0, 0.5), 0.0, 0.4);
-  ASSERT_EQ(Tick(0.4), NodeStatus::kRunning) << tree_->root().failure_reason();
+  SetPose(body_for_tip(1.0, 0.0, 0.5), 0.0, 0.8);
+  ASSERT_EQ(Tick(0.8), NodeStatus::kRunning) << tree_->root().failure_reason();
   EXPECT_LT((Command().v_WB - Eigen::Vector3d(2.5, 0.0, 1.5)).norm(), 1e-9);
 
-  SetPose(body_for_tip(2.4, 0.0, 0.8), 0.0, 0.5);
-  ASSERT_EQ(Tick(0.5), NodeStatus::kRunning) << tree_->root().failure_reason();
+  SetPose(body_for_tip(2.4, 0.0, 0.8), 0.0, 0.9);
+  ASSERT_EQ(Tick(0.9), NodeStatus::kRunning) << tree_->root().failure_reason();
   EXPECT_LT((Command().v_WB - Eigen::Vector3d(2.5, 0.0, 0.0)).norm(), 1e-9);
 
-  SetPose(body_for_tip(2.5 + 1e-6, 0.0, 0.8), 0.0, 0.6);
-  EXPECT_EQ(Tick(0.6), NodeStatus::kSuccess);
+  SetPose(body_for_tip(2.5 + 1e-6, 0.0, 0.8), 0.0, 1.0);
+  EXPECT_EQ(Tick(1.0), NodeStatus::kSuccess);
   EXPECT_EQ(Belief(1).attempts, 1);
 }
 
@@ -139,6 +152,8 @@ TEST_F(FlyThroughTest, AHeadingPastTheGateAbortsAndSaysBy) {
   EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
   EXPECT_EQ(tree_->root().failure_reason(),
             "heading 40 deg off the target's bearing, past max_heading_error_deg");
+  EXPECT_EQ(Belief(1).attempts, 0);  // stopped by a gate before it began
+  EXPECT_TRUE(context().approaches().empty());
 }
 
 TEST_F(FlyThroughTest, ACourseOffTheBearingAbortsOnlyOnceSettledAndAtSpeed) {
@@ -160,14 +175,112 @@ TEST_F(FlyThroughTest, ACourseOffTheBearingAbortsOnlyOnceSettledAndAtSpeed) {
             "course 45 deg off the target's bearing, past max_heading_error_deg");
 }
 
-TEST_F(FlyThroughTest, ATargetBelievedByTheNetsAborts) {
-  // The arena is x 0..100: a balloon at x 99.5 is 0.5 m inside, less than the 1 m asked.
+TEST_F(FlyThroughTest, ATargetBelievedByOrBeyondTheNetsAborts) {
+  // The arena is x 0..100: a balloon at x 99.5 is 0.5 m inside, less than the 1 m asked; one
+  // at 100.5 (a sighting the world model keeps, within 1 m of the nets) is outside.
   SetPose(Eigen::Vector3d(92.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(99.5, 20.0, 3.0), 1)});
   Load(kFlyThrough);
   EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
   EXPECT_EQ(tree_->root().failure_reason(),
-            "the target is believed 0.5 m inside the arena, less than min_inside_arena_m");
+            "the target is believed 0.50 m inside the arena, less than min_inside_arena_m (1.00)");
+  Frame({Seen(Eigen::Vector3d(100.5, 25.0, 3.0), 2)});
+  Load("<FlyThrough target=\"2\"/>");
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(), "the target is believed 0.50 m outside the arena");
+}
+
+TEST_F(FlyThroughTest, ADashThatCouldNotStopInsideTheGeofenceIsNotFlown) {
+  // The fence is the arena less 1.5 m: x <= 98.5. A balloon at x 97 is 3 m inside the nets, but
+  // the body ends the dash at 97 + 1.0 - 1.75 = 96.25 m at 2.5 m/s and cannot stop by 98.5.
+  SetPose(Eigen::Vector3d(89.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(97.0, 20.0, 3.0), 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "the dash's end could not stop inside the geofence: the target is too near the nets "
+            "to fly through");
+  // Flown across the arena toward the middle instead, it may.
+  SetPose(Eigen::Vector3d(97.0, 12.0, 3.0), 0.5 * std::numbers::pi, 0.1);
+  Frame({Seen(Eigen::Vector3d(97.0, 20.0, 3.0), 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+}
+
+TEST_F(FlyThroughTest, ARefutedTargetAborts) {
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  context().world_model().Find(1)->refuted = true;
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "the depth camera found the target further off than a balloon: clutter");
+}
+
+TEST_F(FlyThroughTest, TheCourseIsJudgedAlongTheTipsLineNotFromTheBody) {
+  // Facing 28 deg left of a balloon 2.9 m ahead (inside the 30 deg gate), moving along the
+  // line the node flies, from the tip (1.75 m ahead) to the balloon: 31 deg right of the
+  // body's bearing, but on the tip's. Not an abort.
+  const double yaw_rad = 28.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d p_WB(10.0, 20.0, 3.0);
+  const Eigen::Vector3d p_WT(12.9, 20.0, 3.0);
+  const Eigen::Vector3d p_WS =
+      p_WB + 1.75 * Eigen::Vector3d(std::cos(yaw_rad), std::sin(yaw_rad), 0);
+  const Eigen::Vector3d v_WB = 2.5 * (p_WT - p_WS).normalized();
+  ASSERT_GT(std::abs(std::atan2(v_WB.y(), v_WB.x())) * 180.0 / std::numbers::pi, 30.0);
+  SetPose(p_WB, yaw_rad, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(kFlyThrough);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  SetPose(p_WB, yaw_rad, 1.2, v_WB);
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(1.2), NodeStatus::kRunning) << tree_->root().failure_reason();
+}
+
+TEST_F(FlyThroughTest, ATipTooHighWhereTheLineIsFrozenAborts) {
+  // 0.9 m short of the aim point (inside commit_distance_m 1, outside pull_up_before_m 0.25)
+  // with the tip 0.3 m above it: it would pass over the balloon.
+  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.1), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(kFlyThrough);
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+  SetPose(Eigen::Vector3d(aim_W.x() - 0.9 - 1.75, aim_W.y(), aim_W.z() + 0.3), 0.0, 0.1);
+  Frame({Seen(p_WT, 1)});
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "the tip is 0.30 m above the aim point where the line is frozen, past "
+            "max_height_error_m");
+}
+
+TEST_F(FlyThroughTest, AHaltedAttackStartsAfreshWithTheLineUnfrozen) {
+  // Frozen 0.9 m short along +x, halted, started again 5 m to the side facing the balloon: a
+  // fresh attack flies straight at it at 2.5 m/s; the old frozen line would fly +x, with a
+  // cross-track correction of 2 x 5 m/s.
+  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(kFlyThrough);
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning);
+  SetPose(Eigen::Vector3d(p_WT.x() - 0.9 - 1.75, 20.0, 3.0), 0.0, 0.1);
+  Frame({Seen(p_WT, 1)});
+  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning);
+  Command();
+  tree_->Halt();
+  const Eigen::Vector3d p_WB(12.0, 25.0, 3.0);
+  SetPose(p_WB, std::atan2(p_WT.y() - p_WB.y(), p_WT.x() - p_WB.x()), 0.2);
+  Frame({Seen(p_WT, 1)});
+  ASSERT_EQ(Tick(0.2), NodeStatus::kRunning) << tree_->root().failure_reason();
+  const control::VelocityCommand command = Command();
+  EXPECT_NEAR(command.v_WB.head<2>().norm(), 2.5, 1e-9);
+  EXPECT_LT(command.v_WB.y(), -1.0);
+  EXPECT_EQ(Belief(1).attempts, 2);
+}
+
+TEST_F(FlyThroughTest, ACommitDistanceOfZeroIsALoadError) {
+  // The line would never be frozen: the tip would reach the aim point and turn back on it.
+  EXPECT_THROW(Load("<FlyThrough target=\"1\" commit_distance_m=\"0\"/>"), bt::LoadError);
 }
 
 TEST_F(FlyThroughTest, LostBeforeTheLineIsFrozenFailsAfterTheTimeout) {

@@ -238,7 +238,8 @@ TEST(BalloonLocaliser, ASpotInsideTheBalloonsRadiusReadsNothingAndOneJustOutside
   const auto reading = localiser.SampleDepth(
       depth, X_WC, VisionEstimate(Eigen::Vector3d(0, 0, kRadius_m * 1.0001), 0));
   ASSERT_TRUE(reading.has_value());
-  EXPECT_TRUE(std::isfinite(reading->depth_m));
+  // 0.4 m from the depth camera, which stands 0.1 m behind: 0.3 m from the colour camera.
+  EXPECT_NEAR(reading->depth_m, 0.3, 1e-6);
 }
 
 TEST(BalloonLocaliser, ReadsACoreWithoutValidPixelsAsNothingWithinTheSpan) {

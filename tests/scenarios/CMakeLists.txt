@@ -25,6 +25,8 @@ endfunction()
 talon_add_scenario_tests("" "" trees/mbzirc_single.xml "" 900)
 # Several UAVs: flown with the team tree.
 talon_add_scenario_tests("team/" "team." trees/mbzirc_team.xml "" 1200)
+# The CTU-style strategy: fly-through attacks after a faster sweep.
+talon_add_scenario_tests("fly_through/" "fly_through." trees/fly_through.xml "" 900)
 # White and red balloons: the mission is told their colour by the shipped mission files.
 talon_add_scenario_tests("white/" "white." trees/mbzirc_single.xml
                          trees/missions/white_balloons.json 900)
