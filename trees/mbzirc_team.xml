@@ -227,7 +227,7 @@
       <input_port name="speed_m_s" type="double" default="2.5">speed along the line, held through the balloon</input_port>
       <input_port name="aim_above_m" type="double" default="0.0">aim the spike&apos;s tip this far above the balloon&apos;s centre (the climb, begun pull_up_before_m short, lifts it a little more by the touch)</input_port>
       <input_port name="commit_distance_m" type="double" default="1.0">the tip this close to the aim point (horizontally), the line is frozen: the camera loses the balloon close in, and its gates no longer apply</input_port>
-      <input_port name="max_height_error_m" type="double" default="0.2">the tip further above or below the aim point than this where the line is frozen aborts: it would pass over or under the balloon (0.225 m in radius)</input_port>
+      <input_port name="max_below_aim_m" type="double" default="0.2">the tip further below the aim point than this where the line is frozen aborts: the spike would pass under the balloon (0.225 m in radius) into its pole. Above it, the tip passes over the top and the climb clears the pole: a miss that Revisit and ConfirmPopped tell, not an abort</input_port>
       <input_port name="cross_track_gain_per_s" type="double" default="2.0">once the line is frozen, the tip&apos;s distance off it is closed with this gain: the wind pushes the vehicle off in the last metre</input_port>
       <input_port name="height_gain_per_s" type="double" default="2.0">until the climb, the tip&apos;s height is held on the aim point&apos;s with this gain: the line is flown level, for a vehicle still sinking when it passes the balloon cannot climb over the pole in time</input_port>
       <input_port name="max_descent_m_s" type="double" default="1.0">the height hold descends no faster than this (and climbs no faster than climb_m_s)</input_port>
@@ -247,7 +247,7 @@
         <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_aim_above_m="&gt;= -1 and &lt;= 1"/>
         <Metadata constraint_commit_distance_m="&gt; 0"/>
-        <Metadata constraint_max_height_error_m="&gt; 0"/>
+        <Metadata constraint_max_below_aim_m="&gt; 0"/>
         <Metadata constraint_cross_track_gain_per_s="&gt;= 0"/>
         <Metadata constraint_height_gain_per_s="&gt; 0"/>
         <Metadata constraint_max_descent_m_s="&gt; 0"/>

@@ -36,10 +36,12 @@ bt::PortList FlyThrough::Ports() {
                             "frozen: the camera loses the balloon close in, and its gates no "
                             "longer apply")
           .Positive(),
-      bt::InputPort<double>("max_height_error_m", "0.2",
-                            "the tip further above or below the aim point than this where the "
-                            "line is frozen aborts: it would pass over or under the balloon "
-                            "(0.225 m in radius)")
+      bt::InputPort<double>("max_below_aim_m", "0.2",
+                            "the tip further below the aim point than this where the line is "
+                            "frozen aborts: the spike would pass under the balloon (0.225 m in "
+                            "radius) into its pole. Above it, the tip passes over the top and "
+                            "the climb clears the pole: a miss that Revisit and ConfirmPopped "
+                            "tell, not an abort")
           .Positive(),
       bt::InputPort<double>("cross_track_gain_per_s", "2.0",
                             "once the line is frozen, the tip's distance off it is closed with "
@@ -112,7 +114,7 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
       speed_m_s_(config, "speed_m_s"),
       aim_above_m_(config, "aim_above_m"),
       commit_distance_m_(config, "commit_distance_m"),
-      max_height_error_m_(config, "max_height_error_m"),
+      max_below_aim_m_(config, "max_below_aim_m"),
       cross_track_gain_per_s_(config, "cross_track_gain_per_s"),
       height_gain_per_s_(config, "height_gain_per_s"),
       max_descent_m_s_(config, "max_descent_m_s"),
@@ -240,13 +242,13 @@ bt::NodeStatus FlyThrough::OnRunning() {
       return bt::NodeStatus::kFailure;
     }
     if (to_aim_xy.norm() <= commit_distance_m_.Get()) {
-      const double above_m = p_WS.z() - p_WG.z();
-      if (!climbing_ && !(std::abs(above_m) <= max_height_error_m_.Get())) {
+      const double below_m = p_WG.z() - p_WS.z();
+      if (!climbing_ && !(below_m <= max_below_aim_m_.Get())) {
         char reason[128];
         std::snprintf(reason, sizeof reason,
-                      "the tip is %.2f m %s the aim point where the line is frozen, past "
-                      "max_height_error_m",
-                      std::abs(above_m), above_m > 0.0 ? "above" : "below");
+                      "the tip is %.2f m below the aim point where the line is frozen, past "
+                      "max_below_aim_m",
+                      below_m);
         SetFailureReason(reason);
         return bt::NodeStatus::kFailure;
       }

@@ -21,7 +21,8 @@ namespace talon::nodes {
 /// camera; believed outside the arena or within min_inside_arena_m of its nets; a dash whose
 /// end could not stop inside the geofence; a heading (yaw) or course (velocity) further than
 /// max_heading_error_deg from the target; the target out of frame for lost_timeout_s; and,
-/// where the line is frozen, the tip further than max_height_error_m above or below G. Not
+/// where the line is frozen, the tip further than max_below_aim_m below G (the spike would
+/// pass under the balloon into its pole). Not
 /// started with the target out of view or an estimated wind of max_wind_m_s or more. An
 /// attempt on the target is counted once the gates let the attack begin. SUCCESS at the end
 /// of the overshoot (Revisit and ConfirmPopped tell whether it burst); FAILURE after
@@ -53,7 +54,7 @@ class FlyThrough : public bt::StatefulActionNode {
   bt::Input<double> speed_m_s_;
   bt::Input<double> aim_above_m_;
   bt::Input<double> commit_distance_m_;
-  bt::Input<double> max_height_error_m_;
+  bt::Input<double> max_below_aim_m_;
   bt::Input<double> cross_track_gain_per_s_;
   bt::Input<double> height_gain_per_s_;
   bt::Input<double> max_descent_m_s_;

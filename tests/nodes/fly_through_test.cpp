@@ -28,7 +28,7 @@ class FlyThroughTest : public MissionContextTest {
 
   static constexpr const char* kFlyThrough =
       "<FlyThrough target=\"1\" speed_m_s=\"2.5\" aim_above_m=\"0.1\" commit_distance_m=\"1.0\" "
-      "max_height_error_m=\"0.2\" cross_track_gain_per_s=\"2.0\" height_gain_per_s=\"2.0\" "
+      "max_below_aim_m=\"0.2\" cross_track_gain_per_s=\"2.0\" height_gain_per_s=\"2.0\" "
       "max_descent_m_s=\"1.0\" pull_up_before_m=\"0.25\" "
       "climb_m_s=\"1.5\" climb_height_m=\"0.8\" overshoot_m=\"2.5\" "
       "max_heading_error_deg=\"30\" course_settle_s=\"1.0\" min_course_speed_m_s=\"0.5\" "
@@ -237,21 +237,28 @@ TEST_F(FlyThroughTest, TheCourseIsJudgedAlongTheTipsLineNotFromTheBody) {
   EXPECT_EQ(Tick(1.2), NodeStatus::kRunning) << tree_->root().failure_reason();
 }
 
-TEST_F(FlyThroughTest, ATipTooHighWhereTheLineIsFrozenAborts) {
-  // 0.9 m short of the aim point (inside commit_distance_m 1, outside pull_up_before_m 0.25)
-  // with the tip 0.3 m above it: it would pass over the balloon.
+TEST_F(FlyThroughTest, ATipTooLowWhereTheLineIsFrozenAbortsOneTooHighFliesOn) {
+  // 0.9 m short of the aim point (inside commit_distance_m 1, outside pull_up_before_m 0.25):
+  // 0.3 m below it the spike would pass under the balloon into its pole; 0.3 m above it passes
+  // over the top, a miss the look back tells, and the climb clears the pole.
   const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
-  SetPose(Eigen::Vector3d(10.0, 20.0, 3.1), 0.0, 0.0);
-  Frame({Seen(p_WT, 1)});
-  Load(kFlyThrough);
-  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
-  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
-  SetPose(Eigen::Vector3d(aim_W.x() - 0.9 - 1.75, aim_W.y(), aim_W.z() + 0.3), 0.0, 0.1);
-  Frame({Seen(p_WT, 1)});
-  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
-  EXPECT_EQ(tree_->root().failure_reason(),
-            "the tip is 0.30 m above the aim point where the line is frozen, past "
-            "max_height_error_m");
+  for (const double above_m : {-0.3, 0.3}) {
+    SetPose(Eigen::Vector3d(10.0, 20.0, 3.1), 0.0, 0.0);
+    Frame({Seen(p_WT, 1)});
+    Load(kFlyThrough);
+    ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+    const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+    SetPose(Eigen::Vector3d(aim_W.x() - 0.9 - 1.75, aim_W.y(), aim_W.z() + above_m), 0.0, 0.1);
+    Frame({Seen(p_WT, 1)});
+    if (above_m < 0.0) {
+      EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+      EXPECT_EQ(tree_->root().failure_reason(),
+                "the tip is 0.30 m below the aim point where the line is frozen, past "
+                "max_below_aim_m");
+    } else {
+      EXPECT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+    }
+  }
 }
 
 TEST_F(FlyThroughTest, AHaltedAttackStartsAfreshWithTheLineUnfrozen) {
