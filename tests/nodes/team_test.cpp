@@ -183,7 +183,7 @@ TEST(AssignedAreaLeaf, WithTheManagerSilentGivesItsOwnCellOfThePlan) {
   FakeTeamLink link;
   const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
   MissionHarness mission("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"10\"/>", {},
-                         {}, TeamMembership{0, &link, {own_cell, kStrip}});
+                         {}, TeamMembership{0, &link, {own_cell, kStrip, {}}});
   EXPECT_EQ(mission.RunFor(4.9), NodeStatus::kRunning);
   EXPECT_EQ(mission.RunFor(0.3), NodeStatus::kSuccess);
   EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
@@ -202,7 +202,7 @@ TEST(AssignedAreaLeaf, CountedFailedByTheManagerGivesItsOwnCellOfThePlan) {
   failed.members.front().assignment.reset();
   link.Deliver(failed);
   MissionHarness mission("<AssignedArea area=\"{area}\" area_id=\"{id}\" timeout_s=\"10\"/>", {},
-                         {}, TeamMembership{0, &link, {own_cell, kStrip}});
+                         {}, TeamMembership{0, &link, {own_cell, kStrip, {}}});
   EXPECT_EQ(mission.RunFor(0.1), NodeStatus::kSuccess);
   EXPECT_EQ(mission.tree().root_blackboard().Get<std::string>("area"),
             "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
@@ -211,7 +211,7 @@ TEST(AssignedAreaLeaf, CountedFailedByTheManagerGivesItsOwnCellOfThePlan) {
   link.Deliver(failed);
   MissionHarness arena(
       "<AssignedArea area=\"{area}\" area_id=\"{id}\" alone_sweeps_arena=\"true\"/>", {}, {},
-      TeamMembership{0, &link, {own_cell, kStrip}});
+      TeamMembership{0, &link, {own_cell, kStrip, {}}});
   EXPECT_EQ(arena.RunFor(0.1), NodeStatus::kSuccess);
   EXPECT_EQ(arena.tree().root_blackboard().Get<std::string>("area"),
             "5.00,15.00; 95.00,15.00; 95.00,25.00; 5.00,25.00");
@@ -245,7 +245,7 @@ TEST(TeamMemberTest, AloneItSweepsItsOwnCellThenTheArenaOrItsCellAgain) {
   const control::ConvexPolygon own_cell = control::ConvexPolygon::Box({5, 15}, {95, 25});
   const control::ConvexPolygon arena = control::ConvexPolygon::Box({5, 5}, {95, 35});
   EXPECT_FALSE(TeamMember(0, link, {}).AloneAssignment(true).has_value());  // no plan
-  TeamMember member(0, link, {}, {own_cell, arena});
+  TeamMember member(0, link, {}, {own_cell, arena, {}});
   EXPECT_FALSE(member.ManagerSilent(5.0));
   EXPECT_TRUE(member.ManagerSilent(5.1));
   ASSERT_TRUE(member.AloneAssignment(true).has_value());
