@@ -23,7 +23,9 @@ double HorizontalBearing_rad(const Eigen::Vector3d& from_W, const Eigen::Vector3
 bt::PortList FlyThrough::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon to fly through"),
-      bt::InputPort<double>("speed_m_s", "2.5", "speed along the line, held through the balloon")
+      bt::InputPort<double>("speed_m_s", "2.5",
+                            "speed along the line, until brake_m_s2 slows it for the stop "
+                            "(through the balloon with brake_m_s2 0)")
           .Positive(),
       bt::InputPort<double>("aim_above_m", "0.0",
                             "aim the spike's tip this far above the balloon's centre (the "
@@ -56,10 +58,12 @@ bt::PortList FlyThrough::Ports() {
                             "the height hold descends no faster than this (and climbs no faster "
                             "than climb_m_s)")
           .Positive(),
-      bt::InputPort<double>("pull_up_before_m", "1.0",
+      bt::InputPort<double>("pull_up_before_m", "0.0",
                             "the climb starts when the tip is this far short of the aim point "
-                            "along the line: at 2.5 m/s 0.4 s before it touches the balloon, "
-                            "so that the airframe has risen by the time it reaches the pole")
+                            "along the line (0: as it reaches the centre). Braked, the airframe "
+                            "stops short of the pole and the climb only lifts it clear of the "
+                            "pole's top as the freed pole springs upright; with brake_m_s2 0 it "
+                            "must rise over the pole, 1 m or more gives it the time")
           .NonNegative(),
       bt::InputPort<double>("climb_m_s", "2.0",
                             "climb rate from the pull-up on, so that the airframe clears the "
@@ -71,11 +75,20 @@ bt::PortList FlyThrough::Ports() {
                             "pole's top is about 0.25 m under the balloon's centre and the "
                             "airframe 0.3 m deep under the spike")
           .NonNegative(),
-      bt::InputPort<double>("overshoot_m", "1.0",
+      bt::InputPort<double>("overshoot_m", "0.5",
                             "fly on this far past the aim point (the tip's horizontal distance) "
-                            "before succeeding, so the tip passes through the balloon at full "
-                            "speed; a dash whose end could not stop inside the geofence is not "
-                            "flown")
+                            "before succeeding, so the tip passes through the balloon (0.225 m "
+                            "in radius); braked, the tip stops here, the airframe's front "
+                            "(1 m behind the tip) still short of the pole. A dash whose end "
+                            "could not stop inside the geofence is not flown")
+          .NonNegative(),
+      bt::InputPort<double>("brake_m_s2", "1.5",
+                            "the speed along the line is brought down at this deceleration to "
+                            "a stop at the overshoot's end, so the tip meets the balloon at "
+                            "sqrt(2 x brake_m_s2 x (overshoot_m + 0.225)), 1.5 m/s by default "
+                            "(a balloon bursts above 0.4 m/s), and the airframe never passes "
+                            "over the pole, whose top springs up as it is freed. 0: no braking, "
+                            "the CTU dash at speed_m_s through the balloon and over its pole")
           .NonNegative(),
       bt::InputPort<double>("max_heading_error_deg", "30",
                             "until the line is frozen, a heading (the yaw, against the bearing "
@@ -122,6 +135,7 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
       climb_m_s_(config, "climb_m_s"),
       climb_height_m_(config, "climb_height_m"),
       overshoot_m_(config, "overshoot_m"),
+      brake_m_s2_(config, "brake_m_s2"),
       max_heading_error_deg_(config, "max_heading_error_deg"),
       course_settle_s_(config, "course_settle_s"),
       min_course_speed_m_s_(config, "min_course_speed_m_s"),
@@ -133,6 +147,16 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
 double FlyThrough::HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const {
   return std::clamp(height_gain_per_s_.Get() * (p_WG.z() - p_WS.z()), -max_descent_m_s_.Get(),
                     climb_m_s_.Get());
+}
+
+double FlyThrough::AlongSpeed_m_s(double along_m) const {
+  const double brake_m_s2 = brake_m_s2_.Get();
+  if (brake_m_s2 <= 0.0) return speed_m_s_.Get();
+  // The floor reaches the stop in finite time: sqrt(2 a d) only tends to it.
+  constexpr double kCreepSpeed_m_s = 0.3;
+  const double to_stop_m = std::max(0.0, overshoot_m_.Get() - along_m);
+  return std::clamp(std::sqrt(2.0 * brake_m_s2 * to_stop_m),
+                    std::min(kCreepSpeed_m_s, speed_m_s_.Get()), speed_m_s_.Get());
 }
 
 Eigen::Vector3d FlyThrough::AimPoint_W(const BelievedBalloon& target) const {
@@ -164,7 +188,7 @@ std::string FlyThrough::GateFailure(const MissionContext& mission, const Believe
   const double tip_ahead_m = mission.description().p_BS.head<2>().norm();
   const Eigen::Vector2d end_xy = p_WG.head<2>() + (overshoot_m_.Get() - tip_ahead_m) * line_W;
   Eigen::Vector3d v_end = Eigen::Vector3d::Zero();
-  v_end.head<2>() = speed_m_s_.Get() * line_W;
+  if (!(brake_m_s2_.Get() > 0.0)) v_end.head<2>() = speed_m_s_.Get() * line_W;
   if (!mission.geofence().IsSafe(Eigen::Vector3d(end_xy.x(), end_xy.y(), state.p_WB.z()), v_end)) {
     return "the dash's end could not stop inside the geofence: the target is too near the nets "
            "to fly through";
@@ -221,7 +245,6 @@ bt::NodeStatus FlyThrough::OnRunning() {
   BelievedBalloon& target = TargetOf(mission, target_.Get());
   const control::UavState state = mission.state();
   const Eigen::Vector3d p_WS = state.p_WB + state.R_WB.matrix() * mission.description().p_BS;
-  const double speed_m_s = speed_m_s_.Get();
   const double yaw_rad = control::Attitude::YawOf(state.R_WB);
   const Eigen::Vector2d heading_W(std::cos(yaw_rad), std::sin(yaw_rad));
 
@@ -268,7 +291,7 @@ bt::NodeStatus FlyThrough::OnRunning() {
   if (frozen_p_WG_ && along_m >= overshoot_m_.Get()) return bt::NodeStatus::kSuccess;
   if (along_m >= -pull_up_before_m_.Get()) climbing_ = true;
   control::VelocityCommand command;
-  command.v_WB.head<2>() = speed_m_s * line_W_;
+  command.v_WB.head<2>() = AlongSpeed_m_s(along_m) * line_W_;
   if (frozen_p_WG_ && along_m < 0.0) {
     const Eigen::Vector2d across_W(-line_W_.y(), line_W_.x());
     command.v_WB.head<2>() -=

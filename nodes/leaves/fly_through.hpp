@@ -10,8 +10,9 @@
 namespace talon::nodes {
 
 /// The CTU-MRS terminal phase: fly the spike's tip S straight through the target's 3-D
-/// estimate at speed_m_s, with no slow-down, and on past it by overshoot_m, level at the aim
-/// point G's height (held with height_gain_per_s, descending no faster than
+/// estimate at speed_m_s, braking at brake_m_s2 to a stop with the tip overshoot_m past it
+/// (the airframe's front still short of the pole; brake_m_s2 0 dashes on at speed_m_s), level
+/// at the aim point G's height (held with height_gain_per_s, descending no faster than
 /// max_descent_m_s). G is the believed centre raised by aim_above_m; while the camera still
 /// refines it the line runs from the tip to it and the yaw turns the body toward it. Inside
 /// commit_distance_m the line is frozen (the camera loses the balloon close in) and the tip's
@@ -30,8 +31,8 @@ namespace talon::nodes {
 class FlyThrough : public bt::StatefulActionNode {
  public:
   static constexpr std::string_view kDescription =
-      "Fly the spike through the target's 3-D estimate at full speed and on past it, climbing "
-      "over its pole; abort on a heading error or a target outside the arena.";
+      "Fly the spike through the target's 3-D estimate at speed, braking to a stop just past it "
+      "and short of its pole; abort on a heading error or a target outside the arena.";
   static bt::PortList Ports();
   FlyThrough(std::string name, const bt::NodeConfig& config);
 
@@ -42,6 +43,9 @@ class FlyThrough : public bt::StatefulActionNode {
 
   /// Where the spike's tip is aimed: the target's centre, raised by aim_above_m.
   Eigen::Vector3d AimPoint_W(const BelievedBalloon& target) const;
+  /// The speed along the line with the tip along_m past the aim point: speed_m_s, braked to
+  /// the stop at overshoot_m.
+  double AlongSpeed_m_s(double along_m) const;
   /// The climb rate that holds the tip S at the aim point G's height.
   double HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const;
   /// The abort gates, until the line is frozen; the failure reason, or empty. line_W is the
@@ -62,6 +66,7 @@ class FlyThrough : public bt::StatefulActionNode {
   bt::Input<double> climb_m_s_;
   bt::Input<double> climb_height_m_;
   bt::Input<double> overshoot_m_;
+  bt::Input<double> brake_m_s2_;
   bt::Input<double> max_heading_error_deg_;
   bt::Input<double> course_settle_s_;
   bt::Input<double> min_course_speed_m_s_;

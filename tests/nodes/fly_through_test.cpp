@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "bt/core/errors.hpp"
 #include "control/guidance/yaw_controller.hpp"
@@ -30,7 +31,7 @@ class FlyThroughTest : public MissionContextTest {
       "<FlyThrough target=\"1\" speed_m_s=\"2.5\" aim_above_m=\"0.1\" commit_distance_m=\"1.0\" "
       "max_below_aim_m=\"0.2\" cross_track_gain_per_s=\"2.0\" height_gain_per_s=\"2.0\" "
       "max_descent_m_s=\"1.0\" pull_up_before_m=\"0.25\" "
-      "climb_m_s=\"1.5\" climb_height_m=\"0.8\" overshoot_m=\"2.5\" "
+      "climb_m_s=\"1.5\" climb_height_m=\"0.8\" overshoot_m=\"2.5\" brake_m_s2=\"0\" "
       "max_heading_error_deg=\"30\" course_settle_s=\"1.0\" min_course_speed_m_s=\"0.5\" "
       "min_inside_arena_m=\"1.0\" lost_timeout_s=\"0.5\" timeout_s=\"20\"/>";
 };
@@ -141,6 +142,44 @@ TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOversho
   EXPECT_EQ(Belief(1).attempts, 1);
 }
 
+TEST_F(FlyThroughTest, BrakesToAStopWithTheTipTheOvershootPastTheAimPoint) {
+  // brake_m_s2 1.5 to a stop at overshoot_m 0.5: the speed along the line is
+  // min(2.5, max(0.3, sqrt(2 x 1.5 x (0.5 - along)))), so the tip meets the balloon's near
+  // side (along -0.225) at sqrt(3 x 0.725) = 1.47 m/s and creeps the last centimetres.
+  std::string braked = kFlyThrough;
+  const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
+  braked.replace(braked.find(dash), dash.size(), "overshoot_m=\"0.5\" brake_m_s2=\"1.5\"");
+  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
+  SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(braked);
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);  // 3 m short: sqrt(3 x 3.5) > 2.5
+  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+  const auto body_for_tip = [&](double along_m) {
+    return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y(), aim_W.z());
+  };
+  const struct {
+    double along_m;
+    double speed_m_s;
+  } expected[] = {{-0.9, std::sqrt(3.0 * 1.4)},
+                  {-0.225, std::sqrt(3.0 * 0.725)},
+                  {0.45, std::sqrt(3.0 * 0.05)},
+                  {0.49, 0.3}};
+  double t_s = 0.0;
+  for (const auto& row : expected) {
+    t_s += 0.1;
+    SetPose(body_for_tip(row.along_m), 0.0, t_s);
+    Frame({Seen(p_WT, 1)});
+    ASSERT_EQ(Tick(t_s), NodeStatus::kRunning) << "along " << row.along_m;
+    const control::VelocityCommand command = Command();
+    EXPECT_NEAR(command.v_WB.x(), row.speed_m_s, 1e-9) << "along " << row.along_m;
+    EXPECT_NEAR(command.v_WB.y(), 0.0, 1e-9) << "along " << row.along_m;
+  }
+  SetPose(body_for_tip(0.5 + 1e-6), 0.0, t_s + 0.1);
+  EXPECT_EQ(Tick(t_s + 0.1), NodeStatus::kSuccess);
+}
+
 TEST_F(FlyThroughTest, AHeadingPastTheGateAbortsAndSaysBy) {
   // The balloon 40 deg right of the nose: past the 30 deg gate at once.
   const double bearing_rad = -40.0 * std::numbers::pi / 180.0;
@@ -205,6 +244,31 @@ TEST_F(FlyThroughTest, ADashThatCouldNotStopInsideTheGeofenceIsNotFlown) {
   Frame({Seen(Eigen::Vector3d(97.0, 20.0, 3.0), 1)});
   Load(kFlyThrough);
   EXPECT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+}
+
+TEST_F(FlyThroughTest, ABrakedDashIsJudgedByWhereItStops) {
+  // Braked, the body comes to rest at the dash's end: the same balloon at x 97 stops the body
+  // at 97 + 0.5 - 1.75 = 95.75 m, inside x <= 98.5; an overshoot of 4 m would stop it at
+  // 99.25 m, outside.
+  std::string braked = kFlyThrough;
+  const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
+  const auto with_overshoot = [&](const char* overshoot_m) {
+    std::string xml = braked;
+    xml.replace(xml.find(dash), dash.size(),
+                std::string("overshoot_m=\"") + overshoot_m + "\" brake_m_s2=\"1.5\"");
+    return xml;
+  };
+  SetPose(Eigen::Vector3d(89.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(97.0, 20.0, 3.0), 1)});
+  Load(with_overshoot("0.5"));
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  SetPose(Eigen::Vector3d(89.0, 20.0, 3.0), 0.0, 0.1);
+  Frame({Seen(Eigen::Vector3d(97.0, 20.0, 3.0), 1)});
+  Load(with_overshoot("4.0"));
+  EXPECT_EQ(Tick(0.1), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "the dash's end could not stop inside the geofence: the target is too near the nets "
+            "to fly through");
 }
 
 TEST_F(FlyThroughTest, ARefutedTargetAborts) {

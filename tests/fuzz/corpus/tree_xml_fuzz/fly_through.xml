@@ -3,12 +3,12 @@
   MBZIRC 2020 Challenge 1, one UAV, in the style of CTU-MRS (second in the real Challenge 1):
   a faster sweep on wider lanes (3 m/s, lanes from a 12 m detection range: two lanes 15 m
   apart instead of three 10 m apart), then each balloon attacked by flying the spike straight
-  through its 3-D estimate at full speed and on past it, climbing over the pole, instead of
-  slowing along the pixel's ray. The attack aborts when the heading or the course strays more
-  than 30 degrees from the balloon's bearing, or the balloon is believed outside the arena; in
-  an estimated wind of 2 m/s or more it is not flown, and the pixel's-ray approach of the
-  reference strategy takes the balloon instead (a bent pole springs back higher than the
-  climb clears). As the reference strategy, it changes course to a sighting (from downwind),
+  through its 3-D estimate at 2.5 m/s, braking to a stop with the tip 0.5 m past its centre
+  and the airframe short of the pole, instead of slowing along the pixel's ray. The attack
+  aborts when the heading or the course strays more than 30 degrees from the balloon's
+  bearing, or the balloon is believed outside the arena; in an estimated wind of 2 m/s or
+  more it is not flown, and the pixel's-ray approach of the reference strategy takes the
+  balloon instead (a bent pole sways and springs back further). As the reference strategy, it changes course to a sighting (from downwind),
   aligns, revisits to confirm and retries up to three times. trees/README.md compares it.
   Fly it: talon run --tree trees/fly_through.xml --scenario sim/scenarios/mbzirc2020.xml
 -->
@@ -49,11 +49,12 @@
     <Sequence name="attempt">
       <ChangeCourse name="course" target="{target}" range_m="8.0" speed_m_s="2.0"/>
       <AlignToTarget name="align" target="{target}" tolerance_deg="5.0"/>
-      <!-- In a light wind, through the balloon at full speed; in a stronger one (or when the
-           attack aborts) along the pixel's ray, stopping short of the pole. -->
+      <!-- In a light wind, through the balloon at speed, braking to a stop short of its pole;
+           in a stronger one (or when the attack aborts) along the pixel's ray. -->
       <Fallback name="fly_through_or_approach">
         <FlyThrough name="fly_through" target="{target}" speed_m_s="2.5"
-                    max_heading_error_deg="30" overshoot_m="1.0" max_wind_m_s="2.0"/>
+                    max_heading_error_deg="30" overshoot_m="0.5" brake_m_s2="1.5"
+                    max_wind_m_s="2.0"/>
         <ApproachWhileInFrame name="approach" target="{target}" speed_m_s="2.0"/>
       </Fallback>
       <Revisit name="revisit" target="{target}" standoff_m="4.0"/>
@@ -215,17 +216,18 @@
     </Action>
     <Action ID="FlyThrough">
       <input_port name="target" type="int">the balloon to fly through</input_port>
-      <input_port name="speed_m_s" type="double" default="2.5">speed along the line, held through the balloon</input_port>
+      <input_port name="speed_m_s" type="double" default="2.5">speed along the line, until brake_m_s2 slows it for the stop (through the balloon with brake_m_s2 0)</input_port>
       <input_port name="aim_above_m" type="double" default="0.0">aim the spike&apos;s tip this far above the balloon&apos;s centre (the climb, begun pull_up_before_m short, lifts it a little more by the touch)</input_port>
       <input_port name="commit_distance_m" type="double" default="1.0">the tip this close to the aim point (horizontally), the line is frozen: the camera loses the balloon close in, and its gates no longer apply</input_port>
       <input_port name="max_below_aim_m" type="double" default="0.2">the tip further below the aim point than this where the line is frozen aborts: the spike would pass under the balloon (0.225 m in radius) into its pole. Above it, the tip passes over the top and the climb clears the pole: a miss that Revisit and ConfirmPopped tell, not an abort</input_port>
       <input_port name="cross_track_gain_per_s" type="double" default="2.0">once the line is frozen, the tip&apos;s distance off it is closed with this gain: the wind pushes the vehicle off in the last metre</input_port>
       <input_port name="height_gain_per_s" type="double" default="2.0">until the climb, the tip&apos;s height is held on the aim point&apos;s with this gain: the line is flown level, for a vehicle still sinking when it passes the balloon cannot climb over the pole in time</input_port>
       <input_port name="max_descent_m_s" type="double" default="1.0">the height hold descends no faster than this (and climbs no faster than climb_m_s)</input_port>
-      <input_port name="pull_up_before_m" type="double" default="1.0">the climb starts when the tip is this far short of the aim point along the line: at 2.5 m/s 0.4 s before it touches the balloon, so that the airframe has risen by the time it reaches the pole</input_port>
+      <input_port name="pull_up_before_m" type="double" default="0.0">the climb starts when the tip is this far short of the aim point along the line (0: as it reaches the centre). Braked, the airframe stops short of the pole and the climb only lifts it clear of the pole&apos;s top as the freed pole springs upright; with brake_m_s2 0 it must rise over the pole, 1 m or more gives it the time</input_port>
       <input_port name="climb_m_s" type="double" default="2.0">climb rate from the pull-up on, so that the airframe clears the pole&apos;s top as the freed pole springs upright; also the height hold&apos;s fastest climb</input_port>
       <input_port name="climb_height_m" type="double" default="1.0">the climb stops with the tip this far above the aim point: the pole&apos;s top is about 0.25 m under the balloon&apos;s centre and the airframe 0.3 m deep under the spike</input_port>
-      <input_port name="overshoot_m" type="double" default="1.0">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon at full speed; a dash whose end could not stop inside the geofence is not flown</input_port>
+      <input_port name="overshoot_m" type="double" default="0.5">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon (0.225 m in radius); braked, the tip stops here, the airframe&apos;s front (1 m behind the tip) still short of the pole. A dash whose end could not stop inside the geofence is not flown</input_port>
+      <input_port name="brake_m_s2" type="double" default="1.5">the speed along the line is brought down at this deceleration to a stop at the overshoot&apos;s end, so the tip meets the balloon at sqrt(2 x brake_m_s2 x (overshoot_m + 0.225)), 1.5 m/s by default (a balloon bursts above 0.4 m/s), and the airframe never passes over the pole, whose top springs up as it is freed. 0: no braking, the CTU dash at speed_m_s through the balloon and over its pole</input_port>
       <input_port name="max_heading_error_deg" type="double" default="30">until the line is frozen, a heading (the yaw, against the bearing from the body) or a course (the velocity, against the bearing from the tip, which the line is flown along) further than this from the target aborts the attack</input_port>
       <input_port name="course_settle_s" type="double" default="1.0">the course is judged only this long after the start: the vehicle may still be moving as the node before left it</input_port>
       <input_port name="min_course_speed_m_s" type="double" default="0.5">the course is judged only at this horizontal speed or more</input_port>
@@ -233,7 +235,7 @@
       <input_port name="max_wind_m_s" type="double" default="2.0">with the estimated wind this strong or more the attack is not started (FAILURE): the pole it bends springs back further and higher than the climb clears; a Fallback to ApproachWhileInFrame takes such a balloon (0: any wind)</input_port>
       <input_port name="lost_timeout_s" type="double" default="0.5">out of frame this long before the line is frozen is lost</input_port>
       <input_port name="timeout_s" type="double" default="20">fail if the attack takes longer</input_port>
-      <description>Fly the spike through the target&apos;s 3-D estimate at full speed and on past it, climbing over its pole; abort on a heading error or a target outside the arena.</description>
+      <description>Fly the spike through the target&apos;s 3-D estimate at speed, braking to a stop just past it and short of its pole; abort on a heading error or a target outside the arena.</description>
       <MetadataFields>
         <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_aim_above_m="&gt;= -1 and &lt;= 1"/>
@@ -246,6 +248,7 @@
         <Metadata constraint_climb_m_s="&gt;= 0"/>
         <Metadata constraint_climb_height_m="&gt;= 0"/>
         <Metadata constraint_overshoot_m="&gt;= 0"/>
+        <Metadata constraint_brake_m_s2="&gt;= 0"/>
         <Metadata constraint_max_heading_error_deg="&gt;= 0 and &lt;= 180"/>
         <Metadata constraint_course_settle_s="&gt;= 0"/>
         <Metadata constraint_min_course_speed_m_s="&gt;= 0"/>
