@@ -43,6 +43,10 @@ PathFollower::PathFollower(Path path, const Params& params)
   TALON_CONTROL_REQUIRE(
       std::isfinite(params_.on_path_tolerance_m) && params_.on_path_tolerance_m > 0.0,
       "on_path_tolerance_m must be positive, got " << params_.on_path_tolerance_m);
+  TALON_CONTROL_REQUIRE(std::isfinite(params_.seen_ahead_m) && params_.seen_ahead_m >= 0.0,
+                        "seen_ahead_m must be >= 0, got " << params_.seen_ahead_m);
+  TALON_CONTROL_REQUIRE(std::isfinite(params_.seen_from_m) && params_.seen_from_m >= 0.0,
+                        "seen_from_m must be >= 0, got " << params_.seen_from_m);
   params_.yaw.Validate();
   waypoint_speed_m_s_ = WaypointSpeeds_m_s(path_, params_);
   flown_m_.assign(static_cast<size_t>(path_.SegmentCount()), 0.0);
@@ -108,6 +112,7 @@ void PathFollower::AdvanceFrom(const Eigen::Vector3d& p_WB) {
   if (next < path_.SegmentCount() &&
       flown_m_[static_cast<size_t>(next)] + kFinishedSlack_m < path_.SegmentLength_m(next)) {
     segment_ = next;
+    joined_m_ = flown_m_[static_cast<size_t>(next)];
     return;
   }
   // The next segment was flown before (or there is none): find what is left.
@@ -121,6 +126,10 @@ void PathFollower::ResumeFrom(const UavState& state) {
   TALON_CONTROL_REQUIRE(state.p_WB.allFinite() && state.v_WB.allFinite(),
                         "state position and velocity must be finite");
   if (finished_) return;
+  if (const auto k = static_cast<size_t>(segment_);
+      !rejoining_ && flown_m_[k] - joined_m_ >= params_.seen_from_m) {
+    flown_m_[k] = std::min(path_.SegmentLength_m(segment_), flown_m_[k] + params_.seen_ahead_m);
+  }
   double best_m = std::numeric_limits<double>::infinity();
   int best_segment = -1;
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
@@ -161,9 +170,9 @@ PathFollower::Output PathFollower::Step(const UavState& state, double dt_s) {
   if (!finished_) {
     // Arrival and progress are horizontal: height is held on its own, and a vehicle kept
     // above its path (climbing over a pole) must still be able to reach the next waypoint.
-    if (rejoining_ &&
-        (p_W_rejoin_ - state.p_WB).head<2>().norm() <= params_.waypoint_tolerance_m) {
+    if (rejoining_ && (p_W_rejoin_ - state.p_WB).head<2>().norm() <= params_.waypoint_tolerance_m) {
       rejoining_ = false;
+      joined_m_ = flown_m_[static_cast<size_t>(segment_)];
     }
     if (!rejoining_) {
       UpdateProgress(state.p_WB);
@@ -202,8 +211,8 @@ PathFollower::Output PathFollower::Step(const UavState& state, double dt_s) {
   // The path's height has its own proportional term: heading for a point far along a lane the
   // line of sight barely climbs, and a lost metre of height (a gust, a climb over a pole)
   // would take the whole lane to win back.
-  v_desired.z() = std::clamp(kHeightGain_1_s * to_target.z(), -kMaxHeightRate_m_s,
-                             kMaxHeightRate_m_s);
+  v_desired.z() =
+      std::clamp(kHeightGain_1_s * to_target.z(), -kMaxHeightRate_m_s, kMaxHeightRate_m_s);
   Eigen::Vector3d change = v_desired - v_WB_previous_;
   const double change_max = params_.accel_max_m_s2 * dt_s;
   if (change.norm() > change_max) change *= change_max / change.norm();

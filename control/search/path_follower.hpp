@@ -18,9 +18,12 @@ namespace talon::control {
 ///
 /// It keeps, per segment, how far along it has been flown (on the segment within
 /// on_path_tolerance_m). After an interruption (an interception, a revisit), ResumeFrom()
-/// picks the nearest unfinished part, by the point where it starts, so nothing is skipped;
-/// at the path's end it goes back for whatever is left. FlownFraction() is the covered
-/// share of the path, which with LawnmowerPattern is the covered share of the area.
+/// counts the seen_ahead_m of the segment it was flying past the point reached as flown, once
+/// it had flown seen_from_m of that segment facing along it (the forward camera saw that
+/// stretch across the whole swath before the vehicle left), then picks the nearest unfinished
+/// part, by the point where it starts, so nothing unseen is skipped; at the path's end it goes
+/// back for whatever is left. FlownFraction() is the covered share of the path, which with
+/// LawnmowerPattern is the covered share of the area.
 class PathFollower {
  public:
   struct Params {
@@ -28,6 +31,15 @@ class PathFollower {
     double accel_max_m_s2 = 1.0;
     double waypoint_tolerance_m = 0.2;
     double on_path_tolerance_m = 1.0;
+    /// How far ahead along a segment the camera has already covered the whole swath when the
+    /// vehicle leaves it: with lanes s apart and a detection range R, sqrt(R^2 - (s/2)^2)
+    /// (SearchPlan::seen_ahead_m). 0: only what was flown counts.
+    double seen_ahead_m = 0.0;
+    /// ... provided it has flown this far along the segment since it joined it: the swath's
+    /// edge, s/2 off the lane, comes into a field of view hfov wide only (s/2) / tan(hfov/2)
+    /// ahead (SearchPlan::seen_from_m). Before that, a turn or a rejoin had the camera
+    /// elsewhere.
+    double seen_from_m = 0.0;
     YawController yaw;
   };
 
@@ -47,8 +59,10 @@ class PathFollower {
   /// The command for one tick of dt_s. Throws on dt_s <= 0 or NaN in the state.
   Output Step(const UavState& state, double dt_s);
 
-  /// After the vehicle has flown elsewhere: go to the nearest unfinished part, slewing from
-  /// the vehicle's present velocity. Does nothing once finished.
+  /// After the vehicle has flown elsewhere: count seen_ahead_m more of the segment it left
+  /// (when it was on it, not rejoining, and had flown seen_from_m of it since joining) as
+  /// flown, and go to the nearest unfinished part,
+  /// slewing from the vehicle's present velocity. Does nothing once finished.
   void ResumeFrom(const UavState& state);
 
   double FlownFraction() const;
@@ -70,6 +84,7 @@ class PathFollower {
   Params params_;
   std::vector<double> waypoint_speed_m_s_;
   std::vector<double> flown_m_;  ///< Per segment, length flown from its start.
+  double joined_m_ = 0.0;        ///< flown_m_ of segment_ when the vehicle joined it.
   int segment_ = 0;
   bool rejoining_ = true;
   bool finished_ = false;

@@ -34,6 +34,11 @@ SearchPlan SearchPlan::Make(const Request& request) {
   plan.path = pattern.path();
   plan.lane_spacing_m = pattern.lane_spacing_m();
   plan.lane_count = pattern.lane_count();
+  const double range_m = request.camera.EffectiveRange_m();
+  const double half_spacing_m = 0.5 * plan.lane_spacing_m;
+  // The swath, 2 R sin(hfov / 2), is narrower than 2 R, so a lane's edge is always in range.
+  plan.seen_ahead_m = std::sqrt(std::max(0.0, range_m * range_m - half_spacing_m * half_spacing_m));
+  plan.seen_from_m = half_spacing_m / std::tan(0.5 * request.camera.hfov_rad);
   plan.path_length_m = plan.path.Length_m();
   // A single lane over a sliver is one segment; a lane of zero length cannot be followed.
   plan.path.Validate();

@@ -40,6 +40,13 @@ struct SearchPlan {
   double swath_width_m = 0.0;
   double lane_spacing_m = 0.0;  ///< Flown, at most the camera's.
   int lane_count = 0;
+  /// Of a lane, how far ahead of the vehicle the camera has already covered its whole swath:
+  /// sqrt(R^2 - (lane_spacing_m / 2)^2) for the camera's effective range R. An interception
+  /// that leaves the lane need not come back for that stretch (PathFollower::Params).
+  double seen_ahead_m = 0.0;
+  /// ... once the vehicle has flown this far along the lane facing down it:
+  /// (lane_spacing_m / 2) / tan(hfov / 2), where the swath's edge comes into view.
+  double seen_from_m = 0.0;
   double path_length_m = 0.0;
   double expected_time_s = 0.0;          ///< From rest at the first waypoint to rest at the last.
   double covered_fraction_search = 0.0;  ///< Of search_area, within half a swath of the path.

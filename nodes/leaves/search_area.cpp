@@ -55,7 +55,10 @@ void SearchArea::Plan() {
   request.coverage_cell_m = 1.0;  // the figures are for `talon plan`; a leaf needs the path
   try {
     const control::SearchPlan plan = control::SearchPlan::Make(request);
-    follower_ = std::make_unique<control::PathFollower>(plan.path, request.follower);
+    control::PathFollower::Params follower = request.follower;
+    follower.seen_ahead_m = plan.seen_ahead_m;
+    follower.seen_from_m = plan.seen_from_m;
+    follower_ = std::make_unique<control::PathFollower>(plan.path, follower);
     mission.SetSearchArea(plan.search_area);
   } catch (const std::invalid_argument& error) {
     throw bt::RuntimeError(std::string("cannot plan the search: ") + error.what());

@@ -127,6 +127,78 @@ TEST(PathFollower, ResumesWhereItLeftOffAfterAnInterruption) {
   EXPECT_NEAR(follower.FlownFraction(), 1.0, 1e-12);
 }
 
+TEST(PathFollower, DoesNotFlyBackOverTheStretchTheCameraSawAhead) {
+  // given a 50 m lane flown to x 10, with the camera's swath covered 9 m ahead from 5 m on
+  const Path path{{{0, 0, 4}, {50, 0, 4}}};
+  PathFollower::Params params;
+  params.seen_ahead_m = 9.0;
+  params.seen_from_m = 5.0;
+  PathFollower follower(path, params);
+  PointMass uav;
+  uav.state.p_WB = path.p_W.front();
+  while (uav.state.p_WB.x() < 10.0)
+    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
+  const double reached_m = uav.state.p_WB.x();
+  // when an interception carries the vehicle along the lane to (16, 1.5)
+  uav.state.p_WB = {16, 1.5, 4};
+  follower.ResumeFrom(uav.state);
+  // then it rejoins 9 m past where it left, not back where it left
+  const PathFollower::Output out = follower.Step(uav.state, 0.02);
+  EXPECT_TRUE(out.rejoining);
+  EXPECT_NEAR(out.p_W_target.x(), reached_m + 9.0, 0.05);
+  EXPECT_NEAR(follower.FlownFraction(), (reached_m + 9.0) / 50.0, 0.05 / 50.0);
+  // and a second interruption before it is back on the lane credits nothing more
+  uav.state.p_WB = {30, 3, 4};
+  follower.ResumeFrom(uav.state);
+  EXPECT_NEAR(follower.Step(uav.state, 0.02).p_W_target.x(), reached_m + 9.0, 0.05);
+  // and without the credit it goes back to where it left
+  PathFollower plain(path, PathFollower::Params{});
+  uav.state.p_WB = path.p_W.front();
+  uav.state.v_WB.setZero();
+  while (uav.state.p_WB.x() < 10.0)
+    uav.Apply(plain.Step(uav.state, 0.02).command, 0.02);
+  uav.state.p_WB = {16, 1.5, 4};
+  plain.ResumeFrom(uav.state);
+  EXPECT_NEAR(plain.Step(uav.state, 0.02).p_W_target.x(), 10.0, 0.05);
+}
+
+TEST(PathFollower, CreditsNothingSeenAheadUntilSeenFromIsFlownPastATurn) {
+  // given a corner (0,0) -> (20,0) -> (20,20) and the swath's edge in view from 5 m along
+  const Path path{{{0, 0, 4}, {20, 0, 4}, {20, 20, 4}}};
+  PathFollower::Params params;
+  params.seen_ahead_m = 9.0;
+  params.seen_from_m = 5.0;
+  PathFollower follower(path, params);
+  PointMass uav;
+  uav.state.p_WB = path.p_W.front();
+  // when it is interrupted 3 m up the second segment, just past the turn
+  for (int i = 0; i < 100000 && uav.state.p_WB.y() < 3.0; ++i)
+    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
+  ASSERT_GE(uav.state.p_WB.y(), 3.0);
+  const double reached_m = uav.state.p_WB.y();
+  uav.state.p_WB = {22, 8, 4};
+  uav.state.v_WB.setZero();
+  follower.ResumeFrom(uav.state);
+  // then it comes back to where it left: the camera was still turning
+  const PathFollower::Output out = follower.Step(uav.state, 0.02);
+  EXPECT_EQ(out.segment, 1);
+  EXPECT_NEAR(out.p_W_target.y(), reached_m, 0.05);
+  // and once it has rejoined and flown 5 m more of it, an interruption is credited
+  for (int i = 0; i < 100000 && uav.state.p_WB.y() < reached_m + 5.5; ++i)
+    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
+  const double reached_again_m = uav.state.p_WB.y();
+  uav.state.p_WB = {22, 8, 4};
+  follower.ResumeFrom(uav.state);
+  EXPECT_NEAR(follower.Step(uav.state, 0.02).p_W_target.y(), std::min(reached_again_m + 9.0, 20.0),
+              0.05);
+}
+
+TEST(PathFollower, RejectsANegativeSeenAhead) {
+  PathFollower::Params params;
+  params.seen_ahead_m = -1.0;
+  EXPECT_THROW(PathFollower(Path{{{0, 0, 4}, {1, 0, 4}}}, params), std::invalid_argument);
+}
+
 TEST(PathFollower, GoesBackForPartsLeftUnfinished) {
   // given an interruption that lands the vehicle at the start of the last lane
   const Path path = MbzircPath();

@@ -62,6 +62,10 @@ TEST(SearchPlan, MbzircDefaultsGiveThreeLanesAndFullCoverage) {
   EXPECT_NEAR(plan.covered_fraction_search, 1.0, 1e-12);
   EXPECT_GT(plan.covered_fraction_arena, 0.8);
   EXPECT_LT(plan.covered_fraction_arena, 1.0);
+  // and a point 5 m off the lane is within the 10 m range from sqrt(10^2 - 5^2) behind it
+  EXPECT_NEAR(plan.seen_ahead_m, std::sqrt(75.0), 1e-9);
+  // from 5 m along the lane on: tan(45 deg) = 1, so the swath's edge 5 m off is 5 m ahead
+  EXPECT_NEAR(plan.seen_from_m, 5.0, 1e-9);
 }
 
 TEST(SearchPlan, FlownThroughTheGeofenceItFinishesInsideTheNets) {

@@ -158,6 +158,10 @@ void PrintPlan(const SearchPlan::Request& request, const SearchPlan& plan) {
               camera.EffectiveRange_m(), plan.swath_width_m);
   std::printf("lane spacing      %.2f m, %d lanes (camera allows %.2f m)\n", plan.lane_spacing_m,
               plan.lane_count, camera.LaneSpacing_m());
+  std::printf(
+      "seen ahead        %.1f m of a lane once %.1f m of it is flown: not flown again after an "
+      "interception\n",
+      plan.seen_ahead_m, plan.seen_from_m);
   std::printf("path length       %.1f m at %.1f m altitude\n", plan.path_length_m,
               request.altitude_m);
   std::printf("expected time     %.1f s at %.1f m/s, %.1f m/s^2, stopping at each turn\n",
