@@ -210,8 +210,8 @@
     </Action>
     <Action ID="FlyThrough">
       <input_port name="target" type="int">the balloon to fly through</input_port>
-      <input_port name="speed_m_s" type="double" default="2.5">speed along the line, until brake_m_s2 slows it for the stop (through the balloon with brake_m_s2 0)</input_port>
-      <input_port name="aim_above_m" type="double" default="0.0">aim the spike&apos;s tip this far above the balloon&apos;s centre (the climb, begun pull_up_before_m short, lifts it a little more by the touch)</input_port>
+      <input_port name="speed_m_s" type="double" default="2.5">speed along the line, until brake_m_s2 slows it to through_speed_m_s (held through the balloon with brake_m_s2 0)</input_port>
+      <input_port name="aim_above_m" type="double" default="0.0">aim the spike&apos;s tip this far above the balloon&apos;s centre (a pull_up_before_m further out than the balloon&apos;s radius lifts it more by the touch)</input_port>
       <input_port name="commit_distance_m" type="double" default="1.0">the tip this close to the aim point (horizontally), the line is frozen: the camera loses the balloon close in, and its gates no longer apply</input_port>
       <input_port name="max_below_aim_m" type="double" default="0.2">the tip further below the aim point than this where the line is frozen aborts: the spike would pass under the balloon (0.225 m in radius) into its pole. Above it, the tip passes over the top and the climb clears the pole: a miss that Revisit and ConfirmPopped tell, not an abort</input_port>
       <input_port name="cross_track_gain_per_s" type="double" default="2.0">once the line is frozen, the tip&apos;s distance off it is closed with this gain: the wind pushes the vehicle off in the last metre</input_port>
@@ -220,8 +220,10 @@
       <input_port name="pull_up_before_m" type="double" default="0.0">the climb starts when the tip is this far short of the aim point along the line (0: as it reaches the centre). Braked, the airframe stops short of the pole and the climb only lifts it clear of the pole&apos;s top as the freed pole springs upright; with brake_m_s2 0 it must rise over the pole, 1 m or more gives it the time</input_port>
       <input_port name="climb_m_s" type="double" default="2.0">climb rate from the pull-up on, so that the airframe clears the pole&apos;s top as the freed pole springs upright; also the height hold&apos;s fastest climb</input_port>
       <input_port name="climb_height_m" type="double" default="1.0">the climb stops with the tip this far above the aim point: the pole&apos;s top is about 0.25 m under the balloon&apos;s centre and the airframe 0.3 m deep under the spike</input_port>
-      <input_port name="overshoot_m" type="double" default="0.5">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon (0.225 m in radius); braked, the tip stops here, the airframe&apos;s front (1 m behind the tip) still short of the pole. A dash whose end could not stop inside the geofence is not flown</input_port>
-      <input_port name="brake_m_s2" type="double" default="1.5">the speed along the line is brought down at this deceleration to a stop at the overshoot&apos;s end, so the tip meets the balloon at sqrt(2 x brake_m_s2 x (overshoot_m + 0.225)), 1.5 m/s by default (a balloon bursts above 0.4 m/s), and the airframe never passes over the pole, whose top springs up as it is freed. 0: no braking, the CTU dash at speed_m_s through the balloon and over its pole</input_port>
+      <input_port name="overshoot_m" type="double" default="0.3">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon (0.225 m in radius); braked, the tip stops here, the airframe&apos;s front (1 m behind the tip) 0.7 m short of where the balloon was, room for a leaning pole that springs upright as it is freed. A dash whose end could not stop inside the geofence is not flown</input_port>
+      <input_port name="through_speed_m_s" type="double" default="1.1">the tip&apos;s speed from steady_before_m short of the aim point to it, unless the stop at overshoot_m asks for less (from sqrt(2 x brake_m_s2 x overshoot_m) at the aim point, 1.1 m/s by default): steady, so the body is level as the tip meets the balloon (the tip is held at the aim point&apos;s height as it stands with the body level; a braking pitch would lift it 1.75 m ahead). A balloon bursts above 0.4 m/s</input_port>
+      <input_port name="steady_before_m" type="double" default="1.0">through_speed_m_s is reached this far short of the aim point</input_port>
+      <input_port name="brake_m_s2" type="double" default="2.0">deceleration from speed_m_s to through_speed_m_s, and from it to the stop at overshoot_m past the aim point, so the airframe never reaches the pole. 0: no braking, the CTU dash at speed_m_s through the balloon and over its pole (then pull_up_before_m 1 m or more)</input_port>
       <input_port name="max_heading_error_deg" type="double" default="30">until the line is frozen, a heading (the yaw, against the bearing from the body) or a course (the velocity, against the bearing from the tip, which the line is flown along) further than this from the target aborts the attack</input_port>
       <input_port name="course_settle_s" type="double" default="1.0">the course is judged only this long after the start: the vehicle may still be moving as the node before left it</input_port>
       <input_port name="min_course_speed_m_s" type="double" default="0.5">the course is judged only at this horizontal speed or more</input_port>
@@ -242,6 +244,8 @@
         <Metadata constraint_climb_m_s="&gt;= 0"/>
         <Metadata constraint_climb_height_m="&gt;= 0"/>
         <Metadata constraint_overshoot_m="&gt;= 0"/>
+        <Metadata constraint_through_speed_m_s="&gt; 0"/>
+        <Metadata constraint_steady_before_m="&gt;= 0"/>
         <Metadata constraint_brake_m_s2="&gt;= 0"/>
         <Metadata constraint_max_heading_error_deg="&gt;= 0 and &lt;= 180"/>
         <Metadata constraint_course_settle_s="&gt;= 0"/>
@@ -311,7 +315,7 @@
       <input_port name="speed_m_s" type="double" default="2.0">search speed</input_port>
       <input_port name="detection_range_m" type="double" default="10.0">range out to which the camera finds a balloon; sets the lanes</input_port>
       <input_port name="area" type="string" default="">polygon &apos;x,y; x,y; ...&apos; in metres; empty: the arena less the search margin</input_port>
-      <description>Lawn-mower search of an area; resumes where it left off after an interruption.</description>
+      <description>Lawn-mower search of an area; resumes where it left off after an interruption, less the stretch ahead the camera had already covered.</description>
       <MetadataFields>
         <Metadata constraint_speed_m_s="&gt; 0"/>
         <Metadata constraint_detection_range_m="&gt; 0"/>

@@ -1,5 +1,6 @@
 #include "nodes/leaves/fly_through.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,13 +25,13 @@ bt::PortList FlyThrough::Ports() {
   return {
       bt::InputPort<int>("target", "the balloon to fly through"),
       bt::InputPort<double>("speed_m_s", "2.5",
-                            "speed along the line, until brake_m_s2 slows it for the stop "
-                            "(through the balloon with brake_m_s2 0)")
+                            "speed along the line, until brake_m_s2 slows it to "
+                            "through_speed_m_s (held through the balloon with brake_m_s2 0)")
           .Positive(),
       bt::InputPort<double>("aim_above_m", "0.0",
-                            "aim the spike's tip this far above the balloon's centre (the "
-                            "climb, begun pull_up_before_m short, lifts it a little more by "
-                            "the touch)")
+                            "aim the spike's tip this far above the balloon's centre (a "
+                            "pull_up_before_m further out than the balloon's radius lifts it "
+                            "more by the touch)")
           .AtLeast(-1.0)
           .AtMost(1.0),
       bt::InputPort<double>("commit_distance_m", "1.0",
@@ -75,20 +76,32 @@ bt::PortList FlyThrough::Ports() {
                             "pole's top is about 0.25 m under the balloon's centre and the "
                             "airframe 0.3 m deep under the spike")
           .NonNegative(),
-      bt::InputPort<double>("overshoot_m", "0.5",
+      bt::InputPort<double>("overshoot_m", "0.3",
                             "fly on this far past the aim point (the tip's horizontal distance) "
                             "before succeeding, so the tip passes through the balloon (0.225 m "
                             "in radius); braked, the tip stops here, the airframe's front "
-                            "(1 m behind the tip) still short of the pole. A dash whose end "
-                            "could not stop inside the geofence is not flown")
+                            "(1 m behind the tip) 0.7 m short of where the balloon was, room "
+                            "for a leaning pole that springs upright as it is freed. A dash "
+                            "whose end could not stop inside the geofence is not flown")
           .NonNegative(),
-      bt::InputPort<double>("brake_m_s2", "1.5",
-                            "the speed along the line is brought down at this deceleration to "
-                            "a stop at the overshoot's end, so the tip meets the balloon at "
-                            "sqrt(2 x brake_m_s2 x (overshoot_m + 0.225)), 1.5 m/s by default "
-                            "(a balloon bursts above 0.4 m/s), and the airframe never passes "
-                            "over the pole, whose top springs up as it is freed. 0: no braking, "
-                            "the CTU dash at speed_m_s through the balloon and over its pole")
+      bt::InputPort<double>("through_speed_m_s", "1.1",
+                            "the tip's speed from steady_before_m short of the aim point to it, "
+                            "unless the stop at overshoot_m asks for less (from sqrt(2 x "
+                            "brake_m_s2 x overshoot_m) at the aim point, 1.1 m/s by default): "
+                            "steady, so the body is level as the tip meets the balloon (the "
+                            "tip is held at the aim point's height as it stands with the body "
+                            "level; a braking pitch would lift it 1.75 m ahead). A balloon "
+                            "bursts above 0.4 m/s")
+          .Positive(),
+      bt::InputPort<double>("steady_before_m", "1.0",
+                            "through_speed_m_s is reached this far short of the aim point")
+          .NonNegative(),
+      bt::InputPort<double>("brake_m_s2", "2.0",
+                            "deceleration from speed_m_s to through_speed_m_s, and from it to "
+                            "the stop at overshoot_m past the aim point, so the airframe never "
+                            "reaches the pole. 0: no braking, the CTU dash at speed_m_s "
+                            "through the balloon and over its pole (then pull_up_before_m "
+                            "1 m or more)")
           .NonNegative(),
       bt::InputPort<double>("max_heading_error_deg", "30",
                             "until the line is frozen, a heading (the yaw, against the bearing "
@@ -135,6 +148,8 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
       climb_m_s_(config, "climb_m_s"),
       climb_height_m_(config, "climb_height_m"),
       overshoot_m_(config, "overshoot_m"),
+      through_speed_m_s_(config, "through_speed_m_s"),
+      steady_before_m_(config, "steady_before_m"),
       brake_m_s2_(config, "brake_m_s2"),
       max_heading_error_deg_(config, "max_heading_error_deg"),
       course_settle_s_(config, "course_settle_s"),
@@ -150,13 +165,19 @@ double FlyThrough::HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vect
 }
 
 double FlyThrough::AlongSpeed_m_s(double along_m) const {
+  const double speed_m_s = speed_m_s_.Get();
   const double brake_m_s2 = brake_m_s2_.Get();
-  if (brake_m_s2 <= 0.0) return speed_m_s_.Get();
-  // The floor reaches the stop in finite time: sqrt(2 a d) only tends to it.
-  constexpr double kCreepSpeed_m_s = 0.3;
+  if (brake_m_s2 <= 0.0) return speed_m_s;
+  const double through_m_s = std::min(through_speed_m_s_.Get(), speed_m_s);
+  const double to_steady_m = std::max(0.0, -steady_before_m_.Get() - along_m);
   const double to_stop_m = std::max(0.0, overshoot_m_.Get() - along_m);
-  return std::clamp(std::sqrt(2.0 * brake_m_s2 * to_stop_m),
-                    std::min(kCreepSpeed_m_s, speed_m_s_.Get()), speed_m_s_.Get());
+  const double v_m_s =
+      std::min({speed_m_s, std::sqrt(through_m_s * through_m_s + 2.0 * brake_m_s2 * to_steady_m),
+                std::sqrt(2.0 * brake_m_s2 * to_stop_m)});
+  // A floor, so that the stop is reached: a headwind the velocity loop lags behind, or the
+  // geofence capping the command, would otherwise hold the tip short of it until timeout_s.
+  constexpr double kCreepSpeed_m_s = 0.3;
+  return std::max(v_m_s, std::min(kCreepSpeed_m_s, through_m_s));
 }
 
 Eigen::Vector3d FlyThrough::AimPoint_W(const BelievedBalloon& target) const {
@@ -188,7 +209,7 @@ std::string FlyThrough::GateFailure(const MissionContext& mission, const Believe
   const double tip_ahead_m = mission.description().p_BS.head<2>().norm();
   const Eigen::Vector2d end_xy = p_WG.head<2>() + (overshoot_m_.Get() - tip_ahead_m) * line_W;
   Eigen::Vector3d v_end = Eigen::Vector3d::Zero();
-  if (!(brake_m_s2_.Get() > 0.0)) v_end.head<2>() = speed_m_s_.Get() * line_W;
+  v_end.head<2>() = AlongSpeed_m_s(overshoot_m_.Get()) * line_W;
   if (!mission.geofence().IsSafe(Eigen::Vector3d(end_xy.x(), end_xy.y(), state.p_WB.z()), v_end)) {
     return "the dash's end could not stop inside the geofence: the target is too near the nets "
            "to fly through";
@@ -244,8 +265,12 @@ bt::NodeStatus FlyThrough::OnRunning() {
   MissionContext& mission = MissionOf(*this);
   BelievedBalloon& target = TargetOf(mission, target_.Get());
   const control::UavState state = mission.state();
-  const Eigen::Vector3d p_WS = state.p_WB + state.R_WB.matrix() * mission.description().p_BS;
   const double yaw_rad = control::Attitude::YawOf(state.R_WB);
+  // The tip where it is with the body level, as it is flown steady through the balloon: the
+  // pitch of a speed change swings a tip 1.75 m ahead up or down by a few tenths of a metre,
+  // and a height hold chasing that swing sinks the airframe under the pole's top.
+  const Eigen::Vector3d p_WS = state.p_WB + Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
+                                                mission.description().p_BS;
   const Eigen::Vector2d heading_W(std::cos(yaw_rad), std::sin(yaw_rad));
 
   if (!frozen_p_WG_) {

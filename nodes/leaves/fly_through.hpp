@@ -9,9 +9,11 @@
 
 namespace talon::nodes {
 
-/// The CTU-MRS terminal phase: fly the spike's tip S straight through the target's 3-D
-/// estimate at speed_m_s, braking at brake_m_s2 to a stop with the tip overshoot_m past it
-/// (the airframe's front still short of the pole; brake_m_s2 0 dashes on at speed_m_s), level
+/// The CTU-MRS terminal phase: fly the spike's tip S (where it is with the body level: the
+/// pitch of a speed change is not chased) straight through the target's 3-D
+/// estimate: at speed_m_s, slowed at brake_m_s2 to a steady through_speed_m_s from
+/// steady_before_m short of it, and braked to a stop with the tip overshoot_m past it (the
+/// airframe's front still short of the pole; brake_m_s2 0 dashes on at speed_m_s), level
 /// at the aim point G's height (held with height_gain_per_s, descending no faster than
 /// max_descent_m_s). G is the believed centre raised by aim_above_m; while the camera still
 /// refines it the line runs from the tip to it and the yaw turns the body toward it. Inside
@@ -43,8 +45,8 @@ class FlyThrough : public bt::StatefulActionNode {
 
   /// Where the spike's tip is aimed: the target's centre, raised by aim_above_m.
   Eigen::Vector3d AimPoint_W(const BelievedBalloon& target) const;
-  /// The speed along the line with the tip along_m past the aim point: speed_m_s, braked to
-  /// the stop at overshoot_m.
+  /// The speed along the line with the tip along_m past the aim point: speed_m_s, slowed to
+  /// through_speed_m_s by steady_before_m short of it and braked to the stop at overshoot_m.
   double AlongSpeed_m_s(double along_m) const;
   /// The climb rate that holds the tip S at the aim point G's height.
   double HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const;
@@ -66,6 +68,8 @@ class FlyThrough : public bt::StatefulActionNode {
   bt::Input<double> climb_m_s_;
   bt::Input<double> climb_height_m_;
   bt::Input<double> overshoot_m_;
+  bt::Input<double> through_speed_m_s_;
+  bt::Input<double> steady_before_m_;
   bt::Input<double> brake_m_s2_;
   bt::Input<double> max_heading_error_deg_;
   bt::Input<double> course_settle_s_;

@@ -70,6 +70,30 @@ TEST_F(FlyThroughTest, HoldsTheHeightNoFasterThanMaxDescentDownOrClimbUp) {
   EXPECT_NEAR(command.v_WB.z(), 1.5, 1e-12);
 }
 
+TEST_F(FlyThroughTest, HoldsTheHeightOfTheLevelTipNotOfThePitchedOne) {
+  // Pitched 10 degrees nose up (braking), the tip 1.75 m ahead stands 1.75 sin(10 deg) =
+  // 0.30 m above where it is with the body level. With the level tip at the aim point's
+  // height, the hold asks for nothing; chasing the pitched tip it would sink at 0.6 m/s.
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  Load(kFlyThrough);
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  Command();
+  const double aim_z_m = Belief(1).p_W.z() + 0.1;
+  pose_ = LevelPose(Eigen::Vector3d(10.0, 20.0, aim_z_m), 0.0, 0.1);
+  pose_.q_WB = pose_.q_WB * Eigen::Quaterniond(Eigen::AngleAxisd(-10.0 * std::numbers::pi / 180.0,
+                                                                 Eigen::Vector3d::UnitY()));
+  context().SetVehicle(pose_, PlatformHealth{});
+  Frame({Seen(Eigen::Vector3d(18.0, 20.0, 3.0), 1)});
+  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+  const Eigen::Vector3d p_WS_pitched = pose_.p_WB + pose_.q_WB * Eigen::Vector3d(1.75, 0.0, 0.0);
+  ASSERT_NEAR(p_WS_pitched.z() - aim_z_m, 1.75 * std::sin(10.0 * std::numbers::pi / 180.0), 1e-9);
+  ASSERT_NEAR(Belief(1).p_W.z() + 0.1, aim_z_m, 1e-9);  // seen alike from the pitched pose
+  const control::VelocityCommand command = Command();
+  EXPECT_NEAR(command.v_WB.z(), 0.0, 1e-9);
+  EXPECT_NEAR(command.v_WB.head<2>().norm(), 2.5, 1e-9);
+}
+
 TEST_F(FlyThroughTest, TurnsTowardATargetOffItsNose) {
   // 20 deg left of the nose (counter-clockwise), inside the 30 deg gate: yaw rate positive.
   const double bearing_rad = 20.0 * std::numbers::pi / 180.0;
@@ -142,19 +166,22 @@ TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOversho
   EXPECT_EQ(Belief(1).attempts, 1);
 }
 
-TEST_F(FlyThroughTest, BrakesToAStopWithTheTipTheOvershootPastTheAimPoint) {
-  // brake_m_s2 1.5 to a stop at overshoot_m 0.5: the speed along the line is
-  // min(2.5, max(0.3, sqrt(2 x 1.5 x (0.5 - along)))), so the tip meets the balloon's near
-  // side (along -0.225) at sqrt(3 x 0.725) = 1.47 m/s and creeps the last centimetres.
+TEST_F(FlyThroughTest, SlowsToAThroughSpeedAndBrakesToAStopTheOvershootPastTheAimPoint) {
+  // brake_m_s2 2 to through_speed_m_s 1.1 by steady_before_m 1 short, then to a stop at
+  // overshoot_m 0.3: the speed along the line is
+  //   max(0.3, min(2.5, sqrt(1.1^2 + 4 max(0, -1 - along)), sqrt(4 max(0, 0.3 - along)))),
+  // so the tip meets the balloon's near side (along -0.225) steady at 1.1 m/s.
   std::string braked = kFlyThrough;
   const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
-  braked.replace(braked.find(dash), dash.size(), "overshoot_m=\"0.5\" brake_m_s2=\"1.5\"");
+  braked.replace(braked.find(dash), dash.size(),
+                 "overshoot_m=\"0.3\" brake_m_s2=\"2.0\" through_speed_m_s=\"1.1\" "
+                 "steady_before_m=\"1.0\"");
   const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
   SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(p_WT, 1)});
   Load(braked);
   ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);  // 3 m short: sqrt(3 x 3.5) > 2.5
+  EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);  // 3 m short: sqrt(1.21 + 4 x 2) > 2.5
   const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
   const auto body_for_tip = [&](double along_m) {
     return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y(), aim_W.z());
@@ -162,10 +189,11 @@ TEST_F(FlyThroughTest, BrakesToAStopWithTheTipTheOvershootPastTheAimPoint) {
   const struct {
     double along_m;
     double speed_m_s;
-  } expected[] = {{-0.9, std::sqrt(3.0 * 1.4)},
-                  {-0.225, std::sqrt(3.0 * 0.725)},
-                  {0.45, std::sqrt(3.0 * 0.05)},
-                  {0.49, 0.3}};
+  } expected[] = {{-1.5, std::sqrt(1.21 + 4.0 * 0.5)},
+                  {-0.9, 1.1},
+                  {-0.225, 1.1},
+                  {0.1, std::sqrt(4.0 * 0.2)},
+                  {0.29, 0.3}};
   double t_s = 0.0;
   for (const auto& row : expected) {
     t_s += 0.1;
@@ -176,8 +204,35 @@ TEST_F(FlyThroughTest, BrakesToAStopWithTheTipTheOvershootPastTheAimPoint) {
     EXPECT_NEAR(command.v_WB.x(), row.speed_m_s, 1e-9) << "along " << row.along_m;
     EXPECT_NEAR(command.v_WB.y(), 0.0, 1e-9) << "along " << row.along_m;
   }
-  SetPose(body_for_tip(0.5 + 1e-6), 0.0, t_s + 0.1);
+  SetPose(body_for_tip(0.3 + 1e-6), 0.0, t_s + 0.1);
   EXPECT_EQ(Tick(t_s + 0.1), NodeStatus::kSuccess);
+}
+
+TEST_F(FlyThroughTest, TheThroughSpeedGivesWayToSpeedAndToTheStop) {
+  // through_speed_m_s 3 above speed_m_s 2.5, overshoot_m 0, brake_m_s2 2: the steady stretch
+  // is flown at no more than 2.5 m/s, and the stop at the aim point itself slows the tip to
+  // sqrt(2 x 2 x 0.225) = 0.95 m/s at the balloon's near side; SUCCESS just past it.
+  std::string braked = kFlyThrough;
+  const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
+  braked.replace(braked.find(dash), dash.size(),
+                 "overshoot_m=\"0\" brake_m_s2=\"2.0\" through_speed_m_s=\"3.0\" "
+                 "steady_before_m=\"0\"");
+  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
+  SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
+  Frame({Seen(p_WT, 1)});
+  Load(braked);
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);
+  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+  const auto body_for_tip = [&](double along_m) {
+    return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y(), aim_W.z());
+  };
+  SetPose(body_for_tip(-0.225), 0.0, 0.1);
+  Frame({Seen(p_WT, 1)});
+  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_NEAR(Command().v_WB.x(), std::sqrt(2.0 * 2.0 * 0.225), 1e-9);
+  SetPose(body_for_tip(1e-6), 0.0, 0.2);
+  EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
 }
 
 TEST_F(FlyThroughTest, AHeadingPastTheGateAbortsAndSaysBy) {
@@ -247,9 +302,9 @@ TEST_F(FlyThroughTest, ADashThatCouldNotStopInsideTheGeofenceIsNotFlown) {
 }
 
 TEST_F(FlyThroughTest, ABrakedDashIsJudgedByWhereItStops) {
-  // Braked, the body comes to rest at the dash's end: the same balloon at x 97 stops the body
-  // at 97 + 0.5 - 1.75 = 95.75 m, inside x <= 98.5; an overshoot of 4 m would stop it at
-  // 99.25 m, outside.
+  // Braked, the body reaches the dash's end creeping (0.3 m/s), not at speed_m_s: the same
+  // balloon at x 97 ends the body at 97 + 0.5 - 1.75 = 95.75 m, inside x <= 98.5; an overshoot
+  // of 4 m would end it at 99.25 m, outside.
   std::string braked = kFlyThrough;
   const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
   const auto with_overshoot = [&](const char* overshoot_m) {
