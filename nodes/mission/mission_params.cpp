@@ -15,6 +15,8 @@ void MissionParams::Validate() const {
   require(positive(fence_decel_m_s2), "fence_decel_m_s2 must be positive");
   require(fence_reaction_s >= 0.0 && std::isfinite(fence_reaction_s),
           "fence_reaction_s must be finite and >= 0");
+  require(fence_estimate_margin_m >= 0.0 && std::isfinite(fence_estimate_margin_m),
+          "fence_estimate_margin_m must be finite and >= 0");
   require(depth_pairing_s >= 0.0 && std::isfinite(depth_pairing_s),
           "depth_pairing_s must be finite and >= 0");
   require(positive(max_view_age_s), "max_view_age_s must be positive");

@@ -19,6 +19,11 @@ struct MissionParams {
   /// The autopilot's velocity loop takes about half a second to follow a new command; the
   /// fence must brake that much earlier than an instant vehicle would.
   double fence_reaction_s = 0.6;
+  /// The fence is enforced this much further inside on the vehicle's own position estimate
+  /// than the fence it is scored against: the navigation filter's error (the default
+  /// scenario's GNSS bias is 0.3 m, 1 sigma) would otherwise carry a vehicle held on the
+  /// fence's line across it.
+  double fence_estimate_margin_m = 0.3;
   /// Each colour image is paired with the depth image nearest in exposure time, if no further
   /// than this: the depth camera's period (15 Hz) plus its latency, so that the freshest depth
   /// image pairs even when the simultaneous one is still in flight; the two images' estimated

@@ -20,12 +20,21 @@ control::Geofence::Params MissionRuntime::FenceFor(const MissionSetup& setup,
   return fence;
 }
 
+control::Geofence::Params MissionRuntime::EnforcedFenceFor(const MissionSetup& setup,
+                                                           const MissionParams& params) {
+  control::Geofence::Params fence = FenceFor(setup, params);
+  if (params.fence_estimate_margin_m > 0.0) {
+    fence.area = fence.area.Inset(params.fence_estimate_margin_m);
+  }
+  return fence;
+}
+
 MissionRuntime::MissionRuntime(Platform& platform, bt::Tree& tree, const MissionSetup& setup,
                                const MissionParams& params, std::optional<TeamMembership> team)
     : platform_(platform),
       tree_(tree),
       params_((params.Validate(), params)),
-      context_(setup, platform.description(), FenceFor(setup, params), params.world_model),
+      context_(setup, platform.description(), EnforcedFenceFor(setup, params), params.world_model),
       pipeline_(platform.description().forward_camera, params.perception),
       pole_clearance_(params.poles),
       separation_(params.separation) {

@@ -67,6 +67,10 @@ class MissionRuntime {
   /// The fence the runtime enforces for a setup: the arena less fence_margin_m, from just
   /// below the ground (take-off and landing cross any floor) to 2 m under the nets' top.
   static control::Geofence::Params FenceFor(const MissionSetup& setup, const MissionParams& params);
+  /// The fence the runtime flies by, on the vehicle's estimate: FenceFor's, its area inset
+  /// by params.fence_estimate_margin_m. Scoring uses FenceFor's.
+  static control::Geofence::Params EnforcedFenceFor(const MissionSetup& setup,
+                                                    const MissionParams& params);
 
  private:
   void ProcessImages();

@@ -94,6 +94,20 @@ TEST(MissionRuntimeWithFakePlatform, TheWorldModelTakesTheMissionsParameters) {
   EXPECT_EQ(mission.runtime().context().world_model().params().max_range_m, 9.0);
 }
 
+TEST(MissionRuntimeWithFakePlatform, FliesByAFenceInsetByTheEstimatesMarginAndScoresTheOther) {
+  // The default arena, 100 x 40 m, less the 1.5 m fence margin is scored; flown by on the
+  // estimate, 0.3 m less again: x from 1.8 to 98.2.
+  MissionParams params;
+  params.fence_estimate_margin_m = 0.3;
+  MissionHarness mission("<TakeOff altitude_m=\"4\"/>", {}, params);
+  const control::ConvexPolygon& flown = mission.runtime().context().geofence().params().area;
+  const control::ConvexPolygon scored = MissionRuntime::FenceFor(MissionSetup{}, params).area;
+  EXPECT_NEAR(flown.SignedDistance_m(Eigen::Vector2d(98.2, 20.0)), 0.0, 1e-9);
+  EXPECT_NEAR(scored.SignedDistance_m(Eigen::Vector2d(98.5, 20.0)), 0.0, 1e-9);
+  params.fence_estimate_margin_m = -0.1;
+  EXPECT_THROW(params.Validate(), std::invalid_argument);
+}
+
 TEST(MissionRuntimeWithFakePlatform, ProcessesEveryQueuedImage) {
   MissionHarness mission("<TakeOff altitude_m=\"4\"/>");
   mission.platform().QueueImage();

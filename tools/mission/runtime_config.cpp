@@ -22,6 +22,7 @@ const std::vector<ParamField<Params>>& RuntimeFields() {
       {"tick_period_s", &Params::tick_period_s},
       {"fence_decel_m_s2", &Params::fence_decel_m_s2},
       {"fence_reaction_s", &Params::fence_reaction_s},
+      {"fence_estimate_margin_m", &Params::fence_estimate_margin_m},
       {"depth_pairing_s", &Params::depth_pairing_s},
       {"max_view_age_s", &Params::max_view_age_s},
       {"max_image_gap_s", &Params::max_image_gap_s},
