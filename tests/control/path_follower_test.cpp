@@ -28,6 +28,22 @@ struct PointMass {
   }
 };
 
+// Flies the follower's commands until `done` holds of the vehicle (at most 2000 s).
+template <typename Done>
+void FlyUntil(PathFollower& follower, PointMass& uav, Done done) {
+  for (int i = 0; i < 100000 && !done(uav.state); ++i)
+    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
+  ASSERT_TRUE(done(uav.state));
+}
+
+// The camera's swath covered 9 m ahead once 5 m of a segment is flown.
+PathFollower::Params SeenAhead9From5() {
+  PathFollower::Params params;
+  params.seen_ahead_m = 9.0;
+  params.seen_from_m = 5.0;
+  return params;
+}
+
 Path MbzircPath() {
   LawnmowerPattern::Params params;
   params.lane_spacing_m = 12.73;
@@ -130,14 +146,11 @@ TEST(PathFollower, ResumesWhereItLeftOffAfterAnInterruption) {
 TEST(PathFollower, DoesNotFlyBackOverTheStretchTheCameraSawAhead) {
   // given a 50 m lane flown to x 10, with the camera's swath covered 9 m ahead from 5 m on
   const Path path{{{0, 0, 4}, {50, 0, 4}}};
-  PathFollower::Params params;
-  params.seen_ahead_m = 9.0;
-  params.seen_from_m = 5.0;
-  PathFollower follower(path, params);
+  PathFollower follower(path, SeenAhead9From5());
   PointMass uav;
   uav.state.p_WB = path.p_W.front();
-  while (uav.state.p_WB.x() < 10.0)
-    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
+  const auto past_x10 = [](const UavState& state) { return state.p_WB.x() >= 10.0; };
+  FlyUntil(follower, uav, past_x10);
   const double reached_m = uav.state.p_WB.x();
   // when an interception carries the vehicle along the lane to (16, 1.5)
   uav.state.p_WB = {16, 1.5, 4};
@@ -155,8 +168,7 @@ TEST(PathFollower, DoesNotFlyBackOverTheStretchTheCameraSawAhead) {
   PathFollower plain(path, PathFollower::Params{});
   uav.state.p_WB = path.p_W.front();
   uav.state.v_WB.setZero();
-  while (uav.state.p_WB.x() < 10.0)
-    uav.Apply(plain.Step(uav.state, 0.02).command, 0.02);
+  FlyUntil(plain, uav, past_x10);
   uav.state.p_WB = {16, 1.5, 4};
   plain.ResumeFrom(uav.state);
   EXPECT_NEAR(plain.Step(uav.state, 0.02).p_W_target.x(), 10.0, 0.05);
@@ -165,16 +177,11 @@ TEST(PathFollower, DoesNotFlyBackOverTheStretchTheCameraSawAhead) {
 TEST(PathFollower, CreditsNothingSeenAheadUntilSeenFromIsFlownPastATurn) {
   // given a corner (0,0) -> (20,0) -> (20,20) and the swath's edge in view from 5 m along
   const Path path{{{0, 0, 4}, {20, 0, 4}, {20, 20, 4}}};
-  PathFollower::Params params;
-  params.seen_ahead_m = 9.0;
-  params.seen_from_m = 5.0;
-  PathFollower follower(path, params);
+  PathFollower follower(path, SeenAhead9From5());
   PointMass uav;
   uav.state.p_WB = path.p_W.front();
   // when it is interrupted 3 m up the second segment, just past the turn
-  for (int i = 0; i < 100000 && uav.state.p_WB.y() < 3.0; ++i)
-    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
-  ASSERT_GE(uav.state.p_WB.y(), 3.0);
+  FlyUntil(follower, uav, [](const UavState& state) { return state.p_WB.y() >= 3.0; });
   const double reached_m = uav.state.p_WB.y();
   uav.state.p_WB = {22, 8, 4};
   uav.state.v_WB.setZero();
@@ -184,8 +191,7 @@ TEST(PathFollower, CreditsNothingSeenAheadUntilSeenFromIsFlownPastATurn) {
   EXPECT_EQ(out.segment, 1);
   EXPECT_NEAR(out.p_W_target.y(), reached_m, 0.05);
   // and once it has rejoined and flown 5 m more of it, an interruption is credited
-  for (int i = 0; i < 100000 && uav.state.p_WB.y() < reached_m + 5.5; ++i)
-    uav.Apply(follower.Step(uav.state, 0.02).command, 0.02);
+  FlyUntil(follower, uav, [&](const UavState& state) { return state.p_WB.y() >= reached_m + 5.5; });
   const double reached_again_m = uav.state.p_WB.y();
   uav.state.p_WB = {22, 8, 4};
   follower.ResumeFrom(uav.state);

@@ -27,6 +27,32 @@ class FlyThroughTest : public MissionContextTest {
   /// The command the last tick asked for.
   control::VelocityCommand Command() { return context().TakeCommand(); }
 
+  /// kFlyThrough with its dash (overshoot_m 2.5, brake_m_s2 0) replaced by these ports.
+  static std::string WithStop(const std::string& ports) {
+    std::string xml = kFlyThrough;
+    const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
+    xml.replace(xml.find(dash), dash.size(), ports);
+    return xml;
+  }
+
+  /// Loads `xml` with the tip 3 m short of a balloon at (15, 20, 3), ahead along x, and ticks
+  /// once: full speed, sqrt(2 a d) being more there for every profile tried. The aim point.
+  Eigen::Vector3d StartThreeMetresShort(const std::string& xml) {
+    SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
+    Frame({Seen(kBalloon_W, 1)});
+    Load(xml);
+    EXPECT_EQ(Tick(0.0), bt::NodeStatus::kRunning) << tree_->root().failure_reason();
+    EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);
+    return Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
+  }
+
+  /// The body's position that puts the (level) tip along_m past aim_W along x.
+  static Eigen::Vector3d BodyForTip(const Eigen::Vector3d& aim_W, double along_m) {
+    return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y(), aim_W.z());
+  }
+
+  inline static const Eigen::Vector3d kBalloon_W{15.0, 20.0, 3.0};
+
   static constexpr const char* kFlyThrough =
       "<FlyThrough target=\"1\" speed_m_s=\"2.5\" aim_above_m=\"0.1\" commit_distance_m=\"1.0\" "
       "max_below_aim_m=\"0.2\" cross_track_gain_per_s=\"2.0\" height_gain_per_s=\"2.0\" "
@@ -171,21 +197,9 @@ TEST_F(FlyThroughTest, SlowsToAThroughSpeedAndBrakesToAStopTheOvershootPastTheAi
   // overshoot_m 0.3: the speed along the line is
   //   max(0.3, min(2.5, sqrt(1.1^2 + 4 max(0, -1 - along)), sqrt(4 max(0, 0.3 - along)))),
   // so the tip meets the balloon's near side (along -0.225) steady at 1.1 m/s.
-  std::string braked = kFlyThrough;
-  const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
-  braked.replace(braked.find(dash), dash.size(),
-                 "overshoot_m=\"0.3\" brake_m_s2=\"2.0\" through_speed_m_s=\"1.1\" "
-                 "steady_before_m=\"1.0\"");
-  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
-  SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
-  Frame({Seen(p_WT, 1)});
-  Load(braked);
-  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);  // 3 m short: sqrt(1.21 + 4 x 2) > 2.5
-  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
-  const auto body_for_tip = [&](double along_m) {
-    return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y(), aim_W.z());
-  };
+  const Eigen::Vector3d aim_W = StartThreeMetresShort(
+      WithStop("overshoot_m=\"0.3\" brake_m_s2=\"2.0\" through_speed_m_s=\"1.1\" "
+               "steady_before_m=\"1.0\""));
   const struct {
     double along_m;
     double speed_m_s;
@@ -197,14 +211,14 @@ TEST_F(FlyThroughTest, SlowsToAThroughSpeedAndBrakesToAStopTheOvershootPastTheAi
   double t_s = 0.0;
   for (const auto& row : expected) {
     t_s += 0.1;
-    SetPose(body_for_tip(row.along_m), 0.0, t_s);
-    Frame({Seen(p_WT, 1)});
+    SetPose(BodyForTip(aim_W, row.along_m), 0.0, t_s);
+    Frame({Seen(kBalloon_W, 1)});
     ASSERT_EQ(Tick(t_s), NodeStatus::kRunning) << "along " << row.along_m;
     const control::VelocityCommand command = Command();
     EXPECT_NEAR(command.v_WB.x(), row.speed_m_s, 1e-9) << "along " << row.along_m;
     EXPECT_NEAR(command.v_WB.y(), 0.0, 1e-9) << "along " << row.along_m;
   }
-  SetPose(body_for_tip(0.3 + 1e-6), 0.0, t_s + 0.1);
+  SetPose(BodyForTip(aim_W, 0.3 + 1e-6), 0.0, t_s + 0.1);
   EXPECT_EQ(Tick(t_s + 0.1), NodeStatus::kSuccess);
 }
 
@@ -212,26 +226,14 @@ TEST_F(FlyThroughTest, TheThroughSpeedGivesWayToSpeedAndToTheStop) {
   // through_speed_m_s 3 above speed_m_s 2.5, overshoot_m 0, brake_m_s2 2: the steady stretch
   // is flown at no more than 2.5 m/s, and the stop at the aim point itself slows the tip to
   // sqrt(2 x 2 x 0.225) = 0.95 m/s at the balloon's near side; SUCCESS just past it.
-  std::string braked = kFlyThrough;
-  const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
-  braked.replace(braked.find(dash), dash.size(),
-                 "overshoot_m=\"0\" brake_m_s2=\"2.0\" through_speed_m_s=\"3.0\" "
-                 "steady_before_m=\"0\"");
-  const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
-  SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
-  Frame({Seen(p_WT, 1)});
-  Load(braked);
-  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_NEAR(Command().v_WB.x(), 2.5, 1e-9);
-  const Eigen::Vector3d aim_W = Belief(1).p_W + Eigen::Vector3d(0.0, 0.0, 0.1);
-  const auto body_for_tip = [&](double along_m) {
-    return Eigen::Vector3d(aim_W.x() + along_m - 1.75, aim_W.y(), aim_W.z());
-  };
-  SetPose(body_for_tip(-0.225), 0.0, 0.1);
-  Frame({Seen(p_WT, 1)});
+  const Eigen::Vector3d aim_W = StartThreeMetresShort(
+      WithStop("overshoot_m=\"0\" brake_m_s2=\"2.0\" through_speed_m_s=\"3.0\" "
+               "steady_before_m=\"0\""));
+  SetPose(BodyForTip(aim_W, -0.225), 0.0, 0.1);
+  Frame({Seen(kBalloon_W, 1)});
   ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
   EXPECT_NEAR(Command().v_WB.x(), std::sqrt(2.0 * 2.0 * 0.225), 1e-9);
-  SetPose(body_for_tip(1e-6), 0.0, 0.2);
+  SetPose(BodyForTip(aim_W, 1e-6), 0.0, 0.2);
   EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
 }
 
@@ -305,13 +307,8 @@ TEST_F(FlyThroughTest, ABrakedDashIsJudgedByWhereItStops) {
   // Braked, the body reaches the dash's end creeping (0.3 m/s), not at speed_m_s: the same
   // balloon at x 97 ends the body at 97 + 0.5 - 1.75 = 95.75 m, inside x <= 98.5; an overshoot
   // of 4 m would end it at 99.25 m, outside.
-  std::string braked = kFlyThrough;
-  const std::string dash = "overshoot_m=\"2.5\" brake_m_s2=\"0\"";
-  const auto with_overshoot = [&](const char* overshoot_m) {
-    std::string xml = braked;
-    xml.replace(xml.find(dash), dash.size(),
-                std::string("overshoot_m=\"") + overshoot_m + "\" brake_m_s2=\"1.5\"");
-    return xml;
+  const auto with_overshoot = [](const char* overshoot_m) {
+    return WithStop(std::string("overshoot_m=\"") + overshoot_m + "\" brake_m_s2=\"1.5\"");
   };
   SetPose(Eigen::Vector3d(89.0, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(Eigen::Vector3d(97.0, 20.0, 3.0), 1)});
