@@ -64,11 +64,12 @@ class MissionRuntime {
   const control::VelocityCommand& last_command() const { return last_command_; }
   const std::string& last_fence_reason() const { return last_fence_reason_; }
 
-  /// The fence the runtime enforces for a setup: the arena less fence_margin_m, from just
-  /// below the ground (take-off and landing cross any floor) to 2 m under the nets' top.
+  /// The fence a run is scored by: the arena less fence_margin_m, from just below the ground
+  /// (take-off and landing cross any floor) to 2 m under the nets' top.
   static control::Geofence::Params FenceFor(const MissionSetup& setup, const MissionParams& params);
-  /// The fence the runtime flies by, on the vehicle's estimate: FenceFor's, its area inset
-  /// by params.fence_estimate_margin_m. Scoring uses FenceFor's.
+  /// The fence the mission flies by, on the vehicle's estimate: FenceFor's, its area inset
+  /// by params.fence_estimate_margin_m. Every leaf sees it (GeofenceOK too) and the last
+  /// filter holds commands to it; scoring uses FenceFor's.
   static control::Geofence::Params EnforcedFenceFor(const MissionSetup& setup,
                                                     const MissionParams& params);
 
