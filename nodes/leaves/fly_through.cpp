@@ -59,12 +59,17 @@ bt::PortList FlyThrough::Ports() {
                             "the height hold descends no faster than this (and climbs no faster "
                             "than climb_m_s)")
           .Positive(),
-      bt::InputPort<double>("pull_up_before_m", "0.0",
+      bt::InputPort<double>("pull_up_before_m", "0.5",
                             "the climb starts when the tip is this far short of the aim point "
-                            "along the line (0: as it reaches the centre). Braked, the airframe "
-                            "stops short of the pole and the climb only lifts it clear of the "
-                            "pole's top as the freed pole springs upright; with brake_m_s2 0 it "
-                            "must rise over the pole, 1 m or more gives it the time")
+                            "along the line (0: as it reaches the centre). A climb builds up "
+                            "slowly (2 m/s2 at most on the default airframe, 0.15 m in its "
+                            "first 0.4 s) and the freed pole's top is back at its full height, "
+                            "higher than the leaning balloon was, within half a second of the "
+                            "pop: started half a metre out, the climb is under way as the tip "
+                            "meets the balloon's skin. Braked, the airframe stops short of the "
+                            "pole and the climb lifts it clear of the pole's top; with "
+                            "brake_m_s2 0 it must rise over the pole, 1 m or more gives it the "
+                            "time")
           .NonNegative(),
       bt::InputPort<double>("climb_m_s", "2.0",
                             "climb rate from the pull-up on, so that the airframe clears the "

@@ -237,6 +237,22 @@ TEST_F(FlyThroughTest, TheThroughSpeedGivesWayToSpeedAndToTheStop) {
   EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
 }
 
+TEST_F(FlyThroughTest, ByDefaultTheClimbStartsHalfAMetreShortOfTheAimPoint) {
+  // Every port at its default: the tip held level on the balloon's centre (aim_above_m 0)
+  // until it is pull_up_before_m (0.5 m) short of it, then climb_m_s (2 m/s), so that the
+  // climb, at most 2 m/s2 on the default airframe, is under way by the skin (0.225 m short).
+  const Eigen::Vector3d aim_W =
+      StartThreeMetresShort("<FlyThrough target=\"1\"/>") - Eigen::Vector3d(0.0, 0.0, 0.1);
+  SetPose(BodyForTip(aim_W, -0.55), 0.0, 0.1);
+  Frame({Seen(kBalloon_W, 1)});
+  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_NEAR(Command().v_WB.z(), 0.0, 1e-9);
+  SetPose(BodyForTip(aim_W, -0.45), 0.0, 0.2);
+  Frame({Seen(kBalloon_W, 1)});
+  ASSERT_EQ(Tick(0.2), NodeStatus::kRunning) << tree_->root().failure_reason();
+  EXPECT_NEAR(Command().v_WB.z(), 2.0, 1e-9);
+}
+
 TEST_F(FlyThroughTest, AHeadingPastTheGateAbortsAndSaysBy) {
   // The balloon 40 deg right of the nose: past the 30 deg gate at once.
   const double bearing_rad = -40.0 * std::numbers::pi / 180.0;

@@ -4,8 +4,8 @@
   a faster sweep on wider lanes (3 m/s, lanes from a 12 m detection range: two lanes 15 m
   apart instead of three 10 m apart), then each balloon attacked by flying the spike straight
   through its 3-D estimate at 2.5 m/s, slowing to 1.1 m/s a metre short of it and braking to
-  a stop with the tip 0.3 m past its centre and the airframe short of the pole, instead of
-  slowing along the pixel's ray all the way in. The attack aborts when the heading or the
+  a stop with the tip 0.3 m past its centre and the airframe short of the pole, climbing
+  from half a metre short of it, instead of slowing along the pixel's ray all the way in. The attack aborts when the heading or the
   course strays more than 30 degrees from the balloon's bearing, or the balloon is believed
   outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the pixel's-ray
   approach of the reference strategy takes the balloon instead (a bent pole sways and springs
@@ -224,7 +224,7 @@
       <input_port name="cross_track_gain_per_s" type="double" default="2.0">once the line is frozen, the tip&apos;s distance off it is closed with this gain: the wind pushes the vehicle off in the last metre</input_port>
       <input_port name="height_gain_per_s" type="double" default="2.0">until the climb, the tip&apos;s height is held on the aim point&apos;s with this gain: the line is flown level, for a vehicle still sinking when it passes the balloon cannot climb over the pole in time</input_port>
       <input_port name="max_descent_m_s" type="double" default="1.0">the height hold descends no faster than this (and climbs no faster than climb_m_s)</input_port>
-      <input_port name="pull_up_before_m" type="double" default="0.0">the climb starts when the tip is this far short of the aim point along the line (0: as it reaches the centre). Braked, the airframe stops short of the pole and the climb only lifts it clear of the pole&apos;s top as the freed pole springs upright; with brake_m_s2 0 it must rise over the pole, 1 m or more gives it the time</input_port>
+      <input_port name="pull_up_before_m" type="double" default="0.5">the climb starts when the tip is this far short of the aim point along the line (0: as it reaches the centre). A climb builds up slowly (2 m/s2 at most on the default airframe, 0.15 m in its first 0.4 s) and the freed pole&apos;s top is back at its full height, higher than the leaning balloon was, within half a second of the pop: started half a metre out, the climb is under way as the tip meets the balloon&apos;s skin. Braked, the airframe stops short of the pole and the climb lifts it clear of the pole&apos;s top; with brake_m_s2 0 it must rise over the pole, 1 m or more gives it the time</input_port>
       <input_port name="climb_m_s" type="double" default="2.0">climb rate from the pull-up on, so that the airframe clears the pole&apos;s top as the freed pole springs upright; also the height hold&apos;s fastest climb</input_port>
       <input_port name="climb_height_m" type="double" default="1.0">the climb stops with the tip this far above the aim point: the pole&apos;s top is about 0.25 m under the balloon&apos;s centre and the airframe 0.3 m deep under the spike</input_port>
       <input_port name="overshoot_m" type="double" default="0.3">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon (0.225 m in radius); braked, the tip stops here, the airframe&apos;s front (1 m behind the tip) 0.7 m short of where the balloon was, room for a leaning pole that springs upright as it is freed. A dash whose end could not stop inside the geofence is not flown</input_port>
