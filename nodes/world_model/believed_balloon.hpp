@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace talon::nodes {
 
@@ -14,6 +15,11 @@ struct BelievedBalloon {
   double first_seen_s = 0.0;
   double last_seen_s = 0.0;
   int sightings = 0;  ///< Frames in which a confirmed track was fused into it.
+  /// Where it has been believed, horizontally, when seen from close in (WorldModel::Params::
+  /// place_within_m): its first such place, then each place it moved to place_step_m from
+  /// the last kept, up to max_places. A track that slides off its balloon drags the belief
+  /// away; these remember where it was.
+  std::vector<Eigen::Vector2d> places_W;
   /// Frames in a row, up to the latest, in which it was seen; 0 when the latest missed it.
   int consecutive_frames = 0;
   std::int64_t track_id = -1;  ///< The tracker's track last fused into it.

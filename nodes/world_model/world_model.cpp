@@ -26,13 +26,14 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
       !(params.parallax_min_span_deg > 0.0) || !(params.parallax_agree_ratio > 1.0) ||
       !(params.parallax_refute_ratio >= params.parallax_agree_ratio) ||
       !(params.parallax_forget_after_s > 0.0) || !(params.clutter_ray_tolerance_m >= 0.0) ||
-      !(params.clutter_ray_fraction >= 0.0) || !(params.same_popped_balloon_m >= 0.0)) {
+      !(params.clutter_ray_fraction >= 0.0) || !(params.same_popped_balloon_m >= 0.0) ||
+      !(params.place_within_m >= 0.0) || !(params.place_step_m > 0.0) || params.max_places < 1) {
     throw std::invalid_argument(
-        "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg "
-        "and parallax_forget_after_s must be positive, parallax_agree_ratio above 1 and "
-        "parallax_refute_ratio not below it, "
+        "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg, "
+        "parallax_forget_after_s, place_step_m and max_places must be positive, "
+        "parallax_agree_ratio above 1 and parallax_refute_ratio not below it, "
         "popped_gate_m, clutter_ray_tolerance_m, clutter_ray_fraction and "
-        "same_popped_balloon_m not negative");
+        "same_popped_balloon_m and place_within_m not negative");
   }
 }
 
@@ -88,6 +89,7 @@ void WorldModel::Update(const std::vector<perception::BalloonEstimate>& estimate
     belief->box_width_px = estimate.box_px.width;
     belief->range_m = estimate.range_m;
     ++belief->sightings;
+    KeepPlace(*belief, estimate.range_m);
   }
   for (BelievedBalloon& belief : balloons_) {
     belief.consecutive_frames = belief.in_view ? belief.consecutive_frames + 1 : 0;
@@ -119,6 +121,10 @@ void WorldModel::MergeDuplicates() {
         // Clutter and a balloon close together: the balloon's evidence wins.
         keep.refuted = keep.refuted && other.refuted;
         keep.verified = keep.verified || other.verified;
+        for (const Eigen::Vector2d& place_W : other.places_W) {
+          if (static_cast<int>(keep.places_W.size()) >= params_.max_places) break;
+          keep.places_W.push_back(place_W);
+        }
         if (other.in_view) {
           keep.in_view = true;
           keep.track_id = other.track_id;
@@ -340,18 +346,36 @@ int WorldModel::RemainingCount() const {
                     [](const BelievedBalloon& b) { return !b.popped && !b.refuted; }));
 }
 
+void WorldModel::KeepPlace(BelievedBalloon& belief, double range_m) const {
+  const Eigen::Vector2d p_W = belief.p_W.head<2>();
+  if (!(range_m <= params_.place_within_m)) return;
+  if (static_cast<int>(belief.places_W.size()) >= params_.max_places) return;
+  if (belief.places_W.empty() || (p_W - belief.places_W.back()).norm() >= params_.place_step_m) {
+    belief.places_W.push_back(p_W);
+  }
+}
+
+bool WorldModel::BelievedWithin(const BelievedBalloon& a, const BelievedBalloon& b,
+                                double within_m) {
+  const auto near_b = [&](const Eigen::Vector2d& p_W) {
+    if ((p_W - b.p_W.head<2>()).norm() < within_m) return true;
+    return std::any_of(b.places_W.begin(), b.places_W.end(),
+                       [&](const Eigen::Vector2d& q_W) { return (p_W - q_W).norm() < within_m; });
+  };
+  return near_b(a.p_W.head<2>()) || std::any_of(a.places_W.begin(), a.places_W.end(), near_b);
+}
+
 int WorldModel::PoppedCount() const {
-  std::vector<Eigen::Vector2d> counted_W;
+  std::vector<const BelievedBalloon*> counted;
   for (const BelievedBalloon& belief : balloons_) {
     if (!belief.popped) continue;
-    const Eigen::Vector2d p_W = belief.p_W.head<2>();
     const bool seen_before =
-        std::any_of(counted_W.begin(), counted_W.end(), [&](const Eigen::Vector2d& other_W) {
-          return (other_W - p_W).norm() < params_.same_popped_balloon_m;
+        std::any_of(counted.begin(), counted.end(), [&](const BelievedBalloon* other) {
+          return BelievedWithin(belief, *other, params_.same_popped_balloon_m);
         });
-    if (!seen_before) counted_W.push_back(p_W);
+    if (!seen_before) counted.push_back(&belief);
   }
-  return static_cast<int>(counted_W.size());
+  return static_cast<int>(counted.size());
 }
 
 std::optional<int> WorldModel::NearestInView(

@@ -37,11 +37,20 @@ class WorldModel {
     /// A balloon a teammate popped is the belief within this of where it says: wider than
     /// the merge distance, as two UAVs' estimates of one balloon differ more than one's.
     double team_popped_gate_m = 2.5;
-    /// Two popped beliefs closer than this (horizontally) are one balloon, counted once: a
-    /// track that slid off its balloon as the vehicle passed left a belief a metre or two
-    /// beside it, believed popped when the look back found nothing there, while a fresh
-    /// belief of the balloon itself was popped next. Below the spacing balloons stand at.
+    /// Two popped beliefs that have been believed closer than this (horizontally, at any of
+    /// their places, BelievedBalloon::places_W) are one balloon, counted once: a track that
+    /// slid off its balloon as the vehicle passed left a belief a metre or two beside it,
+    /// believed popped when the look back found nothing there, while a fresh belief of the
+    /// balloon itself was popped next. Below the spacing balloons stand at.
     double same_popped_balloon_m = 2.0;
+    /// A belief's place is kept from sightings at no more than this range: from further, the
+    /// range's error and the sway bring two balloons 3 m apart (close_together) within
+    /// same_popped_balloon_m of each other, and both would count as one ...
+    double place_within_m = 3.0;
+    /// ... each time it has moved this far from the last one kept ...
+    double place_step_m = 0.25;
+    /// ... up to this many places (later moves are not kept).
+    int max_places = 64;
     /// A track is clutter's once its depth refutations outnumber its depth-agreeing frames by
     /// this many: a few frames, so that one misregistered depth image is not enough, and the
     /// clutter is known well before a course change comes within range of it.
@@ -102,8 +111,9 @@ class WorldModel {
   BelievedBalloon* Find(int id);
   /// Beliefs not believed popped nor refuted.
   int RemainingCount() const;
-  /// Balloons believed popped: popped beliefs, those within same_popped_balloon_m of one
-  /// already counted (in belief order) not counted again.
+  /// Balloons believed popped: popped beliefs, those whose places came within
+  /// same_popped_balloon_m of a popped belief already counted (in belief order) not counted
+  /// again.
   int PoppedCount() const;
   /// Where this UAV believes it popped balloons (not those the team told it of), and where
   /// it believes balloons still stand: what it tells the team.
@@ -123,6 +133,12 @@ class WorldModel {
 
  private:
   BelievedBalloon* Associate(const perception::BalloonEstimate& estimate);
+  /// Appends the belief's present place to its places_W when seen from range_m no further
+  /// than place_within_m (place_step_m, max_places).
+  void KeepPlace(BelievedBalloon& belief, double range_m) const;
+  /// Whether a and b were ever believed within within_m of each other (their places and
+  /// present positions, horizontally).
+  static bool BelievedWithin(const BelievedBalloon& a, const BelievedBalloon& b, double within_m);
   /// Counts the estimate's depth verdict against its track; true when the estimate is
   /// clutter's (refuted now, or of a track refuted refuted_after times net of agreeing
   /// readings), and marks the belief holding such a track refuted.

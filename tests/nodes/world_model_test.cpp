@@ -199,6 +199,69 @@ TEST(WorldModel, TwoPoppedBeliefsOfOneBalloonCountOnce) {
   EXPECT_EQ(model.PoppedCount(), 1);
 }
 
+TEST(WorldModel, APoppedBeliefWhoseTrackSlidAwayStillCountsAsItsBalloon) {
+  // Seed 473 of mbzirc2020.xml, a 5.5 m/s wind: the target's track slid 2 m off its swaying
+  // balloon during the approach, dragging the belief with it; a fresh belief took the
+  // balloon. The look back at the slid belief's spot found nothing (popped), the fresh one
+  // was attacked and popped: 2.4 m apart, the two counted as two balloons, five believed
+  // popped of four, and the mission went home. Where the slid belief had been counts.
+  WorldModel model;
+  constexpr double kCloseIn_m = 2.0;
+  model.Update({At(kA, 1, kCloseIn_m)}, 0.0);
+  const Eigen::Vector3d slide_W(-1.2, 2.4, 0.0);
+  for (int step = 1; step <= 80; ++step) {
+    model.Update({At(kA + slide_W * std::min(1.0, step / 20.0), 1, kCloseIn_m)}, 0.1 * step);
+  }
+  model.Update({At(kA, 2, kCloseIn_m)}, 8.1);
+  ASSERT_EQ(model.balloons().size(), 2u);
+  const double apart_m = (model.Find(1)->p_W - model.Find(2)->p_W).head<2>().norm();
+  ASSERT_GT(apart_m, WorldModel::Params{}.same_popped_balloon_m);
+  EXPECT_GT(model.Find(1)->places_W.size(), 2u);
+  for (const int id : {1, 2})
+    model.Find(id)->popped = true;
+  EXPECT_EQ(model.PoppedCount(), 1) << apart_m << " m apart";
+}
+
+TEST(WorldModel, ABeliefKeepsAPlaceEachStepItMovesUpToMaxPlaces) {
+  WorldModel::Params params;
+  params.place_step_m = 0.5;
+  params.max_places = 3;
+  WorldModel model(params);
+  model.Update({At(kA, 1, 2.0)}, 0.0);
+  ASSERT_EQ(model.Find(1)->places_W.size(), 1u);
+  EXPECT_EQ(model.Find(1)->places_W.front(), kA.head<2>());
+  // A sighting that moves the belief less than place_step_m keeps no place.
+  model.Find(1)->p_W.x() += 0.3;
+  model.Update({At(model.Find(1)->p_W, 1, 2.0)}, 0.1);
+  EXPECT_EQ(model.Find(1)->places_W.size(), 1u);
+  for (int step = 1; step <= 4; ++step) {
+    model.Find(1)->p_W.x() += 0.6;
+    model.Update({At(model.Find(1)->p_W, 1, 2.0)}, 0.1 + 0.1 * step);
+  }
+  EXPECT_EQ(model.Find(1)->places_W.size(), 3u);
+  EXPECT_NEAR(model.Find(1)->places_W[1].x(), kA.x() + 0.9, 1e-9);
+}
+
+TEST(WorldModel, APlaceIsKeptOnlyFromASightingWithinPlaceWithin) {
+  WorldModel model;
+  model.Update({At(kA, 1, 9.0)}, 0.0);
+  EXPECT_TRUE(model.Find(1)->places_W.empty());
+  model.Update({At(kA, 1, WorldModel::Params{}.place_within_m)}, 0.1);
+  EXPECT_EQ(model.Find(1)->places_W.size(), 1u);
+}
+
+TEST(WorldModel, PlaceParametersOutOfRangeAreRejected) {
+  WorldModel::Params params;
+  params.place_step_m = 0.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+  params = {};
+  params.max_places = 0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+  params = {};
+  params.place_within_m = -1.0;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+}
+
 TEST(WorldModel, PoppedBalloonsFurtherApartThanOneBalloonCountEach) {
   // close_together's balloons stand 3 m apart: two pops.
   WorldModel model;
