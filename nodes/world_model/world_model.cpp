@@ -18,6 +18,9 @@ double EstimateSigma_m(const perception::BalloonEstimate& estimate) {
   return std::max({estimate.range_sigma_m, estimate.range_m * estimate.bearing_sigma_rad, 0.05});
 }
 
+// PoppedCount compares every place of two beliefs: a bound on the list bounds its cost.
+constexpr int kMaxPlacesLimit = 1024;
+
 }  // namespace
 
 WorldModel::WorldModel(const Params& params) : params_(params) {
@@ -27,13 +30,14 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
       !(params.parallax_refute_ratio >= params.parallax_agree_ratio) ||
       !(params.parallax_forget_after_s > 0.0) || !(params.clutter_ray_tolerance_m >= 0.0) ||
       !(params.clutter_ray_fraction >= 0.0) || !(params.same_popped_balloon_m >= 0.0) ||
-      !(params.place_within_m >= 0.0) || !(params.place_step_m > 0.0) || params.max_places < 1) {
+      !(params.place_within_m >= 0.0) || !(params.place_step_m > 0.0) || params.max_places < 1 ||
+      params.max_places > kMaxPlacesLimit) {
     throw std::invalid_argument(
         "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg, "
-        "parallax_forget_after_s, place_step_m and max_places must be positive, "
-        "parallax_agree_ratio above 1 and parallax_refute_ratio not below it, "
-        "popped_gate_m, clutter_ray_tolerance_m, clutter_ray_fraction and "
-        "same_popped_balloon_m and place_within_m not negative");
+        "parallax_forget_after_s, place_step_m and max_places must be positive (max_places at "
+        "most 1024), parallax_agree_ratio above 1 and parallax_refute_ratio not below it, "
+        "popped_gate_m, clutter_ray_tolerance_m, clutter_ray_fraction, same_popped_balloon_m "
+        "and place_within_m not negative");
   }
 }
 
@@ -347,9 +351,9 @@ int WorldModel::RemainingCount() const {
 }
 
 void WorldModel::KeepPlace(BelievedBalloon& belief, double range_m) const {
-  const Eigen::Vector2d p_W = belief.p_W.head<2>();
   if (!(range_m <= params_.place_within_m)) return;
   if (static_cast<int>(belief.places_W.size()) >= params_.max_places) return;
+  const Eigen::Vector2d p_W = belief.p_W.head<2>();
   if (belief.places_W.empty() || (p_W - belief.places_W.back()).norm() >= params_.place_step_m) {
     belief.places_W.push_back(p_W);
   }

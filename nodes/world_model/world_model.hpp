@@ -37,8 +37,9 @@ class WorldModel {
     /// A balloon a teammate popped is the belief within this of where it says: wider than
     /// the merge distance, as two UAVs' estimates of one balloon differ more than one's.
     double team_popped_gate_m = 2.5;
-    /// Two popped beliefs that have been believed closer than this (horizontally, at any of
-    /// their places, BelievedBalloon::places_W) are one balloon, counted once: a track that
+    /// Two popped beliefs are one balloon, counted once, when any place either was believed
+    /// at (BelievedBalloon::places_W, or where it is now) lies closer than this to any of the
+    /// other's, horizontally, not necessarily at the same time: a track that
     /// slid off its balloon as the vehicle passed left a belief a metre or two beside it,
     /// believed popped when the look back found nothing there, while a fresh belief of the
     /// balloon itself was popped next. Below the spacing balloons stand at.
@@ -49,7 +50,8 @@ class WorldModel {
     double place_within_m = 3.0;
     /// ... each time it has moved this far from the last one kept ...
     double place_step_m = 0.25;
-    /// ... up to this many places (later moves are not kept).
+    /// ... up to this many places (at most 1024), the earliest: a slid belief's places from
+    /// before the slide are the ones that tell, and the count compares every pair of places.
     int max_places = 64;
     /// A track is clutter's once its depth refutations outnumber its depth-agreeing frames by
     /// this many: a few frames, so that one misregistered depth image is not enough, and the

@@ -258,8 +258,42 @@ TEST(WorldModel, PlaceParametersOutOfRangeAreRejected) {
   params.max_places = 0;
   EXPECT_THROW(WorldModel{params}, std::invalid_argument);
   params = {};
+  params.max_places = 1025;
+  EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+  params = {};
   params.place_within_m = -1.0;
   EXPECT_THROW(WorldModel{params}, std::invalid_argument);
+}
+
+TEST(WorldModel, TwoPoppedBalloonsThreeMetresApartSeenCloseInCountTwice) {
+  // close_together's pair, each seen from 2 m and its place kept: three metres apart stays
+  // two balloons however long each is watched.
+  WorldModel model;
+  const Eigen::Vector3d kB = kA + Eigen::Vector3d(3.0, 0.0, 0.0);
+  for (int frame = 0; frame < 10; ++frame) {
+    model.Update({At(kA, 1, 2.0), At(kB, 2, 2.0)}, 0.1 * frame);
+  }
+  ASSERT_EQ(model.balloons().size(), 2u);
+  ASSERT_FALSE(model.Find(1)->places_W.empty());
+  ASSERT_FALSE(model.Find(2)->places_W.empty());
+  for (const int id : {1, 2})
+    model.Find(id)->popped = true;
+  EXPECT_EQ(model.PoppedCount(), 2);
+}
+
+TEST(WorldModel, AMergedBeliefKeepsTheAbsorbedOnesPlaces) {
+  // Two tracks of one balloon, born apart and fused together: the survivor knows both places.
+  WorldModel model;
+  model.Update({At(kA, 1, 2.0), At(kA + Eigen::Vector3d(0.0, 2.2, 0.0), 2, 2.0)}, 0.0);
+  ASSERT_EQ(model.balloons().size(), 2u);
+  for (int frame = 1; frame <= 40; ++frame) {
+    model.Update({At(kA, 1, 2.0), At(kA + Eigen::Vector3d(0.0, 0.5, 0.0), 2, 2.0)}, 0.1 * frame);
+  }
+  ASSERT_EQ(model.balloons().size(), 1u);
+  const std::vector<Eigen::Vector2d>& places_W = model.balloons().front().places_W;
+  EXPECT_TRUE(std::any_of(places_W.begin(), places_W.end(), [&](const Eigen::Vector2d& p_W) {
+    return (p_W - (kA.head<2>() + Eigen::Vector2d(0.0, 2.2))).norm() < 1e-9;
+  }));
 }
 
 TEST(WorldModel, PoppedBalloonsFurtherApartThanOneBalloonCountEach) {
