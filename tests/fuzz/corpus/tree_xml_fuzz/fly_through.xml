@@ -5,9 +5,9 @@
   apart instead of three 10 m apart), then each balloon attacked by flying the spike straight
   through its 3-D estimate at 2.5 m/s, slowing to 1.1 m/s a metre short of it and braking to
   a stop with the tip 0.3 m past its centre and the airframe short of the pole, climbing
-  from half a metre short of it, instead of slowing along the pixel's ray all the way in. The attack aborts when the heading or the
-  course strays more than 30 degrees from the balloon's bearing, or the balloon is believed
-  outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the pixel's-ray
+  from half a metre short of the centre, instead of slowing along the pixel's ray all the
+  way in. The attack aborts when the heading or the course strays more than 30 degrees from
+  the balloon's bearing, or the balloon is believed outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the pixel's-ray
   approach of the reference strategy takes the balloon instead (a bent pole sways and springs
   back further). As the reference strategy, it changes course to a sighting (from downwind),
   aligns, revisits to confirm and retries up to three times. trees/README.md compares it.
