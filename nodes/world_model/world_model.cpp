@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace talon::nodes {
@@ -20,6 +21,20 @@ double EstimateSigma_m(const perception::BalloonEstimate& estimate) {
 
 // PoppedCount compares every place of two beliefs: a bound on the list bounds its cost.
 constexpr int kMaxPlacesLimit = 1024;
+
+// Whether p_W is within within_m of where the belief is now or was at any kept place.
+bool NearAnyPlace(const Eigen::Vector2d& p_W, const BelievedBalloon& belief, double within_m) {
+  const auto near = [&](const Eigen::Vector2d& q_W) { return (p_W - q_W).norm() < within_m; };
+  return near(belief.p_W.head<2>()) ||
+         std::any_of(belief.places_W.begin(), belief.places_W.end(), near);
+}
+
+// Whether a and b were ever believed within within_m of each other, not necessarily at once.
+bool BelievedWithin(const BelievedBalloon& a, const BelievedBalloon& b, double within_m) {
+  return NearAnyPlace(a.p_W.head<2>(), b, within_m) ||
+         std::any_of(a.places_W.begin(), a.places_W.end(),
+                     [&](const Eigen::Vector2d& p_W) { return NearAnyPlace(p_W, b, within_m); });
+}
 
 }  // namespace
 
@@ -35,7 +50,9 @@ WorldModel::WorldModel(const Params& params) : params_(params) {
     throw std::invalid_argument(
         "WorldModel: gate_m, sigma_floor_m, max_range_m, refuted_after, parallax_min_span_deg, "
         "parallax_forget_after_s, place_step_m and max_places must be positive (max_places at "
-        "most 1024), parallax_agree_ratio above 1 and parallax_refute_ratio not below it, "
+        "most " +
+        std::to_string(kMaxPlacesLimit) +
+        "), parallax_agree_ratio above 1 and parallax_refute_ratio not below it, "
         "popped_gate_m, clutter_ray_tolerance_m, clutter_ray_fraction, same_popped_balloon_m "
         "and place_within_m not negative");
   }
@@ -357,16 +374,6 @@ void WorldModel::KeepPlace(BelievedBalloon& belief, double range_m) const {
   if (belief.places_W.empty() || (p_W - belief.places_W.back()).norm() >= params_.place_step_m) {
     belief.places_W.push_back(p_W);
   }
-}
-
-bool WorldModel::BelievedWithin(const BelievedBalloon& a, const BelievedBalloon& b,
-                                double within_m) {
-  const auto near_b = [&](const Eigen::Vector2d& p_W) {
-    if ((p_W - b.p_W.head<2>()).norm() < within_m) return true;
-    return std::any_of(b.places_W.begin(), b.places_W.end(),
-                       [&](const Eigen::Vector2d& q_W) { return (p_W - q_W).norm() < within_m; });
-  };
-  return near_b(a.p_W.head<2>()) || std::any_of(a.places_W.begin(), a.places_W.end(), near_b);
 }
 
 int WorldModel::PoppedCount() const {

@@ -45,7 +45,7 @@ class WorldModel {
     /// balloon itself was popped next. Below the spacing balloons stand at.
     double same_popped_balloon_m = 2.0;
     /// A belief's place is kept from sightings at no more than this range: from further, the
-    /// range's error and the sway bring two balloons 3 m apart (close_together) within
+    /// range's error and the sway bring two balloons 3 m apart within
     /// same_popped_balloon_m of each other, and both would count as one ...
     double place_within_m = 3.0;
     /// ... each time it has moved this far from the last one kept ...
@@ -138,9 +138,6 @@ class WorldModel {
   /// Appends the belief's present place to its places_W when seen from range_m no further
   /// than place_within_m (place_step_m, max_places).
   void KeepPlace(BelievedBalloon& belief, double range_m) const;
-  /// Whether a and b were ever believed within within_m of each other (their places and
-  /// present positions, horizontally).
-  static bool BelievedWithin(const BelievedBalloon& a, const BelievedBalloon& b, double within_m);
   /// Counts the estimate's depth verdict against its track; true when the estimate is
   /// clutter's (refuted now, or of a track refuted refuted_after times net of agreeing
   /// readings), and marks the belief holding such a track refuted.
