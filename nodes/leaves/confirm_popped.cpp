@@ -28,7 +28,10 @@ bt::PortList ConfirmPopped::Ports() {
                               "a surface the depth camera finds at the spot, at the spot's "
                               "range (within the gate), is the balloon still there: it sees "
                               "a balloon the colour detector drops (dark against the sun, or "
-                              "merged with another behind it)"),
+                              "merged with another behind it). And a sighting whose surface the "
+                              "depth camera measures further off than its size, read as a "
+                              "balloon's, puts it is not the balloon: something larger beyond "
+                              "the spot (a crate, a box)"),
           bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")
               .Positive()};
 }
@@ -61,16 +64,22 @@ bt::NodeStatus ConfirmPopped::OnRunning() {
     const auto pixel = mission.camera().ProjectWorldPointToPixel(mission.X_WC(), target.p_W);
     if (pixel && mission.camera().IsInImage(*pixel)) {
       ++looked_;
+      const bool use_depth = use_depth_.Get();
       bool seen = target.in_view;
       const double gate_m = gate_m_.Get() + 2.0 * target.sigma_m;
       for (const perception::BalloonEstimate& estimate : mission.estimates()) {
+        // Only a surface the depth camera measured beyond the spot refutes: a reading with
+        // too few valid pixels (a balloon dark against the sun) says nothing.
+        if (use_depth && estimate.depth_refuted && std::isfinite(estimate.depth_refuting_range_m)) {
+          continue;
+        }
         const Eigen::Vector3d offset_W = estimate.p_WT - target.p_W;
         if (offset_W.norm() <= gate_m && std::abs(offset_W.z()) <= gate_height_m_.Get()) {
           seen = true;
         }
       }
       const std::optional<MissionContext::SpotDepth>& spot = mission.target_spot_depth();
-      if (use_depth_.Get() && spot && spot->target_id == target.id &&
+      if (use_depth && spot && spot->target_id == target.id &&
           std::abs(spot->surface_range_m - spot->spot_range_m) <= gate_m) {
         seen = true;
       }

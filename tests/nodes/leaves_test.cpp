@@ -746,6 +746,37 @@ TEST_F(ConfirmPoppedTest, TheDepthCameraFindingTheBalloonAtTheSpotIsASighting) {
   EXPECT_EQ(frames_with_depth(6.1, 2.0), NodeStatus::kSuccess);
 }
 
+TEST_F(ConfirmPoppedTest, ASightingTheDepthCameraRefutesIsNotTheBalloon) {
+  // The target's own track seen at the spot in every frame, but each time the depth camera
+  // finds the surface there at 9 m, not at the 6 m the size gives (a larger thing beyond,
+  // BalloonLocaliser::RefutedByDepth): no sighting, five frames confirm the pop. With
+  // use_depth false the same frames are the balloon still there, and so are frames whose
+  // depth had too few valid pixels to measure anything (refuting range infinite).
+  double refuting_range_m = 9.0;
+  const auto refuted_frames = [this, &refuting_range_m](double t0) {
+    NodeStatus status = NodeStatus::kRunning;
+    for (int k = 1; k <= 5 && status == NodeStatus::kRunning; ++k) {
+      const double t = t0 + 0.1 * k;
+      SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t);
+      perception::BalloonEstimate refuted = Seen(p_WT_, 1);
+      refuted.depth_refuted = true;
+      refuted.depth_refuting_range_m = refuting_range_m;
+      Frame({refuted});
+      status = Tick(t);
+    }
+    return status;
+  };
+  ASSERT_EQ(Tick(0.0), NodeStatus::kRunning);
+  EXPECT_EQ(refuted_frames(0.0), NodeStatus::kSuccess) << tree_->root().failure_reason();
+  Load("<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\" use_depth=\"false\"/>");
+  ASSERT_EQ(Tick(1.0), NodeStatus::kRunning);
+  EXPECT_EQ(refuted_frames(1.0), NodeStatus::kFailure);
+  refuting_range_m = std::numeric_limits<double>::infinity();
+  Load("<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\"/>");
+  ASSERT_EQ(Tick(2.0), NodeStatus::kRunning);
+  EXPECT_EQ(refuted_frames(2.0), NodeStatus::kFailure);
+}
+
 TEST_F(ConfirmPoppedTest, FramesWithTheSpotOutOfViewDoNotCount) {
   // Facing away (yaw pi), the spot is behind the camera: no frame counts, and it turns
   // toward the spot until the timeout.
