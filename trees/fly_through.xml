@@ -5,10 +5,11 @@
   apart instead of three 10 m apart), then each balloon attacked by flying the spike straight
   through its 3-D estimate at 2.5 m/s, slowing to 1.1 m/s a metre short of it and braking to
   a stop with the tip 0.3 m past its centre and the airframe short of the pole, climbing
-  from half a metre short of the centre, instead of slowing along the pixel's ray all the
-  way in. The attack aborts when the heading or the course strays more than 30 degrees from
-  the balloon's bearing, or the balloon is believed outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the pixel's-ray
-  approach of the reference strategy takes the balloon instead (a bent pole sways and springs
+  from half a metre short of the centre and finishing the climb at the stop, instead of
+  slowing along the pixel's ray all the way in. The attack aborts when the heading or the
+  course strays more than 30 degrees from the balloon's bearing, or the balloon is believed
+  outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the
+  pixel's-ray approach of the reference strategy takes the balloon instead (a bent pole sways and springs
   back further). As the reference strategy, it changes course to a sighting (from downwind),
   aligns, revisits to confirm and retries up to three times. trees/README.md compares it.
   Fly it: talon run --tree trees/fly_through.xml --scenario sim/scenarios/mbzirc2020.xml
@@ -41,7 +42,9 @@
         </ReactiveSequence>
         <AlwaysSuccess name="stop_hunting"/>
       </Fallback>
-      <ReturnHome name="home" altitude_m="4.0"/>
+      <!-- Home above every pole: the tallest balloon is centred 4 m up, its bare pole's top
+           3.8 m, and the airframe reaches 0.3 m below its own centre. -->
+      <ReturnHome name="home" altitude_m="5.0"/>
       <Land name="land"/>
     </Sequence>
   </BehaviorTree>
@@ -204,7 +207,7 @@
       <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
       <input_port name="gate_height_m" type="double" default="0.4">and no further above or below it than this: a balloon on its pole keeps its height (a range error moves a sighting along a near-level ray), clutter lower down does not</input_port>
-      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it)</input_port>
+      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it). And a sighting whose surface the depth camera measures further off than its size, read as a balloon&apos;s, puts it is not the balloon: something larger beyond the spot (a crate, a box)</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
       <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
       <MetadataFields>
@@ -226,8 +229,10 @@
       <input_port name="max_descent_m_s" type="double" default="1.0">the height hold descends no faster than this (and climbs no faster than climb_m_s)</input_port>
       <input_port name="pull_up_before_m" type="double" default="0.5">the climb starts when the tip is this far short of the aim point along the line (0: as it reaches the centre). A climb builds up slowly (2 m/s2 at most on the default airframe, 0.15 m in its first 0.4 s) and the freed pole&apos;s top is back at its full height, higher than the leaning balloon was, within half a second of the pop: started half a metre out, the climb is under way as the tip meets the balloon&apos;s skin. Braked, the airframe stops short of the pole and the climb lifts it clear of the pole&apos;s top; with brake_m_s2 0 it must rise over the pole, 1 m or more gives it the time</input_port>
       <input_port name="climb_m_s" type="double" default="2.0">climb rate from the pull-up on, so that the airframe clears the pole&apos;s top as the freed pole springs upright; also the height hold&apos;s fastest climb</input_port>
+      <input_port name="climb_stop_m_s2" type="double" default="2.0">the climb slows at this rate to come to rest with the tip climb_height_m above the aim point (2 m/s2, the default airframe&apos;s vertical limit): a climb at climb_m_s that stops at once carries on climb_m_s^2 / (2 x the airframe&apos;s limit) further (a metre on the defaults), to where the camera looks steeply down on the spot. 0: climb_m_s all the way</input_port>
       <input_port name="climb_height_m" type="double" default="1.0">the climb stops with the tip this far above the aim point: the pole&apos;s top is about 0.25 m under the balloon&apos;s centre and the airframe 0.3 m deep under the spike</input_port>
       <input_port name="overshoot_m" type="double" default="0.3">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon (0.225 m in radius); braked, the tip stops here, the airframe&apos;s front (1 m behind the tip) 0.7 m short of where the balloon was, room for a leaning pole that springs upright as it is freed. A dash whose end could not stop inside the geofence is not flown</input_port>
+      <input_port name="finish_climb_s" type="double" default="1.0">braked to the stop, ask for no more speed along the line and go on climbing there for up to this long, until the tip is climb_height_m above the aim point, before succeeding: the freed pole springs upright within a second, under the airframe when the balloon leaned away from it, and the node after (Revisit) flies sideways at its own height. 0: succeed at the stop; with brake_m_s2 0 the dash succeeds at the overshoot, over the pole</input_port>
       <input_port name="through_speed_m_s" type="double" default="1.1">the tip&apos;s speed from steady_before_m short of the aim point to it, unless the stop at overshoot_m asks for less (from sqrt(2 x brake_m_s2 x overshoot_m) at the aim point, 1.1 m/s by default): steady, so the body is level as the tip meets the balloon (the tip is held at the aim point&apos;s height as it stands with the body level; a braking pitch would lift it 1.75 m ahead). A balloon bursts above 0.4 m/s</input_port>
       <input_port name="steady_before_m" type="double" default="1.0">through_speed_m_s is reached this far short of the aim point</input_port>
       <input_port name="brake_m_s2" type="double" default="2.0">deceleration from speed_m_s to through_speed_m_s, and from it to the stop at overshoot_m past the aim point, so the airframe never reaches the pole. 0: no braking, the CTU dash at speed_m_s through the balloon and over its pole (then pull_up_before_m 1 m or more)</input_port>
@@ -249,8 +254,10 @@
         <Metadata constraint_max_descent_m_s="&gt; 0"/>
         <Metadata constraint_pull_up_before_m="&gt;= 0"/>
         <Metadata constraint_climb_m_s="&gt;= 0"/>
+        <Metadata constraint_climb_stop_m_s2="&gt;= 0"/>
         <Metadata constraint_climb_height_m="&gt;= 0"/>
         <Metadata constraint_overshoot_m="&gt;= 0"/>
+        <Metadata constraint_finish_climb_s="&gt;= 0"/>
         <Metadata constraint_through_speed_m_s="&gt; 0"/>
         <Metadata constraint_steady_before_m="&gt;= 0"/>
         <Metadata constraint_brake_m_s2="&gt;= 0"/>
@@ -289,7 +296,7 @@
       <description>Give up the claim on the target so another UAV may take it.</description>
     </Action>
     <Action ID="ReturnHome">
-      <input_port name="altitude_m" type="double" default="4.0">height to fly home at</input_port>
+      <input_port name="altitude_m" type="double" default="5.0">height to fly home at: above every pole on the way (the rules&apos; highest balloon is centred 4 m up, its bare pole&apos;s top 3.8 m, and the airframe reaches 0.3 m below its own centre)</input_port>
       <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
       <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>

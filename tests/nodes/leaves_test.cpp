@@ -85,6 +85,16 @@ TEST(ReturnHomeLeaf, HoldsItsHeightOnItsOwnHoweverFarHomeIs) {
   EXPECT_NEAR(high.platform().commands().front().v_WB.z(), -0.3, 1e-9);
 }
 
+TEST(ReturnHomeLeaf, ByDefaultFliesHomeAboveEveryPole) {
+  // altitude_m 5 by default: from the 4 m sweep height the 1 m error is flown out at
+  // altitude_gain_per_s 1, 1 m/s up, while it heads home at the cruise speed.
+  MissionHarness mission("<ReturnHome/>");
+  mission.platform().SetPose(Eigen::Vector3d(60.0, 20.0, 4.0));
+  mission.runtime().Update();
+  ASSERT_EQ(mission.platform().commands().size(), 1u);
+  EXPECT_NEAR(mission.platform().commands().front().v_WB.z(), 1.0, 1e-9);
+}
+
 TEST(MissionRuntimeWithFakePlatform, TheWorldModelTakesTheMissionsParameters) {
   MissionParams params;
   params.world_model.gate_m = 0.7;
