@@ -1,17 +1,21 @@
 <?xml version="1.0"?>
-<!-- MBZIRC 2020 Challenge 1 flown by a team: the default scenario (sim/scenarios/mbzirc2020.xml,
-     the same balloons for the same seed) with three M600-class UAVs side by side in the
-     take-off zone, 4.5 m apart, and a radio to the task manager with 100 ms latency, 20 ms of
-     jitter and 5 % of messages lost. Fly it with trees/mbzirc_team.xml.
+<!-- MBZIRC 2020 Challenge 1 flown by a team: the default scenario (sim/scenarios/mbzirc2020.xml:
+     for the same seed the same balloons, wind, sun and pole stiffness, drawn from it alike,
+     and the same cameras, estimator and clutter) with three M600-class UAVs side by side in the take-off zone,
+     4.5 m apart, and a radio to the task manager with 100 ms latency, 20 ms of jitter and 5 %
+     of messages lost. Fly it with trees/mbzirc_team.xml.
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020_team" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>
   </arena>
-  <wind speed_m_s="3" direction_deg="60" gust_std_m_s="1.0" vertical_gust_std_m_s="0.4"
+  <!-- A clear desert day, the sun anywhere from mid-morning to noon. -->
+  <lighting sun_azimuth_deg="0..360" sun_elevation_deg="30..70" sun_intensity="1" ambient="0.35"
+            sky_zenith="#6ea0e1" sky_horizon="#d7e4f0"/>
+  <wind speed_m_s="1..5" direction_deg="0..360" gust_std_m_s="0.5..1.5" vertical_gust_std_m_s="0.4"
         gust_length_m="30"/>
   <balloons count="5" colour="#1ea03c" diameter_m="0.45" min_height_m="2.2" max_height_m="4.0"
-            margin_m="8" min_separation_m="8"/>
+            margin_m="8" min_separation_m="8" stiffness_Nm_per_rad="12..24"/>
   <uav name="uav" count="3" spacing_m="4.5" x_m="7" y_m="15.5" z_m="0.3" yaw_deg="0">
     <camera name="forward" width_px="640" height_px="480" hfov_deg="90" rate_hz="30"
             x_m="0.35" y_m="0" z_m="-0.15" pitch_down_deg="5" stabilised="true"/>
@@ -29,4 +33,14 @@
   <comms latency_ms="100" jitter_ms="20" loss="0.05"/>
   <distractor shape="sphere" x_m="30" y_m="8" z_m="0.4" size_m="0.8" colour="white"/>
   <distractor shape="box" x_m="70" y_m="33" z_m="0.5" size_m="1.0" colour="#d04020"/>
+  <!-- Clutter in the balloons' own green, so colour alone does not tell them apart. Round
+       green things stand only where the rules put no balloon (a balloon is centred 2 to 4 m
+       up, on a pole, inside the nets): a ball lying on the ground inside the arena, and one
+       on a post 4 m behind the east net. Not round: a bin, a sign board, a crate. -->
+  <distractor shape="sphere" x_m="40" y_m="30" z_m="0.25" size_m="0.5" colour="#1ea03c"/>
+  <distractor shape="sphere" x_m="104" y_m="18" z_m="3.0" size_m="0.45" colour="#1ea03c"/>
+  <distractor shape="cylinder" x_m="60" y_m="4" size_m="0.6" height_m="0.9" colour="#1ea03c"/>
+  <distractor shape="panel" x_m="25" y_m="37" size_m="1.5" height_m="1.0" yaw_deg="-90"
+              colour="#1ea03c"/>
+  <distractor shape="box" x_m="85" y_m="12" size_m="0.8" height_m="0.6" colour="#2a8a3a"/>
 </scenario>

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Three UAVs with no radio at all: every message lost. Each works out its own cell of the
      team's plan before the flight and, the manager silent, sweeps it alone; copied from
-     sim/scenarios/mbzirc2020_team.xml; format: sim/SCENARIO_FORMAT.md -->
+     sim/scenarios/mbzirc2020_team.xml as it was with a fixed 3 m/s wind; format: sim/SCENARIO_FORMAT.md -->
 <scenario name="team_radio_gone" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>

@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
 <!-- Three UAVs on a radio 2 s late (20 ms jitter, 5 % of messages lost): every claim is
      answered after its 3 s timeout would have passed, and every report is 2 s old when heard.
-     Copied from sim/scenarios/mbzirc2020_team.xml; format: sim/SCENARIO_FORMAT.md -->
+     Copied from sim/scenarios/mbzirc2020_team.xml as it was
+     with a fixed 3 m/s wind (before it took the default scenario's drawn wind, sun, pole
+     stiffness and green clutter); format: sim/SCENARIO_FORMAT.md -->
 <scenario name="team_radio_late" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>

@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
 <!-- Three UAVs on a radio that loses 90 % of all messages (100 ms latency, 20 ms jitter): the
      manager hears each UAV about every 2 s, and answers a claim late or not at all.
-     Copied from sim/scenarios/mbzirc2020_team.xml; format: sim/SCENARIO_FORMAT.md -->
+     Copied from sim/scenarios/mbzirc2020_team.xml as it was
+     with a fixed 3 m/s wind (before it took the default scenario's drawn wind, sun, pole
+     stiffness and green clutter); format: sim/SCENARIO_FORMAT.md -->
 <scenario name="team_radio_mostly_lost" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
     <takeoff_zone x_m="2" y_m="15" length_m="10" width_m="10"/>

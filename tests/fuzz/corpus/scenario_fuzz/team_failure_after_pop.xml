@@ -4,7 +4,9 @@
      the other two never saw it; uav3, sweeping the area handed to it, flew into its bare pole
      at 118 s until the UAVs shared what they see (the team's sightings are poles to keep
      clear of).
-     Copied from sim/scenarios/mbzirc2020_team.xml; format: sim/SCENARIO_FORMAT.md Now flown on seeds 1..5, where the situation
+     Copied from sim/scenarios/mbzirc2020_team.xml as it was
+     with a fixed 3 m/s wind (before it took the default scenario's drawn wind, sun, pole
+     stiffness and green clutter); format: sim/SCENARIO_FORMAT.md Now flown on seeds 1..5, where the situation
      may or may not recur: what must hold holds on every seed. -->
 <scenario name="team_failure_after_pop" seed="20" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">

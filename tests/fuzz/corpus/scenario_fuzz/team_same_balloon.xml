@@ -2,7 +2,9 @@
 <!-- Three UAVs, and a balloon on the border between the two lower strips (y = 15), seen by
      both UAVs at once as they sweep side by side: the first to claim it takes it, the other
      keeps off (tests/tools/team_run_test.cpp checks there is one approach per balloon).
-     Two more balloons inside strips. Copied from sim/scenarios/mbzirc2020_team.xml; format:
+     Two more balloons inside strips. Copied from sim/scenarios/mbzirc2020_team.xml as it was
+     with a fixed 3 m/s wind (before it took the default scenario's drawn wind, sun, pole
+     stiffness and green clutter); format:
      sim/SCENARIO_FORMAT.md -->
 <scenario name="team_same_balloon" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
