@@ -76,14 +76,6 @@ bt::PortList FlyThrough::Ports() {
                             "pole's top as the freed pole springs upright; also the height "
                             "hold's fastest climb")
           .NonNegative(),
-      bt::InputPort<double>("climb_stop_m_s2", "2.0",
-                            "the climb slows at this rate to come to rest with the tip "
-                            "climb_height_m above the aim point (2 m/s2, the default "
-                            "airframe's vertical limit): a climb at climb_m_s that stops at "
-                            "once carries on climb_m_s^2 / (2 x the airframe's limit) further "
-                            "(a metre on the defaults), to where the camera looks steeply down "
-                            "on the spot. 0: climb_m_s all the way")
-          .NonNegative(),
       bt::InputPort<double>("climb_height_m", "1.0",
                             "the climb stops with the tip this far above the aim point: the "
                             "pole's top is about 0.25 m under the balloon's centre and the "
@@ -96,15 +88,6 @@ bt::PortList FlyThrough::Ports() {
                             "(1 m behind the tip) 0.7 m short of where the balloon was, room "
                             "for a leaning pole that springs upright as it is freed. A dash "
                             "whose end could not stop inside the geofence is not flown")
-          .NonNegative(),
-      bt::InputPort<double>("finish_climb_s", "1.0",
-                            "braked to the stop, ask for no more speed along the line and go on "
-                            "climbing there for up to this long, until the tip is "
-                            "climb_height_m above the aim point, before succeeding: the freed "
-                            "pole springs upright within a second, under the airframe when the "
-                            "balloon leaned away from it, and the node after (Revisit) flies "
-                            "sideways at its own height. 0: succeed at the stop; with "
-                            "brake_m_s2 0 the dash succeeds at the overshoot, over the pole")
           .NonNegative(),
       bt::InputPort<double>("through_speed_m_s", "1.1",
                             "the tip's speed from steady_before_m short of the aim point to it, "
@@ -169,9 +152,7 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
       pull_up_before_m_(config, "pull_up_before_m"),
       climb_m_s_(config, "climb_m_s"),
       climb_height_m_(config, "climb_height_m"),
-      climb_stop_m_s2_(config, "climb_stop_m_s2"),
       overshoot_m_(config, "overshoot_m"),
-      finish_climb_s_(config, "finish_climb_s"),
       through_speed_m_s_(config, "through_speed_m_s"),
       steady_before_m_(config, "steady_before_m"),
       brake_m_s2_(config, "brake_m_s2"),
@@ -186,13 +167,6 @@ FlyThrough::FlyThrough(std::string name, const bt::NodeConfig& config)
 double FlyThrough::HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const {
   return std::clamp(height_gain_per_s_.Get() * (p_WG.z() - p_WS.z()), -max_descent_m_s_.Get(),
                     climb_m_s_.Get());
-}
-
-double FlyThrough::ClimbRate_m_s(double to_go_m) const {
-  const double climb_m_s = climb_m_s_.Get();
-  const double stop_m_s2 = climb_stop_m_s2_.Get();
-  if (stop_m_s2 <= 0.0) return climb_m_s;
-  return std::min(climb_m_s, std::sqrt(2.0 * stop_m_s2 * std::max(to_go_m, 0.0)));
 }
 
 double FlyThrough::AlongSpeed_m_s(double along_m) const {
@@ -289,7 +263,6 @@ bt::NodeStatus FlyThrough::OnStart() {
   attempt_counted_ = false;
   frozen_p_WG_.reset();
   climbing_ = false;
-  stopped_at_s_.reset();
   return OnRunning();
 }
 
@@ -345,26 +318,7 @@ bt::NodeStatus FlyThrough::OnRunning() {
 
   const Eigen::Vector3d p_GS_W = p_WS - aim_p_WG_;
   const double along_m = p_GS_W.head<2>().dot(line_W_);
-  if (frozen_p_WG_ && along_m >= overshoot_m_.Get() && !stopped_at_s_) {
-    // The dash (brake_m_s2 0) is over the pole by now: no holding there.
-    if (brake_m_s2_.Get() <= 0.0) return bt::NodeStatus::kSuccess;
-    stopped_at_s_ = now_s();
-  }
-  if (stopped_at_s_) {
-    if (p_GS_W.z() >= climb_height_m_.Get() || now_s() - *stopped_at_s_ >= finish_climb_s_.Get()) {
-      return bt::NodeStatus::kSuccess;
-    }
-    if (now_s() - start_s_ >= timeout_s_.Get()) {
-      SetFailureReason("the attack took longer than timeout_s");
-      return bt::NodeStatus::kFailure;
-    }
-    // Not approaching any more: the pole clearance filter may push the vehicle off the
-    // target's pole (and the line upwind of it, where a leaning pole stands) as it climbs.
-    control::VelocityCommand hold;
-    hold.v_WB.z() = ClimbRate_m_s(climb_height_m_.Get() - p_GS_W.z());
-    mission.Command(hold);
-    return bt::NodeStatus::kRunning;
-  }
+  if (frozen_p_WG_ && along_m >= overshoot_m_.Get()) return bt::NodeStatus::kSuccess;
   if (along_m >= -pull_up_before_m_.Get()) climbing_ = true;
   control::VelocityCommand command;
   command.v_WB.head<2>() = AlongSpeed_m_s(along_m) * line_W_;
@@ -376,7 +330,7 @@ bt::NodeStatus FlyThrough::OnRunning() {
   if (!climbing_) {
     command.v_WB.z() = HoldHeight_m_s(p_WS, aim_p_WG_);
   } else if (p_GS_W.z() < climb_height_m_.Get()) {
-    command.v_WB.z() = ClimbRate_m_s(climb_height_m_.Get() - p_GS_W.z());
+    command.v_WB.z() = climb_m_s_.Get();
   }
   if (!frozen_p_WG_) {
     command.yaw_rate_rad_s =

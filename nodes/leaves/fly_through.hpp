@@ -19,9 +19,7 @@ namespace talon::nodes {
 /// refines it the line runs from the tip to it and the yaw turns the body toward it. Inside
 /// commit_distance_m the line is frozen (the camera loses the balloon close in) and the tip's
 /// distance off it is closed with cross_track_gain_per_s. From pull_up_before_m short of G
-/// the vehicle climbs at climb_m_s by climb_height_m (slowing at climb_stop_m_s2 to rest
-/// there), to clear the pole's top; braked to the stop, it asks for no more speed along the
-/// line and climbs on until the tip is climb_height_m up or finish_climb_s has passed.
+/// the vehicle climbs at climb_m_s by climb_height_m, to clear the pole's top.
 /// Gates, until the line is frozen (FAILURE with the reason): the target refuted by the depth
 /// camera; believed outside the arena or within min_inside_arena_m of its nets; a dash whose
 /// end could not stop inside the geofence; a heading (yaw) or course (velocity) further than
@@ -30,7 +28,7 @@ namespace talon::nodes {
 /// pass under the balloon into its pole). Not
 /// started with the target out of view or an estimated wind of max_wind_m_s or more. An
 /// attempt on the target is counted once the gates let the attack begin. SUCCESS at the end
-/// of the overshoot and the climb (Revisit and ConfirmPopped tell whether it burst); FAILURE after
+/// of the overshoot (Revisit and ConfirmPopped tell whether it burst); FAILURE after
 /// timeout_s. Halted, it asks for nothing more; a start begins afresh.
 class FlyThrough : public bt::StatefulActionNode {
  public:
@@ -50,9 +48,6 @@ class FlyThrough : public bt::StatefulActionNode {
   /// The speed along the line with the tip along_m past the aim point: speed_m_s, slowed to
   /// through_speed_m_s by steady_before_m short of it and braked to the stop at overshoot_m.
   double AlongSpeed_m_s(double along_m) const;
-  /// The climb rate with the tip to_go_m under climb_height_m: climb_m_s, slowed at
-  /// climb_stop_m_s2 to rest there.
-  double ClimbRate_m_s(double to_go_m) const;
   /// The climb rate that holds the tip S at the aim point G's height.
   double HoldHeight_m_s(const Eigen::Vector3d& p_WS, const Eigen::Vector3d& p_WG) const;
   /// The abort gates, until the line is frozen; the failure reason, or empty. line_W is the
@@ -72,9 +67,7 @@ class FlyThrough : public bt::StatefulActionNode {
   bt::Input<double> pull_up_before_m_;
   bt::Input<double> climb_m_s_;
   bt::Input<double> climb_height_m_;
-  bt::Input<double> climb_stop_m_s2_;
   bt::Input<double> overshoot_m_;
-  bt::Input<double> finish_climb_s_;
   bt::Input<double> through_speed_m_s_;
   bt::Input<double> steady_before_m_;
   bt::Input<double> brake_m_s2_;
@@ -94,8 +87,6 @@ class FlyThrough : public bt::StatefulActionNode {
   Eigen::Vector2d line_W_ = Eigen::Vector2d::UnitX();
   std::optional<Eigen::Vector3d> frozen_p_WG_;
   bool climbing_ = false;
-  /// When the tip reached the stop at overshoot_m: from then on it holds there and climbs.
-  std::optional<double> stopped_at_s_;
 };
 
 }  // namespace talon::nodes

@@ -145,12 +145,9 @@ TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOversho
   //                                              frozen aim point
   //  4   0.3  -0.2 m, out of view                climbing at 1.5 m/s (within 0.25 m)
   //  5   0.8  +1.0 m, 0.5 m above the aim        RUNNING, still climbing (unseen 0.6 s, past
-  //                                              lost_timeout_s: the frozen line needs no view),
-  //                                              slowing at climb_stop_m_s2 (2 m/s2) to rest
-  //                                              0.3 m higher: sqrt(2 x 2 x 0.3) m/s
+  //                                              lost_timeout_s: the frozen line needs no view)
   //  6   0.9  +2.4 m, 0.8 m above the aim        RUNNING, level: climbed climb_height_m
-  //  7   1.0  +2.5 m                             SUCCESS: the overshoot is flown and the
-  //                                              climb done
+  //  7   1.0  +2.5 m                             SUCCESS: the overshoot is flown
   const Eigen::Vector3d p_WT(15.0, 20.0, 3.0);
   SetPose(Eigen::Vector3d(10.25, 20.0, 3.0), 0.0, 0.0);
   Frame({Seen(p_WT, 1)});
@@ -184,7 +181,7 @@ TEST_F(FlyThroughTest, FreezesTheLineClimbsOverThePoleAndSucceedsAfterTheOversho
 
   SetPose(body_for_tip(1.0, 0.0, 0.5), 0.0, 0.8);
   ASSERT_EQ(Tick(0.8), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_LT((Command().v_WB - Eigen::Vector3d(2.5, 0.0, std::sqrt(2.0 * 2.0 * 0.3))).norm(), 1e-9);
+  EXPECT_LT((Command().v_WB - Eigen::Vector3d(2.5, 0.0, 1.5)).norm(), 1e-9);
 
   SetPose(body_for_tip(2.4, 0.0, 0.8), 0.0, 0.9);
   ASSERT_EQ(Tick(0.9), NodeStatus::kRunning) << tree_->root().failure_reason();
@@ -221,88 +218,8 @@ TEST_F(FlyThroughTest, SlowsToAThroughSpeedAndBrakesToAStopTheOvershootPastTheAi
     EXPECT_NEAR(command.v_WB.x(), row.speed_m_s, 1e-9) << "along " << row.along_m;
     EXPECT_NEAR(command.v_WB.y(), 0.0, 1e-9) << "along " << row.along_m;
   }
-  // Stopped, it holds there and climbs on (climb_m_s 1.5) until the tip is climb_height_m
-  // (0.8 m) above the aim point.
   SetPose(BodyForTip(aim_W, 0.3 + 1e-6), 0.0, t_s + 0.1);
-  ASSERT_EQ(Tick(t_s + 0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_LT((Command().v_WB - Eigen::Vector3d(0.0, 0.0, 1.5)).norm(), 1e-9);
-  SetPose(BodyForTip(aim_W, 0.3 + 1e-6) + Eigen::Vector3d(0.0, 0.0, 0.8), 0.0, t_s + 0.2);
-  EXPECT_EQ(Tick(t_s + 0.2), NodeStatus::kSuccess);
-}
-
-TEST_F(FlyThroughTest, AtTheStopItClimbsInPlaceForNoLongerThanFinishClimbS) {
-  // The line frozen 0.9 m short, then the tip at the stop (overshoot_m 0.3) and at the aim
-  // point's height: RUNNING, asking for no horizontal speed and climb_m_s (1.5) up, however
-  // it drifts, until finish_climb_s (1 s by default) has passed, then SUCCESS though
-  // climb_height_m (0.8 m) is not reached (a geofence ceiling, say).
-  const Eigen::Vector3d aim_W =
-      StartThreeMetresShort(WithStop("overshoot_m=\"0.3\" brake_m_s2=\"2.0\""));
-  SetPose(BodyForTip(aim_W, -0.9), 0.0, 0.1);
-  Frame({Seen(kBalloon_W, 1)});
-  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
-  Command();
-  SetPose(BodyForTip(aim_W, 0.31), 0.0, 0.5);
-  ASSERT_EQ(Tick(0.5), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_LT((Command().v_WB - Eigen::Vector3d(0.0, 0.0, 1.5)).norm(), 1e-9);
-  // Blown back short of the stop, it still holds (and the timeout does not restart).
-  SetPose(BodyForTip(aim_W, 0.2), 0.0, 0.9);
-  ASSERT_EQ(Tick(0.9), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_LT((Command().v_WB - Eigen::Vector3d(0.0, 0.0, 1.5)).norm(), 1e-9);
-  // 0.4 m short of climb_height_m, slowing at climb_stop_m_s2 (2 m/s2) to rest there.
-  SetPose(BodyForTip(aim_W, 0.6) + Eigen::Vector3d(0.0, 0.2, 0.4), 0.0, 1.4);
-  ASSERT_EQ(Tick(1.4), NodeStatus::kRunning) << tree_->root().failure_reason();
-  EXPECT_LT((Command().v_WB - Eigen::Vector3d(0.0, 0.0, std::sqrt(2.0 * 2.0 * 0.4))).norm(), 1e-9);
-  SetPose(BodyForTip(aim_W, 0.6) + Eigen::Vector3d(0.0, 0.2, 0.5), 0.0, 1.5);
-  EXPECT_EQ(Tick(1.5), NodeStatus::kSuccess);
-}
-
-TEST_F(FlyThroughTest, TheClimbSlowsToRestAtClimbHeightOrWithZeroRunsFullToIt) {
-  // Climbing (past the pull-up), the tip h under climb_height_m (0.8 m) asks for
-  // min(climb_m_s 1.5, sqrt(2 x climb_stop_m_s2 x h)); at climb_stop_m_s2 0, 1.5 m/s until
-  // it is there.
-  const struct {
-    double above_m;
-    double at_1_m_s;        // climb_stop_m_s2 1
-  } rows[] = {{-0.4, 1.5},  // sqrt(2 x 1.2) = 1.55, capped
-              {-0.1, 1.341641}, {0.0, 1.264911}, {0.3, 1.0}, {0.7, 0.447214}, {0.79, 0.141421}};
-  for (const double stop_m_s2 : {1.0, 0.0}) {
-    const Eigen::Vector3d aim_W =
-        StartThreeMetresShort(WithStop("overshoot_m=\"2.5\" brake_m_s2=\"0\" climb_stop_m_s2=\"" +
-                                       std::to_string(stop_m_s2) + "\""));
-    SetPose(BodyForTip(aim_W, -0.9), 0.0, 0.1);
-    Frame({Seen(kBalloon_W, 1)});
-    ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
-    Command();
-    double t_s = 0.1;
-    for (const auto& row : rows) {
-      t_s += 0.1;
-      SetPose(BodyForTip(aim_W, 0.1) + Eigen::Vector3d(0.0, 0.0, row.above_m), 0.0, t_s);
-      ASSERT_EQ(Tick(t_s), NodeStatus::kRunning) << tree_->root().failure_reason();
-      EXPECT_NEAR(Command().v_WB.z(), stop_m_s2 > 0.0 ? row.at_1_m_s : 1.5, 1e-6)
-          << stop_m_s2 << " " << row.above_m;
-    }
-  }
-}
-
-TEST_F(FlyThroughTest, TheDashSucceedsAtTheOvershootWithoutHolding) {
-  // brake_m_s2 0 (kFlyThrough): at overshoot_m (2.5 m) past the aim point the airframe is over
-  // the pole, so it succeeds there even with the climb not done.
-  const Eigen::Vector3d aim_W = StartThreeMetresShort(kFlyThrough);
-  SetPose(BodyForTip(aim_W, -0.9), 0.0, 0.1);
-  Frame({Seen(kBalloon_W, 1)});
-  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
-  SetPose(BodyForTip(aim_W, 2.5 + 1e-6), 0.0, 0.2);
-  EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
-}
-
-TEST_F(FlyThroughTest, WithFinishClimbSZeroItSucceedsAtTheStop) {
-  const Eigen::Vector3d aim_W = StartThreeMetresShort(
-      WithStop("overshoot_m=\"0.3\" brake_m_s2=\"2.0\" finish_climb_s=\"0\""));
-  SetPose(BodyForTip(aim_W, -0.9), 0.0, 0.1);
-  Frame({Seen(kBalloon_W, 1)});
-  ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
-  SetPose(BodyForTip(aim_W, 0.31), 0.0, 0.2);
-  EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
+  EXPECT_EQ(Tick(t_s + 0.1), NodeStatus::kSuccess);
 }
 
 TEST_F(FlyThroughTest, TheThroughSpeedGivesWayToSpeedAndToTheStop) {
@@ -316,7 +233,7 @@ TEST_F(FlyThroughTest, TheThroughSpeedGivesWayToSpeedAndToTheStop) {
   Frame({Seen(kBalloon_W, 1)});
   ASSERT_EQ(Tick(0.1), NodeStatus::kRunning) << tree_->root().failure_reason();
   EXPECT_NEAR(Command().v_WB.x(), std::sqrt(2.0 * 2.0 * 0.225), 1e-9);
-  SetPose(BodyForTip(aim_W, 1e-6) + Eigen::Vector3d(0.0, 0.0, 0.8), 0.0, 0.2);
+  SetPose(BodyForTip(aim_W, 1e-6), 0.0, 0.2);
   EXPECT_EQ(Tick(0.2), NodeStatus::kSuccess);
 }
 

@@ -5,8 +5,8 @@
   apart instead of three 10 m apart), then each balloon attacked by flying the spike straight
   through its 3-D estimate at 2.5 m/s, slowing to 1.1 m/s a metre short of it and braking to
   a stop with the tip 0.3 m past its centre and the airframe short of the pole, climbing
-  from half a metre short of the centre and finishing the climb at the stop, instead of
-  slowing along the pixel's ray all the way in. The attack aborts when the heading or the
+  from half a metre short of the centre, instead of slowing along the pixel's ray all the
+  way in. The attack aborts when the heading or the
   course strays more than 30 degrees from the balloon's bearing, or the balloon is believed
   outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the
   pixel's-ray approach of the reference strategy takes the balloon instead (a bent pole sways and springs
@@ -229,10 +229,8 @@
       <input_port name="max_descent_m_s" type="double" default="1.0">the height hold descends no faster than this (and climbs no faster than climb_m_s)</input_port>
       <input_port name="pull_up_before_m" type="double" default="0.5">the climb starts when the tip is this far short of the aim point along the line (0: as it reaches the centre). A climb builds up slowly (2 m/s2 at most on the default airframe, 0.15 m in its first 0.4 s) and the freed pole&apos;s top is back at its full height, higher than the leaning balloon was, within half a second of the pop: started half a metre out, the climb is under way as the tip meets the balloon&apos;s skin. Braked, the airframe stops short of the pole and the climb lifts it clear of the pole&apos;s top; with brake_m_s2 0 it must rise over the pole, 1 m or more gives it the time</input_port>
       <input_port name="climb_m_s" type="double" default="2.0">climb rate from the pull-up on, so that the airframe clears the pole&apos;s top as the freed pole springs upright; also the height hold&apos;s fastest climb</input_port>
-      <input_port name="climb_stop_m_s2" type="double" default="2.0">the climb slows at this rate to come to rest with the tip climb_height_m above the aim point (2 m/s2, the default airframe&apos;s vertical limit): a climb at climb_m_s that stops at once carries on climb_m_s^2 / (2 x the airframe&apos;s limit) further (a metre on the defaults), to where the camera looks steeply down on the spot. 0: climb_m_s all the way</input_port>
       <input_port name="climb_height_m" type="double" default="1.0">the climb stops with the tip this far above the aim point: the pole&apos;s top is about 0.25 m under the balloon&apos;s centre and the airframe 0.3 m deep under the spike</input_port>
       <input_port name="overshoot_m" type="double" default="0.3">fly on this far past the aim point (the tip&apos;s horizontal distance) before succeeding, so the tip passes through the balloon (0.225 m in radius); braked, the tip stops here, the airframe&apos;s front (1 m behind the tip) 0.7 m short of where the balloon was, room for a leaning pole that springs upright as it is freed. A dash whose end could not stop inside the geofence is not flown</input_port>
-      <input_port name="finish_climb_s" type="double" default="1.0">braked to the stop, ask for no more speed along the line and go on climbing there for up to this long, until the tip is climb_height_m above the aim point, before succeeding: the freed pole springs upright within a second, under the airframe when the balloon leaned away from it, and the node after (Revisit) flies sideways at its own height. 0: succeed at the stop; with brake_m_s2 0 the dash succeeds at the overshoot, over the pole</input_port>
       <input_port name="through_speed_m_s" type="double" default="1.1">the tip&apos;s speed from steady_before_m short of the aim point to it, unless the stop at overshoot_m asks for less (from sqrt(2 x brake_m_s2 x overshoot_m) at the aim point, 1.1 m/s by default): steady, so the body is level as the tip meets the balloon (the tip is held at the aim point&apos;s height as it stands with the body level; a braking pitch would lift it 1.75 m ahead). A balloon bursts above 0.4 m/s</input_port>
       <input_port name="steady_before_m" type="double" default="1.0">through_speed_m_s is reached this far short of the aim point</input_port>
       <input_port name="brake_m_s2" type="double" default="2.0">deceleration from speed_m_s to through_speed_m_s, and from it to the stop at overshoot_m past the aim point, so the airframe never reaches the pole. 0: no braking, the CTU dash at speed_m_s through the balloon and over its pole (then pull_up_before_m 1 m or more)</input_port>
@@ -254,10 +252,8 @@
         <Metadata constraint_max_descent_m_s="&gt; 0"/>
         <Metadata constraint_pull_up_before_m="&gt;= 0"/>
         <Metadata constraint_climb_m_s="&gt;= 0"/>
-        <Metadata constraint_climb_stop_m_s2="&gt;= 0"/>
         <Metadata constraint_climb_height_m="&gt;= 0"/>
         <Metadata constraint_overshoot_m="&gt;= 0"/>
-        <Metadata constraint_finish_climb_s="&gt;= 0"/>
         <Metadata constraint_through_speed_m_s="&gt; 0"/>
         <Metadata constraint_steady_before_m="&gt;= 0"/>
         <Metadata constraint_brake_m_s2="&gt;= 0"/>
