@@ -671,6 +671,18 @@ class ConfirmPoppedTest : public LeafTest {
     }
     return Tick(t);
   }
+  /// Up to five frames 0.1 s apart after t0, each holding `estimate` (seen from the start
+  /// pose), ticking after each: the first status that is not RUNNING, or RUNNING.
+  NodeStatus FiveFramesOf(const perception::BalloonEstimate& estimate, double t0) {
+    NodeStatus status = NodeStatus::kRunning;
+    for (int k = 1; k <= 5 && status == NodeStatus::kRunning; ++k) {
+      const double t = t0 + 0.1 * k;
+      SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t);
+      Frame({estimate});
+      status = Tick(t);
+    }
+    return status;
+  }
 };
 
 TEST_F(ConfirmPoppedTest, SucceedsWhenTheSpotIsInViewWithNoBalloonForFrames) {
@@ -708,16 +720,9 @@ TEST_F(ConfirmPoppedTest, ABalloonBelowTheSpotIsClutterNotTheTarget) {
   // below it (beyond gate_height_m 0.4) it is not the target, so five frames of it still
   // confirm; 0.3 m below, it is.
   const auto frames_with = [this](const Eigen::Vector3d& p_W_other, double t0) {
-    NodeStatus status = NodeStatus::kRunning;
-    for (int k = 1; k <= 5 && status == NodeStatus::kRunning; ++k) {
-      const double t = t0 + 0.1 * k;
-      SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t);
-      perception::BalloonEstimate other = Seen(p_W_other, 7);
-      other.confirmed = false;
-      Frame({other});
-      status = Tick(t);
-    }
-    return status;
+    perception::BalloonEstimate other = Seen(p_W_other, 7);
+    other.confirmed = false;
+    return FiveFramesOf(other, t0);
   };
   ASSERT_EQ(Tick(0.0), NodeStatus::kRunning);
   EXPECT_EQ(frames_with(p_WT_ + Eigen::Vector3d(0.0, 0.3, -0.8), 0.0), NodeStatus::kSuccess);
@@ -764,17 +769,10 @@ TEST_F(ConfirmPoppedTest, ASightingTheDepthCameraRefutesIsNotTheBalloon) {
   // depth had too few valid pixels to measure anything (refuting range infinite).
   double refuting_range_m = 9.0;
   const auto refuted_frames = [this, &refuting_range_m](double t0) {
-    NodeStatus status = NodeStatus::kRunning;
-    for (int k = 1; k <= 5 && status == NodeStatus::kRunning; ++k) {
-      const double t = t0 + 0.1 * k;
-      SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, t);
-      perception::BalloonEstimate refuted = Seen(p_WT_, 1);
-      refuted.depth_refuted = true;
-      refuted.depth_refuting_range_m = refuting_range_m;
-      Frame({refuted});
-      status = Tick(t);
-    }
-    return status;
+    perception::BalloonEstimate refuted = Seen(p_WT_, 1);
+    refuted.depth_refuted = true;
+    refuted.depth_refuting_range_m = refuting_range_m;
+    return FiveFramesOf(refuted, t0);
   };
   ASSERT_EQ(Tick(0.0), NodeStatus::kRunning);
   EXPECT_EQ(refuted_frames(0.0), NodeStatus::kSuccess) << tree_->root().failure_reason();
