@@ -6,11 +6,10 @@
   through its 3-D estimate at 2.5 m/s, slowing to 1.1 m/s a metre short of it and braking to
   a stop with the tip 0.3 m past its centre and the airframe short of the pole, climbing
   from half a metre short of the centre, instead of slowing along the pixel's ray all the
-  way in. The attack aborts when the heading or the
-  course strays more than 30 degrees from the balloon's bearing, or the balloon is believed
-  outside the arena; in an estimated wind of 2 m/s or more it is not flown, and the
-  pixel's-ray approach of the reference strategy takes the balloon instead (a bent pole sways and springs
-  back further). As the reference strategy, it changes course to a sighting (from downwind),
+  way in. The attack aborts when the heading or the course strays more than 30 degrees
+  from the balloon's bearing, or the balloon is believed outside the arena; in an estimated
+  wind of 2 m/s or more it is not flown, and the pixel's-ray approach of the reference
+  strategy takes the balloon instead (a bent pole sways and springs back further). As the reference strategy, it changes course to a sighting (from downwind),
   aligns, revisits to confirm and retries up to three times. trees/README.md compares it.
   Fly it: talon run --tree trees/fly_through.xml --scenario sim/scenarios/mbzirc2020.xml
 -->
@@ -42,8 +41,9 @@
         </ReactiveSequence>
         <AlwaysSuccess name="stop_hunting"/>
       </Fallback>
-      <!-- Home above every pole: the tallest balloon is centred 4 m up, its bare pole's top
-           3.8 m, and the airframe reaches 0.3 m below its own centre. -->
+      <!-- Home above every pole: the scenarios' highest balloon is centred 4 m up
+           (max_height_m), its bare pole's top 3.8 m, and the airframe reaches 0.3 m below
+           its own centre. -->
       <ReturnHome name="home" altitude_m="5.0"/>
       <Land name="land"/>
     </Sequence>
@@ -207,7 +207,7 @@
       <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
       <input_port name="gate_height_m" type="double" default="0.4">and no further above or below it than this: a balloon on its pole keeps its height (a range error moves a sighting along a near-level ray), clutter lower down does not</input_port>
-      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it). And a sighting whose surface the depth camera measures further off than its size, read as a balloon&apos;s, puts it is not the balloon: something larger beyond the spot (a crate, a box)</input_port>
+      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it). And a sighting whose surface the depth camera measures further off than its size, read as a balloon&apos;s, puts it is not the balloon: something larger beyond the spot (a crate, a box); with no valid depth there it still counts</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
       <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
       <MetadataFields>
@@ -292,7 +292,7 @@
       <description>Give up the claim on the target so another UAV may take it.</description>
     </Action>
     <Action ID="ReturnHome">
-      <input_port name="altitude_m" type="double" default="5.0">height to fly home at: above every pole on the way (the rules&apos; highest balloon is centred 4 m up, its bare pole&apos;s top 3.8 m, and the airframe reaches 0.3 m below its own centre)</input_port>
+      <input_port name="altitude_m" type="double" default="5.0">height to fly home at: above every pole on the way (the scenarios&apos; highest balloon is centred 4 m up, its bare pole&apos;s top 3.8 m, and the airframe reaches 0.3 m below its own centre; the rules allow up to 5 m)</input_port>
       <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
       <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>

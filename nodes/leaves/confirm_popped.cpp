@@ -31,7 +31,8 @@ bt::PortList ConfirmPopped::Ports() {
                               "merged with another behind it). And a sighting whose surface the "
                               "depth camera measures further off than its size, read as a "
                               "balloon's, puts it is not the balloon: something larger beyond "
-                              "the spot (a crate, a box)"),
+                              "the spot (a crate, a box); with no valid depth there it still "
+                              "counts"),
           bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")
               .Positive()};
 }
@@ -69,7 +70,7 @@ bt::NodeStatus ConfirmPopped::OnRunning() {
       const double gate_m = gate_m_.Get() + 2.0 * target.sigma_m;
       for (const perception::BalloonEstimate& estimate : mission.estimates()) {
         // Only a surface the depth camera measured beyond the spot refutes: a reading with
-        // too few valid pixels (a balloon dark against the sun) says nothing.
+        // too few valid pixels says nothing (a real D435 drops out on a plain balloon).
         if (use_depth && estimate.depth_refuted && std::isfinite(estimate.depth_refuting_range_m)) {
           continue;
         }

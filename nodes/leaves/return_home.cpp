@@ -13,8 +13,9 @@ namespace talon::nodes {
 bt::PortList ReturnHome::Ports() {
   return {bt::InputPort<double>("altitude_m", "5.0",
                                 "height to fly home at: above every pole on the way (the "
-                                "rules' highest balloon is centred 4 m up, its bare pole's top "
-                                "3.8 m, and the airframe reaches 0.3 m below its own centre)"),
+                                "scenarios' highest balloon is centred 4 m up, its bare pole's "
+                                "top 3.8 m, and the airframe reaches 0.3 m below its own "
+                                "centre; the rules allow up to 5 m)"),
           bt::InputPort<double>("speed_m_s", "2.0", "cruise speed").Positive(),
           bt::InputPort<double>("tolerance_m", "0.5", "succeed this close to home").Positive(),
           bt::InputPort<double>("timeout_s", "120", "fail if not home by then").Positive(),

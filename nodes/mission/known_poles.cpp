@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace talon::nodes {
@@ -65,7 +66,7 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
       continue;
     }
     // A teammate saw it lately (it reports what it sees), in its own frame: no drift counted.
-    add_pole(p_W_sighted, p_W_sighted.z(), true, input.now_s);
+    add_pole(p_W_sighted, -std::numeric_limits<double>::infinity(), true, input.now_s);
   }
   return poles;
 }

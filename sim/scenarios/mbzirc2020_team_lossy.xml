@@ -2,7 +2,8 @@
 <!-- The team scenario (sim/scenarios/mbzirc2020_team.xml: the default scenario's world, drawn
      from the seed alike, with three UAVs) on a radio that loses 90 % of all messages (100 ms
      latency, 20 ms jitter): the manager hears each UAV about every 2 s and answers a claim
-     late or not at all. Fly it with trees/mbzirc_team.xml; #19's team goals are measured on it.
+     late or not at all. Fly it with trees/mbzirc_team.xml; trees/README.md ("Teams") gives
+     what the team does on it.
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020_team_lossy" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">

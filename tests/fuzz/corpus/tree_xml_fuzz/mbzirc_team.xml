@@ -53,8 +53,9 @@
         </ReactiveSequence>
         <AlwaysSuccess name="stop_hunting"/>
       </Fallback>
-      <!-- Home above every pole: the tallest balloon is centred 4 m up, its bare pole's top
-           3.8 m, and the airframe reaches 0.3 m below its own centre. -->
+      <!-- Home above every pole: the scenarios' highest balloon is centred 4 m up
+           (max_height_m), its bare pole's top 3.8 m, and the airframe reaches 0.3 m below
+           its own centre. -->
       <ReturnHome name="home" altitude_m="5.0"/>
       <Land name="land"/>
     </Sequence>
@@ -213,7 +214,7 @@
       <input_port name="max_seen_frames" type="int" default="2">a balloon seen in more of them than this has survived</input_port>
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
       <input_port name="gate_height_m" type="double" default="0.4">and no further above or below it than this: a balloon on its pole keeps its height (a range error moves a sighting along a near-level ray), clutter lower down does not</input_port>
-      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it). And a sighting whose surface the depth camera measures further off than its size, read as a balloon&apos;s, puts it is not the balloon: something larger beyond the spot (a crate, a box)</input_port>
+      <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it). And a sighting whose surface the depth camera measures further off than its size, read as a balloon&apos;s, puts it is not the balloon: something larger beyond the spot (a crate, a box); with no valid depth there it still counts</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
       <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
       <MetadataFields>
@@ -298,7 +299,7 @@
       <description>Give up the claim on the target so another UAV may take it.</description>
     </Action>
     <Action ID="ReturnHome">
-      <input_port name="altitude_m" type="double" default="5.0">height to fly home at: above every pole on the way (the rules&apos; highest balloon is centred 4 m up, its bare pole&apos;s top 3.8 m, and the airframe reaches 0.3 m below its own centre)</input_port>
+      <input_port name="altitude_m" type="double" default="5.0">height to fly home at: above every pole on the way (the scenarios&apos; highest balloon is centred 4 m up, its bare pole&apos;s top 3.8 m, and the airframe reaches 0.3 m below its own centre; the rules allow up to 5 m)</input_port>
       <input_port name="speed_m_s" type="double" default="2.0">cruise speed</input_port>
       <input_port name="tolerance_m" type="double" default="0.5">succeed this close to home</input_port>
       <input_port name="timeout_s" type="double" default="120">fail if not home by then</input_port>
