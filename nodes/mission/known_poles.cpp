@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace talon::nodes {
@@ -14,9 +13,9 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
   const MissionParams& params = *input.params;
   const double balloon_radius_m = 0.5 * params.perception.localiser.diameter_m;
   std::vector<control::PoleObstacle> poles;
-  const auto add_pole = [&](const Eigen::Vector3d& p_W_balloon, double highest_seen_z_W,
-                            bool may_stand_bare, double last_seen_s) {
-    const double seen_top_z_m = std::max(p_W_balloon.z(), highest_seen_z_W) + balloon_radius_m;
+  const auto add_pole = [&](const Eigen::Vector3d& p_W_balloon, bool may_stand_bare,
+                            double last_seen_s) {
+    const double seen_top_z_m = p_W_balloon.z() + balloon_radius_m;
     const double top_z_m =
         may_stand_bare ? std::max(seen_top_z_m, input.ground_z_W + params.bare_pole_height_m)
                        : seen_top_z_m;
@@ -52,8 +51,7 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
     const bool popped_unconfirmed =
         belief.refuted && belief.closest_approach_m <= params.popped_unseen_reach_m;
     if (belief.refuted && !belief.popped && !popped_unconfirmed) continue;
-    add_pole(belief.p_W, belief.highest_close_z_W, belief.popped || popped_unconfirmed,
-             belief.last_seen_s);
+    add_pole(belief.p_W, belief.popped || popped_unconfirmed, belief.last_seen_s);
   }
   // What the others saw and this UAV did not: it may have been popped unseen (by a UAV that
   // failed before it could confirm), so its pole may stand bare anywhere upwind of it. Near
@@ -66,7 +64,7 @@ std::vector<control::PoleObstacle> KnownPoles(const KnownPolesInput& input) {
       continue;
     }
     // A teammate saw it lately (it reports what it sees), in its own frame: no drift counted.
-    add_pole(p_W_sighted, -std::numeric_limits<double>::infinity(), true, input.now_s);
+    add_pole(p_W_sighted, true, input.now_s);
   }
   return poles;
 }

@@ -20,12 +20,6 @@ struct BelievedBalloon {
   /// the last kept, up to max_places. A track that slides off its balloon drags the belief
   /// away; these remember where it was.
   std::vector<Eigen::Vector2d> places_W;
-  /// The highest it has been believed when seen from close in (the same sightings as
-  /// places_W; -infinity before any). Its pole stands at least this tall: the wind and the
-  /// spike lean a balloon lower, and one low sighting (a ghost beside it after the pop) can
-  /// drag the belief a metre down, but it is not seen higher than its pole holds it: KnownPoles
-  /// keeps its pole's top no lower than this plus the balloon's radius.
-  double highest_close_z_W = -std::numeric_limits<double>::infinity();
   /// Frames in a row, up to the latest, in which it was seen; 0 when the latest missed it.
   int consecutive_frames = 0;
   std::int64_t track_id = -1;  ///< The tracker's track last fused into it.

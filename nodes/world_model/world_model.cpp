@@ -142,7 +142,6 @@ void WorldModel::MergeDuplicates() {
         // Clutter and a balloon close together: the balloon's evidence wins.
         keep.refuted = keep.refuted && other.refuted;
         keep.verified = keep.verified || other.verified;
-        keep.highest_close_z_W = std::max(keep.highest_close_z_W, other.highest_close_z_W);
         for (const Eigen::Vector2d& place_W : other.places_W) {
           if (static_cast<int>(keep.places_W.size()) >= params_.max_places) break;
           keep.places_W.push_back(place_W);
@@ -370,7 +369,6 @@ int WorldModel::RemainingCount() const {
 
 void WorldModel::KeepPlace(BelievedBalloon& belief, double range_m) const {
   if (!(range_m <= params_.place_within_m)) return;
-  belief.highest_close_z_W = std::max(belief.highest_close_z_W, belief.p_W.z());
   if (static_cast<int>(belief.places_W.size()) >= params_.max_places) return;
   const Eigen::Vector2d p_W = belief.p_W.head<2>();
   if (belief.places_W.empty() || (p_W - belief.places_W.back()).norm() >= params_.place_step_m) {

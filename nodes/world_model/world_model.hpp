@@ -135,9 +135,8 @@ class WorldModel {
 
  private:
   BelievedBalloon* Associate(const perception::BalloonEstimate& estimate);
-  /// Appends the belief's present place to its places_W, and raises its highest_close_z_W
-  /// to its present height, when seen from range_m no further than place_within_m
-  /// (place_step_m, max_places).
+  /// Appends the belief's present place to its places_W when seen from range_m no further
+  /// than place_within_m (place_step_m, max_places).
   void KeepPlace(BelievedBalloon& belief, double range_m) const;
   /// Counts the estimate's depth verdict against its track; true when the estimate is
   /// clutter's (refuted now, or of a track refuted refuted_after times net of agreeing

@@ -99,18 +99,6 @@ TEST_F(KnownPolesTest, ABarePoleIsKeptFromUpToItsFullHeightAboveTheGround) {
   EXPECT_DOUBLE_EQ(KnownPoles(input_)[1].top_z_m, 2.3 + 0.225);
 }
 
-TEST_F(KnownPolesTest, APoleIsKeptAsTallAsItsBalloonWasSeenFromCloseIn) {
-  // Belief 2 believed at 2.3 m now, but seen at 3.1 m from close in before a low sighting
-  // dragged it down: its pole's top is kept at 3.1 + 0.225 m, popped or not.
-  world_.Find(2)->highest_close_z_W = 3.1;
-  EXPECT_DOUBLE_EQ(KnownPoles(input_)[1].top_z_m, 3.1 + 0.225);
-  world_.Find(2)->popped = true;
-  EXPECT_DOUBLE_EQ(KnownPoles(input_)[1].top_z_m, 3.1 + 0.225);
-  // Seen close in only lower than it is believed now: the present height.
-  world_.Find(2)->highest_close_z_W = 1.0;
-  EXPECT_DOUBLE_EQ(KnownPoles(input_)[1].top_z_m, 2.3 + 0.225);
-}
-
 TEST_F(KnownPolesTest, ClutterIsNoPoleButABeliefRefutedOnceWithinReachStandsBareUpwind) {
   // Refuted, the vehicle never nearer than 3.1 m (popped_unseen_reach_m 3): clutter further
   // off than it looked, no pole.

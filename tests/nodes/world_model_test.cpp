@@ -250,29 +250,6 @@ TEST(WorldModel, APlaceIsKeptOnlyFromASightingWithinPlaceWithin) {
   EXPECT_EQ(model.Find(1)->places_W.size(), 1u);
 }
 
-TEST(WorldModel, ABeliefKeepsTheHighestItWasSeenAtFromCloseIn) {
-  // Seed 700 of mbzirc2020.xml: the balloon seen close in at its height, then one low
-  // sighting beside it (a ghost in the look back) dragged the belief 1.2 m down; its popped
-  // pole was then kept only that tall and the vehicle crossed it. From further than
-  // place_within_m a sighting does not raise it; a merge keeps the higher of the two.
-  WorldModel model;
-  model.Update({At(kA + Eigen::Vector3d(0.0, 0.0, 1.0), 1, 9.0)}, 0.0);
-  EXPECT_EQ(model.Find(1)->highest_close_z_W, -std::numeric_limits<double>::infinity());
-  model.Find(1)->p_W = kA;
-  model.Update({At(kA, 1, 2.0)}, 0.1);
-  ASSERT_NEAR(model.Find(1)->highest_close_z_W, kA.z(), 1e-9);
-  model.Find(1)->p_W.z() -= 1.2;
-  model.Update({At(model.Find(1)->p_W, 1, 2.0)}, 0.2);
-  EXPECT_NEAR(model.Find(1)->highest_close_z_W, kA.z(), 1e-9);
-  EXPECT_LT(model.Find(1)->p_W.z(), kA.z() - 1.0);
-
-  WorldModel merged;
-  const Eigen::Vector3d kLow = kA + Eigen::Vector3d(0.0, 1.0, -0.5);
-  merged.Update({At(kLow, 1, 2.0), At(kA, 2, 2.0)}, 0.0);  // the low one absorbs the other
-  ASSERT_EQ(merged.balloons().size(), 1u) << "within merge_distance_m";
-  EXPECT_NEAR(merged.balloons().front().highest_close_z_W, kA.z(), 1e-9);
-}
-
 TEST(WorldModel, PlaceParametersOutOfRangeAreRejected) {
   WorldModel::Params params;
   params.place_step_m = 0.0;
