@@ -9,8 +9,9 @@
   way in. The attack aborts when the heading or the course strays more than 30 degrees
   from the balloon's bearing, or the balloon is believed outside the arena; in an estimated
   wind of 2 m/s or more it is not flown, and the pixel's-ray approach of the reference
-  strategy takes the balloon instead (a bent pole sways and springs back further). As the reference strategy, it changes course to a sighting (from downwind),
-  aligns, revisits to confirm and retries up to three times. trees/README.md compares it.
+  strategy takes the balloon instead (a bent pole sways and springs back further). As the
+  reference strategy, it changes course to a sighting (from downwind), aligns, revisits to
+  confirm and retries up to three times. trees/README.md compares it.
   Fly it: talon run --tree trees/fly_through.xml --scenario sim/scenarios/mbzirc2020.xml
 -->
 <root BTCPP_format="4" main_tree_to_execute="FlyThroughSingle">

@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
-<!-- The default team scenario (sim/scenarios/mbzirc2020_team.xml, then with a fixed 3 m/s wind) found on seed 25: uav3
+<!-- The default team scenario (sim/scenarios/mbzirc2020_team.xml, then with a fixed 3 m/s
+     wind) found on seed 25: uav3
      holds a mislocated belief 5.5 m from the balloon uav2 pops at 39 s. Taken for another
      pole, that sighting stood in uav2's way back to look, so uav2 never confirmed its pop,
      nobody believed all five down, and the team searched until the time ran short (900 s

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
-<!-- MBZIRC 2020 Challenge 1 flown by a team: the default scenario (sim/scenarios/mbzirc2020.xml:
-     for the same seed the same balloons, wind, sun and pole stiffness, drawn from it alike,
-     and the same cameras, estimator and clutter) with three M600-class UAVs side by side in the take-off zone,
-     4.5 m apart, and a radio to the task manager with 100 ms latency, 20 ms of jitter and 5 %
+<!-- MBZIRC 2020 Challenge 1 flown by a team: the default scenario
+     (sim/scenarios/mbzirc2020.xml: for the same seed the same balloons, wind, sun and pole
+     stiffness, drawn from it alike, and the same cameras, estimator and clutter) with three
+     M600-class UAVs side by side in the take-off zone, 4.5 m apart, and a radio to the task manager with 100 ms latency, 20 ms of jitter and 5 %
      of messages lost. Fly it with trees/mbzirc_team.xml.
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="mbzirc2020_team" seed="2020" step_ms="2" time_limit_s="900">

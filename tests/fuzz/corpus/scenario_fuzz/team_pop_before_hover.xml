@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
-<!-- The default team scenario (sim/scenarios/mbzirc2020_team.xml, then with a fixed 3 m/s wind) found on seed 15: uav1
+<!-- The default team scenario (sim/scenarios/mbzirc2020_team.xml, then with a fixed 3 m/s
+     wind) found on seed 15: uav1
      reaches its first balloon at 51 s without having hovered once. With only the hover tilt
      to tell the wind it knew none, came at the balloon from upwind, and the pole, freed by
      the pop, sprang back into it 0.4 s later (a crash). The tilt in steady flight tells the
