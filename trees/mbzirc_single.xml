@@ -85,7 +85,7 @@
       <input_port name="aim_above_m" type="double" default="0.12">aim the spike this far above the balloon&apos;s centre, so the body passes over the pole&apos;s top</input_port>
       <input_port name="lost_timeout_s" type="double" default="0.3">out of frame this long is lost</input_port>
       <input_port name="max_off_downwind_deg" type="double" default="100">in a strong wind, fail rather than close in from further round toward upwind than this (the freed pole springs upwind)</input_port>
-      <input_port name="strong_wind_m_s" type="double" default="3.0">estimated wind from which max_off_downwind_deg applies (the tilt estimate&apos;s linear drag reads a 4.5 m/s wind as about 3)</input_port>
+      <input_port name="strong_wind_m_s" type="double" default="3.0">estimated wind from which max_off_downwind_deg applies</input_port>
       <input_port name="upwind_check_range_m" type="double" default="4.0">horizontal range to the balloon inside which the side it is closed from is checked (the spike&apos;s tip is 1.75 m ahead of the body: the pop is a second or two away)</input_port>
       <input_port name="terminal_margin_m" type="double" default="0.5">terminal_speed_m_s applies from pass_range_m plus this</input_port>
       <input_port name="retreat_speed_m_s" type="double" default="0.5">backing away from a pole the approach would hit, this fast</input_port>

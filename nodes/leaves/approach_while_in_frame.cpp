@@ -53,8 +53,7 @@ bt::PortList ApproachWhileInFrame::Ports() {
           .AtLeast(0.0)
           .AtMost(180.0),
       bt::InputPort<double>("strong_wind_m_s", "3.0",
-                            "estimated wind from which max_off_downwind_deg applies (the tilt "
-                            "estimate's linear drag reads a 4.5 m/s wind as about 3)")
+                            "estimated wind from which max_off_downwind_deg applies")
           .NonNegative(),
       bt::InputPort<double>("upwind_check_range_m", "4.0",
                             "horizontal range to the balloon inside which the side it is closed "

@@ -22,20 +22,21 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 class InWind : public MissionContextTest {
  protected:
-  /// lean_deg 1.5: b = sin(1.5 deg) = 0.026 over the prior's k of 0.008 rad per m/s, a
-  /// 3.3 m/s wind; 3.5 deg tells 7.6 m/s, a strong one.
+  /// lean_deg 1.6: a tilt of sin(1.6 deg) = 0.028 is the M600's drag (the estimate's prior
+  /// curve, (0.0032 + 0.00164 w) w) in a 3.3 m/s wind; 6.5 deg tells 7.3 m/s, a strong one.
   /// stand_first: the vehicle stands on the ground for a second, so the lean error is
   /// measured; without, it takes off at once, and the lean error blurs a light wind's
   /// direction.
-  explicit InWind(double lean_deg = 1.5, bool stand_first = true) {
+  explicit InWind(double lean_deg = 1.6, bool stand_first = true) {
     pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, 0.0);
     UseSetup(MissionSetup{});
     double t = 0.0;
     for (; t < (stand_first ? 1.0 : 0.01); t += 0.02)
       SetPose(Eigen::Vector3d(20.0, 20.0, 0.3), 0.0, t);
     // Hovering at 4 m leaning toward -y (a turn about +x tips z toward -y): the wind blows
-    // toward +y.
-    for (; t < 12.0; t += 0.02) {
+    // toward +y. For 29 s: along the body's y axis, the wind's direction is told slowly (a
+    // wind a little off it drags along x only by the rotors' linear slope).
+    for (; t < 30.0; t += 0.02) {
       pose_ = LevelPose(Eigen::Vector3d(20.0, 20.0, 4.0), 0.0, t);
       pose_.q_WB = Eigen::AngleAxisd(lean_deg * kDeg, Eigen::Vector3d::UnitX()) * pose_.q_WB;
       context_->SetVehicle(pose_, PlatformHealth{});
@@ -147,7 +148,7 @@ TEST_F(InWind, ChangeCourseWithTheRadioGoneStandsInsideItsOwnCell) {
 
 class InStrongWind : public InWind {
  protected:
-  InStrongWind() : InWind(3.5) {}
+  InStrongWind() : InWind(6.5) {}
 };
 
 TEST_F(InStrongWind, ChangeCourseTheSideNarrowsTo45DegreesAimedStraightDownwind) {
@@ -205,7 +206,7 @@ TEST_F(InStrongWind, ApproachClosesInFromTheDownwindSideAndGivesUpFromUpwind) {
 }
 
 TEST_F(InStrongWind, ChangeCourseTheWindThatCountsAsStrongIsAPort) {
-  // With the strong cone only from 20 m/s, the 7.6 m/s wind is moderate: the aim turns 70
+  // With the strong cone only from 20 m/s, the 7.3 m/s wind is moderate: the aim turns 70
   // degrees toward the vehicle again, as in InWind.
   const Eigen::Vector3d p_WT(30.0, 20.0, 4.0);
   const Eigen::Vector2d aim_W =
@@ -217,20 +218,20 @@ TEST_F(InStrongWind, ChangeCourseTheWindThatCountsAsStrongIsAPort) {
 
 class InLightWind : public InWind {
  protected:
-  // sin(1 deg) / 0.008: a 2.2 m/s wind.
+  // sin(1 deg) on the prior's curve: a 2.4 m/s wind.
   InLightWind() : InWind(1.0) {}
 };
 
 TEST_F(InLightWind, ApproachClosesInFromAnySideBelowTheStrongWind) {
   // Under strong_wind_m_s (3.0) the guard would only cost retries (by the nets, endless ones).
-  ASSERT_TRUE(context().downwind_W().has_value());
+  ASSERT_LT(DegreesBetween(context().wind().wind_W_m_s(), Eigen::Vector2d::UnitY()), 5.0);
   EXPECT_LT(context().wind().wind_W_m_s().norm(), 3.0);
   EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kRunning);
 }
 
 TEST_F(InWind, ApproachGivesUpFromUpwindFromTheDefaultStrongWind) {
-  // 3.3 m/s estimated is over the default strong_wind_m_s: the estimate's linear drag reads
-  // a true 4.5 m/s about that low, a wind whose freed pole springs far.
+  // 3.3 m/s estimated is over the default strong_wind_m_s (3): a wind whose freed pole
+  // springs far.
   EXPECT_EQ(ApproachFrom(120.0), NodeStatus::kFailure);
   EXPECT_EQ(ApproachFrom(120.0, " strong_wind_m_s=\"4.5\""), NodeStatus::kRunning);
 }
@@ -261,8 +262,8 @@ TEST_F(InWind, FlyThroughIsNotStartedInAWindAtMaxWindOrMore) {
 
 class InUntoldWind : public InWind {
  protected:
-  // sin(0.6 deg) / 0.008: a 1.3 m/s wind, its direction uncertain by more than 0.35 rad
-  // with the lean error unmeasured: not told.
+  // sin(0.6 deg) on the prior's curve: a 1.7 m/s wind, its direction uncertain by more than
+  // 0.35 rad with the lean error unmeasured: not told.
   InUntoldWind() : InWind(0.6, false) {}
 };
 

@@ -1,7 +1,6 @@
 // TiltWindEstimate on a simulated M600 in a known wind: what the mission estimates from the
-// estimated attitude (lean error and all) against the wind the scenario blows. The
-// simulator's drag is quadratic and the estimate's model linear, so the test asks for the
-// direction the mission uses, within the spread the gusts leave.
+// estimated attitude (lean error and all) against the wind the scenario blows: the direction
+// and the speed the mission uses, within the spread the gusts and the attitude's error leave.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -77,21 +76,30 @@ TEST(WindEstimateFlight, OneLaneThenTheWayBackTellTheWindWithoutEverHovering) {
   WindFlight flight(3.0, 200.0, 0.5);
   flight.Fly({0.0, 0.0}, 1.0);
   flight.Fly({2.0, 0.0}, 25.0);
-  EXPECT_LT(flight.DirectionError_rad(), 25 * kDeg) << "one lane: the prior's gain along it";
+  EXPECT_LT(flight.DirectionError_rad(), 25 * kDeg) << "one lane: the prior's drag along it";
   flight.Fly({-2.0, 0.0}, 25.0);
-  EXPECT_LT(flight.DirectionError_rad(), 15 * kDeg) << "both ways: the gain measured";
-  // The gain a straight line through the two lanes' drag has: the chord of the airframe's
-  // drag, D(u) = 0.5 rho Cd A |u| u + c u, between the airspeeds along x, over the weight.
-  const sim::MultirotorParams& airframe = flight.airframe();
-  const auto drag_N = [&](double airspeed_m_s) {
-    return 0.5 * 1.225 * airframe.drag_coefficient * airframe.drag_area_m2.x() *
-               std::abs(airspeed_m_s) * airspeed_m_s +
-           airframe.rotor_drag_Ns_per_m * airspeed_m_s;
-  };
-  const double w_x_m_s = 3.0 * std::cos(200.0 * kDeg);
-  const double chord_k =
-      (drag_N(2.0 - w_x_m_s) - drag_N(-2.0 - w_x_m_s)) / 4.0 / (airframe.mass_kg * 9.81);
-  EXPECT_NEAR(flight.wind().tilt_per_airspeed_rad_per_m_s(), chord_k, 0.15 * chord_k);
+  EXPECT_LT(flight.DirectionError_rad(), 15 * kDeg) << "both ways: the drag measured";
+  // The airframe is the one the estimate's drag curve describes: the speed comes out too
+  // (3.85 m/s here), within what the attitude estimate's error leaves: 0.005 rad of it reads
+  // as about 0.8 m/s of wind across the lanes, whose airspeed across them is 1 m/s (the
+  // drag's slope there is the rotors' and a little of the body's).
+  EXPECT_NEAR(flight.wind().wind_W_m_s().norm(), 3.0, 1.0);
+  EXPECT_NEAR(flight.wind().drag_scale(), 1.0, 0.2);
+}
+
+TEST(WindEstimateFlight, TheEstimatesDragCurveIsTheSimulatedAirframes) {
+  // Along a body axis the simulator's drag is the curve the estimate assumes, over the
+  // weight: rotor drag c u plus 0.5 rho Cd A u^2.
+  const sim::MultirotorParams airframe = WindFlight(0.0, 0.0, 0.0).airframe();
+  const nodes::TiltWindEstimate wind;
+  for (const double u_m_s : {1.0, 3.0, 6.0}) {
+    const double drag_N =
+        airframe.rotor_drag_Ns_per_m * u_m_s +
+        0.5 * 1.225 * airframe.drag_coefficient * airframe.drag_area_m2.x() * u_m_s * u_m_s;
+    EXPECT_NEAR(wind.DragTilt(Eigen::Vector2d(u_m_s, 0.0), Eigen::Vector2d::UnitX(), 1.0).x(),
+                drag_N / (airframe.mass_kg * 9.81), 0.01 * drag_N / (airframe.mass_kg * 9.81))
+        << u_m_s;
+  }
 }
 
 TEST(WindEstimateFlight, CalmAirTellsNoDirection) {
