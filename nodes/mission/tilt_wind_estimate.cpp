@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace talon::nodes {
 namespace {
@@ -16,29 +17,42 @@ constexpr double kMaxWindStep_m_s = 2.0;
 constexpr double kConvergedStep = 1e-4;
 /// The drag scale stays positive: a drag that pushes against the airspeed is no airframe.
 constexpr double kMinDragScale = 0.1;
+/// A window whose headings average to less than this is a turn on the spot (the mean of
+/// unit vectors shrinks as they spread), not steady flight.
+constexpr double kMinHeadingSpread = 0.9;
+
+/// The prior's (s, w_x, w_y): the airframe's drag as assumed, no wind.
+Eigen::Vector3d PriorMean() {
+  return Eigen::Vector3d(1.0, 0.0, 0.0);
+}
 
 }  // namespace
 
 TiltWindEstimate::TiltWindEstimate(const Params& params) : params_(params) {
-  prior_mean_ = Eigen::Vector3d(1.0, 0.0, 0.0);
   const double wind_variance = params_.wind_std_m_s * params_.wind_std_m_s;
   prior_information_ = Eigen::Vector3d(1.0 / (params_.drag_scale_std * params_.drag_scale_std),
                                        1.0 / wind_variance, 1.0 / wind_variance)
                            .asDiagonal();
-  theta_ = prior_mean_;
+  theta_ = PriorMean();
+}
+
+TiltWindEstimate::Curve TiltWindEstimate::CurveAt(const Eigen::Vector2d& u_W,
+                                                  const Eigen::Vector2d& heading_W) const {
+  const double c1 = params_.linear_tilt_per_airspeed_rad_per_m_s;
+  const double c2 = params_.quadratic_tilt_per_airspeed2_rad_per_m2_s2;
+  const Eigen::Vector2d across_W(-heading_W.y(), heading_W.x());
+  Curve curve;
+  for (const Eigen::Vector2d& axis_W : {heading_W, across_W}) {
+    const double u_m_s = axis_W.dot(u_W);
+    curve.tilt_W += (c1 + c2 * std::abs(u_m_s)) * u_m_s * axis_W;
+    curve.slope += (c1 + 2.0 * c2 * std::abs(u_m_s)) * axis_W * axis_W.transpose();
+  }
+  return curve;
 }
 
 Eigen::Vector2d TiltWindEstimate::DragTilt(const Eigen::Vector2d& u_W,
                                            const Eigen::Vector2d& heading_W, double s) const {
-  const Eigen::Vector2d across_W(-heading_W.y(), heading_W.x());
-  Eigen::Vector2d tilt_W = Eigen::Vector2d::Zero();
-  for (const Eigen::Vector2d& axis_W : {heading_W, across_W}) {
-    const double u_m_s = axis_W.dot(u_W);
-    tilt_W += (params_.linear_tilt_per_airspeed_rad_per_m_s +
-               params_.quadratic_tilt_per_airspeed2_rad_per_m2_s2 * std::abs(u_m_s)) *
-              u_m_s * axis_W;
-  }
-  return s * tilt_W;
+  return s * CurveAt(u_W, heading_W).tilt_W;
 }
 
 void TiltWindEstimate::Update(const PoseEstimate& pose) {
@@ -86,7 +100,6 @@ void TiltWindEstimate::Update(const PoseEstimate& pose) {
 }
 
 void TiltWindEstimate::TakeIn(const Sample& sample, const Eigen::Vector3d& a_W, double dt_s) {
-  constexpr double kMinHeadingSpread = 0.9;
   if (sample.height_m < params_.min_height_m ||
       a_W.head<2>().norm() > params_.max_acceleration_m_s2 ||
       sample.heading_W.norm() < kMinHeadingSpread || !sample.v_WB.allFinite() ||
@@ -123,34 +136,30 @@ void TiltWindEstimate::CloseBin() {
 }
 
 void TiltWindEstimate::Solve() {
-  const double c1 = params_.linear_tilt_per_airspeed_rad_per_m_s;
-  const double c2 = params_.quadratic_tilt_per_airspeed2_rad_per_m2_s2;
   if (bins_.empty()) return;
   const double now_s = bins_.back().time_s;
+  // Each bin's weight, forgotten by its age: the same for every iteration.
+  std::vector<double> weights;
+  weights.reserve(bins_.size());
+  for (const Bin& bin : bins_)
+    weights.push_back(bin.weight * std::exp(-(now_s - bin.time_s) / params_.memory_s));
   Eigen::Matrix3d information = prior_information_;
   // How the solution moves with a tilt offset common to every bin: the lean error's reach.
   Eigen::Matrix<double, 3, 2> offset_information = Eigen::Matrix<double, 3, 2>::Zero();
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
     information = prior_information_;
     offset_information.setZero();
-    Eigen::Vector3d gradient = prior_information_ * (prior_mean_ - theta_);
+    Eigen::Vector3d gradient = prior_information_ * (PriorMean() - theta_);
     const double s = theta_.x();
     const Eigen::Vector2d w_W = theta_.tail<2>();
-    for (const Bin& bin : bins_) {
-      const double weight = bin.weight * std::exp(-(now_s - bin.time_s) / params_.memory_s);
-      const Eigen::Vector2d u_W = bin.v_W - w_W;
-      const Eigen::Vector2d across_W(-bin.heading_W.y(), bin.heading_W.x());
-      Eigen::Vector2d curve_W = Eigen::Vector2d::Zero();
-      Eigen::Matrix2d slope = Eigen::Matrix2d::Zero();  // d curve / d u: per axis c1 + 2 c2 |u_i|
-      for (const Eigen::Vector2d& axis_W : {bin.heading_W, across_W}) {
-        const double u_m_s = axis_W.dot(u_W);
-        curve_W += (c1 + c2 * std::abs(u_m_s)) * u_m_s * axis_W;
-        slope += (c1 + 2.0 * c2 * std::abs(u_m_s)) * axis_W * axis_W.transpose();
-      }
+    for (std::size_t i = 0; i < bins_.size(); ++i) {
+      const Bin& bin = bins_[i];
+      const double weight = weights[i];
+      const Curve curve = CurveAt(bin.v_W - w_W, bin.heading_W);
       Eigen::Matrix<double, 2, 3> jacobian;
-      jacobian.col(0) = curve_W;
-      jacobian.rightCols<2>() = -s * slope;
-      const Eigen::Vector2d residual_W = bin.drag_tilt_W - s * curve_W;
+      jacobian.col(0) = curve.tilt_W;
+      jacobian.rightCols<2>() = -s * curve.slope;
+      const Eigen::Vector2d residual_W = bin.drag_tilt_W - s * curve.tilt_W;
       information += weight * jacobian.transpose() * jacobian;
       offset_information += weight * jacobian.transpose();
       gradient += weight * jacobian.transpose() * residual_W;
@@ -162,7 +171,7 @@ void TiltWindEstimate::Solve() {
     theta_ += step;
     theta_.x() = std::max(theta_.x(), kMinDragScale);
     if (!theta_.allFinite()) {
-      theta_ = prior_mean_;
+      theta_ = PriorMean();
       break;
     }
     if ((theta_ - before).norm() < kConvergedStep) break;

@@ -110,6 +110,13 @@ class TiltWindEstimate {
     Eigen::Vector2d drag_tilt_W = Eigen::Vector2d::Zero();
     Eigen::Vector2d heading_W = Eigen::Vector2d::Zero();
   };
+  /// The drag curve over the weight at airspeed u_W, the body heading along heading_W: its
+  /// tilt and its slope d tilt / d u (per body axis c1 + 2 c2 |u_i|).
+  struct Curve {
+    Eigen::Vector2d tilt_W = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d slope = Eigen::Matrix2d::Zero();
+  };
+  Curve CurveAt(const Eigen::Vector2d& u_W, const Eigen::Vector2d& heading_W) const;
   void TakeIn(const Sample& sample, const Eigen::Vector3d& a_W, double dt_s);
   /// Closes the open bin: a bin is steady flight without a break.
   void CloseBin();
@@ -118,7 +125,6 @@ class TiltWindEstimate {
   void Solve();
 
   Params params_;
-  Eigen::Vector3d prior_mean_;
   Eigen::Matrix3d prior_information_;
   std::deque<Sample> window_;
   std::deque<Bin> bins_;
