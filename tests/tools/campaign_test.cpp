@@ -176,6 +176,76 @@ TEST(TreeAggregate, CountsEveryRunAndTimesOnlyTheSuccesses) {
   EXPECT_TRUE(Contains(a.OneLine(), "a.xml: 3/4 success 75.0 %")) << a.OneLine();
 }
 
+RunRow TeamRow(std::uint64_t seed, double min_separation_m, int claim_conflicts) {
+  RunRow row = Row("team.xml", seed, "success", 70, 6);
+  MissionSummary& s = row.summary;
+  s.uav_count = 3;
+  s.min_separation_m = min_separation_m;
+  s.claim_conflicts = claim_conflicts;
+  s.messages_sent = 400;
+  s.messages_lost = 360;
+  for (int k = 0; k < 3; ++k) {
+    UavSummary uav;
+    uav.uav = k;
+    uav.name = "uav" + std::to_string(k + 1);
+    uav.balloons_popped = k;
+    uav.separation_interventions = 10 * k;
+    s.uavs.push_back(uav);
+  }
+  return row;
+}
+
+TEST(TreeAggregate, ATeamsRowsKeepItsSeparationAndClaimConflictsThroughRunsJsonl) {
+  // Given: three team runs whose UAVs came within 6.5, 3.2 and 4.0 m, one with a conflict.
+  const fs::path dir = FreshDir("team_rows");
+  const std::string path = (dir / kRunsJsonl).string();
+  {
+    RunLog log(path);
+    log.Append(TeamRow(1, 6.5, 0));
+    log.Append(TeamRow(2, 3.2, 1));
+    log.Append(TeamRow(3, 4.0, 0));
+  }
+
+  // When: they are read back, as a resumed or merged campaign reads them.
+  const std::vector<RunRow> rows = ReadRunRows(path);
+
+  // Then: the team's figures survive the file and the aggregate takes the least of them.
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_TRUE(rows[1].SameOutcome(TeamRow(2, 3.2, 1)));
+  EXPECT_EQ(rows[1].summary.uav_count, 3);
+  EXPECT_DOUBLE_EQ(rows[1].summary.min_separation_m, 3.2);
+  EXPECT_EQ(rows[1].summary.messages_lost, 360);
+  ASSERT_EQ(rows[1].summary.uavs.size(), 3u);
+  EXPECT_EQ(rows[1].summary.uavs[2].name, "uav3");
+  EXPECT_EQ(rows[1].summary.uavs[2].separation_interventions, 20);
+  const std::vector<TreeAggregate> aggregates = AggregateByTree(rows);
+  ASSERT_EQ(aggregates.size(), 1u);
+  ASSERT_TRUE(aggregates[0].least_separation_m.has_value());
+  EXPECT_DOUBLE_EQ(*aggregates[0].least_separation_m, 3.2);
+  EXPECT_EQ(aggregates[0].claim_conflicts, 1);
+  EXPECT_TRUE(Contains(aggregates[0].OneLine(), "least separation 3.2 m, 1 claim conflicts"))
+      << aggregates[0].OneLine();
+  EXPECT_EQ(aggregates[0].ToJson()["least_separation_m"], 3.2);
+
+  WriteCampaignResults(dir.string(), rows);
+  EXPECT_TRUE(Contains(ReadText(dir / kRunsCsv), ",3,3.200,1,")) << ReadText(dir / kRunsCsv);
+  EXPECT_TRUE(Contains(ReadText(dir / "report.html"), "<th>least separation, m</th>"));
+}
+
+TEST(TreeAggregate, ASingleUavHasNoSeparationAndARowWithoutTeamFieldsIsOne) {
+  const std::vector<TreeAggregate> aggregates =
+      AggregateByTree({Row("a.xml", 1, "success", 100, 3)});
+  EXPECT_FALSE(aggregates[0].least_separation_m.has_value());
+  EXPECT_TRUE(aggregates[0].ToJson()["least_separation_m"].is_null());
+  EXPECT_FALSE(Contains(aggregates[0].OneLine(), "separation"));
+  nlohmann::json old_team_row = TeamRow(1, 5.0, 0).ToJson();
+  old_team_row.erase("uav_count");
+  EXPECT_EQ(RunRowFromJson(old_team_row).summary.uav_count, 1);
+  nlohmann::json damaged = TeamRow(1, 5.0, 0).ToJson();
+  damaged["uavs"] = nlohmann::json::array({7});
+  EXPECT_TRUE(Contains(ErrorOf([&] { RunRowFromJson(damaged); }), "\"uavs\" entry"));
+}
+
 TEST(RunLog, RowsComeBackAsWrittenAndADamagedLineIsNamed) {
   const fs::path dir = FreshDir("run_log");
   const std::string path = (dir / kRunsJsonl).string();

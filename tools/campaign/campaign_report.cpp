@@ -78,25 +78,33 @@ std::string Head(const std::vector<RunRow>& rows) {
 }
 
 std::string AggregateTable(const std::vector<TreeAggregate>& aggregates) {
+  const bool any_team = std::any_of(aggregates.begin(), aggregates.end(),
+                                    [](const auto& a) { return a.least_separation_m.has_value(); });
   std::string html =
       "<h2>Per tree</h2>\n<table>\n<tr><th class=\"l\">tree</th><th>runs</th><th>success</th>"
       "<th>rate</th><th>Wilson 95 %</th><th>time median, s</th><th>time p90, s</th>"
       "<th>attempts median</th><th>false approaches</th><th>geofence interventions</th>"
-      "<th>geofence violations</th><th>crashes</th><th class=\"l\">results</th></tr>\n";
+      "<th>geofence violations</th><th>crashes</th>";
+  if (any_team) html += "<th>least separation, m</th><th>claim conflicts</th>";
+  html += "<th class=\"l\">results</th></tr>\n";
   for (const TreeAggregate& a : aggregates) {
     std::string results;
     for (const auto& [result, count] : a.results)
       results += (results.empty() ? "" : ", ") + result + " " + std::to_string(count);
-    html += "<tr><td class=\"l\">" + Escape(a.tree) + "</td><td>" + std::to_string(a.runs) +
-            "</td><td>" + std::to_string(a.successes) + "</td><td>" +
-            Fixed(100.0 * a.success_rate) + " %</td><td>" + Fixed(100.0 * a.success_wilson95.low) +
-            "-" + Fixed(100.0 * a.success_wilson95.high) + " %</td><td>" +
-            OrDash(a.mission_time_median_s) + "</td><td>" + OrDash(a.mission_time_p90_s) +
-            "</td><td>" + OrDash(a.attempts_median) + "</td><td>" +
-            std::to_string(a.false_approaches) + "</td><td>" +
-            std::to_string(a.geofence_interventions) + "</td><td>" +
-            std::to_string(a.geofence_violations) + "</td><td>" + std::to_string(a.crashes) +
-            "</td><td class=\"l\">" + Escape(results) + "</td></tr>\n";
+    html +=
+        "<tr><td class=\"l\">" + Escape(a.tree) + "</td><td>" + std::to_string(a.runs) +
+        "</td><td>" + std::to_string(a.successes) + "</td><td>" + Fixed(100.0 * a.success_rate) +
+        " %</td><td>" + Fixed(100.0 * a.success_wilson95.low) + "-" +
+        Fixed(100.0 * a.success_wilson95.high) + " %</td><td>" + OrDash(a.mission_time_median_s) +
+        "</td><td>" + OrDash(a.mission_time_p90_s) + "</td><td>" + OrDash(a.attempts_median) +
+        "</td><td>" + std::to_string(a.false_approaches) + "</td><td>" +
+        std::to_string(a.geofence_interventions) + "</td><td>" +
+        std::to_string(a.geofence_violations) + "</td><td>" + std::to_string(a.crashes) + "</td>";
+    if (any_team) {
+      html += "<td>" + OrDash(a.least_separation_m) + "</td><td>" +
+              std::to_string(a.claim_conflicts) + "</td>";
+    }
+    html += "<td class=\"l\">" + Escape(results) + "</td></tr>\n";
   }
   return html + "</table>\n<p>Mission time is the last pop's, over the successful runs.</p>\n";
 }

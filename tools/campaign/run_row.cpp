@@ -23,6 +23,39 @@ T Optional(const json& object, const char* name, T fallback) {
   return object.contains(name) ? Required<T>(object, name) : fallback;
 }
 
+UavSummary UavSummaryFromJson(const json& object) {
+  if (!object.is_object()) throw CampaignError("a \"uavs\" entry is not a JSON object");
+  UavSummary uav;
+  uav.uav = Required<int>(object, "uav");
+  uav.name = Optional<std::string>(object, "name", "");
+  uav.failed = Optional<bool>(object, "failed", false);
+  uav.balloons_popped = Optional<int>(object, "balloons_popped", 0);
+  uav.attempts = Optional<int>(object, "attempts", 0);
+  uav.false_approaches = Optional<int>(object, "false_approaches", 0);
+  uav.geofence_interventions = Optional<std::int64_t>(object, "geofence_interventions", 0);
+  uav.separation_interventions = Optional<std::int64_t>(object, "separation_interventions", 0);
+  uav.tree_status = Optional<std::string>(object, "tree_status", "");
+  return uav;
+}
+
+// A team's figures, written only for several UAVs; rows written before they were kept read
+// as a team of one.
+void ReadTeamFields(const json& object, MissionSummary& s) {
+  s.uav_count = Optional<int>(object, "uav_count", 1);
+  if (s.uav_count <= 1) return;
+  s.uav_failures = Optional<int>(object, "uav_failures", 0);
+  s.min_separation_m = Optional<double>(object, "min_separation_m", -1.0);
+  s.claim_conflicts = Optional<int>(object, "claim_conflicts", 0);
+  s.handovers = Optional<int>(object, "handovers", 0);
+  s.helps = Optional<int>(object, "helps", 0);
+  s.claims_granted = Optional<int>(object, "claims_granted", 0);
+  s.claims_refused = Optional<int>(object, "claims_refused", 0);
+  s.messages_sent = Optional<std::int64_t>(object, "messages_sent", 0);
+  s.messages_lost = Optional<std::int64_t>(object, "messages_lost", 0);
+  for (const json& uav : Optional<json>(object, "uavs", json::array()))
+    s.uavs.push_back(UavSummaryFromJson(uav));
+}
+
 }  // namespace
 
 json RunRow::ToJson() const {
@@ -89,6 +122,7 @@ RunRow RunRowFromJson(const json& object) {
   s.depth_fused = Optional<std::int64_t>(object, "depth_fused", 0);
   s.wall_time_s = Optional<double>(object, "wall_time_s", 0.0);
   s.real_time_factor = Optional<double>(object, "real_time_factor", 0.0);
+  ReadTeamFields(object, s);
   return row;
 }
 

@@ -36,6 +36,12 @@ TreeAggregate AggregateOne(const std::string& tree, const std::vector<const RunR
     aggregate.geofence_interventions += summary.geofence_interventions;
     aggregate.geofence_violations += summary.geofence_violations;
     aggregate.crashes += summary.crashes;
+    if (summary.uav_count > 1 && summary.min_separation_m >= 0.0) {
+      aggregate.least_separation_m =
+          std::min(aggregate.least_separation_m.value_or(summary.min_separation_m),
+                   summary.min_separation_m);
+    }
+    aggregate.claim_conflicts += summary.claim_conflicts;
   }
   if (aggregate.runs > 0) {
     aggregate.success_rate = static_cast<double>(aggregate.successes) / aggregate.runs;
@@ -64,6 +70,8 @@ nlohmann::json TreeAggregate::ToJson() const {
       {"geofence_interventions", geofence_interventions},
       {"geofence_violations", geofence_violations},
       {"crashes", crashes},
+      {"least_separation_m", OrNull(least_separation_m)},
+      {"claim_conflicts", claim_conflicts},
   };
 }
 
@@ -79,7 +87,13 @@ std::string TreeAggregate::OneLine() const {
       Seconds(mission_time_median_s).c_str(), Seconds(mission_time_p90_s).c_str(),
       attempts_median.value_or(0.0), false_approaches,
       static_cast<long long>(geofence_interventions), geofence_violations, crashes);
-  return line;
+  std::string text = line;
+  if (least_separation_m) {
+    std::snprintf(line, sizeof line, ", least separation %.1f m, %d claim conflicts",
+                  *least_separation_m, claim_conflicts);
+    text += line;
+  }
+  return text;
 }
 
 std::vector<RunRow> SortedRows(std::vector<RunRow> rows) {

@@ -27,10 +27,15 @@ struct TreeAggregate {
   std::int64_t geofence_interventions = 0;
   int geofence_violations = 0;
   int crashes = 0;
+  /// Over the runs flown by a team: the least distance between two UAVs in any of them, and
+  /// the episodes of two approaching one balloon at once. None and 0 for a single UAV.
+  std::optional<double> least_separation_m;
+  int claim_conflicts = 0;
 
   nlohmann::json ToJson() const;
   /// "mbzirc_single.xml: 18/20 success 90.0 % (95 % CI 69.9-97.2 %), mission time (last pop) median
-  /// 231.4 s, p90 250.1 s, attempts median 6, 0 false approaches, ...".
+  /// 231.4 s, p90 250.1 s, attempts median 6, 0 false approaches, ..."; a team's least
+  /// separation and claim conflicts at the end.
   std::string OneLine() const;
 };
 
