@@ -228,7 +228,9 @@ TEST(TreeAggregate, ATeamsRowsKeepItsSeparationAndClaimConflictsThroughRunsJsonl
   EXPECT_EQ(aggregates[0].ToJson()["least_separation_m"], 3.2);
 
   WriteCampaignResults(dir.string(), rows);
-  EXPECT_TRUE(Contains(ReadText(dir / kRunsCsv), ",3,3.200,1,")) << ReadText(dir / kRunsCsv);
+  EXPECT_TRUE(Contains(ReadText(dir / kRunsCsv), ",3,3.200,1\n")) << ReadText(dir / kRunsCsv);
+  EXPECT_TRUE(
+      Contains(ReadText(dir / kRunsCsv), "cause,uav_count,min_separation_m,claim_conflicts\n"));
   EXPECT_TRUE(Contains(ReadText(dir / "report.html"), "<th>least separation, m</th>"));
 }
 
@@ -238,6 +240,13 @@ TEST(TreeAggregate, ASingleUavHasNoSeparationAndARowWithoutTeamFieldsIsOne) {
   EXPECT_FALSE(aggregates[0].least_separation_m.has_value());
   EXPECT_TRUE(aggregates[0].ToJson()["least_separation_m"].is_null());
   EXPECT_FALSE(Contains(aggregates[0].OneLine(), "separation"));
+  EXPECT_EQ(aggregates[0].team_runs, 0);
+  // A team run whose separation was not measured (-1) is a team run with none to show.
+  RunRow unmeasured = TeamRow(4, -1.0, 2);
+  const TreeAggregate team = AggregateByTree({unmeasured})[0];
+  EXPECT_EQ(team.team_runs, 1);
+  EXPECT_FALSE(team.least_separation_m.has_value());
+  EXPECT_TRUE(Contains(team.OneLine(), "least separation -, 2 claim conflicts")) << team.OneLine();
   nlohmann::json old_team_row = TeamRow(1, 5.0, 0).ToJson();
   old_team_row.erase("uav_count");
   EXPECT_EQ(RunRowFromJson(old_team_row).summary.uav_count, 1);

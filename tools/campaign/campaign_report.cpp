@@ -79,7 +79,7 @@ std::string Head(const std::vector<RunRow>& rows) {
 
 std::string AggregateTable(const std::vector<TreeAggregate>& aggregates) {
   const bool any_team = std::any_of(aggregates.begin(), aggregates.end(),
-                                    [](const auto& a) { return a.least_separation_m.has_value(); });
+                                    [](const auto& a) { return a.team_runs > 0; });
   std::string html =
       "<h2>Per tree</h2>\n<table>\n<tr><th class=\"l\">tree</th><th>runs</th><th>success</th>"
       "<th>rate</th><th>Wilson 95 %</th><th>time median, s</th><th>time p90, s</th>"

@@ -51,20 +51,21 @@ std::string RunsCsv(const std::vector<RunRow>& rows) {
   std::ostringstream csv;
   csv << "key,tree,scenario,seed,talon_version,result,balloons_total,balloons_popped,"
          "mission_time_s,last_pop_time_s,attempts,false_approaches,geofence_interventions,"
-         "geofence_violations,crashes,wind_mean_speed_m_s,uav_count,min_separation_m,"
-         "claim_conflicts,failed_node,failure_message,cause\n";
+         "geofence_violations,crashes,wind_mean_speed_m_s,failed_node,failure_message,cause,"
+         "uav_count,min_separation_m,claim_conflicts\n";
   for (const RunRow& row : SortedRows(rows)) {
     const MissionSummary& s = row.summary;
+    const bool team = s.uav_count > 1;
     csv << row.key << ',' << CsvField(row.tree) << ',' << CsvField(row.scenario) << ',' << row.seed
         << ',' << CsvField(row.talon_version) << ',' << CsvField(s.result) << ','
         << s.balloons_total << ',' << s.balloons_popped << ',' << Number(s.mission_time_s) << ','
         << Number(s.last_pop_time_s) << ',' << s.attempts << ',' << s.false_approaches << ','
         << s.geofence_interventions << ',' << s.geofence_violations << ',' << s.crashes << ','
-        << (row.wind_mean_speed_m_s ? Number(*row.wind_mean_speed_m_s) : "") << ',' << s.uav_count
-        << ',' << (s.uav_count > 1 ? Number(s.min_separation_m) : "") << ','
-        << (s.uav_count > 1 ? std::to_string(s.claim_conflicts) : "") << ','
+        << (row.wind_mean_speed_m_s ? Number(*row.wind_mean_speed_m_s) : "") << ','
         << CsvField(s.failed_node) << ',' << CsvField(s.failure_message) << ','
-        << CsvField(RunCause(row)) << '\n';
+        << CsvField(RunCause(row)) << ',' << s.uav_count << ','
+        << (team && s.min_separation_m >= 0.0 ? Number(s.min_separation_m) : "") << ','
+        << (team ? std::to_string(s.claim_conflicts) : "") << '\n';
   }
   return csv.str();
 }

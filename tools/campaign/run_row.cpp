@@ -110,9 +110,11 @@ RunRow RunRowFromJson(const json& object) {
   s.tree_status = Optional<std::string>(object, "tree_status", "");
   s.failed_node = Optional<std::string>(object, "failed_node", "");
   s.failure_message = Optional<std::string>(object, "failure_message", "");
+  s.spike_misses = Optional<int>(object, "spike_misses", 0);
   s.attempts = Required<int>(object, "attempts");
   s.false_approaches = Required<int>(object, "false_approaches");
   s.balloons_believed_popped = Optional<int>(object, "balloons_believed_popped", 0);
+  s.distractor_approaches = Optional<int>(object, "distractor_approaches", 0);
   s.geofence_interventions = Required<std::int64_t>(object, "geofence_interventions");
   s.geofence_violations = Required<int>(object, "geofence_violations");
   s.max_fence_excursion_m = Optional<double>(object, "max_fence_excursion_m", 0.0);

@@ -11,6 +11,12 @@ nlohmann::json OrNull(const std::optional<double>& value) {
   return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
 }
 
+std::string Fixed1(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", value);
+  return text;
+}
+
 std::string Seconds(const std::optional<double>& value) {
   if (!value) return "-";
   char text[32];
@@ -36,6 +42,7 @@ TreeAggregate AggregateOne(const std::string& tree, const std::vector<const RunR
     aggregate.geofence_interventions += summary.geofence_interventions;
     aggregate.geofence_violations += summary.geofence_violations;
     aggregate.crashes += summary.crashes;
+    if (summary.uav_count > 1) ++aggregate.team_runs;
     if (summary.uav_count > 1 && summary.min_separation_m >= 0.0) {
       aggregate.least_separation_m =
           std::min(aggregate.least_separation_m.value_or(summary.min_separation_m),
@@ -70,6 +77,7 @@ nlohmann::json TreeAggregate::ToJson() const {
       {"geofence_interventions", geofence_interventions},
       {"geofence_violations", geofence_violations},
       {"crashes", crashes},
+      {"team_runs", team_runs},
       {"least_separation_m", OrNull(least_separation_m)},
       {"claim_conflicts", claim_conflicts},
   };
@@ -88,9 +96,11 @@ std::string TreeAggregate::OneLine() const {
       attempts_median.value_or(0.0), false_approaches,
       static_cast<long long>(geofence_interventions), geofence_violations, crashes);
   std::string text = line;
-  if (least_separation_m) {
-    std::snprintf(line, sizeof line, ", least separation %.1f m, %d claim conflicts",
-                  *least_separation_m, claim_conflicts);
+  if (team_runs > 0) {
+    const std::string separation =
+        least_separation_m ? Fixed1(*least_separation_m) + " m" : std::string("-");
+    std::snprintf(line, sizeof line, ", least separation %s, %d claim conflicts",
+                  separation.c_str(), claim_conflicts);
     text += line;
   }
   return text;

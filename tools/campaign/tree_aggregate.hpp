@@ -27,8 +27,10 @@ struct TreeAggregate {
   std::int64_t geofence_interventions = 0;
   int geofence_violations = 0;
   int crashes = 0;
-  /// Over the runs flown by a team: the least distance between two UAVs in any of them, and
-  /// the episodes of two approaching one balloon at once. None and 0 for a single UAV.
+  /// Over the runs flown by a team (team_runs of them): the least distance between two UAVs
+  /// in any of them, and the episodes of two approaching one balloon at once. None and 0 for
+  /// a single UAV.
+  int team_runs = 0;
   std::optional<double> least_separation_m;
   int claim_conflicts = 0;
 
