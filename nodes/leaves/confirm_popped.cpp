@@ -33,6 +33,15 @@ bt::PortList ConfirmPopped::Ports() {
                               "balloon's, puts it is not the balloon: something larger beyond "
                               "the spot (a crate, a box); with no valid depth there it still "
                               "counts"),
+          bt::InputPort<double>("max_tip_miss_m", "0.7",
+                                "fail at once, nothing to confirm, when since the latest "
+                                "approach at the target began the spike's tip has not come "
+                                "this close to its estimated centre (in 3-D, by the vehicle's "
+                                "estimate): a target that vanished from the view without it "
+                                "was clutter or a ghost that dropped out, not a pop, and "
+                                "counted popped it would end the hunt a balloon short. The "
+                                "balloon's radius (0.225 m) and its estimate's error")
+              .NonNegative(),
           bt::InputPort<double>("timeout_s", "8", "fail if the spot cannot be watched by then")
               .Positive()};
 }
@@ -45,10 +54,25 @@ ConfirmPopped::ConfirmPopped(std::string name, const bt::NodeConfig& config)
       gate_m_(config, "gate_m"),
       gate_height_m_(config, "gate_height_m"),
       use_depth_(config, "use_depth"),
+      max_tip_miss_m_(config, "max_tip_miss_m"),
       timeout_s_(config, "timeout_s") {}
 
 bt::NodeStatus ConfirmPopped::OnStart() {
   MissionContext& mission = MissionOf(*this);
+  const BelievedBalloon& target = TargetOf(mission, target_.Get());
+  const double tip_miss_m = mission.TipMissSinceApproach_m(target.id);
+  if (!(tip_miss_m <= max_tip_miss_m_.Get())) {
+    char reason[128];
+    if (std::isfinite(tip_miss_m)) {
+      std::snprintf(reason, sizeof reason,
+                    "the spike's tip never came within %.2f m of the target (closest %.2f m)",
+                    max_tip_miss_m_.Get(), tip_miss_m);
+    } else {
+      std::snprintf(reason, sizeof reason, "no approach at the target was flown");
+    }
+    SetFailureReason(reason);
+    return bt::NodeStatus::kFailure;
+  }
   last_frame_ = mission.frame_count();
   looked_ = 0;
   seen_ = 0;

@@ -1,6 +1,7 @@
 #include "nodes/mission/mission_context.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace talon::nodes {
 
@@ -30,6 +31,17 @@ void MissionContext::Command(const control::VelocityCommand& command) {
 
 void MissionContext::RecordApproach(int target_id, const Eigen::Vector3d& p_W_target) {
   approaches_.push_back({time_s(), target_id, p_W_target});
+  tip_path_.Restart();
+  tip_path_.Add(pose_.p_WB + pose_.q_WB.normalized() * description_.p_BS);
+}
+
+double MissionContext::TipMissSinceApproach_m(int target_id) const {
+  const BelievedBalloon* target = world_model_.Find(target_id);
+  if (approaches_.empty() || target == nullptr ||
+      world_model_.Find(approaches_.back().target_id) != target) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return tip_path_.DistanceTo_m(target->p_W);
 }
 
 void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& health) {
@@ -38,6 +50,7 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
   pose_ = pose;
   health_ = health;
   world_model_.NoteVehicleAt(pose.p_WB);
+  if (!approaches_.empty()) tip_path_.Add(pose.p_WB + pose.q_WB.normalized() * description_.p_BS);
 }
 
 double MissionContext::ground_z_W() const {

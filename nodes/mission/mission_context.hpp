@@ -14,6 +14,7 @@
 #include "control/safety/pole_clearance.hpp"
 #include "nodes/mission/mission_setup.hpp"
 #include "nodes/mission/tilt_wind_estimate.hpp"
+#include "nodes/mission/tip_path.hpp"
 #include "nodes/platform/platform.hpp"
 #include "nodes/team/team_member.hpp"
 #include "nodes/world_model/world_model.hpp"
@@ -85,8 +86,14 @@ class MissionContext {
   /// has to reach it. Outside the approach every known pole is kept clear of.
   void SetApproaching(bool approaching) { approaching_ = approaching; }
   bool approaching() const { return approaching_; }
+  /// An approach (or a fly-through) at target_id begins: recorded for scoring, and the spike
+  /// tip's path is followed afresh from here.
   void RecordApproach(int target_id, const Eigen::Vector3d& p_W_target);
   const std::vector<ApproachRecord>& approaches() const { return approaches_; }
+  /// How close the spike's tip has come to target_id's estimated centre since the latest
+  /// approach began, in 3-D by the vehicle's estimate; +infinity when the latest approach was
+  /// at another balloon or none was flown.
+  double TipMissSinceApproach_m(int target_id) const;
   /// A search leaf flying its pattern this tick says so: what the UAV passes over is searched
   /// (the team's coverage). Reset before every tick, like approaching.
   void SetSearching(bool searching) { searching_ = searching; }
@@ -160,6 +167,7 @@ class MissionContext {
   bool searching_ = false;
   TeamMember* team_ = nullptr;
   std::vector<ApproachRecord> approaches_;
+  TipPath tip_path_;
   std::optional<control::ConvexPolygon> search_area_;
 };
 

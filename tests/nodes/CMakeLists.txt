@@ -13,5 +13,6 @@ talon_add_test(NAME nodes_tests
     ground_reference_test.cpp
     known_poles_test.cpp
     tilt_wind_estimate_test.cpp
+    tip_path_test.cpp
   LIBS talon_nodes)
 target_compile_definitions(nodes_tests PRIVATE TALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

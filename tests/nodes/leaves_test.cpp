@@ -654,11 +654,15 @@ TEST_F(LeafTest, ApproachFailsAtOnceWithTheTargetOutOfView) {
 
 class ConfirmPoppedTest : public LeafTest {
  protected:
-  // The balloon was at (16, 20, 3), 6 m ahead of the vehicle.
+  // The balloon was at (16, 20, 3); its approach brought the tip (the test airframe's is at
+  // its body origin) within 0.3 m of it, and the vehicle has backed off to 6 m short of it.
   const Eigen::Vector3d p_WT_{16.0, 20.0, 3.0};
   void SetUp() override {
     SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
     Frame({Seen(p_WT_, 1)});
+    context().RecordApproach(1, p_WT_);
+    SetPose(Eigen::Vector3d(15.7, 20.0, 3.0), 0.0, 0.0);
+    SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.0);
     Load("<ConfirmPopped target=\"1\" frames=\"5\" max_seen_frames=\"2\" timeout_s=\"8\"/>");
   }
   /// A frame at t facing yaw_rad, with the balloon in it or not, then a tick.
@@ -695,6 +699,47 @@ TEST_F(ConfirmPoppedTest, SucceedsWhenTheSpotIsInViewWithNoBalloonForFrames) {
     EXPECT_EQ(FrameAndTick(0.1 * k, false), NodeStatus::kRunning) << "frame " << k;
   }
   EXPECT_EQ(FrameAndTick(0.5, false), NodeStatus::kSuccess);
+}
+
+TEST_F(ConfirmPoppedTest, ATargetTheTipNeverCameNearHasNothingToConfirm) {
+  // Given: a second sighting, 3 m to the side of the first, approached from the vehicle's
+  // spot 6.7 m off and lost from the view at once (a ghost, or clutter lost against the
+  // ground), the tip never nearer.
+  Frame({Seen(p_WT_, 1), Seen(Eigen::Vector3d(16.0, 23.0, 3.0), 2)});
+  context().RecordApproach(2, Belief(2).p_W);
+  EXPECT_NEAR(context().TipMissSinceApproach_m(2), std::hypot(6.0, 3.0), 1e-9);
+  // The first balloon's approach is over: this one's path is not its.
+  EXPECT_EQ(context().TipMissSinceApproach_m(1), std::numeric_limits<double>::infinity());
+  Frame({});
+  // Then: confirming its spot empty fails at once, whatever the frames would show, naming why.
+  Load("<ConfirmPopped target=\"2\" frames=\"5\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  EXPECT_EQ(tree_->root().failure_reason(),
+            "the spike's tip never came within 0.70 m of the target (closest 6.71 m)");
+  // And: once the tip has passed within reach (between two poses 1 m apart), the same spot
+  // is watched as any other.
+  SetPose(Eigen::Vector3d(15.5, 22.5, 3.0), 0.0, 0.1);
+  SetPose(Eigen::Vector3d(16.5, 22.5, 3.0), 0.0, 0.15);
+  EXPECT_NEAR(context().TipMissSinceApproach_m(2), 0.5, 1e-9);
+  SetPose(Eigen::Vector3d(10.0, 20.0, 3.0), 0.0, 0.2);
+  Load("<ConfirmPopped target=\"2\" frames=\"5\"/>");
+  EXPECT_EQ(Tick(0.2), NodeStatus::kRunning) << tree_->root().failure_reason();
+}
+
+TEST_F(ConfirmPoppedTest, EachApproachIsJudgedByItsOwnPath) {
+  // The fixture's approach came within 0.3 m and missed; a second one begins from 6 m off and
+  // the balloon drops out of the view before the tip is near: no pop to confirm.
+  context().RecordApproach(1, p_WT_);
+  EXPECT_NEAR(context().TipMissSinceApproach_m(1), 6.0, 1e-9);
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+}
+
+TEST_F(ConfirmPoppedTest, TheTipsReachIsAPort) {
+  // The fixture's attack brought the tip within 0.3 m; asked for 0.2 m it is no pop.
+  Load("<ConfirmPopped target=\"1\" frames=\"5\" max_tip_miss_m=\"0.2\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kFailure);
+  Load("<ConfirmPopped target=\"1\" frames=\"5\" max_tip_miss_m=\"0.31\"/>");
+  EXPECT_EQ(Tick(0.0), NodeStatus::kRunning) << tree_->root().failure_reason();
 }
 
 TEST_F(ConfirmPoppedTest, FailsWhenSeenInMoreThanMaxSeenFrames) {

@@ -14,6 +14,10 @@
        473       a track slid off its balloon swaying in a 5.5 m/s wind; the slid belief and
                  the balloon's fresh one, both believed popped, counted as two balloons, and
                  the mission went home with one standing
+       654, 985, 1312  a second belief, beside a balloon just popped near the green crate at
+                 (85, 12), dropped out of the view as its approach closed in with the spike
+                 over a metre off it; the look back found its spot empty and counted a pop, so
+                 the hunt ended with one balloon never found
      Format: sim/SCENARIO_FORMAT.md -->
 <scenario name="known_failures" seed="2020" step_ms="2" time_limit_s="900">
   <arena length_m="100" width_m="40" height_m="20">
@@ -52,6 +56,6 @@
   <distractor shape="panel" x_m="25" y_m="37" size_m="1.5" height_m="1.0" yaw_deg="-90"
               colour="#1ea03c"/>
   <distractor shape="box" x_m="85" y_m="12" size_m="0.8" height_m="0.6" colour="#2a8a3a"/>
-  <expect seeds="245,387,132,112,174,287,369,473" result="success" all_popped_by_s="720"/>
-  <expect seeds="245,387,132,112,174,287,369,473" max_crashes="0" max_geofence_violations="0"/>
+  <expect seeds="245,387,132,112,174,287,369,473,654,985,1312" result="success" all_popped_by_s="720"/>
+  <expect seeds="245,387,132,112,174,287,369,473,654,985,1312" max_crashes="0" max_geofence_violations="0"/>
 </scenario>

@@ -207,13 +207,15 @@
       <input_port name="gate_m" type="double" default="1.0">a balloon this close to the recorded spot is the target</input_port>
       <input_port name="gate_height_m" type="double" default="0.4">and no further above or below it than this: a balloon on its pole keeps its height (a range error moves a sighting along a near-level ray), clutter lower down does not</input_port>
       <input_port name="use_depth" type="bool" default="true">a surface the depth camera finds at the spot, at the spot&apos;s range (within the gate), is the balloon still there: it sees a balloon the colour detector drops (dark against the sun, or merged with another behind it). And a sighting whose surface the depth camera measures further off than its size, read as a balloon&apos;s, puts it is not the balloon: something larger beyond the spot (a crate, a box); with no valid depth there it still counts</input_port>
+      <input_port name="max_tip_miss_m" type="double" default="0.7">fail at once, nothing to confirm, when since the latest approach at the target began the spike&apos;s tip has not come this close to its estimated centre (in 3-D, by the vehicle&apos;s estimate): a target that vanished from the view without it was clutter or a ghost that dropped out, not a pop, and counted popped it would end the hunt a balloon short. The balloon&apos;s radius (0.225 m) and its estimate&apos;s error</input_port>
       <input_port name="timeout_s" type="double" default="8">fail if the spot cannot be watched by then</input_port>
-      <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there.</description>
+      <description>Look at the target&apos;s spot for a number of frames; SUCCESS if no balloon is there and the spike&apos;s tip came near it.</description>
       <MetadataFields>
         <Metadata constraint_frames="&gt;= 1"/>
         <Metadata constraint_max_seen_frames="&gt;= 0"/>
         <Metadata constraint_gate_m="&gt;= 0"/>
         <Metadata constraint_gate_height_m="&gt;= 0"/>
+        <Metadata constraint_max_tip_miss_m="&gt;= 0"/>
         <Metadata constraint_timeout_s="&gt; 0"/>
       </MetadataFields>
     </Action>
