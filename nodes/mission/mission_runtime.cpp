@@ -133,18 +133,22 @@ void MissionRuntime::Tick() {
     finished_ = status_ == bt::NodeStatus::kSuccess || status_ == bt::NodeStatus::kFailure;
     command = context_.TakeCommand();
   }
-  std::vector<control::PoleObstacle> poles = KnownPoles();
-  const control::PoleClearance::Result clear =
-      pole_clearance_.Filter(context_.state(), command, poles);
-  context_.SetKnownPoles(std::move(poles), params_.poles.clearance_m);
-  if (clear.acted) ++counters_.pole_interventions;
-  command = clear.command;
+  // Apart from the others first, then clear of the poles: a teammate's reported path is kept
+  // off by a margin, a pole is hit, so the poles have the last word before the fence (kept
+  // off the others first, a UAV was pushed into the leaning pole of the balloon it was
+  // turning to).
   if (team_) {
     const control::SeparationFilter::Result apart = separation_.Filter(
         context_.state(), platform_.time_s(), command, team_->Neighbours(platform_.time_s()));
     if (apart.acted) ++counters_.separation_interventions;
     command = apart.command;
   }
+  std::vector<control::PoleObstacle> poles = KnownPoles();
+  const control::PoleClearance::Result clear =
+      pole_clearance_.Filter(context_.state(), command, poles);
+  context_.SetKnownPoles(std::move(poles), params_.poles.clearance_m);
+  if (clear.acted) ++counters_.pole_interventions;
+  command = clear.command;
   const control::Geofence::Result filtered =
       context_.geofence().Filter(context_.state(), command, params_.tick_period_s);
   if (filtered.acted) ++counters_.geofence_interventions;

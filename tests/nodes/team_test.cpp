@@ -613,5 +613,30 @@ TEST(TeamRuntime, ReportsItsStateAndKeepsApartFromANeighbourClosingIn) {
   EXPECT_TRUE(link.sent()[0].healthy);
 }
 
+TEST(TeamRuntime, ThePolesHaveTheLastWordOverKeepingApart) {
+  // Given: the tree flies east at 2 m/s; a neighbour 4 m north closes in from the north at
+  // 2 m/s, so keeping apart pushes south; a pole a teammate saw stands 1.8 m south, inside
+  // the 2 m clearance.
+  FakeTeamLink link;
+  MissionHarness mission(
+      "<KeepRunningUntilFailure><ReturnHome speed_m_s=\"2\" timeout_s=\"100\"/>"
+      "</KeepRunningUntilFailure>",
+      EastHome(), {}, TeamMembership{0, &link, {}});
+  mission.platform().SetPose({30, 20, 4});
+  control::TeamState state = StateWith(0.0, {}, {});
+  state.sighted_W = {{30.0, 18.2, 3.8}};
+  link.Deliver(state);
+  link.Deliver(ReportOf(1, 0.0, {30, 24, 4}, {0, -2, 0}));
+
+  // When: one cycle of the mission loop.
+  mission.runtime().Update();
+
+  // Then: both acted, and what reaches the autopilot moves no nearer the pole.
+  ASSERT_FALSE(mission.platform().commands().empty());
+  EXPECT_EQ(mission.runtime().counters().separation_interventions, 1);
+  EXPECT_EQ(mission.runtime().counters().pole_interventions, 1);
+  EXPECT_GE(mission.platform().commands().back().v_WB.y(), 0.0);
+}
+
 }  // namespace
 }  // namespace talon::nodes::test
