@@ -6,10 +6,7 @@
   another UAV holds is left alone), intercepts it as the single-UAV tree does, and releases
   the claim when done or beaten. A failed UAV's unswept area reaches the others through
   AssignedArea after their own cells. Separation from the other UAVs and the geofence are
-  enforced by the mission loop, whatever the tree asks. Each UAV flies as
-  trees/fly_through.xml does: the faster sweep (3 m/s on lanes from a 12 m detection range)
-  and the fly-through attack, the pixel's-ray approach taking the balloon in a wind of 2 m/s
-  or more or when the attack aborts.
+  enforced by the mission loop, whatever the tree asks.
   Fly it: talon run --tree trees/mbzirc_team.xml --scenario sim/scenarios/mbzirc2020_team.xml
   The TreeNodesModel at the end is `talon nodes --palette` for the mission leaves.
 -->
@@ -47,8 +44,7 @@
                 </Sequence>
                 <Sequence name="search_assigned">
                   <AssignedArea name="my_area" area="{area}" area_id="{area_id}"/>
-                  <SearchArea name="search" area="{area}" altitude_m="4.0" speed_m_s="3.0"
-                              detection_range_m="12.0"/>
+                  <SearchArea name="search" area="{area}" altitude_m="4.0" speed_m_s="2.0"/>
                   <AreaSearched name="area_done" area_id="{area_id}"/>
                 </Sequence>
               </ReactiveFallback>
@@ -65,18 +61,12 @@
     </Sequence>
   </BehaviorTree>
 
-  <!-- One attempt at one balloon: course, yaw, the fly-through (or the approach), then look
-       again to confirm. -->
+  <!-- One attempt at one balloon: course, yaw, approach, then look again to confirm. -->
   <BehaviorTree ID="Intercept">
     <Sequence name="attempt">
       <ChangeCourse name="course" target="{target}" range_m="8.0"/>
       <AlignToTarget name="align" target="{target}" tolerance_deg="5.0"/>
-      <Fallback name="fly_through_or_approach">
-        <FlyThrough name="fly_through" target="{target}" speed_m_s="2.5"
-                    max_heading_error_deg="30" overshoot_m="0.3" brake_m_s2="2.0"
-                    max_wind_m_s="2.0"/>
-        <ApproachWhileInFrame name="approach" target="{target}" speed_m_s="2.0"/>
-      </Fallback>
+      <ApproachWhileInFrame name="approach" target="{target}" speed_m_s="2.0"/>
       <Revisit name="revisit" target="{target}" standoff_m="4.0"/>
       <ConfirmPopped name="confirm" target="{target}" frames="15"/>
     </Sequence>
