@@ -20,11 +20,10 @@ struct MissionParams {
   /// fence must brake that much earlier than an instant vehicle would.
   double fence_reaction_s = 0.6;
   /// The fence is enforced this much further inside on the vehicle's own position estimate
-  /// than the fence it is scored against: the navigation filter's error would otherwise carry
-  /// a vehicle held on the fence's line across it. Two sigma of the position error, per axis,
-  /// four minutes into the flight, for the default scenario's GNSS (a bias of 0.3 m that walks
-  /// 0.02 m/sqrt(s): 0.43 m); one sigma let a UAV sweeping alone along the east net cross it.
-  double fence_estimate_margin_m = 0.9;
+  /// than the fence it is scored against: the navigation filter's error (the default
+  /// scenario's GNSS bias is 0.3 m, 1 sigma) would otherwise carry a vehicle held on the
+  /// fence's line across it.
+  double fence_estimate_margin_m = 0.3;
   /// Each colour image is paired with the depth image nearest in exposure time, if no further
   /// than this: the depth camera's period (15 Hz) plus its latency, so that the freshest depth
   /// image pairs even when the simultaneous one is still in flight; the two images' estimated

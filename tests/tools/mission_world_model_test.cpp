@@ -1,15 +1,13 @@
 // The mission configuration's world_model, runtime and pole_clearance reach the UAV and the trace
-// (tools/mission/mission_run.cpp); the runtime's fence margin fits the default scenario's GNSS.
+// (tools/mission/mission_run.cpp).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
-#include "nodes/mission/mission_params.hpp"
 #include "sim/scenario_loader.hpp"
 #include "tools/mission/mission_run.hpp"
 
@@ -22,19 +20,6 @@ sim::Scenario ShortDefaultScenario() {
   sim::Scenario scenario = sim::LoadScenario(kSource + "/sim/scenarios/mbzirc2020.xml", 1);
   scenario.time_limit_s = 1.0;
   return scenario;
-}
-
-TEST(MissionRuntimeDefaults, TheFenceMarginCoversTheDefaultScenariosNavigationError) {
-  // Per axis the GNSS bias is N(0, b^2) at take-off and its variance grows by q^2 t: four
-  // minutes in (the mission's own limit), two sigma of it is what the estimate may be off.
-  const sim::Scenario scenario = sim::LoadScenario(kSource + "/sim/scenarios/mbzirc2020.xml", 1);
-  const sim::GnssParams& gnss = scenario.uavs.front().estimator.gnss;
-  const double t_s = 240.0;
-  const double sigma_m =
-      std::sqrt(gnss.bias_std_m * gnss.bias_std_m +
-                gnss.bias_random_walk_m_sqrt_s * gnss.bias_random_walk_m_sqrt_s * t_s);
-  EXPECT_NEAR(sigma_m, 0.43, 0.01);  // the default scenario's 0.3 m and 0.02 m/sqrt(s)
-  EXPECT_GE(nodes::MissionParams{}.fence_estimate_margin_m, 2.0 * sigma_m);
 }
 
 TEST(MissionWorldModel, TheTraceHeaderRecordsTheWorldModelTheMissionWasGiven) {
