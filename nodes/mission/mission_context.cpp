@@ -32,7 +32,11 @@ void MissionContext::Command(const control::VelocityCommand& command) {
 void MissionContext::RecordApproach(int target_id, const Eigen::Vector3d& p_W_target) {
   approaches_.push_back({time_s(), target_id, p_W_target});
   tip_path_.Restart();
-  tip_path_.Add(pose_.p_WB + pose_.q_WB.normalized() * description_.p_BS);
+  tip_path_.Add(TipOf_W(pose_));
+}
+
+Eigen::Vector3d MissionContext::TipOf_W(const PoseEstimate& pose) const {
+  return pose.p_WB + pose.q_WB.normalized() * description_.p_BS;
 }
 
 double MissionContext::TipMissSinceApproach_m(int target_id) const {
@@ -50,7 +54,7 @@ void MissionContext::SetVehicle(const PoseEstimate& pose, const PlatformHealth& 
   pose_ = pose;
   health_ = health;
   world_model_.NoteVehicleAt(pose.p_WB);
-  if (!approaches_.empty()) tip_path_.Add(pose.p_WB + pose.q_WB.normalized() * description_.p_BS);
+  if (!approaches_.empty()) tip_path_.Add(TipOf_W(pose));
 }
 
 double MissionContext::ground_z_W() const {

@@ -143,6 +143,9 @@ class MissionContext {
   control::VelocityCommand TakeCommand();
 
  private:
+  /// The spike's tip in the world at `pose` (the vehicle's estimate).
+  Eigen::Vector3d TipOf_W(const PoseEstimate& pose) const;
+
   MissionSetup setup_;
   PlatformDescription description_;
   perception::PinholeCamera camera_;

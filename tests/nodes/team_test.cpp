@@ -589,6 +589,11 @@ TEST(TeamRuntime, ABalloonOnlyAnotherUavSawIsAPoleToKeepClearOf) {
   EXPECT_EQ(fly_east({{32, 20, 3.8}}, {{36, 20, 2.0}}), 0);
 }
 
+// Flies home at 2 m/s, again and again: from (30, 20) toward EastHome, east.
+constexpr const char* kFlyEastTree =
+    "<KeepRunningUntilFailure><ReturnHome speed_m_s=\"2\" timeout_s=\"100\"/>"
+    "</KeepRunningUntilFailure>";
+
 MissionSetup EastHome() {
   MissionSetup setup;
   setup.p_W_home = {60, 20, 0};
@@ -598,10 +603,7 @@ MissionSetup EastHome() {
 TEST(TeamRuntime, ReportsItsStateAndKeepsApartFromANeighbourClosingIn) {
   FakeTeamLink link;
   // The tree asks to fly east at 2 m/s; a neighbour 6 m east flies west at 2 m/s.
-  MissionHarness mission(
-      "<KeepRunningUntilFailure><ReturnHome speed_m_s=\"2\" timeout_s=\"100\"/>"
-      "</KeepRunningUntilFailure>",
-      EastHome(), {}, TeamMembership{0, &link, {}});
+  MissionHarness mission(kFlyEastTree, EastHome(), {}, TeamMembership{0, &link, {}});
   mission.platform().SetPose({30, 20, 4});
   link.Deliver(ReportOf(1, 0.0, {36, 20, 4}, {-2, 0, 0}));
   mission.runtime().Update();
@@ -618,10 +620,7 @@ TEST(TeamRuntime, ThePolesHaveTheLastWordOverKeepingApart) {
   // 2 m/s, so keeping apart pushes south; a pole a teammate saw stands 1.8 m south, inside
   // the 2 m clearance.
   FakeTeamLink link;
-  MissionHarness mission(
-      "<KeepRunningUntilFailure><ReturnHome speed_m_s=\"2\" timeout_s=\"100\"/>"
-      "</KeepRunningUntilFailure>",
-      EastHome(), {}, TeamMembership{0, &link, {}});
+  MissionHarness mission(kFlyEastTree, EastHome(), {}, TeamMembership{0, &link, {}});
   mission.platform().SetPose({30, 20, 4});
   control::TeamState state = StateWith(0.0, {}, {});
   state.sighted_W = {{30.0, 18.2, 3.8}};
